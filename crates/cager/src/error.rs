@@ -1,0 +1,59 @@
+//! One error type for the library: every variant says which input is at fault and why.
+
+use std::path::PathBuf;
+
+/// Errors of the cager library. Messages name the file, the line or element, and what was expected.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The operating system refused to read or write `path`.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A text file has a bad line (1-based `line`).
+    #[error("{}:{line}: {msg}", path.display())]
+    Parse {
+        path: PathBuf,
+        line: usize,
+        msg: String,
+    },
+    /// A file is malformed as a whole (binary layout, counts, checksums, missing content).
+    #[error("{}: {msg}", path.display())]
+    File { path: PathBuf, msg: String },
+    /// Input data is well-formed but unusable (e.g. an open cage, a degenerate face).
+    #[error("{0}")]
+    Invalid(String),
+    /// A numerical failure that the input causes (e.g. a cage vertex that influences nothing).
+    #[error("{0}")]
+    Numerical(String),
+}
+
+/// Result alias used throughout the library.
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// An I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+    /// A parse error at 1-based `line` of `path`.
+    pub fn parse(path: impl Into<PathBuf>, line: usize, msg: impl Into<String>) -> Self {
+        Error::Parse {
+            path: path.into(),
+            line,
+            msg: msg.into(),
+        }
+    }
+    /// A whole-file error on `path`.
+    pub fn file(path: impl Into<PathBuf>, msg: impl Into<String>) -> Self {
+        Error::File {
+            path: path.into(),
+            msg: msg.into(),
+        }
+    }
+}

@@ -1,0 +1,19 @@
+//! cager: cage-based reverse engineering of animated 3D shapes (CageR, Thiery et al. 2012).
+//!
+//! Pipeline: [`coords`] computes cage coordinates Φ of the rest mesh, [`maxvol`] picks the handle
+//! rows, [`fit::CageFit`] precomputes the regularised inverse once and then turns each frame into a
+//! cage with one small matrix product. [`metrics`] measures the result, [`container`] stores it.
+
+pub mod cage;
+pub mod container;
+pub mod coords;
+pub mod error;
+pub mod fit;
+pub mod io;
+pub mod laplacian;
+pub mod maxvol;
+pub mod mesh;
+pub mod metrics;
+
+pub use error::{Error, Result};
+pub use mesh::{Point, TriMesh};
