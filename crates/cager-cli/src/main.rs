@@ -1,3 +1,57 @@
-fn main() {
-    println!("cager");
+//! `cager`: the command-line face of the cager library. Argument parsing, progress and
+//! printing only; every computation lives in the library.
+
+mod commands;
+mod progress;
+mod summary;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "cager",
+    version,
+    about = "Cage-based reverse engineering of animated 3D meshes (CageR)",
+    long_about = "Fits a smoothly varying cage sequence to a captured mesh sequence (same vertices every \
+                  frame), so that each frame is reconstructed as Φ·cage from the rest mesh."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Fit one cage per frame to a mesh sequence and store the result as a .cager file.
+    Fit(commands::fit::FitArgs),
+    /// Write the reconstructed mesh of every frame (one file per frame, named like the input).
+    Reconstruct(commands::output::ReconstructArgs),
+    /// Write the fitted cage of every frame (one OBJ per frame).
+    ExportCages(commands::output::ExportCagesArgs),
+    /// Print sizes, parameters and the error table of a .cager file.
+    Info(commands::info::InfoArgs),
+    /// Compute the cage coordinates Φ of points w.r.t. a cage, as a NumPy .npy (n × m, f64).
+    Coords(commands::coords::CoordsArgs),
+    /// Run the whole pipeline on the embedded example (an MD2 character) and print the summary.
+    Demo(commands::demo::DemoArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Fit(a) => commands::fit::run(a),
+        Command::Reconstruct(a) => commands::output::reconstruct(a),
+        Command::ExportCages(a) => commands::output::export_cages(a),
+        Command::Info(a) => commands::info::run(a),
+        Command::Coords(a) => commands::coords::run(a),
+        Command::Demo(a) => commands::demo::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -1,1 +1,852 @@
-//! (in progress)
+//! The `.cager` file: a versioned, little-endian, checksummed binary container that holds one
+//! CageR result (rest mesh, rest cage, handle rows, one fitted cage per frame, metadata).
+//!
+//! Layout (the full specification, written for readers in other languages, is `docs/format.md`):
+//!
+//! ```text
+//! offset  size  field
+//!      0     8  magic "CAGER\0\r\n"        (the \r\n catches text-mode line-ending mangling)
+//!      8     4  u32 format version (1)
+//!     12     4  u32 flags (0)
+//!     16     4  u32 section count S
+//!     20        S sections, each: 4-byte ASCII tag, u64 payload length, u32 CRC-32 of the payload,
+//!               then the payload
+//! ```
+//!
+//! Sections of version 1: `MESH`, `CAGE`, `HNDL`, `FRMS`, `META` (all required; readers do not
+//! depend on their order and skip tags they do not know). Writers emit them in that order, so the
+//! streaming [`CagerWriter`] and [`CagerFile::write`] produce identical bytes.
+//!
+//! Reading validates everything before returning: magic, version, every section length against
+//! the file size, every CRC, counts against payload sizes (before allocating), index ranges, and
+//! finiteness. No input makes the reader panic or allocate more than the file's own size.
+
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Error, Point, Result, TriMesh};
+
+/// The container format version this code writes, and the newest it reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// The 8 magic bytes every `.cager` file starts with.
+const MAGIC: [u8; 8] = *b"CAGER\0\r\n";
+/// Magic, version, flags, section count.
+const FILE_HEADER_LEN: usize = 20;
+/// Tag, payload length, CRC.
+const SECTION_HEADER_LEN: usize = 16;
+/// Number of sections a version 1 writer emits.
+const SECTION_COUNT: u32 = 5;
+
+const TAG_META: [u8; 4] = *b"META";
+const TAG_MESH: [u8; 4] = *b"MESH";
+const TAG_CAGE: [u8; 4] = *b"CAGE";
+const TAG_HNDL: [u8; 4] = *b"HNDL";
+const TAG_FRMS: [u8; 4] = *b"FRMS";
+
+/// Written into `META.created_by`.
+const CREATED_BY: &str = concat!("cager ", env!("CARGO_PKG_VERSION"));
+
+/// Everything in a `.cager` file but the per-frame cages and the summary.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CagerHeader {
+    /// Rest mesh: n vertices, f triangles (indices < n, stored as u32).
+    pub rest_mesh: TriMesh,
+    /// Rest cage: m vertices, g triangles (indices < m, stored as u32).
+    pub rest_cage: TriMesh,
+    /// k distinct handle row indices into the rest mesh vertices (each < n).
+    pub handles: Vec<usize>,
+    /// Name of the cage coordinates that define Φ, e.g. `"mean_value"`.
+    pub coordinates: String,
+    /// Solver parameters, free-form JSON.
+    pub params: serde_json::Value,
+    /// One name per frame: F names for the F cages.
+    pub frame_names: Vec<String>,
+}
+
+/// A whole `.cager` file in memory (cages are small: F × m × 3 f32).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CagerFile {
+    pub header: CagerHeader,
+    /// F cages of m vertices each (m = `header.rest_cage.vertices.len()`), frame-major.
+    pub cages: Vec<Vec<[f32; 3]>>,
+    /// Free-form metrics of the fit, JSON.
+    pub summary: serde_json::Value,
+}
+
+impl CagerFile {
+    /// Reads and fully validates the `.cager` file at `path`.
+    pub fn read(path: &Path) -> Result<CagerFile> {
+        let data = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        CagerFile::from_bytes(&data, path)
+    }
+
+    /// Parses and fully validates a `.cager` file held in memory; `path` only names it in errors.
+    pub fn from_bytes(data: &[u8], path: &Path) -> Result<CagerFile> {
+        decode(data).map_err(|msg| Error::file(path, msg))
+    }
+
+    /// The file's bytes, exactly as [`CagerFile::write`] stores them.
+    ///
+    /// Errors (`Error::Invalid`) if the content would not read back: an index out of range or
+    /// beyond u32, repeated handles, a non-finite coordinate, or cage/frame counts that disagree.
+    pub fn to_bytes(&self) -> Result<Vec<u8>> {
+        self.validate().map_err(Error::Invalid)?;
+        let h = &self.header;
+        let m = h.rest_cage.vertices.len();
+        let frms_len = frms_payload_len(self.cages.len(), m).map_err(Error::Invalid)?;
+        let mut out = Vec::new();
+        out.extend_from_slice(&file_header());
+        for (tag, payload) in [
+            (TAG_MESH, mesh_payload(&h.rest_mesh)),
+            (TAG_CAGE, mesh_payload(&h.rest_cage)),
+            (TAG_HNDL, handles_payload(&h.handles)),
+        ] {
+            push_section(&mut out, tag, &payload);
+        }
+        let mut frms = Vec::with_capacity(usize::try_from(frms_len).unwrap_or(0));
+        frms.extend_from_slice(&(self.cages.len() as u64).to_le_bytes());
+        frms.extend_from_slice(&(m as u64).to_le_bytes());
+        for cage in &self.cages {
+            for p in cage {
+                for c in p {
+                    frms.extend_from_slice(&c.to_le_bytes());
+                }
+            }
+        }
+        push_section(&mut out, TAG_FRMS, &frms);
+        push_section(&mut out, TAG_META, &meta_payload(h, &self.summary)?);
+        Ok(out)
+    }
+
+    /// Writes the file atomically: a temporary file in the same folder, fsync, rename.
+    /// On any error the destination is left untouched and the temporary file is removed.
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let bytes = self
+            .to_bytes()
+            .map_err(|e| Error::Invalid(format!("{}: cannot write: {e}", path.display())))?;
+        let mut tmp = TempFile::create(path)?;
+        tmp.write_all(&bytes)?;
+        tmp.commit(path)
+    }
+
+    /// Cage of frame `k` as f64 points (m × 3). Panics if `k >= self.frame_count()`.
+    pub fn cage_f64(&self, k: usize) -> Vec<Point> {
+        self.cages[k]
+            .iter()
+            .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64])
+            .collect()
+    }
+
+    /// Number of frames F.
+    pub fn frame_count(&self) -> usize {
+        self.cages.len()
+    }
+
+    fn validate(&self) -> std::result::Result<(), String> {
+        validate_header(&self.header)?;
+        let f = self.header.frame_names.len();
+        if self.cages.len() != f {
+            return Err(format!("{} cages but {f} frame names", self.cages.len()));
+        }
+        let m = self.header.rest_cage.vertices.len();
+        for (k, cage) in self.cages.iter().enumerate() {
+            if cage.len() != m {
+                return Err(format!(
+                    "cage of frame {k} has {} vertices, the rest cage has {m}",
+                    cage.len()
+                ));
+            }
+            if let Some(i) = cage.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
+                return Err(format!(
+                    "cage of frame {k}: vertex {i} has a non-finite coordinate {:?}",
+                    cage[i]
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Streaming writer: frames are appended one at a time (memory does not grow with F); the file
+/// appears atomically at [`CagerWriter::finish`]. Dropping the writer before `finish` removes the
+/// temporary file and leaves the destination as it was.
+///
+/// Produces exactly the bytes [`CagerFile::write`] would for the same content.
+#[derive(Debug)]
+pub struct CagerWriter {
+    dest: PathBuf,
+    tmp: TempFile,
+    coordinates: String,
+    params: serde_json::Value,
+    frame_names: Vec<String>,
+    /// Vertices per cage.
+    m: usize,
+    pushed: usize,
+    /// Byte offset of the FRMS CRC field, patched at finish.
+    frms_crc_at: u64,
+    frms_crc: crc32fast::Hasher,
+    /// Reused f32 encoding buffer (m × 12 bytes).
+    buf: Vec<u8>,
+}
+
+impl CagerWriter {
+    /// Starts writing `path` through a temporary file in the same folder.
+    /// The frame count F is `header.frame_names.len()`; exactly F cages must be pushed.
+    pub fn create(path: &Path, header: &CagerHeader) -> Result<CagerWriter> {
+        let invalid =
+            |msg: String| Error::Invalid(format!("{}: cannot write: {msg}", path.display()));
+        validate_header(header).map_err(invalid)?;
+        let m = header.rest_cage.vertices.len();
+        let frames = header.frame_names.len();
+        let frms_len = frms_payload_len(frames, m).map_err(invalid)?;
+        // Fail on a bad META before touching the disk.
+        meta_payload(header, &serde_json::Value::Null)?;
+
+        let mut tmp = TempFile::create(path)?;
+        let mut head = Vec::new();
+        head.extend_from_slice(&file_header());
+        push_section(&mut head, TAG_MESH, &mesh_payload(&header.rest_mesh));
+        push_section(&mut head, TAG_CAGE, &mesh_payload(&header.rest_cage));
+        push_section(&mut head, TAG_HNDL, &handles_payload(&header.handles));
+        let frms_crc_at = (head.len() + 12) as u64;
+        head.extend_from_slice(&TAG_FRMS);
+        head.extend_from_slice(&frms_len.to_le_bytes());
+        head.extend_from_slice(&0u32.to_le_bytes()); // CRC, patched at finish
+        let mut prefix = Vec::with_capacity(16);
+        prefix.extend_from_slice(&(frames as u64).to_le_bytes());
+        prefix.extend_from_slice(&(m as u64).to_le_bytes());
+        let mut frms_crc = crc32fast::Hasher::new();
+        frms_crc.update(&prefix);
+        head.extend_from_slice(&prefix);
+        tmp.write_all(&head)?;
+        Ok(CagerWriter {
+            dest: path.to_path_buf(),
+            tmp,
+            coordinates: header.coordinates.clone(),
+            params: header.params.clone(),
+            frame_names: header.frame_names.clone(),
+            m,
+            pushed: 0,
+            frms_crc_at,
+            frms_crc,
+            buf: Vec::with_capacity(m * 12),
+        })
+    }
+
+    /// Appends the next frame's cage (m points), stored as f32.
+    ///
+    /// Errors, writing nothing, if the length is not m, a coordinate is not finite or overflows
+    /// f32, or all F frames were already pushed.
+    pub fn push_cage(&mut self, cage: &[Point]) -> Result<()> {
+        let frames = self.frame_names.len();
+        let invalid =
+            |msg: String| Error::Invalid(format!("{}: cannot write: {msg}", self.dest.display()));
+        if self.pushed >= frames {
+            return Err(invalid(format!("all {frames} frames were already pushed")));
+        }
+        let k = self.pushed;
+        if cage.len() != self.m {
+            return Err(invalid(format!(
+                "cage of frame {k} has {} vertices, the rest cage has {}",
+                cage.len(),
+                self.m
+            )));
+        }
+        self.buf.clear();
+        for (i, p) in cage.iter().enumerate() {
+            for &c in p {
+                let s = c as f32;
+                if !s.is_finite() {
+                    return Err(invalid(format!(
+                        "cage of frame {k}: vertex {i} coordinate {c} is not a finite f32"
+                    )));
+                }
+                self.buf.extend_from_slice(&s.to_le_bytes());
+            }
+        }
+        self.tmp.write_all(&self.buf)?;
+        self.frms_crc.update(&self.buf);
+        self.pushed += 1;
+        Ok(())
+    }
+
+    /// Writes META (with `summary`), patches the FRMS checksum, fsyncs and renames the file into
+    /// place. Errors, leaving no file behind, if fewer than F frames were pushed.
+    pub fn finish(mut self, summary: &serde_json::Value) -> Result<()> {
+        let frames = self.frame_names.len();
+        if self.pushed != frames {
+            return Err(Error::Invalid(format!(
+                "{}: cannot write: only {} of the {frames} frames were pushed",
+                self.dest.display(),
+                self.pushed
+            )));
+        }
+        let header = MetaOut {
+            coordinates: &self.coordinates,
+            params: &self.params,
+            frame_names: &self.frame_names,
+            summary,
+            created_by: CREATED_BY,
+        };
+        let meta = serde_json::to_vec(&header)
+            .map_err(|e| Error::Invalid(format!("cannot encode META: {e}")))?;
+        let mut tail = Vec::with_capacity(meta.len() + SECTION_HEADER_LEN);
+        push_section(&mut tail, TAG_META, &meta);
+        self.tmp.write_all(&tail)?;
+        let crc = std::mem::take(&mut self.frms_crc).finalize();
+        self.tmp.patch(self.frms_crc_at, &crc.to_le_bytes())?;
+        self.tmp.commit(&self.dest)
+    }
+}
+
+impl Drop for CagerWriter {
+    /// Removes the temporary file if [`CagerWriter::finish`] did not complete.
+    fn drop(&mut self) {
+        self.tmp.discard();
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Encoding
+
+fn file_header() -> [u8; FILE_HEADER_LEN] {
+    let mut h = [0u8; FILE_HEADER_LEN];
+    h[..8].copy_from_slice(&MAGIC);
+    h[8..12].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
+    h[12..16].copy_from_slice(&0u32.to_le_bytes());
+    h[16..20].copy_from_slice(&SECTION_COUNT.to_le_bytes());
+    h
+}
+
+fn push_section(out: &mut Vec<u8>, tag: [u8; 4], payload: &[u8]) {
+    out.extend_from_slice(&tag);
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&crc32fast::hash(payload).to_le_bytes());
+    out.extend_from_slice(payload);
+}
+
+/// u64 n, u64 f, n × 3 f64, f × 3 u32 (indices already validated to fit u32).
+fn mesh_payload(mesh: &TriMesh) -> Vec<u8> {
+    let mut p = Vec::with_capacity(16 + 24 * mesh.vertices.len() + 12 * mesh.faces.len());
+    p.extend_from_slice(&(mesh.vertices.len() as u64).to_le_bytes());
+    p.extend_from_slice(&(mesh.faces.len() as u64).to_le_bytes());
+    for v in &mesh.vertices {
+        for c in v {
+            p.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    for t in &mesh.faces {
+        for &i in t {
+            p.extend_from_slice(&(i as u32).to_le_bytes());
+        }
+    }
+    p
+}
+
+/// u64 k, k × u32.
+fn handles_payload(handles: &[usize]) -> Vec<u8> {
+    let mut p = Vec::with_capacity(8 + 4 * handles.len());
+    p.extend_from_slice(&(handles.len() as u64).to_le_bytes());
+    for &h in handles {
+        p.extend_from_slice(&(h as u32).to_le_bytes());
+    }
+    p
+}
+
+#[derive(Serialize)]
+struct MetaOut<'a> {
+    coordinates: &'a str,
+    params: &'a serde_json::Value,
+    frame_names: &'a [String],
+    summary: &'a serde_json::Value,
+    created_by: &'a str,
+}
+
+#[derive(Deserialize)]
+struct MetaIn {
+    coordinates: String,
+    #[serde(default)]
+    params: serde_json::Value,
+    frame_names: Vec<String>,
+    #[serde(default)]
+    summary: serde_json::Value,
+}
+
+fn meta_payload(h: &CagerHeader, summary: &serde_json::Value) -> Result<Vec<u8>> {
+    serde_json::to_vec(&MetaOut {
+        coordinates: &h.coordinates,
+        params: &h.params,
+        frame_names: &h.frame_names,
+        summary,
+        created_by: CREATED_BY,
+    })
+    .map_err(|e| Error::Invalid(format!("cannot encode META: {e}")))
+}
+
+/// 16 + 12 F m, or an error if it overflows.
+fn frms_payload_len(frames: usize, m: usize) -> std::result::Result<u64, String> {
+    (frames as u64)
+        .checked_mul(m as u64)
+        .and_then(|x| x.checked_mul(12))
+        .and_then(|x| x.checked_add(16))
+        .ok_or_else(|| format!("{frames} frames of {m} cage vertices are too many"))
+}
+
+/// Everything a reader will check, so that no writer produces a file its reader refuses.
+fn validate_header(h: &CagerHeader) -> std::result::Result<(), String> {
+    validate_mesh(&h.rest_mesh, "rest mesh")?;
+    validate_mesh(&h.rest_cage, "rest cage")?;
+    let n = h.rest_mesh.vertices.len();
+    let mut seen = vec![false; n];
+    for (j, &r) in h.handles.iter().enumerate() {
+        if r >= n {
+            return Err(format!(
+                "handle {j} is row {r}, beyond the {n} rest mesh vertices"
+            ));
+        }
+        if std::mem::replace(&mut seen[r], true) {
+            return Err(format!("handle {j} repeats row {r}"));
+        }
+    }
+    Ok(())
+}
+
+fn validate_mesh(mesh: &TriMesh, what: &str) -> std::result::Result<(), String> {
+    mesh.validate_indices(what).map_err(|e| e.to_string())?;
+    if mesh.vertices.len() > u32::MAX as usize + 1 {
+        return Err(format!(
+            "{what}: {} vertices cannot be indexed by u32",
+            mesh.vertices.len()
+        ));
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Decoding. Errors are plain messages; `CagerFile::from_bytes` attaches the path.
+
+type Msg<T> = std::result::Result<T, String>;
+
+/// One section located in the file, CRC already verified.
+struct Section<'a> {
+    tag: [u8; 4],
+    /// Byte offset of the section header in the file.
+    offset: usize,
+    payload: &'a [u8],
+}
+
+impl Section<'_> {
+    fn name(&self) -> String {
+        format!(
+            "section {} at byte offset {}",
+            tag_name(self.tag),
+            self.offset
+        )
+    }
+}
+
+/// The tag as text if it is printable ASCII, else as hex bytes.
+fn tag_name(tag: [u8; 4]) -> String {
+    if tag.iter().all(|b| (0x20..0x7f).contains(b)) {
+        tag.iter().map(|&b| b as char).collect()
+    } else {
+        format!("0x{:02x}{:02x}{:02x}{:02x}", tag[0], tag[1], tag[2], tag[3])
+    }
+}
+
+fn u32_at(b: &[u8], at: usize) -> u32 {
+    let mut a = [0u8; 4];
+    a.copy_from_slice(&b[at..at + 4]);
+    u32::from_le_bytes(a)
+}
+
+fn u64_at(b: &[u8], at: usize) -> u64 {
+    let mut a = [0u8; 8];
+    a.copy_from_slice(&b[at..at + 8]);
+    u64::from_le_bytes(a)
+}
+
+/// Splits the file into its sections, checking magic, version, lengths and CRCs.
+fn sections(data: &[u8]) -> Msg<Vec<Section<'_>>> {
+    let head = &data[..data.len().min(MAGIC.len())];
+    if head != &MAGIC[..head.len()] {
+        let hint = if data.starts_with(b"CAGER") {
+            " (the magic's line-ending bytes are altered: was the file copied in text mode?)"
+        } else {
+            ""
+        };
+        return Err(format!(
+            "not a .cager file: bad magic bytes, expected \"CAGER\\0\\r\\n\"{hint}"
+        ));
+    }
+    if data.len() < FILE_HEADER_LEN {
+        return Err(format!(
+            "truncated: the file has {} bytes, its header needs {FILE_HEADER_LEN}",
+            data.len()
+        ));
+    }
+    let version = u32_at(data, 8);
+    if version > FORMAT_VERSION {
+        return Err(format!(
+            "written by a newer cager: format version {version}, this reader knows {FORMAT_VERSION}"
+        ));
+    }
+    if version == 0 {
+        return Err("invalid format version 0".to_string());
+    }
+    let flags = u32_at(data, 12);
+    if flags != 0 {
+        return Err(format!(
+            "unknown flags 0x{flags:08x} (format version {version} defines none)"
+        ));
+    }
+    let count = u32_at(data, 16);
+    let mut out = Vec::new();
+    let mut pos = FILE_HEADER_LEN;
+    for i in 1..=count {
+        let remaining = data.len() - pos;
+        if remaining < SECTION_HEADER_LEN {
+            return Err(format!(
+                "truncated: section {i} of {count} at byte offset {pos} needs a \
+                 {SECTION_HEADER_LEN}-byte header, only {remaining} bytes remain"
+            ));
+        }
+        let mut tag = [0u8; 4];
+        tag.copy_from_slice(&data[pos..pos + 4]);
+        let len = u64_at(data, pos + 4);
+        let crc = u32_at(data, pos + 12);
+        let available = remaining - SECTION_HEADER_LEN;
+        if len > available as u64 {
+            return Err(format!(
+                "truncated or corrupt: section {} ({i} of {count}) at byte offset {pos} declares \
+                 a {len}-byte payload but only {available} bytes remain",
+                tag_name(tag)
+            ));
+        }
+        let start = pos + SECTION_HEADER_LEN;
+        let payload = &data[start..start + len as usize];
+        let section = Section {
+            tag,
+            offset: pos,
+            payload,
+        };
+        let actual = crc32fast::hash(payload);
+        if actual != crc {
+            return Err(format!(
+                "{}: CRC-32 mismatch (stored 0x{crc:08x}, computed 0x{actual:08x}): the file is \
+                 corrupt",
+                section.name()
+            ));
+        }
+        out.push(section);
+        pos = start + len as usize;
+    }
+    if pos != data.len() {
+        return Err(format!(
+            "{} unexpected bytes at byte offset {pos}, after the last of the {count} sections",
+            data.len() - pos
+        ));
+    }
+    Ok(out)
+}
+
+/// The payload must be exactly `prefix + Σ count × bytes_per_item` bytes for the header's counts
+/// (`(count, bytes_per_item, name)`), computed in u128 so that no count can overflow it; checked
+/// before anything is allocated from a count.
+fn check_len(s: &Section, prefix: usize, counts: &[(u64, u64, &str)]) -> Msg<()> {
+    let expected = counts.iter().fold(prefix as u128, |acc, &(n, per, _)| {
+        acc + n as u128 * per as u128
+    });
+    if s.payload.len() as u128 != expected {
+        let what: Vec<String> = counts
+            .iter()
+            .map(|(n, _, w)| format!("{w} = {n}"))
+            .collect();
+        return Err(format!(
+            "{}: payload is {} bytes but {} need {expected}",
+            s.name(),
+            s.payload.len(),
+            what.join(", ")
+        ));
+    }
+    Ok(())
+}
+
+fn need_prefix(s: &Section, prefix: usize) -> Msg<()> {
+    if s.payload.len() < prefix {
+        return Err(format!(
+            "{}: payload is {} bytes, shorter than its {prefix}-byte count header",
+            s.name(),
+            s.payload.len()
+        ));
+    }
+    Ok(())
+}
+
+fn decode_mesh(s: &Section, what: &str) -> Msg<TriMesh> {
+    need_prefix(s, 16)?;
+    let n = u64_at(s.payload, 0);
+    let f = u64_at(s.payload, 8);
+    check_len(s, 16, &[(n, 24, "n"), (f, 12, "f")])?;
+    // The exact length check bounds n and f by the payload size, so these fit usize.
+    let n = n as usize;
+    let split = 16 + 24 * n;
+    let mut vertices = Vec::with_capacity(n);
+    for (i, c) in s.payload[16..split].chunks_exact(24).enumerate() {
+        let v = [0, 8, 16].map(|o| f64::from_le_bytes(c[o..o + 8].try_into().unwrap_or([0; 8])));
+        if !v.iter().all(|x| x.is_finite()) {
+            return Err(format!(
+                "{}: {what} vertex {i} has a non-finite coordinate {v:?}",
+                s.name()
+            ));
+        }
+        vertices.push(v);
+    }
+    let mut faces = Vec::with_capacity(f as usize);
+    for (j, c) in s.payload[split..].chunks_exact(12).enumerate() {
+        let t = [0, 4, 8].map(|o| u32_at(c, o) as usize);
+        if let Some(&bad) = t.iter().find(|&&i| i >= n) {
+            return Err(format!(
+                "{}: {what} face {j} {t:?} has index {bad}, beyond the {n} vertices",
+                s.name()
+            ));
+        }
+        faces.push(t);
+    }
+    Ok(TriMesh { vertices, faces })
+}
+
+fn decode_handles(s: &Section, n: usize) -> Msg<Vec<usize>> {
+    need_prefix(s, 8)?;
+    let k = u64_at(s.payload, 0);
+    check_len(s, 8, &[(k, 4, "k")])?;
+    let mut seen = vec![false; n];
+    let mut handles = Vec::with_capacity(k as usize);
+    for (j, c) in s.payload[8..].chunks_exact(4).enumerate() {
+        let r = u32_at(c, 0) as usize;
+        if r >= n {
+            return Err(format!(
+                "{}: handle {j} is row {r}, beyond the {n} rest mesh vertices",
+                s.name()
+            ));
+        }
+        if std::mem::replace(&mut seen[r], true) {
+            return Err(format!("{}: handle {j} repeats row {r}", s.name()));
+        }
+        handles.push(r);
+    }
+    Ok(handles)
+}
+
+fn decode_frames(s: &Section, m_cage: usize, frame_names: usize) -> Msg<Vec<Vec<[f32; 3]>>> {
+    need_prefix(s, 16)?;
+    let frames = u64_at(s.payload, 0);
+    let m = u64_at(s.payload, 8);
+    if m != m_cage as u64 {
+        return Err(format!(
+            "{}: cages of {m} vertices, but the rest cage (CAGE) has {m_cage}",
+            s.name()
+        ));
+    }
+    if frames != frame_names as u64 {
+        return Err(format!(
+            "{}: {frames} frames, but META lists {frame_names} frame names",
+            s.name()
+        ));
+    }
+    check_len(s, 16, &[(frames.saturating_mul(m), 12, "F × m")])?;
+    let mut cages = Vec::with_capacity(frame_names);
+    if m_cage == 0 {
+        cages.resize(frame_names, Vec::new());
+        return Ok(cages);
+    }
+    for (k, frame) in s.payload[16..].chunks_exact(12 * m_cage).enumerate() {
+        let mut cage = Vec::with_capacity(m_cage);
+        for (i, c) in frame.chunks_exact(12).enumerate() {
+            let p = [0, 4, 8].map(|o| f32::from_bits(u32_at(c, o)));
+            if !p.iter().all(|x| x.is_finite()) {
+                return Err(format!(
+                    "{}: cage of frame {k}: vertex {i} has a non-finite coordinate {p:?}",
+                    s.name()
+                ));
+            }
+            cage.push(p);
+        }
+        cages.push(cage);
+    }
+    Ok(cages)
+}
+
+fn decode(data: &[u8]) -> Msg<CagerFile> {
+    let all = sections(data)?;
+    let mut found: [Option<&Section>; 5] = [None; 5];
+    let tags = [TAG_META, TAG_MESH, TAG_CAGE, TAG_HNDL, TAG_FRMS];
+    for s in &all {
+        // Unknown tags are skipped: later versions may add sections.
+        if let Some(slot) = tags.iter().position(|t| *t == s.tag) {
+            if let Some(first) = found[slot] {
+                return Err(format!("{} repeats {}", s.name(), first.name()));
+            }
+            found[slot] = Some(s);
+        }
+    }
+    let get = |slot: usize| {
+        found[slot].ok_or_else(|| {
+            format!(
+                "missing required section {} (the file has {})",
+                tag_name(tags[slot]),
+                if all.is_empty() {
+                    "no sections".to_string()
+                } else {
+                    all.iter()
+                        .map(|s| tag_name(s.tag))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            )
+        })
+    };
+    let (meta_s, mesh_s, cage_s, hndl_s, frms_s) = (get(0)?, get(1)?, get(2)?, get(3)?, get(4)?);
+
+    let meta: serde_json::Value = serde_json::from_slice(meta_s.payload)
+        .map_err(|e| format!("{}: invalid JSON metadata: {e}", meta_s.name()))?;
+    if !meta.is_object() {
+        return Err(format!(
+            "{}: the metadata is not a JSON object",
+            meta_s.name()
+        ));
+    }
+    let meta: MetaIn = serde_json::from_value(meta)
+        .map_err(|e| format!("{}: invalid JSON metadata: {e}", meta_s.name()))?;
+    let rest_mesh = decode_mesh(mesh_s, "rest mesh")?;
+    let rest_cage = decode_mesh(cage_s, "rest cage")?;
+    let handles = decode_handles(hndl_s, rest_mesh.vertices.len())?;
+    let cages = decode_frames(frms_s, rest_cage.vertices.len(), meta.frame_names.len())?;
+    Ok(CagerFile {
+        header: CagerHeader {
+            rest_mesh,
+            rest_cage,
+            handles,
+            coordinates: meta.coordinates,
+            params: meta.params,
+            frame_names: meta.frame_names,
+        },
+        cages,
+        summary: meta.summary,
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Atomic writing (private; the io module has its own, this keeps the container independent).
+
+static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// A temporary file `.NAME.tmp.<pid>.<n>` beside the destination, removed on drop unless
+/// committed (fsync + rename over the destination).
+#[derive(Debug)]
+struct TempFile {
+    path: PathBuf,
+    file: Option<BufWriter<File>>,
+}
+
+impl TempFile {
+    fn create(dest: &Path) -> Result<TempFile> {
+        let name = dest.file_name().ok_or_else(|| {
+            Error::Invalid(format!("{}: not a file name to write to", dest.display()))
+        })?;
+        let dir = match dest.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        loop {
+            let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
+            let mut tmp_name = std::ffi::OsString::from(".");
+            tmp_name.push(name);
+            tmp_name.push(format!(".tmp.{}.{n}", std::process::id()));
+            let path = dir.join(tmp_name);
+            match OpenOptions::new().write(true).create_new(true).open(&path) {
+                Ok(f) => {
+                    return Ok(TempFile {
+                        path,
+                        file: Some(BufWriter::new(f)),
+                    })
+                }
+                // A leftover of a crashed process with a recycled pid: try the next name.
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(Error::io(path, e)),
+            }
+        }
+    }
+
+    fn writer(&mut self) -> Result<&mut BufWriter<File>> {
+        let path = &self.path;
+        self.file
+            .as_mut()
+            .ok_or_else(|| Error::io(path, std::io::Error::other("temporary file already closed")))
+    }
+
+    fn write_all(&mut self, bytes: &[u8]) -> Result<()> {
+        let r = self.writer()?.write_all(bytes);
+        r.map_err(|e| Error::io(&self.path, e))
+    }
+
+    /// Overwrites bytes at `offset`, then returns to the end.
+    fn patch(&mut self, offset: u64, bytes: &[u8]) -> Result<()> {
+        let w = self.writer()?;
+        let r = w
+            .seek(SeekFrom::Start(offset))
+            .and_then(|_| w.write_all(bytes))
+            .and_then(|_| w.seek(SeekFrom::End(0)))
+            .map(|_| ());
+        r.map_err(|e| Error::io(&self.path, e))
+    }
+
+    fn commit(&mut self, dest: &Path) -> Result<()> {
+        let w = self.file.take().ok_or_else(|| {
+            Error::io(
+                &self.path,
+                std::io::Error::other("temporary file already closed"),
+            )
+        })?;
+        let file = w
+            .into_inner()
+            .map_err(|e| Error::io(&self.path, e.into_error()))?;
+        file.sync_all().map_err(|e| Error::io(&self.path, e))?;
+        drop(file);
+        std::fs::rename(&self.path, dest).map_err(|e| Error::io(dest, e))?;
+        // Renamed: nothing left to remove.
+        self.path = PathBuf::new();
+        // Make the rename itself durable (best effort: not every platform can fsync a folder).
+        if let Some(dir) = dest.parent() {
+            let dir = if dir.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                dir
+            };
+            if let Ok(d) = File::open(dir) {
+                let _ = d.sync_all();
+            }
+        }
+        Ok(())
+    }
+
+    /// Closes and removes the temporary file unless it was committed.
+    fn discard(&mut self) {
+        drop(self.file.take());
+        if !self.path.as_os_str().is_empty() {
+            let _ = std::fs::remove_file(&self.path);
+            self.path = PathBuf::new();
+        }
+    }
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        self.discard();
+    }
+}

@@ -1,1 +1,361 @@
-//! (in progress)
+//! The per-frame hot path: [`CageFit`] precomputes once, then [`CageFit::solve`] turns a frame
+//! into a cage with one small matrix product.
+//!
+//! Model (sub-spectral regularisation, CageR §4). Let S be the fitted rows of Φ (the maxvol
+//! handles, more rows from rectangular maxvol, or every vertex) and Φ_S = U Σ Vᵀ its SVD. Split
+//! V = [V_s V_u] at σ_i / σ_1 >= τ. The cage is C = V_s a + V_u b:
+//! * the unstable part b is fixed by the geometric prior, b = argmin ‖L (C − C₀)‖² (+ λ‖C − C_prev‖²),
+//!   which makes it an affine function of a;
+//! * the stable part a is fixed by the data, a = argmin ‖Φ_S C(a) − M_S‖².
+//!
+//! Both are linear, so C = K M_S + D + E C_prev with K (m × |S|), D (m × 3), E (m × m) computed
+//! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
+
+use crate::laplacian::{cage_laplacian, LaplacianKind};
+use crate::maxvol::{select_handles, MaxvolOptions};
+use crate::{Error, Point, Result, TriMesh};
+use faer::{Mat, MatRef};
+use serde::{Deserialize, Serialize};
+
+/// Which rows of Φ the data term fits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind", content = "rows")]
+pub enum FitRows {
+    /// The m square-maxvol handle rows (the paper's relaxation): per-frame cost m × m.
+    Handles,
+    /// `k` >= m rows from rectangular maxvol: more data, cost m × k.
+    Rectangular(usize),
+    /// Every mesh vertex (least squares in the stable subspace): cost m × n.
+    AllVertices,
+}
+
+impl std::fmt::Display for FitRows {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FitRows::Handles => write!(f, "handles"),
+            FitRows::Rectangular(k) => write!(f, "rect:{k}"),
+            FitRows::AllVertices => write!(f, "all"),
+        }
+    }
+}
+
+impl std::str::FromStr for FitRows {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "handles" => Ok(FitRows::Handles),
+            "all" => Ok(FitRows::AllVertices),
+            _ => match s.strip_prefix("rect:").map(str::parse::<usize>) {
+                Some(Ok(k)) => Ok(FitRows::Rectangular(k)),
+                _ => Err(format!(
+                    "unknown row set '{s}': expected handles, all or rect:K (K rows)"
+                )),
+            },
+        }
+    }
+}
+
+/// Parameters of the fit; see the module documentation for the model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FitOptions {
+    /// Relative singular-value cut: directions with σ_i / σ_1 >= tau are fixed by the data.
+    pub tau: f64,
+    /// The geometric prior on the unstable directions.
+    pub laplacian: LaplacianKind,
+    /// Weight of the pull toward the previous frame's cage on the unstable directions,
+    /// relative to the Laplacian's scale (0 disables it).
+    pub temporal: f64,
+    /// Rows of Φ the data term fits.
+    pub rows: FitRows,
+    /// Handle selection tolerance (stop when max |B| <= 1 + delta).
+    pub maxvol_delta: f64,
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        FitOptions {
+            tau: 0.1,
+            laplacian: LaplacianKind::Uniform,
+            temporal: 0.0,
+            rows: FitRows::AllVertices,
+            maxvol_delta: 0.01,
+        }
+    }
+}
+
+/// Spectral facts about the fit, for reports.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FitSpectrum {
+    /// Singular values of the fitted rows Φ_S, largest first.
+    pub sigma_fitted: Vec<f64>,
+    /// Singular values of the square handle submatrix Φ□, largest first.
+    pub sigma_handles: Vec<f64>,
+    /// Number of directions fixed by the data (the rest are regularised).
+    pub stable: usize,
+}
+
+/// Precomputed cage solver for one rest mesh and rest cage.
+///
+/// Holds the handles, the fitted rows and the affine map C = K M_S + D + E C_prev.
+pub struct CageFit {
+    options: FitOptions,
+    handles: Vec<usize>,
+    rows: Vec<usize>,
+    /// m × |S|
+    k: Mat<f64>,
+    /// m × 3
+    d: Mat<f64>,
+    /// m × m, only with a temporal term
+    e: Option<Mat<f64>>,
+    rest_cage: Vec<Point>,
+    spectrum: FitSpectrum,
+}
+
+impl CageFit {
+    /// Precomputes the solver.
+    ///
+    /// * `phi`        n by m cage coordinates of the rest mesh (row i = vertex i)
+    /// * `rest_cage`  the rest cage (m vertices, closed triangle mesh)
+    /// * `options`    see [`FitOptions`]
+    pub fn new(phi: MatRef<'_, f64>, rest_cage: &TriMesh, options: &FitOptions) -> Result<CageFit> {
+        let (n, m) = (phi.nrows(), phi.ncols());
+        if rest_cage.vertices.len() != m {
+            return Err(Error::Invalid(format!(
+                "Φ has {m} columns but the cage has {} vertices",
+                rest_cage.vertices.len()
+            )));
+        }
+        if !(options.tau >= 0.0 && options.tau < 1.0) {
+            return Err(Error::Invalid(format!(
+                "tau must be in [0, 1), got {}",
+                options.tau
+            )));
+        }
+        if !(options.temporal >= 0.0 && options.temporal.is_finite()) {
+            return Err(Error::Invalid(format!(
+                "the temporal weight must be finite and >= 0, got {}",
+                options.temporal
+            )));
+        }
+        let mv = MaxvolOptions {
+            delta: options.maxvol_delta,
+            ..MaxvolOptions::default()
+        };
+        let handles = select_handles(phi, None, &mv)?.rows;
+        let rows: Vec<usize> = match options.rows {
+            FitRows::Handles => handles.clone(),
+            FitRows::AllVertices => (0..n).collect(),
+            FitRows::Rectangular(k) => {
+                if k < m || k > n {
+                    return Err(Error::Invalid(format!(
+                        "rectangular maxvol needs between m = {m} and n = {n} rows, got {k}"
+                    )));
+                }
+                select_handles(phi, Some(k), &mv)?.rows
+            }
+        };
+        let phi_h = gather_rows(phi, &handles);
+        let sigma_handles = singular_values(phi_h.as_ref())?;
+        let phi_s = gather_rows(phi, &rows);
+        let svd = phi_s
+            .thin_svd()
+            .map_err(|e| Error::Numerical(format!("SVD of the fitted rows failed: {e:?}")))?;
+        let sigma: Vec<f64> = (0..m).map(|i| svd.S()[i]).collect();
+        let s1 = sigma[0];
+        if s1.is_nan() || s1 <= 0.0 {
+            return Err(Error::Numerical("Φ is zero".into()));
+        }
+        let stable = sigma.iter().filter(|&&s| s >= options.tau * s1).count();
+        let c0 = Mat::<f64>::from_fn(m, 3, |i, j| rest_cage.vertices[i][j]);
+        let (k, d, e) = if stable == m {
+            let k = svd.pseudoinverse();
+            (k, Mat::<f64>::zeros(m, 3), None)
+        } else {
+            let l = cage_laplacian(&rest_cage.vertices, &rest_cage.faces, options.laplacian)?;
+            let mut q = l.transpose() * &l;
+            let scale = (0..m).map(|i| q[(i, i)]).sum::<f64>() / m as f64;
+            // A whisper of ‖C − C₀‖² keeps the prior definite when an unstable direction lies in
+            // the Laplacian's null space (a translation).
+            for i in 0..m {
+                q[(i, i)] += 1e-8 * scale;
+            }
+            let v = svd.V();
+            let vs = v.subcols(0, stable);
+            let vu = v.subcols(stable, m - stable);
+            let lambda = options.temporal * scale;
+            let mut nmat = vu.transpose() * &q * vu;
+            for i in 0..m - stable {
+                nmat[(i, i)] += lambda;
+            }
+            let nlu = nmat.partial_piv_lu();
+            use faer::linalg::solvers::Solve;
+            let g = nlu.solve(vu.transpose() * &q); // (m−r) × m
+            let w = vs - vu * (&g * vs); // m × r
+            let a = &phi_s * &w; // |S| × r
+            let apinv = a
+                .thin_svd()
+                .map_err(|e| Error::Numerical(format!("SVD of the stable fit failed: {e:?}")))?
+                .pseudoinverse(); // r × |S|
+            let k = &w * &apinv; // m × |S|
+            let c0u = vu * (&g * &c0); // m × 3
+            let d = &c0u - &k * (&phi_s * &c0u);
+            let e = if lambda > 0.0 {
+                let t = nlu.solve(vu.transpose()) * faer::Scale(lambda); // (m−r) × m
+                let vut = vu * &t;
+                Some(&vut - &k * (&phi_s * &vut))
+            } else {
+                None
+            };
+            (k, d, e)
+        };
+        Ok(CageFit {
+            options: options.clone(),
+            handles,
+            rows,
+            k,
+            d,
+            e,
+            rest_cage: rest_cage.vertices.clone(),
+            spectrum: FitSpectrum {
+                sigma_fitted: sigma,
+                sigma_handles,
+                stable,
+            },
+        })
+    }
+
+    /// The cage of one frame.
+    ///
+    /// * `frame`  n by 3 mesh vertex positions of this frame
+    /// * `prev`   the previous frame's cage (m by 3), used by the temporal term; `None` uses the
+    ///   rest cage
+    ///
+    /// Returns the m by 3 cage positions.
+    pub fn solve(&self, frame: &[Point], prev: Option<&[Point]>) -> Vec<Point> {
+        let m = self.cage_len();
+        let mut out = vec![[0.0; 3]; m];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = [self.d[(i, 0)], self.d[(i, 1)], self.d[(i, 2)]];
+        }
+        // Column-major K: stream each column once, adding K[:, s] · M[row_s].
+        for (s, &r) in self.rows.iter().enumerate() {
+            let x = frame[r];
+            let col = self.k.col(s);
+            for (i, o) in out.iter_mut().enumerate() {
+                let kk = col[i];
+                o[0] += kk * x[0];
+                o[1] += kk * x[1];
+                o[2] += kk * x[2];
+            }
+        }
+        if let Some(e) = &self.e {
+            let prev = prev.unwrap_or(&self.rest_cage);
+            for (j, p) in prev.iter().enumerate() {
+                let col = e.col(j);
+                for (i, o) in out.iter_mut().enumerate() {
+                    let ee = col[i];
+                    o[0] += ee * p[0];
+                    o[1] += ee * p[1];
+                    o[2] += ee * p[2];
+                }
+            }
+        }
+        out
+    }
+
+    /// Cages of consecutive frames in one matrix product (faster than [`CageFit::solve`] per
+    /// frame for many frames). `prev` is the cage before the first frame (`None`: rest cage).
+    pub fn solve_block(&self, frames: &[&[Point]], prev: Option<&[Point]>) -> Vec<Vec<Point>> {
+        let b = frames.len();
+        let ms = Mat::<f64>::from_fn(self.rows.len(), 3 * b, |s, c| {
+            frames[c / 3][self.rows[s]][c % 3]
+        });
+        let y = &self.k * &ms; // m × 3b
+        let m = self.cage_len();
+        let mut cages = Vec::with_capacity(b);
+        let mut last: Vec<Point> = prev.map_or_else(|| self.rest_cage.clone(), <[Point]>::to_vec);
+        for f in 0..b {
+            let mut c: Vec<Point> = (0..m)
+                .map(|i| {
+                    [
+                        y[(i, 3 * f)] + self.d[(i, 0)],
+                        y[(i, 3 * f + 1)] + self.d[(i, 1)],
+                        y[(i, 3 * f + 2)] + self.d[(i, 2)],
+                    ]
+                })
+                .collect();
+            if let Some(e) = &self.e {
+                for (j, p) in last.iter().enumerate() {
+                    let col = e.col(j);
+                    for (i, o) in c.iter_mut().enumerate() {
+                        let ee = col[i];
+                        o[0] += ee * p[0];
+                        o[1] += ee * p[1];
+                        o[2] += ee * p[2];
+                    }
+                }
+            }
+            last.clone_from(&c);
+            cages.push(c);
+        }
+        cages
+    }
+
+    /// Number of cage vertices m.
+    pub fn cage_len(&self) -> usize {
+        self.k.nrows()
+    }
+    /// The m square-maxvol handle rows (mesh vertex indices).
+    pub fn handles(&self) -> &[usize] {
+        &self.handles
+    }
+    /// The rows the data term fits.
+    pub fn fitted_rows(&self) -> &[usize] {
+        &self.rows
+    }
+    /// The options this solver was built with.
+    pub fn options(&self) -> &FitOptions {
+        &self.options
+    }
+    /// Singular values and the number of data-fixed directions.
+    pub fn spectrum(&self) -> &FitSpectrum {
+        &self.spectrum
+    }
+    /// Number of regularised (unstable) directions.
+    pub fn regularised(&self) -> usize {
+        self.cage_len() - self.spectrum.stable
+    }
+}
+
+/// Rows `rows` of `a`, in that order.
+pub fn gather_rows(a: MatRef<'_, f64>, rows: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), a.ncols(), |i, j| a[(rows[i], j)])
+}
+
+/// Singular values of `a`, largest first.
+pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
+    a.singular_values()
+        .map_err(|e| Error::Numerical(format!("singular values did not converge: {e:?}")))
+}
+
+/// 2-norm condition number σ_max / σ_min (infinite for a singular matrix).
+pub fn condition_number(sigma: &[f64]) -> f64 {
+    match (sigma.first(), sigma.last()) {
+        (Some(&hi), Some(&lo)) if lo > 0.0 => hi / lo,
+        _ => f64::INFINITY,
+    }
+}
+
+/// Cage → mesh: the positions Φ C.
+///
+/// * `phi`   n by m coordinates
+/// * `cage`  m by 3 cage positions
+///
+/// Returns n by 3 mesh positions.
+pub fn apply_cage(phi: MatRef<'_, f64>, cage: &[Point]) -> Vec<Point> {
+    let c = Mat::<f64>::from_fn(cage.len(), 3, |i, j| cage[i][j]);
+    let x = phi * &c;
+    (0..phi.nrows())
+        .map(|i| [x[(i, 0)], x[(i, 1)], x[(i, 2)]])
+        .collect()
+}

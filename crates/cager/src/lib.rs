@@ -14,6 +14,7 @@ pub mod laplacian;
 pub mod maxvol;
 pub mod mesh;
 pub mod metrics;
+pub mod pipeline;
 
 pub use error::{Error, Result};
 pub use mesh::{Point, TriMesh};

@@ -1,1 +1,801 @@
-//! (in progress)
+//! Handle selection by maxvol: pick the rows of Φ whose submatrix has quasi-maximal volume.
+//!
+//! CageR inverts the cage coordinates Φ (n mesh vertices × m cage vertices) through m or more
+//! "handle" rows. The handles are chosen so that the square submatrix Φ□ = Φ[I] is *dominant*:
+//! every row of Φ is a combination of the handle rows with coefficients at most 1 + δ in
+//! magnitude, i.e. max |Φ Φ[I]⁻¹| ≤ 1 + δ. A dominant submatrix has a volume |det Φ[I]| within
+//! a factor ((1 + δ)√m)^m of the maximum (Goreinov, Oseledets, Savostyanov, Tyrtyshnikov,
+//! Zamarashkin 2010, "How to find a good submatrix"), and keeps the inverse well conditioned.
+//! [`rect_maxvol`] then adds rows greedily for an over-determined fit (Mikhalev & Oseledets 2018,
+//! "Rectangular maximum-volume submatrices and their applications").
+//!
+//! Numerics: the row choice is invariant under A ↦ A G for any invertible G (B = A A[I]⁻¹ does not
+//! change), so [`select_handles`] runs maxvol on an orthonormal basis Q of Φ's column space
+//! instead of the ill-conditioned Φ itself; Q keeps the coefficient matrix B accurate. The
+//! rank-1 updates of B are recomputed from scratch every [`MaxvolOptions::recompute_every`]
+//! steps and once more before declaring convergence, so the reported coefficient is not drift.
+//!
+//! Determinism: repeated runs give identical results. This module's own reductions run in a fixed
+//! order (per-column or per-row results reduced sequentially), independent of the thread count;
+//! faer's factorisations and products might round differently under another thread count, which
+//! could only change a choice at a near-tie. Ties are broken by the lowest column index, then the
+//! lowest row index (square), or by the lowest row index (rectangular).
+
+use crate::{Error, Result};
+use faer::linalg::solvers::DenseSolveCore;
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
+use faer::{Accum, Mat, MatMut, MatRef, Par};
+use rayon::prelude::*;
+
+/// Relative tolerance below which a column counts as (numerically) zero or dependent.
+///
+/// Column j is rejected when its residual after orthogonalisation against the columns before
+/// it is at most `RANK_TOL` times its own norm (scale invariant, as maxvol is). Rounding puts an
+/// exactly dependent column's residual near 1e-15; a full-rank Φ with condition number κ has
+/// residuals of at least about 1/κ, so 1e-12 separates the two for any κ up to about 1e11.
+pub const RANK_TOL: f64 = 1e-12;
+
+/// Minimum number of matrix entries per parallel task (smaller jobs run on one thread).
+const PAR_GRAIN: usize = 1 << 15;
+
+/// Options of the maxvol iterations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MaxvolOptions {
+    /// Stop when max |B| ≤ 1 + delta (square) — each swap multiplies the volume by more than
+    /// 1 + delta, so a larger delta means fewer swaps and a looser dominance bound. Default 0.01.
+    pub delta: f64,
+    /// Most swaps of the square phase; 0 means 100 · r. Default 0 (automatic).
+    pub max_iters: usize,
+    /// Recompute B (square) or the row norms (rectangular) from scratch every this many rank-1
+    /// updates, so round-off does not drift; 0 means never (B is still recomputed before
+    /// convergence is declared). Default 50.
+    pub recompute_every: usize,
+}
+
+impl Default for MaxvolOptions {
+    fn default() -> Self {
+        MaxvolOptions {
+            delta: 0.01,
+            max_iters: 0,
+            recompute_every: 50,
+        }
+    }
+}
+
+/// Result of a maxvol selection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Selection {
+    /// Selected row indices, all distinct. Square: rows[j] is the row in position j of A[I]
+    /// (B = A A[I]⁻¹ has B[rows[j], :] = e_j). Rectangular: the r square rows, then the added
+    /// rows in the order they were added.
+    pub rows: Vec<usize>,
+    /// Swaps of the square phase, plus (rectangular) the number of added rows.
+    pub iterations: usize,
+    /// Square: max |B_ij| of B = A A[I]⁻¹, freshly computed. Rectangular: the largest row
+    /// 2-norm of B = A A[I]⁺ (n × k), freshly computed; ≤ 1 for the selected rows.
+    pub max_coefficient: f64,
+    /// Whether the square phase reached max |B| ≤ 1 + delta within max_iters swaps.
+    pub converged: bool,
+}
+
+/// Column-major dense n × r matrix with stride n (a contiguous copy that rayon can split).
+struct Dense {
+    n: usize,
+    r: usize,
+    data: Vec<f64>,
+}
+
+impl Dense {
+    fn from_mat(a: MatRef<f64>) -> Self {
+        let (n, r) = a.shape();
+        let mut data = Vec::with_capacity(n * r);
+        for c in 0..r {
+            data.extend(a.col(c).iter().copied());
+        }
+        Dense { n, r, data }
+    }
+    fn zeros(n: usize, r: usize) -> Self {
+        Dense {
+            n,
+            r,
+            data: vec![0.0; n * r],
+        }
+    }
+    fn as_ref(&self) -> MatRef<'_, f64> {
+        MatRef::from_column_major_slice(&self.data, self.n, self.r)
+    }
+    fn as_mut(&mut self) -> MatMut<'_, f64> {
+        MatMut::from_column_major_slice_mut(&mut self.data, self.n, self.r)
+    }
+    #[inline]
+    fn at(&self, i: usize, c: usize) -> f64 {
+        self.data[c * self.n + i]
+    }
+    /// Row i as a vector of length r.
+    fn row(&self, i: usize) -> Vec<f64> {
+        (0..self.r).map(|c| self.at(i, c)).collect()
+    }
+    /// Rows `rows` as a |rows| × r matrix.
+    fn gather(&self, rows: &[usize]) -> Mat<f64> {
+        Mat::from_fn(rows.len(), self.r, |p, c| self.at(rows[p], c))
+    }
+    /// Columns per parallel task, so that a task holds about PAR_GRAIN entries.
+    fn cols_per_task(&self) -> usize {
+        (PAR_GRAIN / self.n.max(1)).max(1)
+    }
+}
+
+fn par() -> Par {
+    faer::get_global_parallelism()
+}
+
+fn check_options(opts: &MaxvolOptions) -> Result<()> {
+    if !(opts.delta.is_finite() && opts.delta >= 0.0) {
+        return Err(Error::Invalid(format!(
+            "maxvol: delta must be finite and >= 0, got {}",
+            opts.delta
+        )));
+    }
+    Ok(())
+}
+
+fn check_finite(a: MatRef<f64>, what: &str) -> Result<()> {
+    for c in 0..a.ncols() {
+        for (i, x) in a.col(c).iter().enumerate() {
+            if !x.is_finite() {
+                return Err(Error::Invalid(format!(
+                    "{what}: entry ({i}, {c}) is not finite ({x})"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_shape(a: MatRef<f64>, what: &str) -> Result<()> {
+    let (n, r) = a.shape();
+    if r == 0 {
+        return Err(Error::Invalid(format!("{what}: the matrix has no columns")));
+    }
+    if n < r {
+        return Err(Error::Invalid(format!(
+            "{what}: the matrix is {n} × {r}; maxvol needs at least as many rows as columns"
+        )));
+    }
+    Ok(())
+}
+
+/// x > t, false when either is NaN (a NaN pivot or norm fails the rank tests).
+fn above(x: f64, t: f64) -> bool {
+    x.partial_cmp(&t) == Some(std::cmp::Ordering::Greater)
+}
+
+fn col_norm(a: MatRef<f64>, c: usize) -> f64 {
+    a.col(c).iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// max |x_i| (0 when empty). Fixed-order chunked reduction: vectorisable and deterministic.
+#[inline]
+fn abs_max(x: &[f64]) -> f64 {
+    let mut m = [0.0f64; 8];
+    let mut chunks = x.chunks_exact(8);
+    for ch in &mut chunks {
+        for t in 0..8 {
+            let v = ch[t].abs();
+            m[t] = if v > m[t] { v } else { m[t] };
+        }
+    }
+    let mut best = m.iter().fold(0.0f64, |a, &b| if b > a { b } else { a });
+    for v in chunks.remainder() {
+        best = if v.abs() > best { v.abs() } else { best };
+    }
+    best
+}
+
+/// y ← y − f x, returning max |y_i| of the result (one pass over y).
+#[inline]
+fn axpy_abs_max(y: &mut [f64], f: f64, x: &[f64]) -> f64 {
+    let mut m = [0.0f64; 8];
+    let mut yc = y.chunks_exact_mut(8);
+    let mut xc = x.chunks_exact(8);
+    for (ys, xs) in (&mut yc).zip(&mut xc) {
+        for t in 0..8 {
+            ys[t] -= f * xs[t];
+            let v = ys[t].abs();
+            m[t] = if v > m[t] { v } else { m[t] };
+        }
+    }
+    let mut best = m.iter().fold(0.0f64, |a, &b| if b > a { b } else { a });
+    for (yv, xv) in yc.into_remainder().iter_mut().zip(xc.remainder()) {
+        *yv -= f * xv;
+        best = if yv.abs() > best { yv.abs() } else { best };
+    }
+    best
+}
+
+/// x · y with a fixed-order chunked sum (vectorisable, deterministic).
+#[inline]
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 8];
+    let mut xc = x.chunks_exact(8);
+    let mut yc = y.chunks_exact(8);
+    for (xs, ys) in (&mut xc).zip(&mut yc) {
+        for t in 0..8 {
+            acc[t] += xs[t] * ys[t];
+        }
+    }
+    let mut s = ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]));
+    for (xv, yv) in xc.remainder().iter().zip(yc.remainder()) {
+        s += xv * yv;
+    }
+    s
+}
+
+/// (row, column, |value|) of the largest |B_ij| given the per-column maxima: the lowest column
+/// on ties, then the lowest row in that column.
+fn locate_max(b: &Dense, col_max: &[f64]) -> (usize, usize, f64) {
+    let mut c_best = 0;
+    let mut v = -1.0;
+    for (c, &m) in col_max.iter().enumerate() {
+        if m > v {
+            v = m;
+            c_best = c;
+        }
+    }
+    let col = &b.data[c_best * b.n..(c_best + 1) * b.n];
+    let i = col.iter().position(|x| x.abs() == v).unwrap_or(0);
+    (i, c_best, v)
+}
+
+/// B = A A[rows]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
+/// Returns the location and value of max |B| (see [`locate_max`]).
+fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, f64)> {
+    let r = a.r;
+    let sub = a.gather(rows);
+    let lu = sub.partial_piv_lu();
+    let u = lu.U();
+    for j in 0..r {
+        let norm = col_norm(sub.as_ref(), j);
+        let piv = u[(j, j)].abs();
+        if !above(piv, RANK_TOL * norm) {
+            return Err(Error::Numerical(format!(
+                "maxvol: the {r} × {r} submatrix on the selected rows is (numerically) singular \
+                 (column {j}: LU pivot {piv:.3e} vs column norm {norm:.3e})"
+            )));
+        }
+    }
+    let inv = lu.inverse();
+    if inv.col_iter().any(|c| c.iter().any(|x| !x.is_finite())) {
+        return Err(Error::Numerical(format!(
+            "maxvol: the {r} × {r} submatrix on the selected rows has no finite inverse"
+        )));
+    }
+    faer::linalg::matmul::matmul(
+        b.as_mut(),
+        Accum::Replace,
+        a.as_ref(),
+        inv.as_ref(),
+        1.0,
+        par(),
+    );
+    let n = a.n;
+    let cpt = b.cols_per_task();
+    let col_max: Vec<f64> = b
+        .data
+        .par_chunks_mut(n)
+        .with_min_len(cpt)
+        .enumerate()
+        .map(|(c, col)| {
+            for (p, &i) in rows.iter().enumerate() {
+                col[i] = if p == c { 1.0 } else { 0.0 };
+            }
+            abs_max(col)
+        })
+        .collect();
+    Ok(locate_max(b, &col_max))
+}
+
+/// Initial rows: the first r pivot rows of A's LU factorisation with partial pivoting.
+fn lu_pivot_rows(a: MatRef<f64>, what: &str) -> Result<Vec<usize>> {
+    let r = a.ncols();
+    let lu = a.partial_piv_lu();
+    let u = lu.U();
+    for j in 0..r {
+        let norm = col_norm(a, j);
+        let piv = u[(j, j)].abs();
+        if !above(piv, RANK_TOL * norm) {
+            return Err(Error::Numerical(if norm == 0.0 {
+                format!("{what}: column {j} is zero, so no {r} rows are linearly independent")
+            } else {
+                format!(
+                    "{what}: the matrix is (numerically) rank deficient: column {j} is a \
+                     combination of the columns before it (LU pivot {piv:.3e} vs column norm \
+                     {norm:.3e})"
+                )
+            }));
+        }
+    }
+    // P A = L U: row p of P A is row fwd[p] of A.
+    let (fwd, _) = lu.P().arrays();
+    Ok(fwd[..r].to_vec())
+}
+
+/// Square maxvol: r rows of A whose r × r submatrix is dominant (quasi-maximal volume).
+///
+/// Starts from the pivot rows of A's LU factorisation with partial pivoting (already a good
+/// submatrix), then swaps greedily: (i, j) = argmax |B_ij| of B = A A[I]⁻¹; while |B_ij| > 1 + δ,
+/// row i replaces position j (multiplying |det A[I]| by |B_ij|) and B gets the rank-1 update
+/// B ← B − B[:,j] (B[i,:] − e_jᵀ) / B_ij, O(n r) per swap.
+///
+/// Inputs:
+///   a     n by r matrix, n >= r, finite, of full column rank
+///   opts  options; opts.delta is the dominance tolerance
+/// Outputs:
+///   Selection with rows: r distinct indices in 0..n (rows[j] is position j), max_coefficient
+///   = max |A A[rows]⁻¹|, converged = (max_coefficient <= 1 + delta)
+///
+/// Errors: Invalid for a bad shape, a non-finite entry or a bad delta; Numerical when A is
+/// (numerically) rank deficient.
+pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> {
+    check_options(opts)?;
+    check_shape(a, "square_maxvol")?;
+    check_finite(a, "square_maxvol")?;
+    let start = lu_pivot_rows(a, "square_maxvol")?;
+    square_core(&Dense::from_mat(a), start, opts)
+}
+
+/// Square maxvol from given starting rows (a warm start, or a start chosen for a test).
+///
+/// Inputs:
+///   a      n by r matrix, n >= r, finite
+///   start  r distinct row indices in 0..n with A[start] nonsingular
+///   opts   options
+/// Outputs:
+///   Selection as for [`square_maxvol`]
+pub fn square_maxvol_from(
+    a: MatRef<f64>,
+    start: &[usize],
+    opts: &MaxvolOptions,
+) -> Result<Selection> {
+    check_options(opts)?;
+    check_shape(a, "square_maxvol_from")?;
+    check_finite(a, "square_maxvol_from")?;
+    let (n, r) = a.shape();
+    if start.len() != r {
+        return Err(Error::Invalid(format!(
+            "square_maxvol_from: {} starting rows for a matrix with {r} columns",
+            start.len()
+        )));
+    }
+    let mut seen = vec![false; n];
+    for &i in start {
+        if i >= n {
+            return Err(Error::Invalid(format!(
+                "square_maxvol_from: starting row {i} out of range (n = {n})"
+            )));
+        }
+        if std::mem::replace(&mut seen[i], true) {
+            return Err(Error::Invalid(format!(
+                "square_maxvol_from: starting row {i} appears twice"
+            )));
+        }
+    }
+    square_core(&Dense::from_mat(a), start.to_vec(), opts)
+}
+
+fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
+    let (n, r) = (a.n, a.r);
+    let max_iters = if opts.max_iters == 0 {
+        100 * r
+    } else {
+        opts.max_iters
+    };
+    let limit = 1.0 + opts.delta;
+    let mut b = Dense::zeros(n, r);
+    let (mut i, mut j, mut val) = compute_b(a, &rows, &mut b)?;
+    let mut iterations = 0;
+    let mut since = 0; // swaps since B was last computed from scratch
+    let cpt = b.cols_per_task();
+    let converged = loop {
+        if val <= limit {
+            if since == 0 {
+                break true;
+            }
+            // Confirm on a fresh B: the updated one may carry drift.
+            (i, j, val) = compute_b(a, &rows, &mut b)?;
+            since = 0;
+            continue;
+        }
+        if iterations >= max_iters {
+            break false;
+        }
+        // Swap row i into position j.
+        let bij = b.at(i, j);
+        let mut v = b.row(i);
+        v[j] -= 1.0;
+        let colj = b.data[j * n..(j + 1) * n].to_vec();
+        rows[j] = i;
+        let col_max: Vec<f64> = b
+            .data
+            .par_chunks_mut(n)
+            .with_min_len(cpt)
+            .enumerate()
+            .map(|(c, col)| {
+                // Selected rows stay unit vectors exactly: the new row i is e_j (set here, not
+                // updated), the others are untouched since their entry in column j is 0.
+                let f = v[c] / bij;
+                let (lo, rest) = col.split_at_mut(i);
+                let (mid, hi) = rest.split_at_mut(1);
+                mid[0] = if c == j { 1.0 } else { 0.0 };
+                let m = if f != 0.0 {
+                    axpy_abs_max(lo, f, &colj[..i]).max(axpy_abs_max(hi, f, &colj[i + 1..]))
+                } else {
+                    abs_max(lo).max(abs_max(hi))
+                };
+                m.max(mid[0])
+            })
+            .collect();
+        (i, j, val) = locate_max(&b, &col_max);
+        iterations += 1;
+        since += 1;
+        if opts.recompute_every > 0 && since >= opts.recompute_every {
+            (i, j, val) = compute_b(a, &rows, &mut b)?;
+            since = 0;
+        }
+    };
+    if since > 0 {
+        // Stopped by max_iters: report the fresh coefficient.
+        val = compute_b(a, &rows, &mut b)?.2;
+    }
+    Ok(Selection {
+        rows,
+        iterations,
+        max_coefficient: val,
+        converged,
+    })
+}
+
+/// Rectangular maxvol: k rows of A (r ≤ k ≤ n) whose k × r submatrix has a large volume
+/// √det(A[I]ᵀ A[I]) (Mikhalev & Oseledets 2018).
+///
+/// Starts from [`square_maxvol`], then adds rows greedily: the next row is the unselected row
+/// with the largest row norm of B = A A[I]⁺, i.e. the largest ℓ_i = a_iᵀ (A[I]ᵀ A[I])⁻¹ a_i;
+/// adding it multiplies det(A[I]ᵀ A[I]) by 1 + ℓ_i, the largest factor available. The state is
+/// Z = A (A[I]ᵀ A[I])⁻¹ (n × r, row-major) with the rank-1 update Z ← Z − u z_pᵀ / (1 + ℓ_p),
+/// where u = Z a_p and z_p = Z[p, :]ᵀ, and ℓ ← ℓ − u² / (1 + ℓ_p): one O(n r) sweep over Z per
+/// row (each update is applied in the sweep that computes the next u). Z and ℓ are recomputed
+/// from a QR of A[I] every opts.recompute_every additions and at the end.
+///
+/// Inputs:
+///   a     n by r matrix, n >= r, finite, of full column rank
+///   k     number of rows, r <= k <= n
+///   opts  options (delta and max_iters apply to the square phase)
+/// Outputs:
+///   Selection with rows: k distinct indices in 0..n in selection order (the r square rows
+///   first), max_coefficient = largest row 2-norm of A A[rows]⁺, converged = the square
+///   phase's
+pub fn rect_maxvol(a: MatRef<f64>, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
+    check_options(opts)?;
+    check_shape(a, "rect_maxvol")?;
+    let (n, r) = a.shape();
+    if k < r || k > n {
+        return Err(Error::Invalid(format!(
+            "rect_maxvol: asked for {k} rows of a {n} × {r} matrix; need {r} <= k <= {n}"
+        )));
+    }
+    check_finite(a, "rect_maxvol")?;
+    let start = lu_pivot_rows(a, "rect_maxvol")?;
+    let dense = Dense::from_mat(a);
+    let square = square_core(&dense, start, opts)?;
+    rect_core(&dense, square, k, opts)
+}
+
+/// Row-major dense n × r matrix (row i contiguous), for the row-wise updates of rect_maxvol.
+struct RowMajor {
+    n: usize,
+    r: usize,
+    data: Vec<f64>,
+}
+
+impl RowMajor {
+    fn from_dense(a: &Dense) -> Self {
+        let (n, r) = (a.n, a.r);
+        let mut data = vec![0.0; n * r];
+        for c in 0..r {
+            for (i, &x) in a.data[c * n..(c + 1) * n].iter().enumerate() {
+                data[i * r + c] = x;
+            }
+        }
+        RowMajor { n, r, data }
+    }
+    fn row(&self, i: usize) -> &[f64] {
+        &self.data[i * self.r..(i + 1) * self.r]
+    }
+    /// The transpose, r × n column-major: the layout faer's triangular solves prefer.
+    fn transpose_mut(&mut self) -> MatMut<'_, f64> {
+        MatMut::from_column_major_slice_mut(&mut self.data, self.r, self.n)
+    }
+    fn rows_per_task(&self) -> usize {
+        (PAR_GRAIN / self.r.max(1)).max(1)
+    }
+}
+
+/// ℓ_i = ‖a_iᵀ R⁻¹‖² into `l` and Z = A R⁻¹ R⁻ᵀ = A (A[I]ᵀ A[I])⁻¹ into `z`, where
+/// A[rows] = Q R (thin QR), without forming the squared-condition Gram matrix.
+fn compute_rect(a: &RowMajor, rows: &[usize], z: &mut RowMajor, l: &mut [f64]) -> Result<()> {
+    let r = a.r;
+    let sub = Mat::from_fn(rows.len(), r, |p, c| a.data[rows[p] * r + c]);
+    let qr = sub.qr();
+    let rf = qr.thin_R();
+    for j in 0..r {
+        let d = rf[(j, j)];
+        if !(d.abs() > 0.0 && d.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "rect_maxvol: the {} × {r} submatrix on the selected rows is rank deficient",
+                rows.len()
+            )));
+        }
+    }
+    z.data.copy_from_slice(&a.data);
+    // W = A R⁻¹, i.e. Rᵀ Wᵀ = Aᵀ.
+    solve_lower_triangular_in_place(rf.transpose(), z.transpose_mut(), par());
+    let rpt = z.rows_per_task();
+    l.par_iter_mut()
+        .zip(z.data.par_chunks(r))
+        .with_min_len(rpt)
+        .for_each(|(li, w)| *li = dot(w, w));
+    // Z = W R⁻ᵀ, i.e. R Zᵀ = Wᵀ.
+    solve_upper_triangular_in_place(rf, z.transpose_mut(), par());
+    Ok(())
+}
+
+fn rect_core(a: &Dense, square: Selection, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
+    let (n, r) = (a.n, a.r);
+    let a = RowMajor::from_dense(a);
+    let mut rows = square.rows;
+    let mut selected = vec![false; n];
+    for &i in &rows {
+        selected[i] = true;
+    }
+    let mut z = RowMajor {
+        n,
+        r,
+        data: vec![0.0; n * r],
+    };
+    let mut l = vec![0.0; n];
+    compute_rect(&a, &rows, &mut z, &mut l)?;
+    let rpt = z.rows_per_task();
+    // The update of step t, u_t z_pᵀ / (1 + ℓ_p), is applied lazily in the same pass over Z
+    // that computes u_{t+1} = Z a_{p'}: one sweep over Z per added row.
+    let mut u = vec![0.0; n];
+    let mut u_next = vec![0.0; n];
+    let mut pending: Option<Vec<f64>> = None; // z_p / (1 + ℓ_p), with u_t in `u`
+    let mut since = 0;
+    while rows.len() < k {
+        // Next row: largest ℓ among the unselected ones (first on ties).
+        let mut p = usize::MAX;
+        let mut best = -1.0;
+        for (i, &li) in l.iter().enumerate() {
+            if !selected[i] && li > best {
+                best = li;
+                p = i;
+            }
+        }
+        if p == usize::MAX {
+            return Err(Error::Numerical(
+                "rect_maxvol: the row norms of A A[I]⁺ are not finite".into(),
+            ));
+        }
+        selected[p] = true;
+        rows.push(p);
+        if rows.len() == k {
+            break;
+        }
+        since += 1;
+        if opts.recompute_every > 0 && since >= opts.recompute_every {
+            compute_rect(&a, &rows, &mut z, &mut l)?;
+            pending = None;
+            since = 0;
+            continue;
+        }
+        // u_next = Z' a_p = A (A[I]ᵀ A[I])⁻¹ a_p, with Z' = Z − u g̃ᵀ (the pending update).
+        let ap = a.row(p);
+        let g = pending.as_deref();
+        let u_ref = &u;
+        z.data
+            .par_chunks_mut(r * rpt)
+            .zip(u_next.par_chunks_mut(rpt))
+            .enumerate()
+            .for_each(|(blk, (zb, ub))| {
+                let s = blk * rpt;
+                for (t, (zi, un)) in zb.chunks_exact_mut(r).zip(ub.iter_mut()).enumerate() {
+                    if let Some(g) = g {
+                        let f = u_ref[s + t];
+                        if f != 0.0 {
+                            for (x, y) in zi.iter_mut().zip(g) {
+                                *x -= f * y;
+                            }
+                        }
+                    }
+                    *un = dot(zi, ap);
+                }
+            });
+        std::mem::swap(&mut u, &mut u_next);
+        let denom = 1.0 + u[p].max(0.0);
+        pending = Some(z.row(p).iter().map(|x| x / denom).collect());
+        l.par_iter_mut()
+            .zip(u.par_iter())
+            .with_min_len(rpt)
+            .for_each(|(li, ui)| *li = (*li - ui * ui / denom).max(0.0));
+    }
+    // Fresh criterion for the report (only ℓ is needed).
+    compute_rect(&a, &rows, &mut z, &mut l)?;
+    let max_l = l.iter().fold(0.0f64, |m, &x| m.max(x));
+    Ok(Selection {
+        iterations: square.iterations + (k - r),
+        rows,
+        max_coefficient: max_l.sqrt(),
+        converged: square.converged,
+    })
+}
+
+/// Orthonormal basis Q (n × m) of Φ's column space, after checking that Φ has full column rank.
+///
+/// Columns are scaled to unit norm first (maxvol is invariant under it), so the rank test on the
+/// R diagonal is relative to each column's own size.
+fn orthonormal_basis(phi: MatRef<f64>) -> Result<Mat<f64>> {
+    let (n, m) = phi.shape();
+    let norms: Vec<f64> = (0..m).map(|c| col_norm(phi, c)).collect();
+    let max_norm = norms.iter().fold(0.0f64, |a, &b| a.max(b));
+    for (j, &nj) in norms.iter().enumerate() {
+        if !above(nj, RANK_TOL * max_norm) {
+            return Err(Error::Numerical(format!(
+                "cage vertex {j} influences no mesh vertex: column {j} of the {n} × {m} \
+                 coordinates Φ is zero (norm {nj:.3e}, largest column norm {max_norm:.3e}), so no \
+                 handle can determine its position"
+            )));
+        }
+    }
+    let scaled = Mat::from_fn(n, m, |i, c| phi[(i, c)] / norms[c]);
+    let qr = scaled.qr();
+    let rf = qr.thin_R();
+    let rmax = (0..m).fold(0.0f64, |a, j| a.max(rf[(j, j)].abs()));
+    for j in 0..m {
+        let d = rf[(j, j)].abs();
+        if !above(d, RANK_TOL * rmax) {
+            return Err(Error::Numerical(dependent_column_message(
+                rf,
+                &norms,
+                j,
+                d / rmax,
+            )));
+        }
+    }
+    Ok(qr.compute_thin_Q())
+}
+
+/// Message for a column j of Φ that is (numerically) a combination of columns 0..j.
+fn dependent_column_message(rf: MatRef<f64>, norms: &[f64], j: usize, rel: f64) -> String {
+    // Scaled column j ≈ Σ_l x_l scaled column l with R[..j, ..j] x = R[..j, j]; in Φ's own
+    // scale the coefficient of column l is x_l ‖Φ_j‖ / ‖Φ_l‖.
+    let mut x = rf.get(..j, j..j + 1).to_owned();
+    solve_upper_triangular_in_place(rf.get(..j, ..j), x.as_mut(), Par::Seq);
+    let mut terms: Vec<(usize, f64)> = (0..j)
+        .map(|l| (l, x[(l, 0)] * norms[j] / norms[l]))
+        .collect();
+    terms.sort_by(|p, q| q.1.abs().total_cmp(&p.1.abs()).then(p.0.cmp(&q.0)));
+    let biggest = terms.first().map_or(0.0, |t| t.1.abs());
+    let significant: Vec<(usize, f64)> = terms
+        .into_iter()
+        .filter(|t| t.1.abs() > 1e-6 * biggest && t.1.is_finite())
+        .collect();
+    let shown: Vec<String> = significant
+        .iter()
+        .take(3)
+        .map(|&(l, c)| format!("{c:.4} × column {l}"))
+        .collect();
+    let combo = if shown.is_empty() {
+        String::new()
+    } else {
+        let more = if significant.len() > shown.len() {
+            " + …"
+        } else {
+            ""
+        };
+        format!(" (column {j} ≈ {}{more})", shown.join(" + "))
+    };
+    format!(
+        "cage vertex {j}'s influence is (numerically) a combination of other cage vertices' \
+         influences{combo}: the coordinates Φ are rank deficient (relative residual {rel:.3e} \
+         <= {RANK_TOL:.0e}), so no choice of handles determines the cage"
+    )
+}
+
+/// Handle selection for CageR: m (square) or k (rectangular) rows of Φ with quasi-maximal volume.
+///
+/// Runs [`square_maxvol`] (k None or Some(m)) or [`rect_maxvol`] on an orthonormal basis
+/// Q = Φ R⁻¹ of Φ's column space (thin QR): the row choice does not change under right
+/// multiplication by an invertible matrix, and Q is perfectly conditioned, which keeps the
+/// coefficients B accurate even when Φ is not.
+///
+/// Inputs:
+///   phi   n by m cage coordinates (row i: mesh vertex i; column j: cage vertex j), n >= m
+///   k     number of handles, m <= k <= n; None means m
+///   opts  options
+/// Outputs:
+///   Selection of k (or m) distinct mesh vertex indices; max_coefficient refers to Q, which
+///   equals max |Φ Φ[rows]⁻¹| (square) or the largest row norm of Φ Φ[rows]⁺ measured in the
+///   orthonormal basis (rectangular)
+///
+/// Errors: Invalid for n < m, k out of range, a non-finite entry; Numerical naming the cage
+/// vertex whose column is zero (influences no mesh vertex) or a combination of earlier columns.
+pub fn select_handles(
+    phi: MatRef<f64>,
+    k: Option<usize>,
+    opts: &MaxvolOptions,
+) -> Result<Selection> {
+    check_options(opts)?;
+    let (n, m) = phi.shape();
+    if m == 0 {
+        return Err(Error::Invalid(
+            "select_handles: Φ has no columns (no cage vertices)".into(),
+        ));
+    }
+    if n < m {
+        return Err(Error::Invalid(format!(
+            "select_handles: Φ is {n} × {m}: fewer mesh vertices ({n}) than cage vertices ({m}); \
+             each cage vertex needs its own handle vertex"
+        )));
+    }
+    let k = k.unwrap_or(m);
+    if k < m {
+        return Err(Error::Invalid(format!(
+            "select_handles: asked for {k} handles, fewer than the {m} cage vertices \
+             (the handles must determine every cage vertex)"
+        )));
+    }
+    if k > n {
+        return Err(Error::Invalid(format!(
+            "select_handles: asked for {k} handles but the mesh has only {n} vertices"
+        )));
+    }
+    check_finite(phi, "select_handles: Φ")?;
+    let q = orthonormal_basis(phi)?;
+    let start = lu_pivot_rows(q.as_ref(), "select_handles")?;
+    let dense = Dense::from_mat(q.as_ref());
+    drop(q);
+    let square = square_core(&dense, start, opts)?;
+    if k == m {
+        Ok(square)
+    } else {
+        rect_core(&dense, square, k, opts)
+    }
+}
+
+/// Log-volume of the submatrix A[rows]: log |det A[rows]| when square, and
+/// log √det(A[rows]ᵀ A[rows]) (the sum of the logs of its singular values) when taller.
+///
+/// Inputs:
+///   a     n by r matrix
+///   rows  at least r indices in 0..n
+/// Outputs:
+///   the log-volume; -inf for a singular submatrix
+///
+/// Panics if rows has fewer than r entries or an index out of range.
+pub fn volume_log(a: MatRef<f64>, rows: &[usize]) -> f64 {
+    let r = a.ncols();
+    assert!(
+        rows.len() >= r,
+        "volume_log: {} rows for {r} columns",
+        rows.len()
+    );
+    if r == 0 {
+        return 0.0;
+    }
+    let sub = Mat::from_fn(rows.len(), r, |p, c| a[(rows[p], c)]);
+    let qr = sub.qr();
+    let rf = qr.thin_R();
+    (0..r).map(|j| rf[(j, j)].abs().ln()).sum()
+}

@@ -1,0 +1,71 @@
+//! `cager demo`: the whole pipeline on an embedded MD2 character (Irrlicht's faerie, zlib-style
+//! licence: see assets/faerie-source.txt), with a cage generated for its first frame.
+
+use super::{print_json, SolverArgs};
+use crate::summary;
+use anyhow::Result;
+use cager::cage::voxel_hull;
+use cager::io::{parse_md2, FrameSource};
+use cager::pipeline::{fit_sequence, fit_to_file};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+const FAERIE: &[u8] = include_bytes!("../../assets/faerie.md2");
+
+#[derive(Args, Debug)]
+pub struct DemoArgs {
+    /// Also write the fit as a .cager file.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Cage vertices to aim for.
+    #[arg(long, default_value_t = 80)]
+    pub cage_vertices: usize,
+    /// Cage offset from the mesh, as a fraction of the bounding-box diagonal.
+    #[arg(long, default_value_t = 0.04)]
+    pub cage_offset: f64,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: DemoArgs) -> Result<()> {
+    let md2 = parse_md2(FAERIE, Path::new("faerie.md2 (embedded)"))?;
+    let rest = cager::TriMesh::new(
+        md2.frames[a.solver.rest.min(md2.frames.len() - 1)].clone(),
+        md2.faces.clone(),
+    );
+    let cage = voxel_hull(&rest, a.cage_vertices, a.cage_offset)?;
+    let source = FrameSource::from_md2(md2, "faerie");
+    let options = a.solver.sequence_options();
+    let report = match &a.output {
+        Some(path) => fit_to_file(&source, cage, "generated cage", &options, path, &|_, _| {})?,
+        None => {
+            fit_sequence(
+                &source,
+                cage,
+                "generated cage",
+                &options,
+                &|_, _| {},
+                &mut |_, _| Ok(()),
+            )?
+            .1
+        }
+    };
+    for w in &report.warnings {
+        eprintln!("warning: {w}");
+    }
+    if a.json {
+        return print_json(&report);
+    }
+    println!(
+        "cager demo: Irrlicht's faerie.md2 ({} frames), cage generated around frame {}",
+        report.frames, report.rest_frame
+    );
+    if let Some(p) = &a.output {
+        println!("wrote {}", p.display());
+    }
+    print!("{}", summary::table(&report));
+    Ok(())
+}

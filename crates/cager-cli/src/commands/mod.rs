@@ -1,0 +1,85 @@
+//! One module per subcommand; shared argument groups live here.
+
+pub mod coords;
+pub mod demo;
+pub mod fit;
+pub mod info;
+pub mod output;
+
+use anyhow::{Context, Result};
+use cager::fit::{FitOptions, FitRows};
+use cager::io::FrameSource;
+use cager::laplacian::LaplacianKind;
+use cager::pipeline::SequenceOptions;
+use clap::Args;
+use std::path::PathBuf;
+
+/// Solver options shared by `fit` and `demo`.
+#[derive(Args, Clone, Debug)]
+pub struct SolverArgs {
+    /// Relative singular-value cut: directions with σ_i/σ_1 >= TAU are fixed by the data,
+    /// the others by the Laplacian prior.
+    #[arg(long, default_value_t = FitOptions::default().tau)]
+    pub tau: f64,
+    /// Laplacian of the prior: uniform or cotangent.
+    #[arg(long, default_value = "uniform")]
+    pub laplacian: LaplacianKind,
+    /// Weight of the pull toward the previous cage on the regularised directions (0: off).
+    #[arg(long, default_value_t = FitOptions::default().temporal)]
+    pub temporal: f64,
+    /// Rows fitted by the data term: handles (square maxvol), rect:K (K rows, rectangular
+    /// maxvol) or all (every vertex).
+    #[arg(long, default_value_t = FitOptions::default().rows)]
+    pub rows: FitRows,
+    /// Maxvol stops when every coefficient is at most 1 + DELTA.
+    #[arg(long, default_value_t = FitOptions::default().maxvol_delta)]
+    pub maxvol_delta: f64,
+    /// Index of the rest frame.
+    #[arg(long, default_value_t = 0)]
+    pub rest: usize,
+    /// Make rest-mesh vertices outside the cage an error instead of a warning.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+impl SolverArgs {
+    pub fn sequence_options(&self) -> SequenceOptions {
+        SequenceOptions {
+            fit: FitOptions {
+                tau: self.tau,
+                laplacian: self.laplacian,
+                temporal: self.temporal,
+                rows: self.rows,
+                maxvol_delta: self.maxvol_delta,
+            },
+            rest: self.rest,
+            strict: self.strict,
+            ..SequenceOptions::default()
+        }
+    }
+}
+
+/// Frames from one folder, one MD2 file, or an explicit list of mesh files.
+pub fn open_frames(paths: &[PathBuf]) -> Result<FrameSource> {
+    match paths {
+        [] => anyhow::bail!("no frames given"),
+        [one] if one.is_dir() || !is_mesh_file(one) => FrameSource::open(one)
+            .with_context(|| format!("cannot open the frames {}", one.display())),
+        many => Ok(FrameSource::from_files(many.to_vec())?),
+    }
+}
+
+fn is_mesh_file(p: &std::path::Path) -> bool {
+    let name = p
+        .file_name()
+        .map(|s| s.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    let name = name.strip_suffix(".gz").unwrap_or(&name);
+    [".obj", ".off", ".ply"].iter().any(|e| name.ends_with(e))
+}
+
+/// Prints `value` as pretty JSON on stdout.
+pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
+    println!("{}", serde_json::to_string_pretty(value)?);
+    Ok(())
+}

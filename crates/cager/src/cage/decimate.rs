@@ -1,0 +1,648 @@
+//! Edge-collapse decimation of a closed cage that keeps a set of points inside it.
+//!
+//! Quadric error (Garland–Heckbert) orders the collapses; each one is applied only if it keeps
+//! the surface a 2-manifold (link condition), flips no face, makes no face thinner than
+//! [`MIN_ANGLE_DEG`], folds no edge, makes no face intersect another, moves no guard point to
+//! the other side (the change of its winding number, computed from the old and new faces around
+//! the edge only, is 0) and brings no guard point closer than the clearance to a new face.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use super::check::min_angle;
+use super::winding::{closest_point_on_triangle, solid_angle_sum};
+use crate::mesh::{bounding_box, cross, dot, norm, sub};
+use crate::{Point, TriMesh};
+
+/// Smallest interior angle a collapse may create.
+const MIN_ANGLE_DEG: f64 = 12.0;
+/// Largest rotation of a face's normal in one collapse.
+const MAX_NORMAL_TURN_DEG: f64 = 60.0;
+/// Largest angle between the normals of two faces sharing an edge (180° = folded flat).
+const MAX_DIHEDRAL_TURN_DEG: f64 = 150.0;
+/// Weight of the squared edge length (squared) in the cost: shortest edges first on flat parts.
+const LENGTH_WEIGHT: f64 = 0.05;
+
+/// Points in a uniform grid of cells, for box queries.
+pub(crate) struct PointGrid {
+    lo: Point,
+    cell: f64,
+    n: [usize; 3],
+    start: Vec<usize>,
+    pts: Vec<Point>,
+}
+
+impl PointGrid {
+    /// Sorts `pts` into cells of size about `cell` (larger if there would be too many cells).
+    pub(crate) fn new(pts: Vec<Point>, cell: f64) -> Self {
+        let (lo, hi) = bounding_box(&pts).unwrap_or(([0.0; 3], [0.0; 3]));
+        let mut cell = cell.max(f64::MIN_POSITIVE);
+        let dims = |cell: f64| -> [usize; 3] {
+            std::array::from_fn(|k| ((hi[k] - lo[k]) / cell).floor() as usize + 1)
+        };
+        while dims(cell).iter().product::<usize>() > 1 << 21 {
+            cell *= 2.0;
+        }
+        let n = dims(cell);
+        let key = |p: &Point| -> usize {
+            let c: [usize; 3] =
+                std::array::from_fn(|k| (((p[k] - lo[k]) / cell) as usize).min(n[k] - 1));
+            c[0] + n[0] * (c[1] + n[1] * c[2])
+        };
+        let mut start = vec![0usize; n[0] * n[1] * n[2] + 1];
+        for p in &pts {
+            start[key(p) + 1] += 1;
+        }
+        for i in 1..start.len() {
+            start[i] += start[i - 1];
+        }
+        let mut fill = start.clone();
+        let mut sorted = vec![[0.0; 3]; pts.len()];
+        for p in &pts {
+            let k = key(p);
+            sorted[fill[k]] = *p;
+            fill[k] += 1;
+        }
+        PointGrid {
+            lo,
+            cell,
+            n,
+            start,
+            pts: sorted,
+        }
+    }
+
+    /// Calls `f` on every point in the box [bmin, bmax] until it returns false; false if it did.
+    fn all_in_box(&self, bmin: Point, bmax: Point, mut f: impl FnMut(Point) -> bool) -> bool {
+        let mut r = [(0usize, 0usize); 3];
+        for k in 0..3 {
+            let a = ((bmin[k] - self.lo[k]) / self.cell).floor();
+            let b = ((bmax[k] - self.lo[k]) / self.cell).floor();
+            if b < 0.0 || a > (self.n[k] - 1) as f64 {
+                return true;
+            }
+            r[k] = (a.max(0.0) as usize, (b as usize).min(self.n[k] - 1));
+        }
+        for z in r[2].0..=r[2].1 {
+            for y in r[1].0..=r[1].1 {
+                let row = self.n[0] * (y + self.n[1] * z);
+                let (s, e) = (self.start[row + r[0].0], self.start[row + r[0].1 + 1]);
+                for &p in &self.pts[s..e] {
+                    if (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]) && !f(p) {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
+}
+
+/// Symmetric 4×4 quadric (upper triangle, row-major): a point's summed squared plane distances.
+#[derive(Clone, Copy, Default)]
+struct Quadric([f64; 10]);
+
+impl Quadric {
+    fn plane(n: Point, d: f64, w: f64) -> Self {
+        let [a, b, c] = n;
+        Quadric(
+            [
+                a * a,
+                a * b,
+                a * c,
+                a * d,
+                b * b,
+                b * c,
+                b * d,
+                c * c,
+                c * d,
+                d * d,
+            ]
+            .map(|x| x * w),
+        )
+    }
+    fn add(&self, o: &Quadric) -> Quadric {
+        Quadric(std::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+    fn eval(&self, p: Point) -> f64 {
+        let q = &self.0;
+        let [x, y, z] = p;
+        q[0] * x * x
+            + q[4] * y * y
+            + q[7] * z * z
+            + 2.0 * (q[1] * x * y + q[2] * x * z + q[5] * y * z + q[3] * x + q[6] * y + q[8] * z)
+            + q[9]
+    }
+    /// Minimiser of the quadric plus a small pull towards m (which makes it unique on flat parts).
+    fn minimiser_near(&self, m: Point) -> Option<Point> {
+        let q = &self.0;
+        let eps = 1e-3 * (q[0] + q[4] + q[7]) / 3.0 + 1e-300;
+        let a = [
+            [q[0] + eps, q[1], q[2]],
+            [q[1], q[4] + eps, q[5]],
+            [q[2], q[5], q[7] + eps],
+        ];
+        let rhs = [eps * m[0] - q[3], eps * m[1] - q[6], eps * m[2] - q[8]];
+        let det3 = |m: [[f64; 3]; 3]| dot(m[0], cross(m[1], m[2]));
+        let det = det3(a);
+        if det == 0.0 || det.is_nan() {
+            return None;
+        }
+        let x: Point = std::array::from_fn(|k| {
+            let mut ak = a;
+            for (row, r) in ak.iter_mut().zip(rhs) {
+                row[k] = r;
+            }
+            det3(ak) / det
+        });
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+}
+
+/// A collapse candidate in the heap (smallest cost first).
+struct Candidate {
+    cost: f64,
+    a: usize,
+    b: usize,
+    stamp: (u32, u32),
+}
+impl PartialEq for Candidate {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Candidate {}
+impl PartialOrd for Candidate {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Candidate {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.cost
+            .total_cmp(&self.cost)
+            .then(o.a.cmp(&self.a))
+            .then(o.b.cmp(&self.b))
+    }
+}
+
+struct Decimator<'g> {
+    /// Positions relative to `origin` (better conditioned quadrics).
+    pos: Vec<Point>,
+    faces: Vec<[usize; 3]>,
+    face_alive: Vec<bool>,
+    /// Bounding box of each face (empty for removed faces): the intersection test's filter.
+    face_box: Vec<(Point, Point)>,
+    /// Alive faces around each vertex.
+    vf: Vec<Vec<usize>>,
+    stamp: Vec<u32>,
+    quadric: Vec<Quadric>,
+    origin: Point,
+    guards: &'g PointGrid,
+    clearance: f64,
+    min_sin: f64,
+}
+
+/// A face after the collapse: its vertices (b renamed a), positions, and the face it came from.
+struct NewFace {
+    v: [usize; 3],
+    p: [Point; 3],
+    old: usize,
+}
+
+/// Six times the signed volume of the tetrahedron (a, b, c, d).
+#[inline]
+fn orient(a: Point, b: Point, c: Point, d: Point) -> f64 {
+    dot(sub(b, a), cross(sub(c, a), sub(d, a)))
+}
+
+fn tri_normal(p: &[Point; 3]) -> Point {
+    cross(sub(p[1], p[0]), sub(p[2], p[0]))
+}
+
+fn bbox_of(points: impl IntoIterator<Item = Point>) -> (Point, Point) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (lo, hi)
+}
+
+fn boxes_overlap(a: &(Point, Point), b: &(Point, Point)) -> bool {
+    (0..3).all(|k| a.0[k] <= b.1[k] && b.0[k] <= a.1[k])
+}
+
+/// True if the closed segment [p0, p1] meets the closed triangle t (not counting coplanar
+/// contact), with a small tolerance that errs towards "meets".
+fn segment_meets_triangle(p0: Point, p1: Point, t: &[Point; 3]) -> bool {
+    const TOL: f64 = 1e-9;
+    let dir = sub(p1, p0);
+    let e1 = sub(t[1], t[0]);
+    let e2 = sub(t[2], t[0]);
+    let pv = cross(dir, e2);
+    let det = dot(e1, pv);
+    if det.abs() <= 1e-12 * norm(dir) * norm(e1) * norm(e2) {
+        return false;
+    }
+    let inv = 1.0 / det;
+    let tv = sub(p0, t[0]);
+    let u = dot(tv, pv) * inv;
+    if !(-TOL..=1.0 + TOL).contains(&u) {
+        return false;
+    }
+    let qv = cross(tv, e1);
+    let v = dot(dir, qv) * inv;
+    if v < -TOL || u + v > 1.0 + TOL {
+        return false;
+    }
+    let s = dot(e2, qv) * inv;
+    (-TOL..=1.0 + TOL).contains(&s)
+}
+
+/// True if two triangles intersect other than at the vertices they share (by index); pairs
+/// sharing an edge are left to the fold check.
+fn triangles_clash(tv: &[usize; 3], tp: &[Point; 3], sv: &[usize; 3], sp: &[Point; 3]) -> bool {
+    let shared: Vec<(usize, usize)> = (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .filter(|&(i, j)| tv[i] == sv[j])
+        .collect();
+    match shared.len() {
+        0 => (0..3).any(|i| {
+            segment_meets_triangle(tp[i], tp[(i + 1) % 3], sp)
+                || segment_meets_triangle(sp[i], sp[(i + 1) % 3], tp)
+        }),
+        1 => {
+            let (i, j) = shared[0];
+            segment_meets_triangle(tp[(i + 1) % 3], tp[(i + 2) % 3], sp)
+                || segment_meets_triangle(sp[(j + 1) % 3], sp[(j + 2) % 3], tp)
+        }
+        _ => false,
+    }
+}
+
+impl Decimator<'_> {
+    fn tri(&self, f: usize) -> [Point; 3] {
+        self.faces[f].map(|v| self.pos[v])
+    }
+
+    fn neighbours(&self, v: usize) -> Vec<usize> {
+        let mut n: Vec<usize> = self.vf[v]
+            .iter()
+            .flat_map(|&f| self.faces[f])
+            .filter(|&w| w != v)
+            .collect();
+        n.sort_unstable();
+        n.dedup();
+        n
+    }
+
+    /// Candidate positions for collapsing (a, b), cheapest first, with their quadric cost.
+    fn positions(&self, a: usize, b: usize) -> Vec<(f64, Point)> {
+        let q = self.quadric[a].add(&self.quadric[b]);
+        let (pa, pb) = (self.pos[a], self.pos[b]);
+        let mid: Point = std::array::from_fn(|k| 0.5 * (pa[k] + pb[k]));
+        let mut c: Vec<(f64, Point)> = q
+            .minimiser_near(mid)
+            .into_iter()
+            .chain([mid, pa, pb])
+            .map(|p| (q.eval(p).max(0.0), p))
+            .collect();
+        c.sort_by(|x, y| x.0.total_cmp(&y.0));
+        c
+    }
+
+    fn candidate(&self, a: usize, b: usize) -> Candidate {
+        let (a, b) = (a.min(b), a.max(b));
+        let l2 = dot(sub(self.pos[a], self.pos[b]), sub(self.pos[a], self.pos[b]));
+        Candidate {
+            cost: self.positions(a, b)[0].0 + LENGTH_WEIGHT * l2 * l2,
+            a,
+            b,
+            stamp: (self.stamp[a], self.stamp[b]),
+        }
+    }
+
+    /// The link condition: a and b have exactly the two common neighbours opposite their edge.
+    fn link_ok(&self, a: usize, b: usize) -> bool {
+        let mut opp: Vec<usize> = self.vf[a]
+            .iter()
+            .filter(|&&f| self.faces[f].contains(&b))
+            .flat_map(|&f| self.faces[f])
+            .filter(|&w| w != a && w != b)
+            .collect();
+        if opp.len() != 2 || opp[0] == opp[1] {
+            return false;
+        }
+        opp.sort_unstable();
+        let na = self.neighbours(a);
+        let nb = self.neighbours(b);
+        let common: Vec<usize> = na
+            .into_iter()
+            .filter(|w| nb.binary_search(w).is_ok())
+            .collect();
+        common == opp
+    }
+
+    /// The faces around a and b, and what the ones that survive become if b merges into a at p.
+    fn star(&self, a: usize, b: usize, p: Point) -> (Vec<usize>, Vec<NewFace>) {
+        let mut star: Vec<usize> = self.vf[a].iter().chain(&self.vf[b]).copied().collect();
+        star.sort_unstable();
+        star.dedup();
+        let new = star
+            .iter()
+            .filter(|&&f| !(self.faces[f].contains(&a) && self.faces[f].contains(&b)))
+            .map(|&f| {
+                let v = self.faces[f].map(|w| if w == b { a } else { w });
+                NewFace {
+                    v,
+                    p: v.map(|w| if w == a { p } else { self.pos[w] }),
+                    old: f,
+                }
+            })
+            .collect();
+        (star, new)
+    }
+
+    fn geometry_ok(&self, star: &[usize], new: &[NewFace]) -> bool {
+        let cos_turn = MAX_NORMAL_TURN_DEG.to_radians().cos();
+        let cos_fold = MAX_DIHEDRAL_TURN_DEG.to_radians().cos();
+        let normals: Vec<Point> = new.iter().map(|f| tri_normal(&f.p)).collect();
+        for (f, n) in new.iter().zip(&normals) {
+            let old = tri_normal(&self.tri(f.old));
+            let (ln, lo) = (norm(*n), norm(old));
+            if ln <= 0.0 || ln.is_nan() || dot(*n, old) < cos_turn * ln * lo {
+                return false;
+            }
+            if min_angle(f.p[0], f.p[1], f.p[2]).sin() < self.min_sin {
+                return false;
+            }
+        }
+        // Folds: the face across each edge of a new face.
+        for (i, f) in new.iter().enumerate() {
+            for k in 0..3 {
+                let (u, v) = (f.v[k], f.v[(k + 1) % 3]);
+                let has = |t: &[usize; 3]| (0..3).any(|m| t[m] == v && t[(m + 1) % 3] == u);
+                let across = match new.iter().position(|g| has(&g.v)) {
+                    Some(j) => normals[j],
+                    None => match self.vf[v]
+                        .iter()
+                        .find(|&&g| star.binary_search(&g).is_err() && has(&self.faces[g]))
+                    {
+                        Some(&g) => tri_normal(&self.tri(g)),
+                        None => return false, // not a closed manifold any more
+                    },
+                };
+                let n = normals[i];
+                if dot(n, across) < cos_fold * norm(n) * norm(across) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn intersections_ok(&self, star: &[usize], new: &[NewFace]) -> bool {
+        let boxes: Vec<(Point, Point)> = new.iter().map(|f| bbox_of(f.p)).collect();
+        let all = bbox_of(boxes.iter().flat_map(|b| [b.0, b.1]));
+        for (g, sb) in self.face_box.iter().enumerate() {
+            if !boxes_overlap(&all, sb) || star.binary_search(&g).is_ok() {
+                continue;
+            }
+            let sp = self.tri(g);
+            let t = &self.faces[g];
+            for (f, fb) in new.iter().zip(&boxes) {
+                if boxes_overlap(fb, sb) && triangles_clash(&f.v, &f.p, t, &sp) {
+                    return false;
+                }
+            }
+        }
+        for i in 0..new.len() {
+            for j in i + 1..new.len() {
+                if boxes_overlap(&boxes[i], &boxes[j])
+                    && triangles_clash(&new[i].v, &new[i].p, &new[j].v, &new[j].p)
+                {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn guards_ok(&self, star: &[usize], new: &[NewFace], p: Point) -> bool {
+        // The new faces minus the old ones form a closed surface, and a guard point changes side
+        // iff its winding number w.r.t. that surface is nonzero. Coning that surface from p (a
+        // vertex of every new face) gives w(x) = -Σ_old sign(tet(p, f)) [x in tet(p, f)]; points
+        // too near a tetrahedron's face for the signs to be sure get the exact solid angles.
+        let o = self.origin;
+        let old: Vec<[Point; 3]> = star.iter().map(|&f| self.tri(f)).collect();
+        let newp: Vec<[Point; 3]> = new.iter().map(|f| f.p).collect();
+        let tets: Vec<([Point; 4], f64, (Point, Point))> = old
+            .iter()
+            .filter_map(|t| {
+                let v = [p, t[0], t[1], t[2]];
+                let vol = orient(v[0], v[1], v[2], v[3]);
+                (vol != 0.0).then(|| (v, vol, bbox_of(v)))
+            })
+            .collect();
+        let exact = |x: Point| {
+            let d = solid_angle_sum(&newp, x) - solid_angle_sum(&old, x);
+            d.abs() < 2.0 * std::f64::consts::PI
+        };
+        let stays = |x: Point| {
+            let mut w = 0.0;
+            for (v, vol, b) in &tets {
+                if !(0..3).all(|k| x[k] >= b.0[k] && x[k] <= b.1[k]) {
+                    continue;
+                }
+                let s = vol.signum();
+                let bary = [
+                    orient(x, v[1], v[2], v[3]),
+                    orient(v[0], x, v[2], v[3]),
+                    orient(v[0], v[1], x, v[3]),
+                    orient(v[0], v[1], v[2], x),
+                ];
+                let m = bary.iter().map(|b| b * s).fold(f64::INFINITY, f64::min);
+                let tol = 1e-9 * vol.abs();
+                if m > tol {
+                    w -= s;
+                } else if m >= -tol {
+                    return exact(x);
+                }
+            }
+            w == 0.0
+        };
+        let (lo, hi) = bbox_of(tets.iter().flat_map(|t| [t.2 .0, t.2 .1]));
+        if !tets.is_empty()
+            && !self.guards.all_in_box(
+                std::array::from_fn(|k| lo[k] + o[k]),
+                std::array::from_fn(|k| hi[k] + o[k]),
+                |g| stays(sub(g, o)),
+            )
+        {
+            return false;
+        }
+        // Clearance from each new face.
+        let c = self.clearance;
+        newp.iter().all(|t| {
+            let (lo, hi) = bbox_of(*t);
+            self.guards.all_in_box(
+                std::array::from_fn(|k| lo[k] + o[k] - c),
+                std::array::from_fn(|k| hi[k] + o[k] + c),
+                |g| {
+                    let x = sub(g, o);
+                    let q = sub(x, closest_point_on_triangle(x, t[0], t[1], t[2]));
+                    dot(q, q) >= c * c
+                },
+            )
+        })
+    }
+
+    /// Merges b into a at the best admissible position; false if none is.
+    fn try_collapse(&mut self, a: usize, b: usize) -> bool {
+        if !self.link_ok(a, b) {
+            return false;
+        }
+        for (_, p) in self.positions(a, b) {
+            let (star, new) = self.star(a, b, p);
+            if self.geometry_ok(&star, &new)
+                && self.guards_ok(&star, &new, p)
+                && self.intersections_ok(&star, &new)
+            {
+                self.apply(a, b, p, &star);
+                return true;
+            }
+        }
+        false
+    }
+
+    fn apply(&mut self, a: usize, b: usize, p: Point, star: &[usize]) {
+        for &f in star {
+            let t = self.faces[f];
+            if t.contains(&a) && t.contains(&b) {
+                self.face_alive[f] = false;
+                self.face_box[f] = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+                for w in t {
+                    self.vf[w].retain(|&g| g != f);
+                }
+            }
+        }
+        let moved = std::mem::take(&mut self.vf[b]);
+        for f in moved {
+            for w in &mut self.faces[f] {
+                if *w == b {
+                    *w = a;
+                }
+            }
+            self.vf[a].push(f);
+        }
+        self.vf[a].sort_unstable();
+        self.vf[a].dedup();
+        self.pos[a] = p;
+        for i in 0..self.vf[a].len() {
+            let f = self.vf[a][i];
+            self.face_box[f] = bbox_of(self.tri(f));
+        }
+        self.quadric[a] = self.quadric[a].add(&self.quadric[b]);
+        self.stamp[a] += 1;
+        self.stamp[b] += 1;
+    }
+}
+
+/// Decimates a closed, outward cage towards `target` vertices, keeping every point of `guards`
+/// inside it at distance >= `clearance` (which the input must already satisfy).
+///
+/// Inputs:
+///   cage       #C by 3 vertices, #F by 3 triangles, closed 2-manifold, outward
+///   target     vertex count to stop at
+///   guards     points to keep inside
+///   clearance  smallest allowed distance from a guard point to the cage
+/// Output: the decimated cage, compacted (vertices in their original relative order).
+pub(crate) fn decimate(
+    cage: TriMesh,
+    target: usize,
+    guards: &PointGrid,
+    clearance: f64,
+) -> TriMesh {
+    let nv = cage.vertices.len();
+    if nv <= target {
+        return cage;
+    }
+    let (lo, hi) = bbox_of(cage.vertices.iter().copied());
+    let origin: Point = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let pos: Vec<Point> = cage.vertices.iter().map(|&p| sub(p, origin)).collect();
+    let mut vf = vec![Vec::new(); nv];
+    let mut quadric = vec![Quadric::default(); nv];
+    for (f, t) in cage.faces.iter().enumerate() {
+        let p = t.map(|v| pos[v]);
+        let n = tri_normal(&p);
+        let l = norm(n);
+        let un = n.map(|x| x / l);
+        let q = Quadric::plane(un, -dot(un, p[0]), 0.5 * l);
+        for &v in t {
+            vf[v].push(f);
+            quadric[v] = quadric[v].add(&q);
+        }
+    }
+    let nf = cage.faces.len();
+    let face_box = cage
+        .faces
+        .iter()
+        .map(|t| bbox_of(t.map(|v| pos[v])))
+        .collect();
+    let mut d = Decimator {
+        faces: cage.faces,
+        face_alive: vec![true; nf],
+        face_box,
+        pos,
+        vf,
+        stamp: vec![0; nv],
+        quadric,
+        origin,
+        guards,
+        clearance,
+        min_sin: MIN_ANGLE_DEG.to_radians().sin(),
+    };
+    let mut heap = BinaryHeap::new();
+    for t in &d.faces {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            if a < b {
+                heap.push(d.candidate(a, b));
+            }
+        }
+    }
+    let mut alive = nv;
+    while alive > target {
+        let Some(c) = heap.pop() else { break };
+        if c.stamp != (d.stamp[c.a], d.stamp[c.b]) || d.vf[c.b].is_empty() || d.vf[c.a].is_empty() {
+            continue;
+        }
+        if d.try_collapse(c.a, c.b) {
+            alive -= 1;
+            for w in d.neighbours(c.a) {
+                heap.push(d.candidate(c.a, w));
+            }
+        }
+    }
+    // Compact.
+    let mut map = vec![usize::MAX; nv];
+    let mut vertices = Vec::with_capacity(alive);
+    for (v, m) in map.iter_mut().enumerate() {
+        if !d.vf[v].is_empty() {
+            *m = vertices.len();
+            vertices.push(std::array::from_fn(|k| d.pos[v][k] + origin[k]));
+        }
+    }
+    let faces = d
+        .faces
+        .iter()
+        .zip(&d.face_alive)
+        .filter(|(_, &alive)| alive)
+        .map(|(t, _)| t.map(|v| map[v]))
+        .collect();
+    TriMesh { vertices, faces }
+}

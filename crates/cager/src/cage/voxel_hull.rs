@@ -1,0 +1,578 @@
+//! A simple, correct cage generator: the boundary of a filled, dilated voxelisation of the mesh,
+//! made 2-manifold, then decimated under constraints that keep every mesh point inside.
+
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::OnceLock;
+
+use rayon::prelude::*;
+
+use super::check::prepare_cage;
+use super::decimate::{decimate, PointGrid};
+use super::winding::{point_mesh_distance, point_triangle_distance, winding_numbers};
+use crate::mesh::{bounding_box, norm, sub};
+use crate::{Error, Point, Result, TriMesh};
+
+const HALF_CELL_DIAGONAL: f64 = 0.866_025_403_784_438_6; // √3 / 2
+
+/// Cells of empty space kept around the dilated mesh (the outside flood fill starts there).
+const PAD: usize = 2;
+
+/// Finest grid tried (cells along the longest axis of the bounding box dilated by the offset).
+const MAX_CELLS: usize = 96;
+
+/// A closed, outward, 2-manifold cage around `mesh` with about `target_vertices` vertices.
+///
+/// Inputs:
+///   mesh             #V by 3 vertices, #F by 3 triangles; may be open, have holes, several pieces
+///                    or unused vertices
+///   target_vertices  cage vertices to aim for (>= 4)
+///   offset           clearance between mesh and cage, as a fraction of the mesh's bounding-box
+///                    diagonal (> 0)
+/// Output: cage with #C by 3 vertices and triangles, one connected component, that passes
+///   [`super::prepare_cage`] unflipped, and encloses every mesh vertex (and the mesh surface,
+///   sampled at spacing max(offset · diag, extent / 128)) with clearance >= `offset · diag`.
+///   Deterministic. The vertex count is the target unless the constraints stop the decimation
+///   first (very small targets, or shapes whose voxel hull has handles: collapses keep the genus).
+/// Errors: [`Error::Invalid`] for a non-positive or non-finite offset, a target below 4, an empty
+///   mesh or bad indices; [`Error::Numerical`] if the final self-check (closed, outward, every
+///   vertex inside with the clearance) fails, which would be a bug.
+///
+/// Method: (a) every voxel whose centre is within r = offset·diag + h·√3/2 of the mesh is solid
+/// (h the voxel size), so each empty voxel's closed cube keeps clearance > offset·diag;
+/// (b) the outside is flood-filled from the grid border and everything else is solid (cavities,
+/// holes of open meshes); (c) separate solid components are bridged by shortest voxel paths;
+/// (d) voxels are added until each 2×2×2 block's solid and empty cells are each 6-connected,
+/// which makes the boundary a 2-manifold; (b)–(d) repeat until nothing changes; (e) the boundary
+/// quads are extracted outward and split into triangles; (f) edge collapses with quadric error,
+/// each accepted only if no mesh point changes side or comes closer than the offset, no face
+/// flips, gets thinner than a minimum angle, or intersects another face, reduce the cage towards
+/// `target_vertices`; (g) a few grid resolutions are tried, keeping the result whose vertex count
+/// is nearest the target. Only solid voxels are ever added and every collapse is checked, so
+/// the result is correct whether or not the target is reached.
+pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result<TriMesh> {
+    if !(offset.is_finite() && offset > 0.0) {
+        return Err(Error::Invalid(format!(
+            "voxel_hull: offset {offset} must be a positive fraction of the bounding-box diagonal"
+        )));
+    }
+    if target_vertices < 4 {
+        return Err(Error::Invalid(format!(
+            "voxel_hull: target of {target_vertices} cage vertices; a closed cage needs at least 4"
+        )));
+    }
+    mesh.validate_indices("voxel_hull input mesh")?;
+    let (bmin, bmax) = bounding_box(&mesh.vertices)
+        .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
+    let diag = norm(sub(bmax, bmin));
+    if diag <= 0.0 {
+        return Err(Error::Invalid(
+            "voxel_hull: all mesh vertices coincide; the offset (a fraction of the diagonal) \
+             would be 0"
+                .into(),
+        ));
+    }
+    let clearance = offset * diag;
+    // Voxel sizes are fractions of the dilated extent (so that huge offsets stay cheap).
+    let longest = (0..3).map(|k| bmax[k] - bmin[k]).fold(0.0, f64::max) + 2.0 * clearance;
+
+    // What the voxels are built from: the faces, and unused vertices as point "triangles".
+    let mut prims = mesh.faces.clone();
+    let mut used = vec![false; mesh.vertices.len()];
+    mesh.faces.iter().flatten().for_each(|&i| used[i] = true);
+    prims.extend(
+        (0..mesh.vertices.len())
+            .filter(|&i| !used[i])
+            .map(|i| [i, i, i]),
+    );
+
+    // What the decimation keeps inside: the vertices and samples of the faces (spacing about
+    // the offset, but not finer than 1/128 of the mesh's extent).
+    let guards = surface_samples(mesh, clearance.max(longest / 128.0));
+    let guard_grid = PointGrid::new(guards, (longest / 24.0).max(clearance));
+
+    let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
+        let raw = voxel_surface(
+            &mesh.vertices,
+            &prims,
+            bmin,
+            bmax,
+            longest / cells as f64,
+            clearance,
+        );
+        let raw_count = raw.vertices.len();
+        let cage = decimate(raw, target_vertices, &guard_grid, clearance);
+        Ok((raw_count, cage))
+    };
+
+    // Start where voxels are about as large as the offset, within sensible bounds.
+    let mut cells = ((longest / clearance).round() as usize).clamp(8, 40);
+    let mut best: Option<TriMesh> = None;
+    let score = |c: &TriMesh| {
+        (c.vertices.len() as f64 / target_vertices as f64)
+            .ln()
+            .abs()
+    };
+    let keep = |c: TriMesh, best: &mut Option<TriMesh>| {
+        if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
+            *best = Some(c);
+        }
+    };
+    let (raw_count, cage) = attempt(cells)?;
+    let reached = cage.vertices.len();
+    keep(cage, &mut best);
+    if raw_count < target_vertices {
+        // Too coarse even before decimation: refine.
+        while cells < MAX_CELLS {
+            cells = (cells * 3 / 2).min(MAX_CELLS);
+            let (raw_count, cage) = attempt(cells)?;
+            keep(cage, &mut best);
+            if raw_count >= target_vertices {
+                break;
+            }
+        }
+    } else if reached as f64 > 1.1 * target_vertices as f64 {
+        // Decimation got stuck (constraints): coarser voxels leave it more room.
+        for _ in 0..3 {
+            cells = cells * 2 / 3;
+            if cells < 3 {
+                break;
+            }
+            let (_, cage) = attempt(cells)?;
+            let n = cage.vertices.len();
+            keep(cage, &mut best);
+            if n as f64 <= 1.1 * target_vertices as f64 {
+                break;
+            }
+        }
+    }
+    let cage = best.expect("at least one attempt");
+    verify(mesh, &cage, clearance)?;
+    Ok(cage)
+}
+
+/// The guarantees, checked on the result (cheap next to building it).
+fn verify(mesh: &TriMesh, cage: &TriMesh, clearance: f64) -> Result<()> {
+    let (checked, report) = prepare_cage(cage.clone(), "generated by voxel_hull")
+        .map_err(|e| Error::Numerical(format!("voxel_hull produced an invalid cage: {e}")))?;
+    if report.flipped || checked != *cage {
+        return Err(Error::Numerical(
+            "voxel_hull produced an inward cage".into(),
+        ));
+    }
+    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+    if let Some(i) = w.iter().position(|&w| w < 0.5) {
+        return Err(Error::Numerical(format!(
+            "voxel_hull left mesh vertex {i} outside (winding number {})",
+            w[i]
+        )));
+    }
+    let worst = mesh
+        .vertices
+        .par_iter()
+        .map(|&p| point_mesh_distance(&cage.vertices, &cage.faces, p))
+        .reduce(|| f64::INFINITY, f64::min);
+    if worst < 0.999 * clearance {
+        return Err(Error::Numerical(format!(
+            "voxel_hull left a mesh vertex {worst:.3e} from the cage, less than the offset {clearance:.3e}"
+        )));
+    }
+    Ok(())
+}
+
+/// The mesh vertices plus points on each face at spacing <= `spacing` (barycentric grid).
+fn surface_samples(mesh: &TriMesh, spacing: f64) -> Vec<Point> {
+    let mut pts = mesh.vertices.clone();
+    for t in &mesh.faces {
+        let [a, b, c] = t.map(|i| mesh.vertices[i]);
+        let longest = norm(sub(b, a)).max(norm(sub(c, b))).max(norm(sub(a, c)));
+        let k = ((longest / spacing).ceil() as usize).min(64);
+        for i in 0..=k {
+            for j in 0..=(k - i) {
+                if i == k || j == k || i + j == 0 {
+                    continue; // a corner: already a vertex
+                }
+                let (u, v) = (i as f64 / k as f64, j as f64 / k as f64);
+                let w = 1.0 - u - v;
+                pts.push(std::array::from_fn(|d| w * a[d] + u * b[d] + v * c[d]));
+            }
+        }
+    }
+    pts
+}
+
+/// A regular grid of cubic cells, solid or empty; cells outside the grid are empty.
+struct Grid {
+    n: [usize; 3],
+    lo: Point,
+    h: f64,
+    solid: Vec<bool>,
+}
+
+impl Grid {
+    #[inline]
+    fn idx(&self, c: [usize; 3]) -> usize {
+        c[0] + self.n[0] * (c[1] + self.n[1] * c[2])
+    }
+    #[inline]
+    fn cell(&self, i: usize) -> [usize; 3] {
+        [
+            i % self.n[0],
+            (i / self.n[0]) % self.n[1],
+            i / (self.n[0] * self.n[1]),
+        ]
+    }
+    #[inline]
+    fn get(&self, c: [isize; 3]) -> bool {
+        (0..3).all(|k| c[k] >= 0 && (c[k] as usize) < self.n[k])
+            && self.solid[self.idx(c.map(|x| x as usize))]
+    }
+    fn len(&self) -> usize {
+        self.n[0] * self.n[1] * self.n[2]
+    }
+    /// The 6-neighbours of cell i inside the grid.
+    fn neighbours(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        let c = self.cell(i);
+        (0..6).filter_map(move |d| {
+            let k = d / 2;
+            let mut c = c;
+            if d % 2 == 0 {
+                c[k] = c[k].checked_sub(1)?;
+            } else {
+                c[k] += 1;
+                if c[k] >= self.n[k] {
+                    return None;
+                }
+            }
+            Some(self.idx(c))
+        })
+    }
+    /// True if a solid cell lies on the grid's outer layer (the outside would not surround it).
+    fn touches_border(&self) -> bool {
+        (0..self.len()).any(|i| {
+            self.solid[i] && {
+                let c = self.cell(i);
+                (0..3).any(|k| c[k] == 0 || c[k] + 1 == self.n[k])
+            }
+        })
+    }
+}
+
+/// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`.
+fn voxel_surface(
+    vertices: &[Point],
+    prims: &[[usize; 3]],
+    bmin: Point,
+    bmax: Point,
+    h: f64,
+    clearance: f64,
+) -> TriMesh {
+    let r = clearance + HALF_CELL_DIAGONAL * h;
+    let mut pad = PAD;
+    loop {
+        let lo: Point = std::array::from_fn(|k| bmin[k] - r - pad as f64 * h);
+        let n: [usize; 3] = std::array::from_fn(|k| {
+            ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
+        });
+        let mut grid = Grid {
+            n,
+            lo,
+            h,
+            solid: mark_near(vertices, prims, n, lo, h, r),
+        };
+        loop {
+            let mut changed = fill_outside(&mut grid);
+            changed |= connect_components(&mut grid);
+            changed |= fix_manifold(&mut grid);
+            if !changed || grid.touches_border() {
+                break;
+            }
+        }
+        if !grid.touches_border() {
+            return extract(&grid);
+        }
+        pad *= 2; // the fixes grew to the border: rebuild with more room
+    }
+}
+
+/// Cells whose centre lies within r of some primitive (parallel over primitives).
+fn mark_near(
+    vertices: &[Point],
+    prims: &[[usize; 3]],
+    n: [usize; 3],
+    lo: Point,
+    h: f64,
+    r: f64,
+) -> Vec<bool> {
+    let solid: Vec<AtomicBool> = (0..n[0] * n[1] * n[2])
+        .map(|_| AtomicBool::new(false))
+        .collect();
+    prims.par_iter().with_min_len(64).for_each(|t| {
+        let [a, b, c] = t.map(|i| vertices[i]);
+        let range = |k: usize| {
+            let lo_k = a[k].min(b[k]).min(c[k]) - r;
+            let hi_k = a[k].max(b[k]).max(c[k]) + r;
+            let i0 = ((lo_k - lo[k]) / h - 0.5).floor().max(0.0) as usize;
+            let i1 = (((hi_k - lo[k]) / h - 0.5).ceil().max(0.0) as usize).min(n[k] - 1);
+            i0..=i1
+        };
+        for z in range(2) {
+            for y in range(1) {
+                for x in range(0) {
+                    let i = x + n[0] * (y + n[1] * z);
+                    if solid[i].load(Ordering::Relaxed) {
+                        continue;
+                    }
+                    let centre = [
+                        lo[0] + (x as f64 + 0.5) * h,
+                        lo[1] + (y as f64 + 0.5) * h,
+                        lo[2] + (z as f64 + 0.5) * h,
+                    ];
+                    if point_triangle_distance(centre, a, b, c) <= r {
+                        solid[i].store(true, Ordering::Relaxed);
+                    }
+                }
+            }
+        }
+    });
+    solid.into_iter().map(AtomicBool::into_inner).collect()
+}
+
+/// Makes solid every cell not 6-connected to the grid border through empty cells.
+fn fill_outside(grid: &mut Grid) -> bool {
+    let mut outside = vec![false; grid.len()];
+    let mut queue = VecDeque::new();
+    for (i, o) in outside.iter_mut().enumerate() {
+        let c = grid.cell(i);
+        if !grid.solid[i] && (0..3).any(|k| c[k] == 0 || c[k] + 1 == grid.n[k]) {
+            *o = true;
+            queue.push_back(i);
+        }
+    }
+    while let Some(i) = queue.pop_front() {
+        for j in grid.neighbours(i) {
+            if !grid.solid[j] && !outside[j] {
+                outside[j] = true;
+                queue.push_back(j);
+            }
+        }
+    }
+    let mut changed = false;
+    for (s, o) in grid.solid.iter_mut().zip(outside) {
+        if !*s && !o {
+            *s = true;
+            changed = true;
+        }
+    }
+    changed
+}
+
+/// 6-connected components of the solid cells: label per cell (usize::MAX for empty) and sizes.
+fn solid_components(grid: &Grid) -> (Vec<usize>, Vec<usize>) {
+    let mut label = vec![usize::MAX; grid.len()];
+    let mut sizes = Vec::new();
+    let mut stack = Vec::new();
+    for s in 0..grid.len() {
+        if !grid.solid[s] || label[s] != usize::MAX {
+            continue;
+        }
+        let l = sizes.len();
+        let mut size = 0;
+        label[s] = l;
+        stack.push(s);
+        while let Some(i) = stack.pop() {
+            size += 1;
+            for j in grid.neighbours(i) {
+                if grid.solid[j] && label[j] == usize::MAX {
+                    label[j] = l;
+                    stack.push(j);
+                }
+            }
+        }
+        sizes.push(size);
+    }
+    (label, sizes)
+}
+
+/// Joins every solid component to the largest by shortest paths of cells; true if any added.
+fn connect_components(grid: &mut Grid) -> bool {
+    let mut changed = false;
+    loop {
+        let (label, sizes) = solid_components(grid);
+        if sizes.len() <= 1 {
+            return changed;
+        }
+        // Largest component (first on ties), grown by breadth-first search through empty cells
+        // until another component is reached; the path found becomes solid.
+        let main = (0..sizes.len())
+            .max_by_key(|&l| (sizes[l], usize::MAX - l))
+            .unwrap();
+        let mut parent = vec![usize::MAX; grid.len()];
+        let mut queue = VecDeque::new();
+        for i in 0..grid.len() {
+            if label[i] == main {
+                parent[i] = i;
+                queue.push_back(i);
+            }
+        }
+        let mut hit = None;
+        'bfs: while let Some(i) = queue.pop_front() {
+            for j in grid.neighbours(i) {
+                if parent[j] != usize::MAX {
+                    continue;
+                }
+                parent[j] = i;
+                if grid.solid[j] {
+                    hit = Some(j);
+                    break 'bfs;
+                }
+                queue.push_back(j);
+            }
+        }
+        let Some(mut i) = hit else {
+            return changed; // unreachable: the grid is connected
+        };
+        while label[i] != main {
+            grid.solid[i] = true;
+            i = parent[i];
+        }
+        changed = true;
+    }
+}
+
+/// For each of the 256 solid patterns of a 2×2×2 block (bit dx + 2dy + 4dz): the smallest
+/// superset whose solid cells and whose empty cells are each 6-connected within the block.
+fn manifold_fix_table() -> &'static [u8; 256] {
+    static TABLE: OnceLock<[u8; 256]> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let connected = |set: u32| {
+            if set == 0 {
+                return true;
+            }
+            let mut reached = 1u32 << set.trailing_zeros();
+            loop {
+                let mut grown = reached;
+                for b in 0..8 {
+                    if reached & (1 << b) != 0 {
+                        for axis in [1, 2, 4] {
+                            grown |= (1 << (b ^ axis)) & set;
+                        }
+                    }
+                }
+                if grown == reached {
+                    return reached == set;
+                }
+                reached = grown;
+            }
+        };
+        let valid = |p: u32| connected(p) && connected(!p & 0xff);
+        std::array::from_fn(|p| {
+            let p = p as u32;
+            (p..256)
+                .filter(|&q| q & p == p && valid(q))
+                .min_by_key(|&q| (q.count_ones(), q))
+                .unwrap() as u8
+        })
+    })
+}
+
+/// Adds cells until every 2×2×2 block is manifold (see [`manifold_fix_table`]); true if any.
+fn fix_manifold(grid: &mut Grid) -> bool {
+    let table = manifold_fix_table();
+    let mut changed = false;
+    loop {
+        let mut swept_change = false;
+        for z in 0..=grid.n[2] as isize {
+            for y in 0..=grid.n[1] as isize {
+                for x in 0..=grid.n[0] as isize {
+                    let mut p = 0u8;
+                    for b in 0..8 {
+                        let c = [x - 1 + (b & 1), y - 1 + ((b >> 1) & 1), z - 1 + (b >> 2)];
+                        if grid.get(c) {
+                            p |= 1 << b;
+                        }
+                    }
+                    let q = table[p as usize];
+                    if q == p {
+                        continue;
+                    }
+                    for b in 0..8 {
+                        if (q ^ p) & (1 << b) != 0 {
+                            let c = [x - 1 + (b & 1), y - 1 + ((b >> 1) & 1), z - 1 + (b >> 2)];
+                            // Blocks with a solid cell lie PAD cells inside the grid, at first;
+                            // voxel_surface rebuilds with more room if the fixes reach the border.
+                            if (0..3).all(|k| c[k] >= 0 && (c[k] as usize) < grid.n[k]) {
+                                let i = grid.idx(c.map(|v| v as usize));
+                                grid.solid[i] = true;
+                            }
+                        }
+                    }
+                    swept_change = true;
+                }
+            }
+        }
+        if !swept_change {
+            return changed;
+        }
+        changed = true;
+        if grid.touches_border() {
+            return changed; // let voxel_surface rebuild larger
+        }
+    }
+}
+
+/// The boundary quads between solid and empty cells, outward, each split into two triangles
+/// (diagonals alternating with the parity of the corner), sharing grid vertices.
+fn extract(grid: &Grid) -> TriMesh {
+    let nv = [grid.n[0] + 1, grid.n[1] + 1, grid.n[2] + 1];
+    let mut vid = vec![u32::MAX; nv[0] * nv[1] * nv[2]];
+    let mut vertices = Vec::new();
+    let mut faces = Vec::new();
+    let mut vertex = |c: [usize; 3], vertices: &mut Vec<Point>| {
+        let i = c[0] + nv[0] * (c[1] + nv[1] * c[2]);
+        if vid[i] == u32::MAX {
+            vid[i] = vertices.len() as u32;
+            vertices.push(std::array::from_fn(|k| grid.lo[k] + c[k] as f64 * grid.h));
+        }
+        vid[i] as usize
+    };
+    for i in 0..grid.len() {
+        if !grid.solid[i] {
+            continue;
+        }
+        let c = grid.cell(i);
+        for axis in 0..3 {
+            for positive in [false, true] {
+                let mut nb = c.map(|x| x as isize);
+                nb[axis] += if positive { 1 } else { -1 };
+                if grid.get(nb) {
+                    continue;
+                }
+                // Quad corners c0, c0+u, c0+u+v, c0+v with e_u × e_v = e_axis: normal +axis.
+                let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+                let mut c0 = c;
+                if positive {
+                    c0[axis] += 1;
+                }
+                let mut c1 = c0;
+                c1[u] += 1;
+                let mut c2 = c1;
+                c2[v] += 1;
+                let mut c3 = c0;
+                c3[v] += 1;
+                let mut q = [c0, c1, c2, c3].map(|x| vertex(x, &mut vertices));
+                if !positive {
+                    q.swap(1, 3);
+                }
+                if (c0[0] + c0[1] + c0[2]) & 1 == 0 {
+                    faces.push([q[0], q[1], q[2]]);
+                    faces.push([q[0], q[2], q[3]]);
+                } else {
+                    faces.push([q[0], q[1], q[3]]);
+                    faces.push([q[1], q[2], q[3]]);
+                }
+            }
+        }
+    }
+    TriMesh { vertices, faces }
+}

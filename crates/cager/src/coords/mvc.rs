@@ -1,0 +1,668 @@
+//! 3D mean value coordinates (Ju, Schaefer, Warren, "Mean value coordinates for closed triangular
+//! meshes", SIGGRAPH 2005), in the mean-vector form, robust up to the cage surface.
+//!
+//! For a point x, write `a_j = CV_j − x`. Each cage face (i, j, k) projects onto the unit sphere
+//! around x as a spherical triangle; its mean vector `m = ∫ σ dσ` equals `½ Σ_e θ_e n_e` over its
+//! three directed edges, θ_e the angle the edge subtends at x and `n_e` the unit normal of
+//! `c_e = a_start × a_end`. Writing `m = μ_i a_i + μ_j a_j + μ_k a_k` gives the face's weights
+//! `μ_i = (c_jk · m) / det(a_i, a_j, a_k)`, and Φ is the sum of the weights over faces, normalised.
+//! (The factor ½ is dropped: normalisation removes it.)
+//!
+//! Why this form, and not the arcsin/sin formula of the paper's pseudocode:
+//! * angles come from `atan2(|c_e|, a_start · a_end)`, accurate to an ulp for every angle
+//!   (arcsin loses half the digits near π, which is where the points near an edge live);
+//! * `c_e` is computed once per cage edge and point, as `a_s × (CV_end − CV_start)` with `a_s` the
+//!   nearer end (the cage edge vector is exact input, so this is accurate near both ends), and
+//!   reused with opposite signs by the two faces of the edge. Hence Σ_faces m_f = 0 holds exactly
+//!   up to rounding, which is what partition of unity and linear precision rest on, whatever the
+//!   rounding of each angle;
+//! * `det(a_i, a_j, a_k) = a_s · N_f` with `N_f` the face normal (cage data) and `a_s` the nearest
+//!   vertex of the face; near the face its relative error is shared by the face's three weights;
+//! * the one unstable regime of the f64 formula is a face that x sees nearly edge-on
+//!   (|det| < 1e-4 |a_s| |N_f|): its weights are a cancellation of O(1) terms down to
+//!   O(distance²). Those faces alone are recomputed in double-double arithmetic from exact
+//!   differences (`dd.rs`). They are rare away from the surface and few near it.
+//!
+//! Limit cases are exact: a point within `16 ε S` (S the cage's size and coordinate magnitude)
+//! of a cage vertex gets the unit vector, of an edge the linear interpolation of its two vertices,
+//! of a face the barycentric coordinates of that face; a face whose plane contains the point (to
+//! that tolerance) and that does not contain it contributes nothing.
+
+use super::dd::{cross3, diff3, dot3, Dd, Dd3};
+use super::CageCoordinates;
+use crate::mesh::{bounding_box_diagonal, cross, dot, sub, Point};
+use crate::{Error, Result};
+use faer::Mat;
+use rayon::prelude::*;
+
+/// A face is "seen edge-on" when |det| < THIN · |a_s| · |N_f| (det / (|a_s| |N_f|) is the sine of
+/// the angle between the face's plane and the direction to its nearest vertex). Below it the f64
+/// weights lose about ε / THIN relative to the weight scale, so those faces take the
+/// double-double path.
+const THIN: f64 = 1e-4;
+
+/// Distance tolerance of the exact limit cases, in units of ε S.
+const TOL_ULPS: f64 = 16.0;
+
+/// Far field: beyond FAR cage diagonals from every cage vertex, all faces are seen under small
+/// angles θ, each face's f64 mean vector loses ~ε/θ, and Σ_j w_j cancels (front minus back
+/// faces) by a factor ~ distance / size. Such points are computed entirely in double-double.
+const FAR: f64 = 4.0;
+
+/// Points per parallel work item (rows are independent; chunking only amortises the workspace).
+const CHUNK: usize = 32;
+
+/// Mean value coordinates (Ju et al. 2005): smooth inside and outside the cage, interpolating on
+/// its faces, partition of unity and linear precision everywhere (also outside the cage).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct MeanValue;
+
+impl CageCoordinates for MeanValue {
+    fn name(&self) -> &'static str {
+        "mvc"
+    }
+
+    fn compute(
+        &self,
+        cage_vertices: &[Point],
+        cage_faces: &[[usize; 3]],
+        points: &[Point],
+    ) -> Result<Mat<f64>> {
+        mean_value_coordinates(cage_vertices, cage_faces, points)
+    }
+}
+
+/// Mean value coordinates of many points.
+///
+/// Inputs:
+/// * `cage_vertices`  #CV by 3 cage vertex positions
+/// * `cage_faces`     #CF by 3 zero-based vertex indices, consistently oriented (either way)
+/// * `points`         #P by 3 query positions, inside or outside the cage
+///
+/// Output: Φ, #P by #CV, row i the coordinates of point i (Σ_j Φ_ij = 1, Φ · CV = points).
+///
+/// Rows are computed independently in parallel (rayon), so the result is the same bit for bit
+/// whatever the number of threads. Errors if the cage is empty, a face index is out of range or a
+/// coordinate is not finite.
+pub fn mean_value_coordinates(
+    cage_vertices: &[Point],
+    cage_faces: &[[usize; 3]],
+    points: &[Point],
+) -> Result<Mat<f64>> {
+    MeanValueCage::new(cage_vertices, cage_faces)?.coordinates(points)
+}
+
+/// Mean value coordinates of one point.
+///
+/// Inputs:
+/// * `cage_vertices`  #CV by 3 cage vertex positions
+/// * `cage_faces`     #CF by 3 zero-based vertex indices, consistently oriented
+/// * `x`              the query position
+///
+/// Output: `row`, #CV coordinates of `x` (overwritten).
+///
+/// This prepares the cage (edge table, face normals) on every call; for many points use
+/// [`mean_value_coordinates`] or keep a [`MeanValueCage`].
+pub fn mean_value_coordinates_row(
+    cage_vertices: &[Point],
+    cage_faces: &[[usize; 3]],
+    x: Point,
+    row: &mut [f64],
+) -> Result<()> {
+    MeanValueCage::new(cage_vertices, cage_faces)?.row(x, row)
+}
+
+#[derive(Clone, Copy, Debug)]
+struct EdgeData {
+    /// End vertices, `v[0] < v[1]`.
+    v: [usize; 2],
+    /// `CV[v1] − CV[v0]` and its squared length.
+    e: Point,
+    ee: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct FaceData {
+    v: [usize; 3],
+    /// Edges (v0→v1), (v1→v2), (v2→v0) and ±1: +1 where the directed edge runs low→high index.
+    edge: [usize; 3],
+    sign: [f64; 3],
+    /// Unnormalised normal (CV1 − CV0) × (CV2 − CV0) and its squared length (0: skipped face).
+    n: Point,
+    nn: f64,
+}
+
+/// A cage prepared for mean value coordinates: edge table, face normals, tolerances.
+///
+/// Build it once with [`MeanValueCage::new`], then evaluate any number of points with
+/// [`MeanValueCage::coordinates`] (parallel) or [`MeanValueCage::row`].
+#[derive(Clone, Debug)]
+pub struct MeanValueCage {
+    vertices: Vec<Point>,
+    edges: Vec<EdgeData>,
+    faces: Vec<FaceData>,
+    /// Squared distance tolerance of the exact limit cases.
+    tol2: f64,
+    /// Squared distance beyond which a point is in the far field.
+    far2: f64,
+}
+
+/// Per-thread scratch for one point: `a_j`, `|a_j|²` per cage vertex; `c_e` and `θ_e c_e / |c_e|`
+/// per cage edge.
+struct Workspace {
+    a: Vec<Point>,
+    d2: Vec<f64>,
+    c: Vec<Point>,
+    g: Vec<Point>,
+    /// Double-double accumulators of the far-field path.
+    acc: Vec<Dd>,
+}
+
+impl Workspace {
+    fn new(cage: &MeanValueCage) -> Self {
+        let (m, ne) = (cage.vertices.len(), cage.edges.len());
+        Workspace {
+            a: vec![[0.0; 3]; m],
+            d2: vec![0.0; m],
+            c: vec![[0.0; 3]; ne],
+            g: vec![[0.0; 3]; ne],
+            acc: vec![Dd::ZERO; m],
+        }
+    }
+}
+
+impl MeanValueCage {
+    /// Prepares a cage.
+    ///
+    /// Inputs:
+    /// * `cage_vertices`  #CV by 3 cage vertex positions
+    /// * `cage_faces`     #CF by 3 zero-based vertex indices, consistently oriented
+    ///
+    /// Errors (naming the element) for an empty cage, an index out of range, a non-finite
+    /// coordinate. Zero-area faces are accepted and contribute nothing, as in the exact formula.
+    pub fn new(cage_vertices: &[Point], cage_faces: &[[usize; 3]]) -> Result<Self> {
+        let m = cage_vertices.len();
+        if m == 0 {
+            return Err(Error::Invalid(
+                "mean value coordinates: the cage has no vertices".into(),
+            ));
+        }
+        if cage_faces.is_empty() {
+            return Err(Error::Invalid(
+                "mean value coordinates: the cage has no faces".into(),
+            ));
+        }
+        if let Some((i, v)) = cage_vertices
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !v.iter().all(|c| c.is_finite()))
+        {
+            return Err(Error::Invalid(format!(
+                "mean value coordinates: cage vertex {i} has a non-finite coordinate {v:?}"
+            )));
+        }
+        if let Some((f, t)) = cage_faces
+            .iter()
+            .enumerate()
+            .find(|(_, t)| t.iter().any(|&i| i >= m))
+        {
+            return Err(Error::Invalid(format!(
+                "mean value coordinates: cage face {f} {t:?} refers to a vertex beyond the {m} cage vertices"
+            )));
+        }
+
+        // Undirected edge table: sort (low, high, face slot) triples, one id per distinct pair.
+        let mut keyed: Vec<(usize, usize, usize)> = Vec::with_capacity(3 * cage_faces.len());
+        for (f, t) in cage_faces.iter().enumerate() {
+            for s in 0..3 {
+                let (a, b) = (t[s], t[(s + 1) % 3]);
+                keyed.push((a.min(b), a.max(b), 3 * f + s));
+            }
+        }
+        keyed.sort_unstable();
+        let mut faces: Vec<FaceData> = cage_faces
+            .iter()
+            .map(|&t| {
+                let n = cross(
+                    sub(cage_vertices[t[1]], cage_vertices[t[0]]),
+                    sub(cage_vertices[t[2]], cage_vertices[t[0]]),
+                );
+                FaceData {
+                    v: t,
+                    edge: [0; 3],
+                    sign: [1.0; 3],
+                    n,
+                    nn: dot(n, n),
+                }
+            })
+            .collect();
+        let mut edges: Vec<EdgeData> = Vec::with_capacity(keyed.len() / 2 + 1);
+        for (idx, &(lo, hi, slot)) in keyed.iter().enumerate() {
+            if idx == 0 || (keyed[idx - 1].0, keyed[idx - 1].1) != (lo, hi) {
+                let e = sub(cage_vertices[hi], cage_vertices[lo]);
+                edges.push(EdgeData {
+                    v: [lo, hi],
+                    e,
+                    ee: dot(e, e),
+                });
+            }
+            let (f, s) = (slot / 3, slot % 3);
+            faces[f].edge[s] = edges.len() - 1;
+            faces[f].sign[s] = if cage_faces[f][s] == lo { 1.0 } else { -1.0 };
+        }
+
+        let diag = bounding_box_diagonal(cage_vertices);
+        let scale = cage_vertices
+            .iter()
+            .flat_map(|v| v.iter())
+            .fold(diag, |s, c| s.max(c.abs()));
+        let tol = TOL_ULPS * f64::EPSILON * scale;
+        Ok(MeanValueCage {
+            vertices: cage_vertices.to_vec(),
+            edges,
+            faces,
+            tol2: tol * tol,
+            far2: (FAR * diag) * (FAR * diag),
+        })
+    }
+
+    /// Number of cage vertices (#CV, the length of a row).
+    pub fn num_vertices(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Mean value coordinates of many points, in parallel.
+    ///
+    /// Input: `points`  #P by 3 positions. Output: Φ, #P by #CV.
+    /// Bit-for-bit the same result for any number of threads (rows are independent).
+    pub fn coordinates(&self, points: &[Point]) -> Result<Mat<f64>> {
+        check_points(points)?;
+        let m = self.vertices.len();
+        let n = points.len();
+        let mut buf = vec![0.0; n * m];
+        buf.par_chunks_mut(CHUNK * m)
+            .enumerate()
+            .try_for_each_init(
+                || Workspace::new(self),
+                |ws, (ci, rows)| -> Result<()> {
+                    for (r, row) in rows.chunks_mut(m).enumerate() {
+                        let i = ci * CHUNK + r;
+                        self.kernel(points[i], row, ws)
+                            .map_err(|msg| Error::Numerical(format!("point {i}: {msg}")))?;
+                    }
+                    Ok(())
+                },
+            )?;
+        Ok(Mat::from_fn(n, m, |i, j| buf[i * m + j]))
+    }
+
+    /// Mean value coordinates of one point.
+    ///
+    /// Input: `x` the position. Output: `row`, #CV coordinates (overwritten; must have length #CV).
+    pub fn row(&self, x: Point, row: &mut [f64]) -> Result<()> {
+        check_points(&[x])?;
+        if row.len() != self.vertices.len() {
+            return Err(Error::Invalid(format!(
+                "mean value coordinates: row has length {}, the cage has {} vertices",
+                row.len(),
+                self.vertices.len()
+            )));
+        }
+        let mut ws = Workspace::new(self);
+        self.kernel(x, row, &mut ws).map_err(Error::Numerical)
+    }
+
+    /// The per-point kernel: vertices, then edges, then faces; each stage may recognise an exact
+    /// limit case and return early.
+    fn kernel(
+        &self,
+        x: Point,
+        row: &mut [f64],
+        ws: &mut Workspace,
+    ) -> std::result::Result<(), String> {
+        let tol2 = self.tol2;
+
+        // 1. Vectors to the cage vertices; on a vertex: the unit vector.
+        let mut nearest = (f64::INFINITY, 0);
+        for (j, p) in self.vertices.iter().enumerate() {
+            let a = sub(*p, x);
+            let d2 = dot(a, a);
+            ws.a[j] = a;
+            ws.d2[j] = d2;
+            if d2 < nearest.0 {
+                nearest = (d2, j);
+            }
+        }
+        if nearest.0 <= tol2 {
+            row.fill(0.0);
+            row[nearest.1] = 1.0;
+            return Ok(());
+        }
+        if nearest.0 > self.far2 {
+            return self.far_field(x, row, ws);
+        }
+
+        // 2. Per edge: c = a_v0 × a_v1 (as a_s × E, s the nearer end), θ, g = θ c / |c|.
+        //    On an edge: linear interpolation.
+        for (e, ed) in self.edges.iter().enumerate() {
+            let [v0, v1] = ed.v;
+            let (a0, a1) = (ws.a[v0], ws.a[v1]);
+            let s = if ws.d2[v0] <= ws.d2[v1] { a0 } else { a1 };
+            let c = cross(s, ed.e);
+            let cc = dot(c, c);
+            let ab = dot(a0, a1);
+            if cc <= tol2 * ed.ee && ab < 0.0 {
+                let t = (-dot(a0, ed.e) / ed.ee).clamp(0.0, 1.0);
+                row.fill(0.0);
+                row[v0] = 1.0 - t;
+                row[v1] = t;
+                return Ok(());
+            }
+            let lc = cc.sqrt();
+            let k = atan2_upper(lc, ab) / lc.max(f64::MIN_POSITIVE);
+            ws.c[e] = c;
+            ws.g[e] = [k * c[0], k * c[1], k * c[2]];
+        }
+
+        // 3. Per face: mean vector from the three shared edge terms, weights by duality.
+        row.fill(0.0);
+        for f in &self.faces {
+            if f.nn == 0.0 {
+                continue;
+            }
+            let [i, j, k] = f.v;
+            let [e0, e1, e2] = f.edge;
+            let [s0, s1, s2] = f.sign;
+            let (c0, c1, c2) = (ws.c[e0], ws.c[e1], ws.c[e2]);
+            let (g0, g1, g2) = (ws.g[e0], ws.g[e1], ws.g[e2]);
+            let mv = [
+                s0 * g0[0] + s1 * g1[0] + s2 * g2[0],
+                s0 * g0[1] + s1 * g1[1] + s2 * g2[1],
+                s0 * g0[2] + s1 * g1[2] + s2 * g2[2],
+            ];
+            let (di, dj, dk) = (ws.d2[i], ws.d2[j], ws.d2[k]);
+            let (asel, dsel) = if di <= dj && di <= dk {
+                (ws.a[i], di)
+            } else if dj <= dk {
+                (ws.a[j], dj)
+            } else {
+                (ws.a[k], dk)
+            };
+            let det = dot(asel, f.n);
+            if det * det > THIN * THIN * dsel * f.nn {
+                // c_jk = s1 c1 is opposite i, c_ki = s2 c2 opposite j, c_ij = s0 c0 opposite k.
+                let inv = 1.0 / det;
+                row[i] += s1 * dot(c1, mv) * inv;
+                row[j] += s2 * dot(c2, mv) * inv;
+                row[k] += s0 * dot(c0, mv) * inv;
+                continue;
+            }
+            if det * det <= tol2 * f.nn {
+                // In the face's plane: on the face -> its barycentric coordinates; else nothing.
+                let b = [s1 * dot(c1, f.n), s2 * dot(c2, f.n), s0 * dot(c0, f.n)];
+                let sum = b[0] + b[1] + b[2];
+                if b.iter().all(|&v| v >= 0.0) && sum > 0.0 {
+                    row.fill(0.0);
+                    row[i] = b[0] / sum;
+                    row[j] = b[1] / sum;
+                    row[k] = b[2] / sum;
+                    return Ok(());
+                }
+                continue;
+            }
+            if let Some(w) = self.face_weights_dd(f, x) {
+                row[i] += w[0].to_f64();
+                row[j] += w[1].to_f64();
+                row[k] += w[2].to_f64();
+            }
+        }
+
+        // 4. Normalise.
+        let total: f64 = row.iter().sum();
+        if !total.is_finite() || total == 0.0 {
+            return Err(format!(
+                "mean value weights sum to {total} at {x:?} (non-finite or zero)"
+            ));
+        }
+        for v in row.iter_mut() {
+            *v /= total;
+        }
+        Ok(())
+    }
+
+    /// Far field: every face in double-double, accumulated and normalised in double-double.
+    fn far_field(
+        &self,
+        x: Point,
+        row: &mut [f64],
+        ws: &mut Workspace,
+    ) -> std::result::Result<(), String> {
+        ws.acc.fill(Dd::ZERO);
+        for f in &self.faces {
+            if f.nn == 0.0 {
+                continue;
+            }
+            if let Some(w) = self.face_weights_dd(f, x) {
+                for (&v, wv) in f.v.iter().zip(w) {
+                    ws.acc[v] = ws.acc[v] + wv;
+                }
+            }
+        }
+        let total = ws.acc.iter().fold(Dd::ZERO, |s, &v| s + v);
+        if !total.hi.is_finite() || total.hi == 0.0 {
+            return Err(format!(
+                "mean value weights sum to {} at {x:?} (non-finite or zero)",
+                total.hi
+            ));
+        }
+        for (r, &a) in row.iter_mut().zip(&ws.acc) {
+            *r = (a / total).to_f64();
+        }
+        Ok(())
+    }
+
+    /// The weights of one face in double-double from exact differences: the same formula as the
+    /// f64 path, with 106-bit intermediate results. `None` when the point lies in the face's plane
+    /// to double-double resolution (the face then contributes nothing).
+    fn face_weights_dd(&self, f: &FaceData, x: Point) -> Option<[Dd; 3]> {
+        let [i, j, k] = f.v;
+        let a: [Dd3; 3] = [
+            diff3(self.vertices[i], x),
+            diff3(self.vertices[j], x),
+            diff3(self.vertices[k], x),
+        ];
+        // c[0] = a_j × a_k (opposite i), c[1] = a_k × a_i, c[2] = a_i × a_j.
+        let c: [Dd3; 3] = [
+            cross3(&a[1], &a[2]),
+            cross3(&a[2], &a[0]),
+            cross3(&a[0], &a[1]),
+        ];
+        let det = dot3(&a[0], &c[0]);
+        let a0 =
+            (a[0][0].hi * a[0][0].hi + a[0][1].hi * a[0][1].hi + a[0][2].hi * a[0][2].hi).sqrt();
+        if det.hi.abs() <= 1e-28 * a0 * f.nn.sqrt() {
+            return None;
+        }
+        let mut mv = [Dd::ZERO; 3];
+        for (l, cl) in c.iter().enumerate() {
+            let (p, q) = (&a[(l + 1) % 3], &a[(l + 2) % 3]);
+            let lc = dot3(cl, cl).sqrt();
+            if lc.hi <= 0.0 {
+                continue;
+            }
+            let th = Dd::atan2_upper(lc, dot3(p, q));
+            let kk = th / lc;
+            for d in 0..3 {
+                mv[d] = mv[d] + cl[d] * kk;
+            }
+        }
+        let w = |cl: &Dd3| dot3(cl, &mv) / det;
+        Some([w(&c[0]), w(&c[1]), w(&c[2])])
+    }
+}
+
+fn check_points(points: &[Point]) -> Result<()> {
+    if let Some((i, p)) = points
+        .iter()
+        .enumerate()
+        .find(|(_, p)| !p.iter().all(|c| c.is_finite()))
+    {
+        return Err(Error::Invalid(format!(
+            "mean value coordinates: point {i} has a non-finite coordinate {p:?}"
+        )));
+    }
+    Ok(())
+}
+
+/// atan2(y, x) in [0, π] for y >= 0: Cephes' atan (range reduction to |z| <= tan(π/8) ~ 0.41 and
+/// a degree 4/5 rational approximation, ~1 ulp), cheaper than libm's correctly rounded atan2.
+#[inline]
+fn atan2_upper(y: f64, x: f64) -> f64 {
+    const P: [f64; 5] = [
+        -8.750_608_600_031_904e-1,
+        -1.615_753_718_733_365e1,
+        -7.500_855_792_314_705e1,
+        -1.228_866_684_490_136_2e2,
+        -6.485_021_904_942_025e1,
+    ];
+    const Q: [f64; 5] = [
+        2.485_846_490_142_306_3e1,
+        1.650_270_098_316_988_6e2,
+        4.328_810_604_912_903e2,
+        4.853_903_996_359_137e2,
+        1.945_506_571_482_614e2,
+    ];
+    const MOREBITS: f64 = 6.123_233_995_736_766e-17;
+    const T3P8: f64 = 2.414_213_562_373_095;
+    const TP8: f64 = 0.414_213_562_373_095_03;
+    const PI_LO: f64 = 1.224_646_799_147_353_2e-16;
+    let ax = x.abs();
+    let (z, base, more) = if y > T3P8 * ax {
+        (-ax / y, std::f64::consts::FRAC_PI_2, MOREBITS)
+    } else if y > TP8 * ax {
+        (
+            (y - ax) / (y + ax),
+            std::f64::consts::FRAC_PI_4,
+            0.5 * MOREBITS,
+        )
+    } else if ax > 0.0 {
+        (y / ax, 0.0, 0.0)
+    } else {
+        (0.0, 0.0, 0.0)
+    };
+    let z2 = z * z;
+    let num = ((((P[0] * z2 + P[1]) * z2 + P[2]) * z2 + P[3]) * z2 + P[4]) * z2;
+    let den = ((((z2 + Q[0]) * z2 + Q[1]) * z2 + Q[2]) * z2 + Q[3]) * z2 + Q[4];
+    let alpha = base + ((z + z * (num / den)) + more);
+    if x < 0.0 {
+        (std::f64::consts::PI - alpha) + PI_LO
+    } else {
+        alpha
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atan2_upper_is_within_two_ulps_of_libm() {
+        let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut worst = 0.0f64;
+        for _ in 0..200_000 {
+            let y = next() * 10f64.powf(next() * 8.0 - 4.0);
+            let x = (next() - 0.5) * 10f64.powf(next() * 8.0 - 4.0);
+            let r = y.atan2(x);
+            let got = atan2_upper(y, x);
+            let ulp = f64::EPSILON * r.abs().max(f64::MIN_POSITIVE);
+            worst = worst.max((got - r).abs() / ulp);
+        }
+        assert!(worst <= 2.0, "atan2_upper off by {worst} ulp");
+        assert_eq!(atan2_upper(0.0, 1.0), 0.0);
+        assert_eq!(atan2_upper(0.0, -1.0), std::f64::consts::PI);
+        assert_eq!(atan2_upper(1.0, 0.0), std::f64::consts::FRAC_PI_2);
+    }
+
+    fn tetra() -> (Vec<Point>, Vec<[usize; 3]>) {
+        (
+            vec![
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
+            vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        )
+    }
+
+    #[test]
+    fn dd_face_path_matches_f64_path_on_an_ordinary_face() {
+        let (v, f) = tetra();
+        let cage = MeanValueCage::new(&v, &f).unwrap();
+        let x = [0.2, 0.25, 0.3];
+        let mut ws = Workspace::new(&cage);
+        let mut row = vec![0.0; 4];
+        cage.kernel(x, &mut row, &mut ws).unwrap();
+        // Recompute face 3's f64 weights and compare with its dd weights.
+        let fd = cage.faces[3];
+        let [e0, e1, e2] = fd.edge;
+        let [s0, s1, s2] = fd.sign;
+        let g = |e: usize| ws.g[e];
+        let mv: Point = std::array::from_fn(|d| s0 * g(e0)[d] + s1 * g(e1)[d] + s2 * g(e2)[d]);
+        let det = dot(ws.a[fd.v[0]], fd.n);
+        let w64 = [
+            s1 * dot(ws.c[e1], mv) / det,
+            s2 * dot(ws.c[e2], mv) / det,
+            s0 * dot(ws.c[e0], mv) / det,
+        ];
+        let wdd = cage.face_weights_dd(&fd, x).unwrap();
+        for l in 0..3 {
+            assert!((w64[l] - wdd[l].to_f64()).abs() < 1e-14 * w64[l].abs().max(1.0));
+        }
+    }
+
+    #[test]
+    fn errors_name_the_element() {
+        let (v, mut f) = tetra();
+        assert!(MeanValueCage::new(&[], &f).is_err());
+        assert!(MeanValueCage::new(&v, &[]).is_err());
+        let mut bad = v.clone();
+        bad[2][1] = f64::NAN;
+        let e = MeanValueCage::new(&bad, &f).unwrap_err().to_string();
+        assert!(e.contains("cage vertex 2"), "{e}");
+        f[1][2] = 9;
+        let e = MeanValueCage::new(&v, &f).unwrap_err().to_string();
+        assert!(e.contains("cage face 1"), "{e}");
+        let (v, f) = tetra();
+        let e = mean_value_coordinates(&v, &f, &[[0.1; 3], [0.0, f64::INFINITY, 0.0]])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("point 1"), "{e}");
+        let mut short = vec![0.0; 3];
+        assert!(mean_value_coordinates_row(&v, &f, [0.1; 3], &mut short).is_err());
+    }
+
+    #[test]
+    #[ignore = "timing: run with --release -- --ignored --nocapture"]
+    fn speed_of_the_double_double_face() {
+        let (v, f) = tetra();
+        let cage = MeanValueCage::new(&v, &f).unwrap();
+        let n = 20_000;
+        let t = std::time::Instant::now();
+        let mut s = 0.0;
+        for l in 0..n {
+            let x = [0.2 + 1e-6 * l as f64, 0.25, 0.3];
+            for fd in &cage.faces {
+                s += cage.face_weights_dd(fd, x).unwrap()[0].to_f64();
+            }
+        }
+        let ns = t.elapsed().as_secs_f64() * 1e9 / (n * 4) as f64;
+        println!("double-double face: {ns:.0} ns ({s})");
+    }
+}

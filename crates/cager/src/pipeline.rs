@@ -1,0 +1,374 @@
+//! The whole CageR fit of a sequence, streamed: frames are read, solved, measured and handed
+//! on a block at a time, so memory does not grow with the number of frames.
+
+use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
+use crate::container::{CagerHeader, CagerWriter};
+use crate::coords::{CageCoordinates, MeanValue};
+use crate::fit::{apply_cage, condition_number, singular_values, CageFit, FitOptions};
+use crate::io::FrameSource;
+use crate::mesh::bounding_box_diagonal;
+use crate::metrics::{
+    compression, jitter_ratio, Compression, ErrorAccumulator, FrameError, MotionAccumulator,
+    SequenceError,
+};
+use crate::{Error, Point, Result, TriMesh};
+use faer::Mat;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::time::Instant;
+
+/// Options of a sequence fit.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct SequenceOptions {
+    /// The solver's parameters.
+    pub fit: FitOptions,
+    /// Index of the rest frame.
+    pub rest: usize,
+    /// Rest-mesh vertices outside the cage are an error instead of a warning.
+    pub strict: bool,
+    /// Frames read and solved together (bounded memory; larger blocks make faster products).
+    pub block: usize,
+}
+
+impl Default for SequenceOptions {
+    fn default() -> Self {
+        SequenceOptions {
+            fit: FitOptions::default(),
+            rest: 0,
+            strict: false,
+            block: 16,
+        }
+    }
+}
+
+/// Seconds spent in each stage.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct StageTimes {
+    pub read_rest: f64,
+    pub coordinates: f64,
+    pub precompute: f64,
+    pub frames: f64,
+    pub total: f64,
+}
+
+/// Everything a fit measured: the summary table of `cager fit`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FitReport {
+    pub mesh_vertices: usize,
+    pub cage_vertices: usize,
+    pub frames: usize,
+    pub rest_frame: usize,
+    pub cond_phi: f64,
+    pub cond_handles: f64,
+    pub cond_fitted: f64,
+    pub regularised_directions: usize,
+    pub error: SequenceError,
+    pub per_frame: Vec<FrameError>,
+    pub cage_jitter: f64,
+    pub mesh_jitter: f64,
+    pub jitter_ratio: f64,
+    /// Largest fitted-cage bounding-box diagonal over the rest cage's.
+    pub extent: f64,
+    pub compression: Compression,
+    pub cage: CageReport,
+    pub outside: OutsideReport,
+    pub warnings: Vec<String>,
+    pub times: StageTimes,
+}
+
+/// The precomputed state of a fit: what a `.cager` file stores besides the cages.
+pub struct Fitted {
+    pub rest_mesh: TriMesh,
+    pub rest_cage: TriMesh,
+    pub phi: Mat<f64>,
+    pub solver: CageFit,
+    pub cage_report: CageReport,
+    pub outside: OutsideReport,
+    pub warnings: Vec<String>,
+    pub cond_phi: f64,
+    pub times: StageTimes,
+}
+
+/// Reads the rest frame, checks the cage, computes Φ and precomputes the solver.
+///
+/// * `rest_mesh`  the rest pose (n vertices)
+/// * `cage`       the rest cage as read (checked, and flipped if inward)
+/// * `cage_name`  how errors name the cage (its file)
+pub fn prepare(
+    rest_mesh: TriMesh,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+) -> Result<Fitted> {
+    let t0 = Instant::now();
+    rest_mesh.validate_indices("rest mesh")?;
+    if rest_mesh.vertices.is_empty() {
+        return Err(Error::Invalid("the rest mesh has no vertices".into()));
+    }
+    let (cage, cage_report) = prepare_cage(cage, cage_name)?;
+    let mut warnings = Vec::new();
+    if cage_report.welded > 0 {
+        warnings.push(format!(
+            "{cage_name}: {} cage vertices coincided with others and were merged",
+            cage_report.welded
+        ));
+    }
+    if cage_report.flipped {
+        warnings.push(format!(
+            "{cage_name}: the cage faced inward; its faces were flipped"
+        ));
+    }
+    let outside = vertices_outside(&cage, &rest_mesh.vertices);
+    if outside.count > 0 {
+        let diag = bounding_box_diagonal(&rest_mesh.vertices);
+        let msg = format!(
+            "{} rest-mesh vertices lie outside the cage {cage_name} (worst: vertex {}, {:.3e} away = {:.3} % of the diagonal)",
+            outside.count,
+            outside.worst_vertex.map_or("?".to_string(), |v| v.to_string()),
+            outside.worst_distance,
+            100.0 * outside.worst_distance / diag
+        );
+        if options.strict {
+            return Err(Error::Invalid(msg));
+        }
+        warnings.push(msg);
+    }
+    let t1 = Instant::now();
+    let phi = MeanValue.compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)?;
+    let t2 = Instant::now();
+    let solver = CageFit::new(phi.as_ref(), &cage, &options.fit)?;
+    let cond_phi = condition_number(&singular_values(phi.as_ref())?);
+    let t3 = Instant::now();
+    Ok(Fitted {
+        rest_mesh,
+        rest_cage: cage,
+        phi,
+        solver,
+        cage_report,
+        outside,
+        warnings,
+        cond_phi,
+        times: StageTimes {
+            read_rest: 0.0,
+            coordinates: (t2 - t1).as_secs_f64(),
+            precompute: (t3 - t2).as_secs_f64(),
+            frames: 0.0,
+            total: (t0.elapsed()).as_secs_f64(),
+        },
+    })
+}
+
+/// Fits every frame of `source` and hands each cage to `sink` in frame order.
+///
+/// * `source`    the frames (same vertex count each)
+/// * `cage`      the rest cage as read
+/// * `progress`  called with (frames done, total)
+/// * `sink`      receives (frame index, m by 3 cage)
+///
+/// Returns the precomputed fit and the report.
+pub fn fit_sequence(
+    source: &FrameSource,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    sink: &mut dyn FnMut(usize, &[Point]) -> Result<()>,
+) -> Result<(Fitted, FitReport)> {
+    let t0 = Instant::now();
+    let rest_mesh = read_rest_frame(source, options.rest)?;
+    let read_rest = t0.elapsed().as_secs_f64();
+    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
+    fitted.times.read_rest = read_rest;
+    let report = fit_frames(&mut fitted, source, options, progress, sink)?;
+    Ok((fitted, report))
+}
+
+/// Fits `source` with `cage` and writes the result to the `.cager` file `output` (atomically).
+pub fn fit_to_file(
+    source: &FrameSource,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+    output: &Path,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<FitReport> {
+    let t0 = Instant::now();
+    let rest_mesh = read_rest_frame(source, options.rest)?;
+    let read_rest = t0.elapsed().as_secs_f64();
+    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
+    fitted.times.read_rest = read_rest;
+    let header = CagerHeader {
+        rest_mesh: fitted.rest_mesh.clone(),
+        rest_cage: fitted.rest_cage.clone(),
+        handles: fitted.solver.handles().to_vec(),
+        coordinates: MeanValue.name().to_string(),
+        params: serde_json::to_value(options)
+            .map_err(|e| Error::Invalid(format!("cannot encode the options: {e}")))?,
+        frame_names: (0..source.len()).map(|k| source.frame_name(k)).collect(),
+    };
+    let mut writer = CagerWriter::create(output, &header)?;
+    let mut report = fit_frames(&mut fitted, source, options, progress, &mut |_, c| {
+        writer.push_cage(c)
+    })?;
+    report.times.total = t0.elapsed().as_secs_f64();
+    let summary = serde_json::to_value(&report)
+        .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
+    writer.finish(&summary)?;
+    Ok(report)
+}
+
+fn read_rest_frame(source: &FrameSource, rest: usize) -> Result<TriMesh> {
+    let frames = source.len();
+    if frames == 0 {
+        return Err(Error::Invalid("the sequence has no frames".into()));
+    }
+    if rest >= frames {
+        return Err(Error::Invalid(format!(
+            "rest frame {rest} is beyond the {frames} frames"
+        )));
+    }
+    source.read_frame(rest)
+}
+
+/// Solves, measures and hands on every frame of `source` with a prepared fit.
+pub fn fit_frames(
+    fitted: &mut Fitted,
+    source: &FrameSource,
+    options: &SequenceOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    sink: &mut dyn FnMut(usize, &[Point]) -> Result<()>,
+) -> Result<FitReport> {
+    let t1 = Instant::now();
+    let frames = source.len();
+    let n = fitted.rest_mesh.vertices.len();
+    let m = fitted.rest_cage.vertices.len();
+    let diag = bounding_box_diagonal(&fitted.rest_mesh.vertices);
+    let mut errors = ErrorAccumulator::new(diag);
+    let mut mesh_motion = MotionAccumulator::new();
+    let mut cage_motion = MotionAccumulator::new();
+    let mut prev: Option<Vec<Point>> = None;
+    let block = options.block.max(1);
+    let mut start = 0;
+    while start < frames {
+        let end = (start + block).min(frames);
+        let meshes: Vec<Vec<Point>> = (start..end)
+            .into_par_iter()
+            .map(|k| {
+                let mesh = source.read_frame(k)?;
+                if mesh.vertices.len() != n {
+                    return Err(Error::Invalid(format!(
+                        "frame {k} ({}) has {} vertices, the rest frame has {n}",
+                        source.frame_name(k),
+                        mesh.vertices.len()
+                    )));
+                }
+                Ok(mesh.vertices)
+            })
+            .collect::<Result<_>>()?;
+        let refs: Vec<&[Point]> = meshes.iter().map(Vec::as_slice).collect();
+        let cages = fitted.solver.solve_block(&refs, prev.as_deref());
+        let recon = reconstruct_block(&fitted.phi, &cages);
+        for (i, k) in (start..end).enumerate() {
+            errors.push(&meshes[i], &recon[i]);
+            mesh_motion.push(&meshes[i]);
+            cage_motion.push(&cages[i]);
+            sink(k, &cages[i])?;
+        }
+        prev = cages.last().cloned();
+        start = end;
+        progress(end, frames);
+    }
+    fitted.times.frames = t1.elapsed().as_secs_f64();
+    fitted.times.total = fitted.times.read_rest
+        + fitted.times.coordinates
+        + fitted.times.precompute
+        + fitted.times.frames;
+    let spectrum = fitted.solver.spectrum();
+    let rest_diag = bounding_box_diagonal(&fitted.rest_cage.vertices);
+    Ok(FitReport {
+        mesh_vertices: n,
+        cage_vertices: m,
+        frames,
+        rest_frame: options.rest,
+        cond_phi: fitted.cond_phi,
+        cond_handles: condition_number(&spectrum.sigma_handles),
+        cond_fitted: condition_number(&spectrum.sigma_fitted),
+        regularised_directions: fitted.solver.regularised(),
+        error: errors.total(),
+        per_frame: errors.frames().to_vec(),
+        cage_jitter: cage_motion.jitter(),
+        mesh_jitter: mesh_motion.jitter(),
+        jitter_ratio: jitter_ratio(cage_motion.jitter(), mesh_motion.jitter()),
+        extent: cage_motion.max_diagonal() / rest_diag,
+        compression: compression(n, m, frames),
+        cage: fitted.cage_report.clone(),
+        outside: fitted.outside.clone(),
+        warnings: fitted.warnings.clone(),
+        times: fitted.times.clone(),
+    })
+}
+
+/// Meshes Φ C_k of several cages in one product.
+///
+/// * `phi`    n by m coordinates
+/// * `cages`  B cages, m by 3 each
+///
+/// Returns B meshes, n by 3 each.
+pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
+    if cages.len() == 1 {
+        return vec![apply_cage(phi.as_ref(), &cages[0])];
+    }
+    let m = phi.ncols();
+    let c = Mat::<f64>::from_fn(m, 3 * cages.len(), |i, j| cages[j / 3][i][j % 3]);
+    let x = phi * &c;
+    (0..cages.len())
+        .map(|f| {
+            (0..phi.nrows())
+                .map(|i| [x[(i, 3 * f)], x[(i, 3 * f + 1)], x[(i, 3 * f + 2)]])
+                .collect()
+        })
+        .collect()
+}
+
+/// What a fit achieves on frames held in memory: the numbers of the quality bars.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub error: SequenceError,
+    pub jitter_ratio: f64,
+    pub extent: f64,
+}
+
+/// Fits and measures `frames` (F frames, n by 3 each) with a prepared solver.
+///
+/// * `phi`        n by m coordinates the solver was built from
+/// * `rest_cage`  m by 3 rest cage positions (the unit of the extent)
+/// * `diag`       the unit length of errors (the rest mesh's bounding-box diagonal)
+pub fn evaluate(
+    solver: &CageFit,
+    phi: &Mat<f64>,
+    frames: &[Vec<Point>],
+    rest_cage: &[Point],
+    diag: f64,
+) -> Evaluation {
+    let mut errors = ErrorAccumulator::new(diag);
+    let mut mesh_motion = MotionAccumulator::new();
+    let mut cage_motion = MotionAccumulator::new();
+    let mut prev: Option<Vec<Point>> = None;
+    for chunk in frames.chunks(16) {
+        let refs: Vec<&[Point]> = chunk.iter().map(Vec::as_slice).collect();
+        let cages = solver.solve_block(&refs, prev.as_deref());
+        let recon = reconstruct_block(phi, &cages);
+        for i in 0..chunk.len() {
+            errors.push(&chunk[i], &recon[i]);
+            mesh_motion.push(&chunk[i]);
+            cage_motion.push(&cages[i]);
+        }
+        prev = cages.last().cloned();
+    }
+    Evaluation {
+        error: errors.total(),
+        jitter_ratio: jitter_ratio(cage_motion.jitter(), mesh_motion.jitter()),
+        extent: cage_motion.max_diagonal() / bounding_box_diagonal(rest_cage),
+    }
+}

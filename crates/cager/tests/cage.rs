@@ -1,0 +1,849 @@
+//! Tests of cager::cage: cage checks, winding numbers, distances, and the voxel-hull generator.
+//! Real data is read from ../shared/data (relative to the project root) with small local readers.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use cager::cage::{
+    point_triangle_distance, prepare_cage, signed_volume, vertices_outside, voxel_hull,
+    winding_number, winding_numbers,
+};
+use cager::mesh::bounding_box_diagonal;
+use cager::{Error, Point, TriMesh};
+
+// ---------------------------------------------------------------- readers and helpers
+
+fn data_dir() -> PathBuf {
+    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data");
+    assert!(d.is_dir(), "test data not found at {}", d.display());
+    d
+}
+
+/// v and f lines; polygons fan-triangulated; "i/j/k" and negative indices accepted.
+fn parse_obj(text: &str) -> TriMesh {
+    let mut m = TriMesh::default();
+    for line in text.lines() {
+        let mut it = line.split_whitespace();
+        match it.next() {
+            Some("v") => {
+                let c: Vec<f64> = it.take(3).map(|x| x.parse().unwrap()).collect();
+                m.vertices.push([c[0], c[1], c[2]]);
+            }
+            Some("f") => {
+                let n = m.vertices.len() as i64;
+                let idx: Vec<usize> = it
+                    .map(|t| {
+                        let i: i64 = t.split('/').next().unwrap().parse().unwrap();
+                        (if i < 0 { n + i } else { i - 1 }) as usize
+                    })
+                    .collect();
+                for k in 1..idx.len() - 1 {
+                    m.faces.push([idx[0], idx[k], idx[k + 1]]);
+                }
+            }
+            _ => {}
+        }
+    }
+    m
+}
+
+fn read_obj(path: &Path) -> TriMesh {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let text = if path.extension().is_some_and(|e| e == "gz") {
+        let mut s = String::new();
+        flate2::read::GzDecoder::new(&bytes[..])
+            .read_to_string(&mut s)
+            .unwrap();
+        s
+    } else {
+        String::from_utf8(bytes).unwrap()
+    };
+    parse_obj(&text)
+}
+
+/// Frame 0 of a Quake II MD2 model, triangles as stored.
+fn read_md2_frame0(path: &Path) -> TriMesh {
+    let b = std::fs::read(path).unwrap();
+    assert_eq!(&b[0..4], b"IDP2");
+    let i32_at = |o: usize| i32::from_le_bytes(b[o..o + 4].try_into().unwrap()) as usize;
+    let f32_at = |o: usize| f32::from_le_bytes(b[o..o + 4].try_into().unwrap()) as f64;
+    let u16_at = |o: usize| u16::from_le_bytes(b[o..o + 2].try_into().unwrap()) as usize;
+    assert_eq!(i32_at(4), 8);
+    // Header fields after magic and version.
+    let num_vertices = i32_at(24);
+    let num_tris = i32_at(32);
+    let ofs_tris = i32_at(52);
+    let ofs_frames = i32_at(56);
+    let scale = [
+        f32_at(ofs_frames),
+        f32_at(ofs_frames + 4),
+        f32_at(ofs_frames + 8),
+    ];
+    let translate = [
+        f32_at(ofs_frames + 12),
+        f32_at(ofs_frames + 16),
+        f32_at(ofs_frames + 20),
+    ];
+    let vertices = (0..num_vertices)
+        .map(|i| {
+            let o = ofs_frames + 40 + 4 * i;
+            std::array::from_fn(|k| scale[k] * b[o + k] as f64 + translate[k])
+        })
+        .collect();
+    let faces = (0..num_tris)
+        .map(|t| std::array::from_fn(|k| u16_at(ofs_tris + 12 * t + 2 * k)))
+        .collect();
+    TriMesh::new(vertices, faces)
+}
+
+fn crane0() -> TriMesh {
+    read_obj(&data_dir().join("sequences/crane/mesh_0000.obj.gz"))
+}
+
+fn tetra() -> TriMesh {
+    TriMesh::new(
+        vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ],
+        vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [2, 0, 3]],
+    )
+}
+
+/// The cube [-1, 1]³, outward, two triangles per side (faces 2s and 2s+1 are side s).
+fn cube() -> TriMesh {
+    let v: Vec<Point> = (0..8)
+        .map(|i| {
+            [
+                if i & 1 != 0 { 1.0 } else { -1.0 },
+                if i & 2 != 0 { 1.0 } else { -1.0 },
+                if i & 4 != 0 { 1.0 } else { -1.0 },
+            ]
+        })
+        .collect();
+    let quads = [
+        [0, 2, 3, 1], // z = -1
+        [4, 5, 7, 6], // z = +1
+        [0, 1, 5, 4], // y = -1
+        [2, 6, 7, 3], // y = +1
+        [0, 4, 6, 2], // x = -1
+        [1, 3, 7, 5], // x = +1
+    ];
+    let faces = quads
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect();
+    TriMesh::new(v, faces)
+}
+
+fn translated(m: &TriMesh, t: Point) -> TriMesh {
+    TriMesh::new(
+        m.vertices
+            .iter()
+            .map(|p| [p[0] + t[0], p[1] + t[1], p[2] + t[2]])
+            .collect(),
+        m.faces.clone(),
+    )
+}
+
+fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
+    let n = a.vertices.len();
+    let mut m = a.clone();
+    m.vertices.extend(&b.vertices);
+    m.faces
+        .extend(b.faces.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
+    m
+}
+
+/// Subdivided octahedron pushed onto the ellipsoid with radii (1, 0.8, 0.6): closed, bumpy-free.
+fn ellipsoid(levels: usize) -> TriMesh {
+    let mut m = TriMesh::new(
+        vec![
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+        ],
+        vec![
+            [0, 2, 4],
+            [2, 1, 4],
+            [1, 3, 4],
+            [3, 0, 4],
+            [2, 0, 5],
+            [1, 2, 5],
+            [3, 1, 5],
+            [0, 3, 5],
+        ],
+    );
+    for _ in 0..levels {
+        let mut mid = std::collections::HashMap::new();
+        let mut faces = Vec::new();
+        for t in m.faces.clone() {
+            let mut e = [0; 3];
+            for k in 0..3 {
+                let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
+                e[k] = *mid.entry((a, b)).or_insert_with(|| {
+                    let (p, q) = (m.vertices[a], m.vertices[b]);
+                    m.vertices
+                        .push(std::array::from_fn(|i| 0.5 * (p[i] + q[i])));
+                    m.vertices.len() - 1
+                });
+            }
+            faces.extend([
+                [t[0], e[0], e[2]],
+                [e[0], t[1], e[1]],
+                [e[2], e[1], t[2]],
+                [e[0], e[1], e[2]],
+            ]);
+        }
+        m.faces = faces;
+    }
+    for p in &mut m.vertices {
+        let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        *p = [p[0] / l, 0.8 * p[1] / l, 0.6 * p[2] / l];
+    }
+    m
+}
+
+fn invalid_msg(r: cager::Result<(TriMesh, cager::cage::CageReport)>) -> String {
+    match r {
+        Err(Error::Invalid(m)) => m,
+        Err(e) => panic!("expected Error::Invalid, got {e:?}"),
+        Ok(_) => panic!("expected an error, the cage passed"),
+    }
+}
+
+fn assert_contains(msg: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(msg.contains(p), "message {msg:?} lacks {p:?}");
+    }
+}
+
+fn dist_to_mesh(m: &TriMesh, p: Point) -> f64 {
+    m.faces
+        .iter()
+        .map(|t| point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+// ---------------------------------------------------------------- prepare_cage
+
+#[test]
+fn valid_tetrahedron_and_cube_pass() {
+    let (t, r) = prepare_cage(tetra(), "tetra").unwrap();
+    assert_eq!(t, tetra());
+    assert!(!r.flipped);
+    assert_eq!((r.vertices, r.faces), (4, 4));
+    assert!((r.volume - 1.0 / 6.0).abs() < 1e-15, "{}", r.volume);
+    assert!((r.min_angle_deg - 45.0).abs() < 1e-9, "{}", r.min_angle_deg);
+
+    let (c, r) = prepare_cage(cube(), "cube").unwrap();
+    assert_eq!(c, cube());
+    assert!(!r.flipped);
+    assert_eq!((r.vertices, r.faces), (8, 12));
+    assert!((r.volume - 8.0).abs() < 1e-12);
+}
+
+#[test]
+fn inward_cube_is_flipped() {
+    let mut inward = cube();
+    for t in &mut inward.faces {
+        t.swap(0, 1);
+    }
+    assert!(signed_volume(&inward.vertices, &inward.faces) < 0.0);
+    let (c, r) = prepare_cage(inward.clone(), "inward").unwrap();
+    assert!(r.flipped);
+    assert!((r.volume - 8.0).abs() < 1e-12);
+    assert!((signed_volume(&c.vertices, &c.faces) - 8.0).abs() < 1e-12);
+    // Still the same triangles, each reversed.
+    for (a, b) in c.faces.iter().zip(&inward.faces) {
+        let mut x = *a;
+        let mut y = *b;
+        x.sort();
+        y.sort();
+        assert_eq!(x, y);
+        assert_ne!(a, b);
+    }
+    // Flipping makes the winding number inside +1.
+    assert!((winding_number(&c.vertices, &c.faces, [0.1, 0.2, 0.3]) - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn coincident_vertices_are_welded() {
+    // The cube with side x = +1 on its own copies of vertices 1 and 3 (8 and 9): an open seam.
+    let mut m = cube();
+    m.vertices.push(m.vertices[1]);
+    m.vertices.push(m.vertices[3]);
+    for t in &mut m.faces[10..12] {
+        *t = t.map(|v| match v {
+            1 => 8,
+            3 => 9,
+            x => x,
+        });
+    }
+    m.vertices[1][0] += 0.0; // same bits
+    let (c, r) = prepare_cage(m, "seam").unwrap();
+    assert_eq!(r.welded, 2);
+    assert_eq!(c, cube());
+    // Merging that collapses a face is reported as a repeated index.
+    let mut m = tetra();
+    m.vertices[3] = m.vertices[2];
+    m.vertices.push([1.0, 1.0, 1.0]);
+    m.faces = vec![[0, 2, 1], [0, 1, 4], [1, 2, 4], [2, 0, 4], [2, 3, 4]];
+    assert_contains(
+        &invalid_msg(prepare_cage(m, "dup")),
+        &["face 4", "repeats a vertex"],
+    );
+}
+
+#[test]
+fn open_cube_names_a_boundary_edge() {
+    let mut open = cube();
+    open.faces.drain(2..4); // side z = +1: quad 4 5 7 6
+    let msg = invalid_msg(prepare_cage(open, "open.obj"));
+    assert_contains(&msg, &["open.obj", "boundary edge"]);
+    let boundary = [(4, 5), (5, 7), (7, 6), (6, 4)];
+    assert!(
+        boundary
+            .iter()
+            .any(|(a, b)| msg.contains(&format!("edge ({a}, {b})"))
+                || msg.contains(&format!("edge ({b}, {a})"))),
+        "{msg}"
+    );
+}
+
+#[test]
+fn non_manifold_edge_is_named() {
+    // A fin on the cube's edge (0, 2): that edge then lies in three faces.
+    let mut m = cube();
+    m.vertices.push([-2.0, 0.0, -2.0]);
+    m.faces.push([0, 2, 8]);
+    let msg = invalid_msg(prepare_cage(m, "fin"));
+    assert_contains(&msg, &["fin", "non-manifold", "3 faces"]);
+    assert!(msg.contains("(0, 2)") || msg.contains("(2, 0)"), "{msg}");
+
+    // Two tetrahedra sharing the edge (0, 1), the second the first turned 180° about the x
+    // axis: every edge in at least two faces, no boundary at all.
+    let mut book = tetra();
+    book.vertices.extend([[0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]);
+    book.faces
+        .extend([[0, 4, 1], [0, 1, 5], [1, 4, 5], [4, 0, 5]]);
+    let msg = invalid_msg(prepare_cage(book, "book"));
+    assert_contains(&msg, &["non-manifold", "4 faces"]);
+    assert!(msg.contains("(0, 1)") || msg.contains("(1, 0)"), "{msg}");
+}
+
+#[test]
+fn inconsistent_orientation_is_named() {
+    let mut m = cube();
+    m.faces[5].swap(0, 1);
+    let msg = invalid_msg(prepare_cage(m.clone(), "twisted"));
+    assert_contains(
+        &msg,
+        &["twisted", "inconsistent orientation", "same direction", "5"],
+    );
+    let t = m.faces[5];
+    let named = (0..3).any(|k| {
+        let (a, b) = (t[k], t[(k + 1) % 3]);
+        msg.contains(&format!("edge ({a}, {b})")) || msg.contains(&format!("edge ({b}, {a})"))
+    });
+    assert!(named, "{msg}");
+}
+
+#[test]
+fn degenerate_face_is_named() {
+    // Vertices 0, 1, 2 on a line: face 2 (0 1 2) has zero area, the others are fine.
+    let m = TriMesh::new(
+        vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ],
+        vec![[0, 1, 3], [1, 2, 3], [0, 2, 1], [2, 0, 3]],
+    );
+    let msg = invalid_msg(prepare_cage(m, "flat"));
+    assert_contains(&msg, &["flat", "face 2", "degenerate", "area"]);
+
+    let mut m = tetra();
+    m.faces[3] = [2, 2, 3];
+    let msg = invalid_msg(prepare_cage(m, "rep"));
+    assert_contains(&msg, &["face 3", "repeats a vertex"]);
+
+    // Slightly above the threshold passes the area test (the cage is then only thin).
+    let mut m = tetra();
+    m.vertices[3] = [0.0, 0.0, 1e-5];
+    assert!(prepare_cage(m, "thin").is_ok());
+}
+
+#[test]
+fn too_few_unused_nan_and_out_of_range() {
+    let tri = TriMesh::new(
+        vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        vec![[0, 1, 2], [0, 2, 1]],
+    );
+    assert_contains(
+        &invalid_msg(prepare_cage(tri, "tri")),
+        &["tri", "3 vertices", "at least 4"],
+    );
+
+    let mut m = tetra();
+    m.vertices.push([5.0, 5.0, 5.0]);
+    assert_contains(
+        &invalid_msg(prepare_cage(m, "extra")),
+        &["vertex 4", "used by no face"],
+    );
+
+    let mut m = tetra();
+    m.vertices[2][1] = f64::NAN;
+    assert_contains(
+        &invalid_msg(prepare_cage(m, "nan")),
+        &["nan", "vertex 2", "non-finite"],
+    );
+
+    let mut m = tetra();
+    m.faces[1][2] = 9;
+    assert_contains(
+        &invalid_msg(prepare_cage(m, "range")),
+        &["face 1", "beyond"],
+    );
+}
+
+#[test]
+fn two_components_and_non_manifold_vertex() {
+    let t = tetra();
+    let two = merged(&t, &translated(&t, [3.0, 0.0, 0.0]));
+    assert_contains(
+        &invalid_msg(prepare_cage(two, "pair")),
+        &["pair", "2 connected components", "one closed surface"],
+    );
+
+    // Two tetrahedra sharing only vertex 0 (a bow tie; the second the first mirrored through
+    // the origin, faces reversed to stay outward): edges fine, vertex 0 has two fans.
+    let mut bow = tetra();
+    bow.vertices
+        .extend([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]);
+    let map = |v: usize| if v == 0 { 0 } else { v + 3 };
+    let second: Vec<[usize; 3]> = t
+        .faces
+        .iter()
+        .map(|f| [map(f[0]), map(f[2]), map(f[1])])
+        .collect();
+    bow.faces.extend(second);
+    assert!((signed_volume(&bow.vertices, &bow.faces) - 2.0 / 6.0).abs() < 1e-15);
+    assert_contains(
+        &invalid_msg(prepare_cage(bow, "bow")),
+        &["vertex 0", "non-manifold", "2 separate fans"],
+    );
+}
+
+#[test]
+fn all_shared_cages_pass() {
+    let dir = data_dir();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir.join("cages"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "obj"))
+        .collect();
+    for e in std::fs::read_dir(dir.join("pairs")).unwrap() {
+        paths.push(e.unwrap().path().join("cage.obj"));
+    }
+    paths.sort();
+    assert!(paths.len() >= 30, "{}", paths.len());
+    for p in &paths {
+        let m = read_obj(p);
+        let (c, r) = prepare_cage(m.clone(), &p.display().to_string())
+            .unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        assert!(r.volume > 0.0 && signed_volume(&c.vertices, &c.faces) > 0.0);
+        // Two hand-made cages have unwelded seams (exactly coincident vertices, open otherwise).
+        let seams = match p.parent().unwrap().file_name().unwrap().to_str().unwrap() {
+            "elephant" => 2,
+            "giraffe" => 1,
+            _ => 0,
+        };
+        assert_eq!(r.welded, seams, "{}", p.display());
+        assert_eq!(r.vertices, m.vertices.len() - seams);
+        assert_eq!(c.vertices.len(), r.vertices);
+        assert!(r.min_angle_deg > 0.0 && r.min_angle_deg <= 60.0);
+        // Outward: far points 0, the cage's own face centroids pushed inward by a hair ~1.
+        let diag = bounding_box_diagonal(&c.vertices);
+        let far = [1e3 * diag, 0.0, 0.0];
+        assert!(winding_number(&c.vertices, &c.faces, far).abs() < 1e-9);
+    }
+}
+
+// ---------------------------------------------------------------- winding numbers, distances
+
+#[test]
+fn winding_number_of_a_cube() {
+    let c = cube();
+    let w = |x: Point| winding_number(&c.vertices, &c.faces, x);
+    assert!((w([0.0, 0.0, 0.0]) - 1.0).abs() < 1e-12);
+    assert!((w([0.9, -0.7, 0.95]) - 1.0).abs() < 1e-12);
+    assert!(w([3.0, 0.0, 0.0]).abs() < 1e-12);
+    assert!(w([1.01, 0.0, 0.0]).abs() < 1e-12);
+    assert!(w([-5.0, 7.0, 2.0]).abs() < 1e-12);
+    // On a face (inside a triangle and on the quad's diagonal): one half.
+    assert!(
+        (w([1.0, 0.2, -0.3]) - 0.5).abs() < 1e-12,
+        "{}",
+        w([1.0, 0.2, -0.3])
+    );
+    assert!((w([0.3, 0.4, -1.0]) - 0.5).abs() < 1e-12);
+    // One side seen from the centre subtends a sixth of the sphere.
+    let side = TriMesh::new(c.vertices.clone(), c.faces[10..12].to_vec());
+    let w6 = winding_number(&side.vertices, &side.faces, [0.0, 0.0, 0.0]);
+    assert!((w6 - 1.0 / 6.0).abs() < 1e-14, "{w6}");
+    // Reversed faces: negative.
+    let mut rev = c.clone();
+    rev.faces.iter_mut().for_each(|t| t.swap(1, 2));
+    assert!((winding_number(&rev.vertices, &rev.faces, [0.0; 3]) + 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn winding_number_of_a_real_cage() {
+    let cage = read_obj(&data_dir().join("cages/crane_f0_nestedcage_500.obj"));
+    let mesh = crane0();
+    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+    assert_eq!(w.len(), mesh.vertices.len());
+    let worst = w.iter().map(|w| (w - 1.0).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-6, "{worst}");
+    // Serial and parallel agree bit for bit.
+    for i in (0..mesh.vertices.len()).step_by(997) {
+        assert_eq!(
+            w[i],
+            winding_number(&cage.vertices, &cage.faces, mesh.vertices[i])
+        );
+    }
+    let diag = bounding_box_diagonal(&cage.vertices);
+    let outside: Vec<Point> = mesh
+        .vertices
+        .iter()
+        .step_by(50)
+        .map(|p| [p[0] + diag, p[1], p[2]])
+        .collect();
+    for w in winding_numbers(&cage.vertices, &cage.faces, &outside) {
+        assert!(w.abs() < 1e-6, "{w}");
+    }
+    // A cage vertex's face centroid is on the surface: ½.
+    let t = cage.faces[17];
+    let g: Point = std::array::from_fn(|k| {
+        (cage.vertices[t[0]][k] + cage.vertices[t[1]][k] + cage.vertices[t[2]][k]) / 3.0
+    });
+    assert!((winding_number(&cage.vertices, &cage.faces, g) - 0.5).abs() < 1e-9);
+}
+
+#[test]
+fn point_triangle_distance_regions() {
+    let (a, b, c) = ([0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 2.0, 0.0]);
+    let d = |p: Point| point_triangle_distance(p, a, b, c);
+    assert!((d([0.5, 0.5, 3.0]) - 3.0).abs() < 1e-15); // face
+    assert!((d([-1.0, -1.0, 0.0]) - 2f64.sqrt()).abs() < 1e-15); // vertex a
+    assert!((d([3.0, -1.0, 1.0]) - 3f64.sqrt()).abs() < 1e-15); // vertex b
+    assert!((d([1.0, -2.0, 0.0]) - 2.0).abs() < 1e-15); // edge ab
+    assert!((d([2.0, 2.0, 0.0]) - 2f64.sqrt()).abs() < 1e-15); // edge bc
+    assert!((d([-3.0, 1.0, 4.0]) - 5.0).abs() < 1e-15); // edge ca
+    assert_eq!(d([0.5, 0.5, 0.0]), 0.0);
+    // Against dense sampling, at random-ish points.
+    let tri = [[0.3, -0.2, 0.1], [1.7, 0.4, -0.5], [0.2, 1.1, 0.9]];
+    let mut s = 12345u64;
+    let mut rnd = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    for _ in 0..50 {
+        let p = [rnd(), rnd(), rnd()];
+        let exact = point_triangle_distance(p, tri[0], tri[1], tri[2]);
+        let n = 200;
+        let mut best = f64::INFINITY;
+        for i in 0..=n {
+            for j in 0..=(n - i) {
+                let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+                let q: Point = std::array::from_fn(|k| {
+                    (1.0 - u - v) * tri[0][k] + u * tri[1][k] + v * tri[2][k]
+                });
+                let e =
+                    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+                best = best.min(e);
+            }
+        }
+        assert!(
+            exact <= best + 1e-12 && best - exact < 1e-2,
+            "{exact} vs {best}"
+        );
+    }
+    // Degenerate triangles: a segment and a point.
+    assert!((point_triangle_distance([1.0, 1.0, 0.0], a, b, [1.0, 0.0, 0.0]) - 1.0).abs() < 1e-15);
+    assert!((point_triangle_distance([3.0, 4.0, 0.0], a, a, a) - 5.0).abs() < 1e-15);
+}
+
+#[test]
+fn vertices_outside_of_the_crane_cage() {
+    let cage = read_obj(&data_dir().join("cages/crane_f0_nestedcage_500.obj"));
+    let (cage, _) = prepare_cage(cage, "nestedcage_500").unwrap();
+    let mesh = crane0();
+    assert_eq!(mesh.vertices.len(), 10002);
+    let r = vertices_outside(&cage, &mesh.vertices);
+    assert_eq!(r.count, 0);
+    assert_eq!(r.worst_vertex, None);
+    assert_eq!(r.worst_distance, 0.0);
+
+    // Translated by twice the diagonal: everything outside, the worst is the farthest.
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let moved = translated(&mesh, [2.0 * diag, 0.0, 0.0]);
+    let step: Vec<Point> = moved.vertices.iter().step_by(25).copied().collect();
+    let r = vertices_outside(&cage, &step);
+    assert_eq!(r.count, step.len());
+    let i = r.worst_vertex.unwrap();
+    let brute: Vec<f64> = step.iter().map(|&p| dist_to_mesh(&cage, p)).collect();
+    let max = brute.iter().copied().fold(0.0, f64::max);
+    assert_eq!(r.worst_distance, max);
+    assert_eq!(brute[i], max);
+    assert!(max > diag);
+}
+
+#[test]
+fn vertices_outside_small_example() {
+    let cage = cube(); // [-1, 1]^3
+    let pts = [
+        [0.0, 0.0, 0.0],    // inside
+        [3.0, 0.0, 0.0],    // 2 away (face)
+        [0.0, 0.5, -5.5],   // 4.5 away (face)
+        [2.0, 2.0, 2.0],    // √3 away (corner)
+        [0.5, -0.5, 0.999], // inside
+        [1.0, 2.0, -3.0],   // √(1 + 4) away (edge)
+    ];
+    let r = vertices_outside(&cage, &pts);
+    assert_eq!(r.count, 4);
+    assert_eq!(r.worst_vertex, Some(2));
+    assert!((r.worst_distance - 4.5).abs() < 1e-14);
+    let moved: Vec<Point> = cube()
+        .vertices
+        .iter()
+        .map(|p| [p[0] + 2.5, p[1], p[2]])
+        .collect();
+    let r = vertices_outside(&cage, &moved);
+    assert_eq!(r.count, 8);
+    assert!((r.worst_distance - 2.5).abs() < 1e-14);
+    assert_eq!(r.worst_vertex, Some(1)); // x = +1 + 2.5, the first of the four at 2.5
+}
+
+// ---------------------------------------------------------------- voxel_hull
+
+/// No two faces of `c` intersect except at shared vertices/edges (brute force, non-coplanar
+/// edge–triangle crossings).
+fn self_intersecting_pairs(c: &TriMesh) -> usize {
+    let seg_hits = |p0: Point, p1: Point, t: [Point; 3]| -> bool {
+        let sub = |a: Point, b: Point| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+        let cross = |a: Point, b: Point| {
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
+        };
+        let dot = |a: Point, b: Point| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let (d, e1, e2) = (sub(p1, p0), sub(t[1], t[0]), sub(t[2], t[0]));
+        let pv = cross(d, e2);
+        let det = dot(e1, pv);
+        if det.abs() < 1e-14 {
+            return false;
+        }
+        let tv = sub(p0, t[0]);
+        let u = dot(tv, pv) / det;
+        let qv = cross(tv, e1);
+        let v = dot(d, qv) / det;
+        let s = dot(e2, qv) / det;
+        u > 1e-9 && v > 1e-9 && u + v < 1.0 - 1e-9 && s > 1e-9 && s < 1.0 - 1e-9
+    };
+    let mut bad = 0;
+    for i in 0..c.faces.len() {
+        for j in i + 1..c.faces.len() {
+            let (a, b) = (c.faces[i], c.faces[j]);
+            let ta = a.map(|v| c.vertices[v]);
+            let tb = b.map(|v| c.vertices[v]);
+            let shared = a.iter().filter(|v| b.contains(v)).count();
+            if shared >= 2 {
+                continue;
+            }
+            // Edges not touching a shared vertex.
+            let hit = (0..3).any(|k| {
+                let (p, q) = (a[k], a[(k + 1) % 3]);
+                !b.contains(&p) && !b.contains(&q) && seg_hits(ta[k], ta[(k + 1) % 3], tb)
+            }) || (0..3).any(|k| {
+                let (p, q) = (b[k], b[(k + 1) % 3]);
+                !a.contains(&p) && !a.contains(&q) && seg_hits(tb[k], tb[(k + 1) % 3], ta)
+            });
+            bad += hit as usize;
+        }
+    }
+    bad
+}
+
+#[test]
+fn self_intersection_checker_works() {
+    let c = cube();
+    assert_eq!(self_intersecting_pairs(&c), 0);
+    assert_eq!(self_intersecting_pairs(&ellipsoid(2)), 0);
+    // Two interpenetrating cubes.
+    let two = merged(&c, &translated(&c, [1.0, 0.5, 0.25]));
+    assert!(self_intersecting_pairs(&two) > 0);
+}
+
+/// Everything voxel_hull promises, checked independently; returns the cage and the seconds.
+fn check_hull(mesh: &TriMesh, target: usize, offset: f64, what: &str) -> (TriMesh, f64) {
+    let t0 = Instant::now();
+    let cage = voxel_hull(mesh, target, offset).unwrap();
+    let secs = t0.elapsed().as_secs_f64();
+    let (checked, r) = prepare_cage(cage.clone(), what).unwrap_or_else(|e| panic!("{what}: {e}"));
+    assert!(!r.flipped, "{what}: inward");
+    assert_eq!(checked, cage);
+    let n = cage.vertices.len();
+    eprintln!(
+        "{what}: {n} cage vertices for target {target} ({} faces, min angle {:.1}°), {:.3} s",
+        cage.faces.len(),
+        r.min_angle_deg,
+        secs
+    );
+    assert!(
+        n * 2 >= target && n <= 2 * target,
+        "{what}: {n} vertices, target {target}"
+    );
+    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+    let wmin = w.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(wmin > 0.99, "{what}: winding number {wmin}");
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let clearance = mesh
+        .vertices
+        .iter()
+        .map(|&p| dist_to_mesh(&cage, p))
+        .fold(f64::INFINITY, f64::min);
+    eprintln!(
+        "{what}: clearance {:.4} diag (offset {offset})",
+        clearance / diag
+    );
+    assert!(
+        clearance >= 0.5 * offset * diag,
+        "{what}: clearance {clearance}"
+    );
+    assert_eq!(
+        self_intersecting_pairs(&cage),
+        0,
+        "{what}: self-intersections"
+    );
+    (cage, secs)
+}
+
+#[test]
+fn voxel_hull_of_an_ellipsoid() {
+    let m = ellipsoid(3);
+    let (cage, _) = check_hull(&m, 60, 0.05, "ellipsoid");
+    assert_eq!(voxel_hull(&m, 60, 0.05).unwrap(), cage, "not deterministic");
+    check_hull(&m, 150, 0.03, "ellipsoid");
+}
+
+#[test]
+fn voxel_hull_of_md2_characters() {
+    let dir = data_dir().join("md2");
+    for name in ["faerie", "sydney"] {
+        let m = read_md2_frame0(&dir.join(format!("{name}.md2")));
+        assert!(m.vertices.len() > 300);
+        let (cage, _) = check_hull(&m, 80, 0.04, name);
+        assert_eq!(
+            voxel_hull(&m, 80, 0.04).unwrap(),
+            cage,
+            "{name}: not deterministic"
+        );
+        check_hull(&m, 150, 0.02, name);
+        check_hull(&m, 60, 0.08, name);
+    }
+}
+
+#[test]
+fn voxel_hull_joins_separate_pieces() {
+    let e = ellipsoid(2);
+    let two = merged(&e, &translated(&e, [4.0, 1.0, 0.0]));
+    let (cage, _) = check_hull(&two, 100, 0.03, "two pieces");
+    // One component (prepare_cage checked) that reaches both pieces.
+    assert!(cage.vertices.iter().any(|p| p[0] > 4.5) && cage.vertices.iter().any(|p| p[0] < -0.5));
+    // An unused vertex far away is enclosed too.
+    let mut lone = e.clone();
+    lone.vertices.push([0.0, 0.0, 2.0]);
+    check_hull(&lone, 80, 0.05, "stray vertex");
+}
+
+#[test]
+fn voxel_hull_of_crane_frame_0() {
+    let m = crane0();
+    check_hull(&m, 100, 0.03, "crane");
+}
+
+#[test]
+fn voxel_hull_rejects_bad_arguments() {
+    let m = ellipsoid(1);
+    for off in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        assert!(
+            matches!(voxel_hull(&m, 60, off), Err(Error::Invalid(_))),
+            "{off}"
+        );
+    }
+    assert!(matches!(voxel_hull(&m, 3, 0.05), Err(Error::Invalid(_))));
+    assert!(matches!(
+        voxel_hull(&TriMesh::default(), 60, 0.05),
+        Err(Error::Invalid(_))
+    ));
+    let mut bad = m.clone();
+    bad.faces[0][0] = 1000;
+    assert!(matches!(voxel_hull(&bad, 60, 0.05), Err(Error::Invalid(_))));
+}
+
+#[test]
+fn voxel_hull_of_shared_static_meshes() {
+    // Thin parts, handles (trap has genus 4 at this size), large flat areas.
+    let dir = data_dir().join("pairs");
+    for n in ["trap", "spring", "umbrella"] {
+        let m = read_obj(&dir.join(n).join(format!("{n}.obj")));
+        check_hull(&m, 100, 0.03, n);
+    }
+}
+
+#[test]
+fn voxel_hull_extreme_arguments() {
+    let m = read_md2_frame0(&data_dir().join("md2/faerie.md2"));
+    let diag = bounding_box_diagonal(&m.vertices);
+    for (target, offset) in [(4, 0.05), (2000, 0.01), (80, 0.001), (80, 2.0)] {
+        let c = voxel_hull(&m, target, offset).unwrap();
+        let (_, r) = prepare_cage(c.clone(), "extreme").unwrap();
+        assert!(!r.flipped);
+        let n = c.vertices.len();
+        assert!(n <= 2 * target.max(8), "target {target}: {n}");
+        assert!(n * 2 >= target, "target {target}: {n}");
+        let w = winding_numbers(&c.vertices, &c.faces, &m.vertices);
+        assert!(
+            w.iter().all(|&w| w > 0.99),
+            "target {target}, offset {offset}"
+        );
+        let clearance = m
+            .vertices
+            .iter()
+            .map(|&p| dist_to_mesh(&c, p))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            clearance >= offset * diag * 0.999,
+            "offset {offset}: {clearance}"
+        );
+    }
+    // A single triangle (flat, open) is enclosed too.
+    let tri = TriMesh::new(
+        vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        vec![[0, 1, 2]],
+    );
+    check_hull(&tri, 30, 0.05, "triangle");
+}

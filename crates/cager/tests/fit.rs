@@ -1,0 +1,248 @@
+//! The solver on real coordinates: exact recovery of synthetic cage motions, the rest frame,
+//! and the algebra of the regularised inverse.
+
+use cager::cage::prepare_cage;
+use cager::coords::mean_value_coordinates;
+use cager::fit::{apply_cage, CageFit, FitOptions, FitRows};
+use cager::io::read_mesh;
+use cager::mesh::bounding_box_diagonal;
+use cager::{Point, TriMesh};
+use std::path::PathBuf;
+
+fn data(rel: &str) -> Option<PathBuf> {
+    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel);
+    if p.exists() {
+        Some(p)
+    } else {
+        eprintln!("skipping: {} not found", p.display());
+        None
+    }
+}
+
+fn load(mesh: &str, cage: &str) -> Option<(TriMesh, TriMesh)> {
+    let m = read_mesh(&data(mesh)?).unwrap();
+    let (c, _) = prepare_cage(read_mesh(&data(cage)?).unwrap(), cage).unwrap();
+    Some((m, c))
+}
+
+/// Smooth cage motion: a rotation about y plus low-frequency per-vertex waves.
+fn moved_cage(c0: &[Point], t: f64, amp: f64) -> Vec<Point> {
+    let (s, c) = (0.4 * t).sin_cos();
+    c0.iter()
+        .enumerate()
+        .map(|(j, p)| {
+            let ph = j as f64 * 0.7;
+            let r = [c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2]];
+            [
+                r[0] + amp * (t + ph).sin(),
+                r[1] + amp * (1.3 * t + 2.0 * ph).cos(),
+                r[2] + amp * (0.7 * t - ph).sin() + 0.1 * t,
+            ]
+        })
+        .collect()
+}
+
+fn max_dist(a: &[Point], b: &[Point]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| {
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn synthetic_cage_motions_are_recovered_exactly() {
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_nestedcage_500.obj",
+    ) else {
+        return;
+    };
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    for rows in [
+        FitRows::AllVertices,
+        FitRows::Handles,
+        FitRows::Rectangular(2 * cage.vertices.len()),
+    ] {
+        let opts = FitOptions {
+            rows,
+            ..FitOptions::default()
+        };
+        let fit = CageFit::new(phi.as_ref(), &cage, &opts).unwrap();
+        assert_eq!(
+            fit.regularised(),
+            0,
+            "{rows}: a tight cage needs no regularisation"
+        );
+        let mut prev: Option<Vec<Point>> = None;
+        for k in 0..6 {
+            let truth = moved_cage(&cage.vertices, k as f64 * 0.5, 0.02 * diag);
+            let frame = apply_cage(phi.as_ref(), &truth);
+            let got = fit.solve(&frame, prev.as_deref());
+            let cage_err = max_dist(&got, &truth) / diag;
+            assert!(cage_err < 1e-8, "{rows} frame {k}: cage error {cage_err:e}");
+            let recon_err = max_dist(&apply_cage(phi.as_ref(), &got), &frame) / diag;
+            assert!(
+                recon_err < 1e-10,
+                "{rows} frame {k}: reconstruction error {recon_err:e}"
+            );
+            prev = Some(got);
+        }
+    }
+}
+
+#[test]
+fn block_solve_equals_frame_by_frame_solve_with_a_temporal_term() {
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_looser_108.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let opts = FitOptions {
+        tau: 0.2,
+        temporal: 0.5,
+        ..FitOptions::default()
+    };
+    let fit = CageFit::new(phi.as_ref(), &cage, &opts).unwrap();
+    assert!(fit.regularised() > 0);
+    let frames: Vec<Vec<Point>> = (0..5)
+        .map(|k| {
+            let c = moved_cage(&cage.vertices, k as f64 * 0.3, 0.01 * diag);
+            apply_cage(phi.as_ref(), &c)
+        })
+        .collect();
+    let refs: Vec<&[Point]> = frames.iter().map(Vec::as_slice).collect();
+    let block = fit.solve_block(&refs, None);
+    let mut prev: Option<Vec<Point>> = None;
+    for (k, f) in frames.iter().enumerate() {
+        let one = fit.solve(f, prev.as_deref());
+        assert!(max_dist(&one, &block[k]) < 1e-12 * diag, "frame {k}");
+        prev = Some(one);
+    }
+}
+
+#[test]
+fn the_rest_frame_gives_the_rest_cage_even_when_regularised() {
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_loose_raw_175.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    for rows in [FitRows::AllVertices, FitRows::Handles] {
+        for temporal in [0.0, 1.0] {
+            let opts = FitOptions {
+                tau: 0.05,
+                temporal,
+                rows,
+                ..FitOptions::default()
+            };
+            let fit = CageFit::new(phi.as_ref(), &cage, &opts).unwrap();
+            assert!(
+                fit.regularised() > 0,
+                "the raw loose cage is ill-conditioned"
+            );
+            let got = fit.solve(&mesh.vertices, None);
+            let err = max_dist(&got, &cage.vertices) / diag;
+            assert!(
+                err < 1e-9,
+                "{rows}, temporal {temporal}: rest cage error {err:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn regularisation_bounds_the_cage_where_plain_inversion_explodes() {
+    // Noise in the frame is amplified by 1/σ_min through the plain inverse; the regularised
+    // fit keeps the cage near the data-fixed subspace.
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_loose_raw_175.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let noisy: Vec<Point> = mesh
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let h = ((i as f64 * 12.9898).sin() * 43758.5453).fract() - 0.5;
+            [p[0] + 1e-3 * diag * h, p[1] - 1e-3 * diag * h, p[2]]
+        })
+        .collect();
+    let plain = CageFit::new(
+        phi.as_ref(),
+        &cage,
+        &FitOptions {
+            tau: 0.0,
+            rows: FitRows::Handles,
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    let reg = CageFit::new(
+        phi.as_ref(),
+        &cage,
+        &FitOptions {
+            tau: 0.05,
+            rows: FitRows::Handles,
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    let d_plain = max_dist(&plain.solve(&noisy, None), &cage.vertices) / diag;
+    let d_reg = max_dist(&reg.solve(&noisy, None), &cage.vertices) / diag;
+    assert!(
+        d_reg < 0.2 * d_plain,
+        "regularised cage moved {d_reg:e}, plain {d_plain:e} (diagonals)"
+    );
+}
+
+#[test]
+fn bad_options_are_errors() {
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_semiloose_47.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    for (opts, needle) in [
+        (
+            FitOptions {
+                tau: 1.5,
+                ..FitOptions::default()
+            },
+            "tau",
+        ),
+        (
+            FitOptions {
+                temporal: -1.0,
+                ..FitOptions::default()
+            },
+            "temporal",
+        ),
+        (
+            FitOptions {
+                rows: FitRows::Rectangular(3),
+                ..FitOptions::default()
+            },
+            "rectangular",
+        ),
+    ] {
+        let e = CageFit::new(phi.as_ref(), &cage, &opts)
+            .err()
+            .expect("an error");
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+}
