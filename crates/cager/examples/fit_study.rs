@@ -58,7 +58,10 @@ fn main() {
         let rest = &frames[0];
         let diag = bounding_box_diagonal(rest);
         for name in cages {
-            if only.as_deref().is_some_and(|o| !name.contains(o)) {
+            if only
+                .as_deref()
+                .is_some_and(|o| !o.split(',').any(|p| name.contains(p)))
+            {
                 continue;
             }
             let path = data.join("cages").join(format!("{name}.obj"));
@@ -85,39 +88,70 @@ fn main() {
                     },
                 ),
             ];
-            for tau in [0.02, 0.05, 0.1, 0.2] {
-                for (label, rows) in [
-                    ("sub-spectral, all rows", FitRows::AllVertices),
-                    ("sub-spectral, handles", FitRows::Handles),
-                ] {
-                    methods.push((
-                        label.into(),
-                        FitOptions {
-                            tau,
-                            rows,
-                            ..FitOptions::default()
-                        },
-                    ));
-                }
+            let hard = FitOptions {
+                prior_weight: None,
+                temporal: 0.0,
+                ..FitOptions::default()
+            };
+            for tau in [0.05, 0.1, 0.2] {
                 methods.push((
-                    "sub-spectral, all rows, cotangent".into(),
+                    "hard split, all rows".into(),
                     FitOptions {
                         tau,
-                        rows: FitRows::AllVertices,
-                        laplacian: LaplacianKind::Cotangent,
-                        ..FitOptions::default()
+                        ..hard.clone()
                     },
                 ));
+            }
+            methods.push((
+                "hard split, handles".into(),
+                FitOptions {
+                    rows: FitRows::Handles,
+                    ..hard.clone()
+                },
+            ));
+            methods.push((
+                "hard split, rotated prior".into(),
+                FitOptions {
+                    rotation_iterations: 2,
+                    ..hard.clone()
+                },
+            ));
+            methods.push((
+                "hard split, cotangent".into(),
+                FitOptions {
+                    laplacian: LaplacianKind::Cotangent,
+                    ..hard.clone()
+                },
+            ));
+            for tau in [0.1, 0.15, 0.2] {
+                let soft = FitOptions {
+                    tau,
+                    prior_weight: Some(0.5),
+                    temporal: 0.0,
+                    ..FitOptions::default()
+                };
+                methods.push(("soft split w=0.5".into(), soft.clone()));
                 methods.push((
-                    "sub-spectral, all rows, temporal 1".into(),
+                    "soft split w=0.5, temporal 1".into(),
                     FitOptions {
-                        tau,
-                        rows: FitRows::AllVertices,
                         temporal: 1.0,
+                        ..soft
+                    },
+                ));
+            }
+            // The plain global Laplacian penalty: every direction regularised, softly.
+            for w in [0.01, 0.03] {
+                methods.push((
+                    format!("global Laplacian penalty w={w}"),
+                    FitOptions {
+                        tau: 1.0,
+                        prior_weight: Some(w),
+                        temporal: 0.0,
                         ..FitOptions::default()
                     },
                 ));
             }
+            methods.push(("**default**".into(), FitOptions::default()));
             for (label, opts) in methods {
                 let fit = match CageFit::new(phi.as_ref(), &cage, &opts) {
                     Ok(f) => f,

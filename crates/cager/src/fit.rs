@@ -13,6 +13,7 @@
 
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 use crate::maxvol::{select_handles, MaxvolOptions};
+use crate::rotation::{closest_rotation, Mat3};
 use crate::{Error, Point, Result, TriMesh};
 use faer::{Mat, MatRef};
 use serde::{Deserialize, Serialize};
@@ -69,16 +70,29 @@ pub struct FitOptions {
     pub rows: FitRows,
     /// Handle selection tolerance (stop when max |B| <= 1 + delta).
     pub maxvol_delta: f64,
+    /// Rotation-aware prior: this many times per frame, the rest cage's Laplacian coordinates
+    /// are rotated by each cage vertex's local rotation (estimated from the current fit) before
+    /// the regularised directions are solved again; 0 keeps the linear prior L (C − C₀).
+    #[serde(default)]
+    pub rotation_iterations: usize,
+    /// How strongly the prior holds the regularised directions against the data there:
+    /// weight w gives the prior the data's strength at the cut (σ = τ σ₁) when w = 1; `None`
+    /// lets the prior alone fix them (the hard sub-spectral split).
+    #[serde(default)]
+    pub prior_weight: Option<f64>,
 }
 
 impl Default for FitOptions {
     fn default() -> Self {
+        // Chosen by measurement on the shared crane and samba cages (BENCHMARKS.md).
         FitOptions {
             tau: 0.1,
             laplacian: LaplacianKind::Uniform,
-            temporal: 0.0,
+            temporal: 1.0,
             rows: FitRows::AllVertices,
             maxvol_delta: 0.01,
+            rotation_iterations: 0,
+            prior_weight: Some(0.5),
         }
     }
 }
@@ -94,6 +108,19 @@ pub struct FitSpectrum {
     pub stable: usize,
 }
 
+/// The Laplacian prior in a form that can be re-solved with rotated Laplacian coordinates:
+/// offset(δ) = H Lᵀ δ + H ε C₀, linear in the target Laplacian coordinates δ (m × 3).
+struct Prior {
+    /// m × m: H Lᵀ
+    hlt: Mat<f64>,
+    /// m × 3: H ε C₀
+    ridge: Mat<f64>,
+    /// Rest Laplacian coordinates L C₀.
+    delta0: Vec<Point>,
+    /// One-ring neighbours of each cage vertex.
+    ring: Vec<Vec<usize>>,
+}
+
 /// Precomputed cage solver for one rest mesh and rest cage.
 ///
 /// Holds the handles, the fitted rows and the affine map C = K M_S + D + E C_prev.
@@ -103,10 +130,12 @@ pub struct CageFit {
     rows: Vec<usize>,
     /// m × |S|
     k: Mat<f64>,
-    /// m × 3
+    /// m × 3: the prior's offset for the rest cage's Laplacian coordinates
     d: Mat<f64>,
     /// m × m, only with a temporal term
     e: Option<Mat<f64>>,
+    /// The regularised directions' prior, when there are any.
+    prior: Option<Prior>,
     rest_cage: Vec<Point>,
     spectrum: FitSpectrum,
 }
@@ -125,9 +154,9 @@ impl CageFit {
                 rest_cage.vertices.len()
             )));
         }
-        if !(options.tau >= 0.0 && options.tau < 1.0) {
+        if !(0.0..=1.0).contains(&options.tau) {
             return Err(Error::Invalid(format!(
-                "tau must be in [0, 1), got {}",
+                "tau must be in [0, 1], got {}",
                 options.tau
             )));
         }
@@ -167,46 +196,99 @@ impl CageFit {
         }
         let stable = sigma.iter().filter(|&&s| s >= options.tau * s1).count();
         let c0 = Mat::<f64>::from_fn(m, 3, |i, j| rest_cage.vertices[i][j]);
-        let (k, d, e) = if stable == m {
+        let (k, d, e, prior) = if stable == m {
             let k = svd.pseudoinverse();
-            (k, Mat::<f64>::zeros(m, 3), None)
+            (k, Mat::<f64>::zeros(m, 3), None, None)
         } else {
             let l = cage_laplacian(&rest_cage.vertices, &rest_cage.faces, options.laplacian)?;
             let mut q = l.transpose() * &l;
             let scale = (0..m).map(|i| q[(i, i)]).sum::<f64>() / m as f64;
             // A whisper of ‖C − C₀‖² keeps the prior definite when an unstable direction lies in
             // the Laplacian's null space (a translation).
+            let eps = 1e-8 * scale;
             for i in 0..m {
-                q[(i, i)] += 1e-8 * scale;
+                q[(i, i)] += eps;
             }
             let v = svd.V();
             let vs = v.subcols(0, stable);
             let vu = v.subcols(stable, m - stable);
             let lambda = options.temporal * scale;
-            let mut nmat = vu.transpose() * &q * vu;
-            for i in 0..m - stable {
-                nmat[(i, i)] += lambda;
-            }
-            let nlu = nmat.partial_piv_lu();
             use faer::linalg::solvers::Solve;
-            let g = nlu.solve(vu.transpose() * &q); // (m−r) × m
-            let w = vs - vu * (&g * vs); // m × r
-            let a = &phi_s * &w; // |S| × r
-            let apinv = a
-                .thin_svd()
-                .map_err(|e| Error::Numerical(format!("SVD of the stable fit failed: {e:?}")))?
-                .pseudoinverse(); // r × |S|
-            let k = &w * &apinv; // m × |S|
-            let c0u = vu * (&g * &c0); // m × 3
-            let d = &c0u - &k * (&phi_s * &c0u);
-            let e = if lambda > 0.0 {
-                let t = nlu.solve(vu.transpose()) * faer::Scale(lambda); // (m−r) × m
-                let vut = vu * &t;
-                Some(&vut - &k * (&phi_s * &vut))
-            } else {
-                None
+            let (k, h) = match options.prior_weight {
+                None => {
+                    // Hard split: b = argmin prior given a, a = argmin data given b(a).
+                    let mut nmat = vu.transpose() * &q * vu;
+                    for i in 0..m - stable {
+                        nmat[(i, i)] += lambda;
+                    }
+                    let ninv_vut = nmat.partial_piv_lu().solve(vu.transpose()); // (m−r) × m
+                    let g = &ninv_vut * &q; // (m−r) × m
+                    let w = vs - vu * (&g * vs); // m × r
+                    let a = &phi_s * &w; // |S| × r
+                    let apinv = a
+                        .thin_svd()
+                        .map_err(|e| {
+                            Error::Numerical(format!("SVD of the stable fit failed: {e:?}"))
+                        })?
+                        .pseudoinverse(); // r × |S|
+                    let k = &w * &apinv; // m × |S|
+                                         // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage,
+                                         // after the data term has absorbed what it sees of it.
+                    let vn = vu * &ninv_vut; // m × m
+                    let h = &vn - &k * (&phi_s * &vn);
+                    (k, h)
+                }
+                Some(wgt) => {
+                    if !(wgt.is_finite() && wgt > 0.0) {
+                        return Err(Error::Invalid(format!(
+                            "the prior weight must be finite and > 0, got {wgt}"
+                        )));
+                    }
+                    // Soft split: a from the data alone (a = Σ_s⁻¹ U_sᵀ M), b from data and prior
+                    // together: (Σ_u² + μ N + λ) b = Σ_u U_uᵀ M + μ V_uᵀ (Lᵀδ + εC₀ − Q V_s a) + λ V_uᵀ C_prev.
+                    let cut = options.tau * s1;
+                    let mu = wgt * cut * cut / scale;
+                    let u = svd.U();
+                    let us = u.subcols(0, stable);
+                    let uu = u.subcols(stable, m - stable);
+                    let ka = Mat::<f64>::from_fn(stable, rows.len(), |i, j| us[(j, i)] / sigma[i]);
+                    let mut bmat = (vu.transpose() * &q * vu) * faer::Scale(mu);
+                    for i in 0..m - stable {
+                        let su = sigma[stable + i];
+                        bmat[(i, i)] += su * su + lambda;
+                    }
+                    let blu = bmat.partial_piv_lu();
+                    let su_ut = Mat::<f64>::from_fn(m - stable, rows.len(), |i, j| {
+                        sigma[stable + i] * uu[(j, i)]
+                    });
+                    let rhs = &su_ut - (vu.transpose() * &q * vs * &ka) * faer::Scale(mu);
+                    let k = vs * &ka + vu * blu.solve(&rhs);
+                    let h = vu * blu.solve(vu.transpose()) * faer::Scale(mu);
+                    (k, h)
+                }
             };
-            (k, d, e)
+            let hlt = &h * l.transpose();
+            let ridge = &h * (&c0 * faer::Scale(eps));
+            let delta0m = &l * &c0;
+            let d = &hlt * &delta0m + &ridge;
+            // The temporal pull enters like the prior's right-hand side, scaled by λ/μ in the soft
+            // split (H carries μ there) and by λ in the hard one.
+            let e = (lambda > 0.0).then(|| match options.prior_weight {
+                None => &h * faer::Scale(lambda),
+                Some(wgt) => {
+                    let cut = options.tau * s1;
+                    &h * faer::Scale(lambda / (wgt * cut * cut / scale))
+                }
+            });
+            let prior = Prior {
+                hlt,
+                ridge,
+                delta0: (0..m)
+                    .map(|i| [delta0m[(i, 0)], delta0m[(i, 1)], delta0m[(i, 2)]])
+                    .collect(),
+                ring: one_rings(m, &rest_cage.faces),
+            };
+            (k, d, e, Some(prior))
         };
         Ok(CageFit {
             options: options.clone(),
@@ -215,6 +297,7 @@ impl CageFit {
             k,
             d,
             e,
+            prior,
             rest_cage: rest_cage.vertices.clone(),
             spectrum: FitSpectrum {
                 sigma_fitted: sigma,
@@ -233,34 +316,43 @@ impl CageFit {
     /// Returns the m by 3 cage positions.
     pub fn solve(&self, frame: &[Point], prev: Option<&[Point]>) -> Vec<Point> {
         let m = self.cage_len();
-        let mut out = vec![[0.0; 3]; m];
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = [self.d[(i, 0)], self.d[(i, 1)], self.d[(i, 2)]];
-        }
+        let mut y = vec![[0.0; 3]; m];
         // Column-major K: stream each column once, adding K[:, s] · M[row_s].
         for (s, &r) in self.rows.iter().enumerate() {
             let x = frame[r];
             let col = self.k.col(s);
-            for (i, o) in out.iter_mut().enumerate() {
+            for (i, o) in y.iter_mut().enumerate() {
                 let kk = col[i];
                 o[0] += kk * x[0];
                 o[1] += kk * x[1];
                 o[2] += kk * x[2];
             }
         }
+        self.finish(y, prev.unwrap_or(&self.rest_cage))
+    }
+
+    /// Adds the prior's part to the data part y = K M_S.
+    fn finish(&self, mut y: Vec<Point>, prev: &[Point]) -> Vec<Point> {
         if let Some(e) = &self.e {
-            let prev = prev.unwrap_or(&self.rest_cage);
-            for (j, p) in prev.iter().enumerate() {
-                let col = e.col(j);
-                for (i, o) in out.iter_mut().enumerate() {
-                    let ee = col[i];
-                    o[0] += ee * p[0];
-                    o[1] += ee * p[1];
-                    o[2] += ee * p[2];
-                }
-            }
+            add_product(&mut y, e, prev);
         }
-        out
+        let mut c = y.clone();
+        add_mat(&mut c, &self.d);
+        let Some(prior) = self.prior.as_ref() else {
+            return c;
+        };
+        for _ in 0..self.options.rotation_iterations {
+            let rotated: Vec<Point> = (0..c.len())
+                .map(|i| {
+                    let r = local_rotation(&self.rest_cage, &c, &prior.ring[i], i);
+                    mul3(&r, prior.delta0[i])
+                })
+                .collect();
+            c.clone_from(&y);
+            add_mat(&mut c, &prior.ridge);
+            add_product(&mut c, &prior.hlt, &rotated);
+        }
+        c
     }
 
     /// Cages of consecutive frames in one matrix product (faster than [`CageFit::solve`] per
@@ -272,30 +364,16 @@ impl CageFit {
         });
         let y = &self.k * &ms; // m × 3b
         let m = self.cage_len();
-        let mut cages = Vec::with_capacity(b);
-        let mut last: Vec<Point> = prev.map_or_else(|| self.rest_cage.clone(), <[Point]>::to_vec);
+        let mut cages: Vec<Vec<Point>> = Vec::with_capacity(b);
         for f in 0..b {
-            let mut c: Vec<Point> = (0..m)
-                .map(|i| {
-                    [
-                        y[(i, 3 * f)] + self.d[(i, 0)],
-                        y[(i, 3 * f + 1)] + self.d[(i, 1)],
-                        y[(i, 3 * f + 2)] + self.d[(i, 2)],
-                    ]
-                })
+            let yf: Vec<Point> = (0..m)
+                .map(|i| [y[(i, 3 * f)], y[(i, 3 * f + 1)], y[(i, 3 * f + 2)]])
                 .collect();
-            if let Some(e) = &self.e {
-                for (j, p) in last.iter().enumerate() {
-                    let col = e.col(j);
-                    for (i, o) in c.iter_mut().enumerate() {
-                        let ee = col[i];
-                        o[0] += ee * p[0];
-                        o[1] += ee * p[1];
-                        o[2] += ee * p[2];
-                    }
-                }
-            }
-            last.clone_from(&c);
+            let last = match cages.last() {
+                Some(c) => c.as_slice(),
+                None => prev.unwrap_or(&self.rest_cage),
+            };
+            let c = self.finish(yf, last);
             cages.push(c);
         }
         cages
@@ -325,6 +403,74 @@ impl CageFit {
     pub fn regularised(&self) -> usize {
         self.cage_len() - self.spectrum.stable
     }
+}
+
+/// x += A p for m × m A and m × 3 p.
+fn add_product(x: &mut [Point], a: &Mat<f64>, p: &[Point]) {
+    for (j, pj) in p.iter().enumerate() {
+        let col = a.col(j);
+        for (i, o) in x.iter_mut().enumerate() {
+            let v = col[i];
+            o[0] += v * pj[0];
+            o[1] += v * pj[1];
+            o[2] += v * pj[2];
+        }
+    }
+}
+
+fn add_mat(x: &mut [Point], a: &Mat<f64>) {
+    for (i, o) in x.iter_mut().enumerate() {
+        o[0] += a[(i, 0)];
+        o[1] += a[(i, 1)];
+        o[2] += a[(i, 2)];
+    }
+}
+
+fn mul3(r: &Mat3, x: Point) -> Point {
+    [
+        r[0][0] * x[0] + r[0][1] * x[1] + r[0][2] * x[2],
+        r[1][0] * x[0] + r[1][1] * x[1] + r[1][2] * x[2],
+        r[2][0] * x[0] + r[2][1] * x[1] + r[2][2] * x[2],
+    ]
+}
+
+/// Rotation of vertex i's one-ring from the rest cage to `cage`.
+fn local_rotation(rest: &[Point], cage: &[Point], ring: &[usize], i: usize) -> Mat3 {
+    let mut s = [[0.0; 3]; 3];
+    for &j in ring {
+        let e = [
+            cage[j][0] - cage[i][0],
+            cage[j][1] - cage[i][1],
+            cage[j][2] - cage[i][2],
+        ];
+        let e0 = [
+            rest[j][0] - rest[i][0],
+            rest[j][1] - rest[i][1],
+            rest[j][2] - rest[i][2],
+        ];
+        for a in 0..3 {
+            for b in 0..3 {
+                s[a][b] += e[a] * e0[b];
+            }
+        }
+    }
+    closest_rotation(s)
+}
+
+/// Neighbours of every vertex of a triangle mesh, sorted.
+fn one_rings(m: usize, faces: &[[usize; 3]]) -> Vec<Vec<usize>> {
+    let mut ring = vec![Vec::new(); m];
+    for f in faces {
+        for c in 0..3 {
+            ring[f[c]].push(f[(c + 1) % 3]);
+            ring[f[c]].push(f[(c + 2) % 3]);
+        }
+    }
+    for r in &mut ring {
+        r.sort_unstable();
+        r.dedup();
+    }
+    ring
 }
 
 /// Rows `rows` of `a`, in that order.

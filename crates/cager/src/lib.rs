@@ -15,6 +15,7 @@ pub mod maxvol;
 pub mod mesh;
 pub mod metrics;
 pub mod pipeline;
+pub mod rotation;
 
 pub use error::{Error, Result};
 pub use mesh::{Point, TriMesh};

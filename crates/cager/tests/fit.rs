@@ -246,3 +246,93 @@ fn bad_options_are_errors() {
         assert!(e.to_string().contains(needle), "{e}");
     }
 }
+
+#[test]
+fn the_rotated_prior_follows_a_rigid_motion_exactly() {
+    // A rigidly moved rest pose: every local rotation is the same R, so the rotated Laplacian
+    // coordinates are those of R C₀ + t and the cage follows exactly; the linear prior cannot.
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_looser_108.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let (s, c) = 1.1f64.sin_cos();
+    let rigid = |p: &Point| [c * p[0] - s * p[1] + 0.3, s * p[0] + c * p[1], p[2] - 0.2];
+    let frame: Vec<Point> = mesh.vertices.iter().map(rigid).collect();
+    let truth: Vec<Point> = cage.vertices.iter().map(rigid).collect();
+    let err = |rotation_iterations: usize| {
+        let opts = FitOptions {
+            tau: 0.2,
+            prior_weight: None,
+            temporal: 0.0,
+            rotation_iterations,
+            ..FitOptions::default()
+        };
+        let fit = CageFit::new(phi.as_ref(), &cage, &opts).unwrap();
+        assert!(fit.regularised() > 10);
+        max_dist(&fit.solve(&frame, None), &truth) / diag
+    };
+    // The local/global iteration converges linearly to the exact rigid cage.
+    let (linear, r3, r10, rotated) = (err(0), err(3), err(10), err(30));
+    assert!(
+        linear > r3 && r3 > r10 && r10 > rotated,
+        "{linear:e} {r3:e} {r10:e} {rotated:e}"
+    );
+    assert!(rotated < 1e-6, "rotated prior: {rotated:e}");
+    assert!(
+        linear > 100.0 * rotated,
+        "linear prior {linear:e} vs rotated {rotated:e}"
+    );
+}
+
+#[test]
+fn the_soft_split_interpolates_between_data_and_prior() {
+    // A weak prior approaches least squares on the regularised directions, a strong one the
+    // hard split.
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_looser_108.obj",
+    ) else {
+        return;
+    };
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let truth = moved_cage(&cage.vertices, 0.8, 0.03 * diag);
+    let frame = apply_cage(phi.as_ref(), &truth);
+    let solve = |tau: f64, prior_weight: Option<f64>| {
+        let opts = FitOptions {
+            tau,
+            prior_weight,
+            temporal: 0.0,
+            ..FitOptions::default()
+        };
+        CageFit::new(phi.as_ref(), &cage, &opts)
+            .unwrap()
+            .solve(&frame, None)
+    };
+    let ls = solve(0.0, None);
+    let hard = solve(0.2, None);
+    let weak = solve(0.2, Some(1e-9));
+    let strong = solve(0.2, Some(1e9));
+    assert!(
+        max_dist(&ls, &truth) / diag < 1e-8,
+        "frames in the span are fitted exactly"
+    );
+    assert!(
+        max_dist(&weak, &ls) / diag < 1e-5,
+        "{:e}",
+        max_dist(&weak, &ls) / diag
+    );
+    // The data misfit grows with the prior's weight, from least squares' (exact here) upward.
+    let misfit = |c: &[Point]| max_dist(&apply_cage(phi.as_ref(), c), &frame) / diag;
+    let mid = solve(0.2, Some(1.0));
+    assert!(misfit(&weak) < 1e-7);
+    assert!(misfit(&weak) < misfit(&mid) && misfit(&mid) < misfit(&strong));
+    assert!(
+        max_dist(&hard, &ls) / diag > 1e-3,
+        "the prior changes the fit"
+    );
+}

@@ -34,6 +34,14 @@ pub struct SolverArgs {
     /// Maxvol stops when every coefficient is at most 1 + DELTA.
     #[arg(long, default_value_t = FitOptions::default().maxvol_delta)]
     pub maxvol_delta: f64,
+    /// Rotation-aware prior: re-solve the regularised directions this many times with the rest
+    /// cage's Laplacian coordinates rotated by the fitted local rotations (0: linear prior).
+    #[arg(long, default_value_t = FitOptions::default().rotation_iterations)]
+    pub rotation_iterations: usize,
+    /// Weight of the prior against the data on the regularised directions (1: equal strength
+    /// at the cut); leave it out for the hard split, where the prior alone fixes them.
+    #[arg(long)]
+    pub prior_weight: Option<f64>,
     /// Index of the rest frame.
     #[arg(long, default_value_t = 0)]
     pub rest: usize,
@@ -51,6 +59,8 @@ impl SolverArgs {
                 temporal: self.temporal,
                 rows: self.rows,
                 maxvol_delta: self.maxvol_delta,
+                rotation_iterations: self.rotation_iterations,
+                prior_weight: self.prior_weight,
             },
             rest: self.rest,
             strict: self.strict,

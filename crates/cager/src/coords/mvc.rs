@@ -18,10 +18,14 @@
 //!   rounding of each angle;
 //! * `det(a_i, a_j, a_k) = a_s · N_f` with `N_f` the face normal (cage data) and `a_s` the nearest
 //!   vertex of the face; near the face its relative error is shared by the face's three weights;
-//! * the one unstable regime of the f64 formula is a face that x sees nearly edge-on
-//!   (|det| < 1e-4 |a_s| |N_f|): its weights are a cancellation of O(1) terms down to
-//!   O(distance²). Those faces alone are recomputed in double-double arithmetic from exact
-//!   differences (`dd.rs`). They are rare away from the surface and few near it.
+//! * the f64 formula has two unstable regimes, both handled by recomputing the faces concerned
+//!   in double-double arithmetic from exact differences (`dd.rs`): a face that x sees nearly
+//!   edge-on (|det| < 1e-4 |a_s| |N_f|; its weights are a cancellation of O(1) terms down to
+//!   O(distance²)), and faces seen under a small angle θ (error ~ε/θ²) where it matters, i.e.
+//!   where an a-posteriori bound on the rounding exceeds 1e-13 |Σ w| (typically outside the
+//!   cage, where Σ w cancels between front and back faces). Beyond 4 cage diagonals every face
+//!   and the sums are done in double-double. On crane frame 0 against a 500-face cage this is
+//!   about 800 of the 5·10⁶ point-face pairs.
 //!
 //! Limit cases are exact: a point within `16 ε S` (S the cage's size and coordinate magnitude)
 //! of a cage vertex gets the unit vector, of an edge the linear interpolation of its two vertices,
@@ -48,6 +52,14 @@ const TOL_ULPS: f64 = 16.0;
 /// angles θ, each face's f64 mean vector loses ~ε/θ, and Σ_j w_j cancels (front minus back
 /// faces) by a factor ~ distance / size. Such points are computed entirely in double-double.
 const FAR: f64 = 4.0;
+
+/// A-posteriori error control: each f64 face weight has absolute error below about
+/// ε (θ_0 + θ_1 + θ_2) max_e |c_e| / |det| (the rounding of the mean vector, m, seen through
+/// c · m / det; it grows as ε/θ² for faces seen under a small angle θ). When the sum of these
+/// bounds exceeds REFINE |Σ_j w_j| (outside points, where Σ w cancels between front and back
+/// faces, or faces much smaller than their distance), the faces with the largest bounds are
+/// recomputed in double-double until the remaining bound is below REFINE |Σ w|.
+const REFINE: f64 = 1e-13;
 
 /// Points per parallel work item (rows are independent; chunking only amortises the workspace).
 const CHUNK: usize = 32;
@@ -147,13 +159,13 @@ pub struct MeanValueCage {
     far2: f64,
 }
 
-/// Per-thread scratch for one point: `a_j`, `|a_j|²` per cage vertex; `c_e` and `θ_e c_e / |c_e|`
-/// per cage edge.
+/// Per-thread scratch for one point: `a_j`, `|a_j|²` per cage vertex; `(c_e, |c_e|)` and
+/// `(θ_e c_e / |c_e|, θ_e)` per cage edge.
 struct Workspace {
     a: Vec<Point>,
     d2: Vec<f64>,
-    c: Vec<Point>,
-    g: Vec<Point>,
+    c: Vec<[f64; 4]>,
+    g: Vec<[f64; 4]>,
     /// Double-double accumulators of the far-field path.
     acc: Vec<Dd>,
 }
@@ -164,8 +176,8 @@ impl Workspace {
         Workspace {
             a: vec![[0.0; 3]; m],
             d2: vec![0.0; m],
-            c: vec![[0.0; 3]; ne],
-            g: vec![[0.0; 3]; ne],
+            c: vec![[0.0; 4]; ne],
+            g: vec![[0.0; 4]; ne],
             acc: vec![Dd::ZERO; m],
         }
     }
@@ -278,22 +290,29 @@ impl MeanValueCage {
     pub fn coordinates(&self, points: &[Point]) -> Result<Mat<f64>> {
         check_points(points)?;
         let m = self.vertices.len();
-        let n = points.len();
-        let mut buf = vec![0.0; n * m];
-        buf.par_chunks_mut(CHUNK * m)
+        let mut phi = Mat::<f64>::zeros(points.len(), m);
+        // Each work item: CHUNK rows into a row-major buffer, then copied column by column into
+        // its (column-major) row block of Φ.
+        phi.par_row_chunks_mut(CHUNK)
             .enumerate()
             .try_for_each_init(
-                || Workspace::new(self),
-                |ws, (ci, rows)| -> Result<()> {
-                    for (r, row) in rows.chunks_mut(m).enumerate() {
+                || (Workspace::new(self), vec![0.0; CHUNK * m]),
+                |(ws, buf), (ci, mut block)| -> Result<()> {
+                    let rows = block.nrows();
+                    for (r, row) in buf.chunks_mut(m).take(rows).enumerate() {
                         let i = ci * CHUNK + r;
                         self.kernel(points[i], row, ws)
                             .map_err(|msg| Error::Numerical(format!("point {i}: {msg}")))?;
                     }
+                    for j in 0..m {
+                        for r in 0..rows {
+                            block[(r, j)] = buf[r * m + j];
+                        }
+                    }
                     Ok(())
                 },
             )?;
-        Ok(Mat::from_fn(n, m, |i, j| buf[i * m + j]))
+        Ok(phi)
     }
 
     /// Mean value coordinates of one point.
@@ -347,7 +366,7 @@ impl MeanValueCage {
         for (e, ed) in self.edges.iter().enumerate() {
             let [v0, v1] = ed.v;
             let (a0, a1) = (ws.a[v0], ws.a[v1]);
-            let s = if ws.d2[v0] <= ws.d2[v1] { a0 } else { a1 };
+            let s = select(ws.d2[v0] <= ws.d2[v1], a0, a1);
             let c = cross(s, ed.e);
             let cc = dot(c, c);
             let ab = dot(a0, a1);
@@ -359,47 +378,40 @@ impl MeanValueCage {
                 return Ok(());
             }
             let lc = cc.sqrt();
-            let k = atan2_upper(lc, ab) / lc.max(f64::MIN_POSITIVE);
-            ws.c[e] = c;
-            ws.g[e] = [k * c[0], k * c[1], k * c[2]];
+            let th = atan2_upper(lc, ab);
+            let k = th / lc.max(f64::MIN_POSITIVE);
+            ws.c[e] = [c[0], c[1], c[2], lc];
+            ws.g[e] = [k * c[0], k * c[1], k * c[2], th];
         }
 
         // 3. Per face: mean vector from the three shared edge terms, weights by duality.
         row.fill(0.0);
+        let mut bound = 0.0;
         for f in &self.faces {
             if f.nn == 0.0 {
                 continue;
             }
-            let [i, j, k] = f.v;
-            let [e0, e1, e2] = f.edge;
-            let [s0, s1, s2] = f.sign;
-            let (c0, c1, c2) = (ws.c[e0], ws.c[e1], ws.c[e2]);
-            let (g0, g1, g2) = (ws.g[e0], ws.g[e1], ws.g[e2]);
-            let mv = [
-                s0 * g0[0] + s1 * g1[0] + s2 * g2[0],
-                s0 * g0[1] + s1 * g1[1] + s2 * g2[1],
-                s0 * g0[2] + s1 * g1[2] + s2 * g2[2],
-            ];
-            let (di, dj, dk) = (ws.d2[i], ws.d2[j], ws.d2[k]);
-            let (asel, dsel) = if di <= dj && di <= dk {
-                (ws.a[i], di)
-            } else if dj <= dk {
-                (ws.a[j], dj)
-            } else {
-                (ws.a[k], dk)
-            };
-            let det = dot(asel, f.n);
-            if det * det > THIN * THIN * dsel * f.nn {
-                // c_jk = s1 c1 is opposite i, c_ki = s2 c2 opposite j, c_ij = s0 c0 opposite k.
-                let inv = 1.0 / det;
-                row[i] += s1 * dot(c1, mv) * inv;
-                row[j] += s2 * dot(c2, mv) * inv;
-                row[k] += s0 * dot(c0, mv) * inv;
+            let geo = face_geometry(f, ws);
+            let det = geo.det;
+            if det * det > THIN * THIN * geo.dsel * f.nn {
+                let (w, b) = face_weights_f64(f, ws, &geo);
+                let [i, j, k] = f.v;
+                row[i] += w[0];
+                row[j] += w[1];
+                row[k] += w[2];
+                bound += b;
                 continue;
             }
+            let [i, j, k] = f.v;
             if det * det <= tol2 * f.nn {
                 // In the face's plane: on the face -> its barycentric coordinates; else nothing.
-                let b = [s1 * dot(c1, f.n), s2 * dot(c2, f.n), s0 * dot(c0, f.n)];
+                let [e0, e1, e2] = f.edge;
+                let [s0, s1, s2] = f.sign;
+                let b = [
+                    s1 * dot3f(&ws.c[e1], f.n),
+                    s2 * dot3f(&ws.c[e2], f.n),
+                    s0 * dot3f(&ws.c[e0], f.n),
+                ];
                 let sum = b[0] + b[1] + b[2];
                 if b.iter().all(|&v| v >= 0.0) && sum > 0.0 {
                     row.fill(0.0);
@@ -414,6 +426,30 @@ impl MeanValueCage {
                 row[i] += w[0].to_f64();
                 row[j] += w[1].to_f64();
                 row[k] += w[2].to_f64();
+            }
+        }
+
+        // 3b. Error control: replace the faces with the largest error bounds by double-double.
+        let total: f64 = row.iter().sum();
+        if f64::EPSILON * bound > REFINE * total.abs() && total.is_finite() {
+            let thresh = REFINE * total.abs() / (f64::EPSILON * self.faces.len() as f64);
+            for f in &self.faces {
+                if f.nn == 0.0 {
+                    continue;
+                }
+                // The same f64 weights as above (same code, same inputs), taken out again.
+                let geo = face_geometry(f, ws);
+                if geo.det * geo.det <= THIN * THIN * geo.dsel * f.nn {
+                    continue; // already exact (limit case) or double-double
+                }
+                let (w, b) = face_weights_f64(f, ws, &geo);
+                if b <= thresh {
+                    continue;
+                }
+                let wd = self.face_weights_dd(f, x).unwrap_or([Dd::ZERO; 3]);
+                for (l, &v) in f.v.iter().enumerate() {
+                    row[v] = (row[v] - w[l]) + wd[l].to_f64();
+                }
             }
         }
 
@@ -501,6 +537,74 @@ impl MeanValueCage {
     }
 }
 
+/// The f64 quantities of one face: mean vector, det(a_i, a_j, a_k) = a_s · N (s the nearest
+/// vertex), |a_s|².
+struct FaceGeometry {
+    mv: Point,
+    det: f64,
+    dsel: f64,
+}
+
+#[inline(always)]
+fn face_geometry(f: &FaceData, ws: &Workspace) -> FaceGeometry {
+    let [i, j, k] = f.v;
+    let [e0, e1, e2] = f.edge;
+    let [s0, s1, s2] = f.sign;
+    let (g0, g1, g2) = (&ws.g[e0], &ws.g[e1], &ws.g[e2]);
+    let mv = [
+        s0 * g0[0] + s1 * g1[0] + s2 * g2[0],
+        s0 * g0[1] + s1 * g1[1] + s2 * g2[1],
+        s0 * g0[2] + s1 * g1[2] + s2 * g2[2],
+    ];
+    let (di, dj, dk) = (ws.d2[i], ws.d2[j], ws.d2[k]);
+    let jk = dj <= dk;
+    let (ajk, djk) = (select(jk, ws.a[j], ws.a[k]), dj.min(dk));
+    let ii = di <= djk;
+    let (asel, dsel) = (select(ii, ws.a[i], ajk), di.min(djk));
+    FaceGeometry {
+        mv,
+        det: dot(asel, f.n),
+        dsel,
+    }
+}
+
+/// The face's f64 weights (for its vertices i, j, k) and their error bound
+/// (θ_0 + θ_1 + θ_2) max |c_e| / |det|, in units of ε.
+#[inline(always)]
+fn face_weights_f64(f: &FaceData, ws: &Workspace, geo: &FaceGeometry) -> ([f64; 3], f64) {
+    let [e0, e1, e2] = f.edge;
+    let [s0, s1, s2] = f.sign;
+    let (c0, c1, c2) = (&ws.c[e0], &ws.c[e1], &ws.c[e2]);
+    let inv = 1.0 / geo.det;
+    // c_jk = s1 c1 is opposite i, c_ki = s2 c2 opposite j, c_ij = s0 c0 opposite k.
+    let w = [
+        s1 * dot3f(c1, geo.mv) * inv,
+        s2 * dot3f(c2, geo.mv) * inv,
+        s0 * dot3f(c0, geo.mv) * inv,
+    ];
+    let th = ws.g[e0][3] + ws.g[e1][3] + ws.g[e2][3];
+    let cmax = c0[3].max(c1[3]).max(c2[3]);
+    (w, th * cmax * inv.abs())
+}
+
+#[inline(always)]
+fn dot3f(a: &[f64; 4], b: Point) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `if c { a } else { b }` without a branch (the outcome is data-dependent and unpredictable).
+#[inline(always)]
+fn select(c: bool, a: Point, b: Point) -> Point {
+    let m = (c as u64).wrapping_neg();
+    std::array::from_fn(|k| f64::from_bits((a[k].to_bits() & m) | (b[k].to_bits() & !m)))
+}
+
+#[inline(always)]
+fn select1(c: bool, a: f64, b: f64) -> f64 {
+    let m = (c as u64).wrapping_neg();
+    f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
+
 fn check_points(points: &[Point]) -> Result<()> {
     if let Some((i, p)) = points
         .iter()
@@ -537,28 +641,23 @@ fn atan2_upper(y: f64, x: f64) -> f64 {
     const TP8: f64 = 0.414_213_562_373_095_03;
     const PI_LO: f64 = 1.224_646_799_147_353_2e-16;
     let ax = x.abs();
-    let (z, base, more) = if y > T3P8 * ax {
-        (-ax / y, std::f64::consts::FRAC_PI_2, MOREBITS)
-    } else if y > TP8 * ax {
-        (
-            (y - ax) / (y + ax),
-            std::f64::consts::FRAC_PI_4,
-            0.5 * MOREBITS,
-        )
-    } else if ax > 0.0 {
-        (y / ax, 0.0, 0.0)
-    } else {
-        (0.0, 0.0, 0.0)
-    };
+    // Branch-free reduction: z = -ax/y (θ > 3π/8), (y-ax)/(y+ax) (θ > π/8), y/ax; one division.
+    let big = y > T3P8 * ax;
+    let mid = y > TP8 * ax;
+    let num = select1(big, -ax, select1(mid, y - ax, y));
+    let den = select1(big, y, select1(mid, y + ax, ax));
+    let base = select1(
+        big,
+        std::f64::consts::FRAC_PI_2,
+        select1(mid, std::f64::consts::FRAC_PI_4, 0.0),
+    );
+    let more = select1(big, MOREBITS, select1(mid, 0.5 * MOREBITS, 0.0));
+    let z = num / den.max(f64::MIN_POSITIVE);
     let z2 = z * z;
     let num = ((((P[0] * z2 + P[1]) * z2 + P[2]) * z2 + P[3]) * z2 + P[4]) * z2;
     let den = ((((z2 + Q[0]) * z2 + Q[1]) * z2 + Q[2]) * z2 + Q[3]) * z2 + Q[4];
     let alpha = base + ((z + z * (num / den)) + more);
-    if x < 0.0 {
-        (std::f64::consts::PI - alpha) + PI_LO
-    } else {
-        alpha
-    }
+    select1(x < 0.0, (std::f64::consts::PI - alpha) + PI_LO, alpha)
 }
 
 #[cfg(test)]
@@ -611,16 +710,7 @@ mod tests {
         cage.kernel(x, &mut row, &mut ws).unwrap();
         // Recompute face 3's f64 weights and compare with its dd weights.
         let fd = cage.faces[3];
-        let [e0, e1, e2] = fd.edge;
-        let [s0, s1, s2] = fd.sign;
-        let g = |e: usize| ws.g[e];
-        let mv: Point = std::array::from_fn(|d| s0 * g(e0)[d] + s1 * g(e1)[d] + s2 * g(e2)[d]);
-        let det = dot(ws.a[fd.v[0]], fd.n);
-        let w64 = [
-            s1 * dot(ws.c[e1], mv) / det,
-            s2 * dot(ws.c[e2], mv) / det,
-            s0 * dot(ws.c[e0], mv) / det,
-        ];
+        let (w64, _) = face_weights_f64(&fd, &ws, &face_geometry(&fd, &ws));
         let wdd = cage.face_weights_dd(&fd, x).unwrap();
         for l in 0..3 {
             assert!((w64[l] - wdd[l].to_f64()).abs() < 1e-14 * w64[l].abs().max(1.0));

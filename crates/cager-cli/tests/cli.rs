@@ -1,0 +1,223 @@
+//! The `cager` binary end to end: the commands on real data, and a clear error (non-zero exit,
+//! no panic) for every bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn cager(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cager"))
+        .args(args)
+        .output()
+        .expect("run cager")
+}
+
+fn data() -> Option<PathBuf> {
+    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
+    if p.exists() {
+        Some(p)
+    } else {
+        eprintln!("skipping: {} not found", p.display());
+        None
+    }
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Asserts a clean failure whose message contains every needle.
+fn fails_with(out: &Output, needles: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "expected failure, stderr: {err}");
+    assert!(!err.contains("panicked"), "panic: {err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
+    }
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+#[test]
+fn demo_runs_the_embedded_example() {
+    let out = cager(&["demo"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("faerie.md2 (198 frames)"), "{text}");
+    assert!(text.contains("RMS error"));
+    let r = json(&cager(&["demo", "--json"]));
+    assert_eq!(r["frames"], 198);
+    assert_eq!(r["mesh_vertices"], 366);
+    assert!(r["error"]["rms"].as_f64().unwrap().is_finite());
+    // The embedded character moves pieces apart that no cage can follow exactly; the fit is
+    // still far better than no motion at all (KG 100).
+    assert!(r["error"]["kg"].as_f64().unwrap() < 25.0, "{}", r["error"]);
+}
+
+#[test]
+fn fit_reconstruct_export_info_and_coords_on_crane() {
+    let Some(d) = data() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("crane.cager");
+    let frames = d.join("sequences/crane");
+    let cage = d.join("cages/crane_f0_nestedcage_500.obj");
+    let r = json(&cager(&[
+        "fit",
+        "--frames",
+        s(&frames),
+        "--cage",
+        s(&cage),
+        "-o",
+        s(&file),
+        "--json",
+    ]));
+    assert_eq!(r["frames"], 175);
+    assert_eq!(r["mesh_vertices"], 10002);
+    assert_eq!(r["cage_vertices"], 252);
+    let rms = r["error"]["rms"].as_f64().unwrap();
+    assert!(rms <= 0.28, "crane RMS {rms}");
+    assert!(r["error"]["kg"].as_f64().unwrap() <= 1.15);
+    assert!(r["jitter_ratio"].as_f64().unwrap() <= 1.05);
+    let stored = (3 * 252 * 175 + 3 * 10002 + 3 * 252) as f64;
+    let expected = 1.0 - stored / (3.0 * 10002.0 * 175.0);
+    assert!((r["compression"]["ratio"].as_f64().unwrap() - expected).abs() < 1e-12);
+
+    let info = json(&cager(&["info", s(&file), "--json"]));
+    assert_eq!(info["frames"], 175);
+    assert_eq!(info["summary"]["error"]["rms"].as_f64().unwrap(), rms);
+    let text = cager(&["info", s(&file)]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains("mesh_0174"));
+
+    let recon = tmp.path().join("recon");
+    assert!(cager(&["reconstruct", s(&file), "-o", s(&recon)])
+        .status
+        .success());
+    let mut names: Vec<String> = std::fs::read_dir(&recon)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 175);
+    assert_eq!(names[0], "mesh_0000.obj");
+    // The reconstruction of a frame is within the fit's error of the input frame.
+    let got = cager::io::read_mesh(&recon.join("mesh_0100.obj")).unwrap();
+    let want = cager::io::read_mesh(&frames.join("mesh_0100.obj.gz")).unwrap();
+    assert_eq!(got.faces, want.faces);
+    let diag = cager::mesh::bounding_box_diagonal(&want.vertices);
+    let e = cager::metrics::frame_error(&want.vertices, &got.vertices, diag);
+    assert!(e.rms < 0.5, "frame 100 RMS {}", e.rms);
+
+    let cages = tmp.path().join("cages");
+    assert!(cager(&["export-cages", s(&file), "-o", s(&cages)])
+        .status
+        .success());
+    let c = cager::io::read_mesh(&cages.join("mesh_0000.obj")).unwrap();
+    assert_eq!(c.vertices.len(), 252);
+
+    let npy = tmp.path().join("phi.npy");
+    let pts = frames.join("mesh_0000.obj.gz");
+    assert!(cager(&[
+        "coords",
+        "--cage",
+        s(&cage),
+        "--points",
+        s(&pts),
+        "-o",
+        s(&npy)
+    ])
+    .status
+    .success());
+    let (rows, cols, phi) = cager::io::read_npy(&npy).unwrap();
+    assert_eq!((rows, cols), (10002, 252));
+    let row_sum: f64 = phi[..cols].iter().sum();
+    assert!((row_sum - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn bad_inputs_fail_cleanly() {
+    let Some(d) = data() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let out = t.join("out.cager");
+    let frames = d.join("sequences/crane");
+    let cage = d.join("cages/crane_f0_nestedcage_500.obj");
+    let write = |name: &str, text: &str| {
+        let p = t.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+    let open_cage = write("open.obj", &format!("{tet}f 1 3 2\nf 1 2 4\nf 1 4 3\n"));
+    let nonmanifold = write(
+        "nonmanifold.obj",
+        &format!("{tet}v 1 1 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 2 3 5\n"),
+    );
+    let degenerate = write(
+        "degenerate.obj",
+        &format!("{tet}f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 2 2 3\n"),
+    );
+    let nan = write(
+        "nan.obj",
+        "v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
+    );
+    let tiny = write("tiny.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n");
+    let garbage = write("garbage.obj", "v 0 0 zero\n");
+    let empty_dir = t.join("empty");
+    std::fs::create_dir(&empty_dir).unwrap();
+    let mixed = t.join("mixed");
+    std::fs::create_dir(&mixed).unwrap();
+    std::fs::copy(frames.join("mesh_0000.obj.gz"), mixed.join("a_1.obj.gz")).unwrap();
+    std::fs::write(mixed.join("a_2.obj"), tet).unwrap();
+
+    let fit = |frames: &Path, cage: &Path| {
+        cager(&[
+            "fit",
+            "--frames",
+            s(frames),
+            "--cage",
+            s(cage),
+            "-o",
+            s(&out),
+        ])
+    };
+    fails_with(&fit(&t.join("missing"), &cage), &["missing"]);
+    fails_with(&fit(&empty_dir, &cage), &["empty", "no mesh files"]);
+    fails_with(&fit(&frames, &t.join("nope.obj")), &["nope.obj"]);
+    fails_with(&fit(&frames, &open_cage), &["open.obj", "boundary"]);
+    fails_with(&fit(&frames, &nonmanifold), &["nonmanifold.obj"]);
+    fails_with(&fit(&frames, &degenerate), &["degenerate.obj", "face 4"]);
+    fails_with(&fit(&frames, &nan), &["nan.obj", ":1"]);
+    fails_with(&fit(&frames, &tiny), &["tiny.obj", "4"]);
+    fails_with(&fit(&frames, &garbage), &["garbage.obj", ":1"]);
+    fails_with(&fit(&mixed, &cage), &["a_2", "4 vertices", "10002"]);
+    fails_with(
+        &cager(&[
+            "fit",
+            "--frames",
+            s(&frames),
+            "--cage",
+            s(&cage),
+            "-o",
+            s(&out),
+            "--tau",
+            "2",
+        ]),
+        &["tau"],
+    );
+    fails_with(
+        &cager(&["info", s(&t.join("nothing.cager"))]),
+        &["nothing.cager"],
+    );
+    fails_with(&cager(&["info", s(&garbage)]), &["garbage.obj"]);
+    assert!(!out.exists(), "a failed fit leaves no output");
+}
