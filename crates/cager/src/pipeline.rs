@@ -138,7 +138,12 @@ pub fn prepare(
     let phi = MeanValue.compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)?;
     let t2 = Instant::now();
     let solver = CageFit::new(phi.as_ref(), &cage, &options.fit)?;
-    let cond_phi = condition_number(&singular_values(phi.as_ref())?);
+    // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
+    let cond_phi = if solver.fitted_rows().len() == phi.nrows() {
+        condition_number(&solver.spectrum().sigma_fitted)
+    } else {
+        condition_number(&singular_values(phi.as_ref())?)
+    };
     let t3 = Instant::now();
     Ok(Fitted {
         rest_mesh,

@@ -1,104 +1,31 @@
 //! Tests of cager::cage: cage checks, winding numbers, distances, and the voxel-hull generator.
-//! Real data is read from ../shared/data (relative to the project root) with small local readers.
+//! Real data is read from ../shared/data (relative to the project root) with `cager::io`.
 
-use std::io::Read;
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::PathBuf;
 use std::time::Instant;
 
 use cager::cage::{
     point_triangle_distance, prepare_cage, signed_volume, vertices_outside, voxel_hull,
     winding_number, winding_numbers,
 };
+use cager::io::read_md2;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Point, TriMesh};
 
-// ---------------------------------------------------------------- readers and helpers
-
-fn data_dir() -> PathBuf {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data");
-    assert!(d.is_dir(), "test data not found at {}", d.display());
-    d
-}
-
-/// v and f lines; polygons fan-triangulated; "i/j/k" and negative indices accepted.
-fn parse_obj(text: &str) -> TriMesh {
-    let mut m = TriMesh::default();
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it.take(3).map(|x| x.parse().unwrap()).collect();
-                m.vertices.push([c[0], c[1], c[2]]);
-            }
-            Some("f") => {
-                let n = m.vertices.len() as i64;
-                let idx: Vec<usize> = it
-                    .map(|t| {
-                        let i: i64 = t.split('/').next().unwrap().parse().unwrap();
-                        (if i < 0 { n + i } else { i - 1 }) as usize
-                    })
-                    .collect();
-                for k in 1..idx.len() - 1 {
-                    m.faces.push([idx[0], idx[k], idx[k + 1]]);
-                }
-            }
-            _ => {}
-        }
-    }
-    m
-}
-
-fn read_obj(path: &Path) -> TriMesh {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let text = if path.extension().is_some_and(|e| e == "gz") {
-        let mut s = String::new();
-        flate2::read::GzDecoder::new(&bytes[..])
-            .read_to_string(&mut s)
-            .unwrap();
-        s
-    } else {
-        String::from_utf8(bytes).unwrap()
-    };
-    parse_obj(&text)
-}
-
-/// Frame 0 of a Quake II MD2 model, triangles as stored.
-fn read_md2_frame0(path: &Path) -> TriMesh {
-    let b = std::fs::read(path).unwrap();
-    assert_eq!(&b[0..4], b"IDP2");
-    let i32_at = |o: usize| i32::from_le_bytes(b[o..o + 4].try_into().unwrap()) as usize;
-    let f32_at = |o: usize| f32::from_le_bytes(b[o..o + 4].try_into().unwrap()) as f64;
-    let u16_at = |o: usize| u16::from_le_bytes(b[o..o + 2].try_into().unwrap()) as usize;
-    assert_eq!(i32_at(4), 8);
-    // Header fields after magic and version.
-    let num_vertices = i32_at(24);
-    let num_tris = i32_at(32);
-    let ofs_tris = i32_at(52);
-    let ofs_frames = i32_at(56);
-    let scale = [
-        f32_at(ofs_frames),
-        f32_at(ofs_frames + 4),
-        f32_at(ofs_frames + 8),
-    ];
-    let translate = [
-        f32_at(ofs_frames + 12),
-        f32_at(ofs_frames + 16),
-        f32_at(ofs_frames + 20),
-    ];
-    let vertices = (0..num_vertices)
-        .map(|i| {
-            let o = ofs_frames + 40 + 4 * i;
-            std::array::from_fn(|k| scale[k] * b[o + k] as f64 + translate[k])
-        })
-        .collect();
-    let faces = (0..num_tris)
-        .map(|t| std::array::from_fn(|k| u16_at(ofs_tris + 12 * t + 2 * k)))
-        .collect();
-    TriMesh::new(vertices, faces)
-}
+// ---------------------------------------------------------------- helpers
 
 fn crane0() -> TriMesh {
-    read_obj(&data_dir().join("sequences/crane/mesh_0000.obj.gz"))
+    common::mesh("sequences/crane/mesh_0000.obj.gz")
+}
+
+/// Frame 0 of a Quake II MD2 model, as `cager::io::read_md2` gives it: triangles
+/// counter-clockwise (the file's reversed), those repeating a vertex dropped.
+fn md2_frame0(rel: &str) -> TriMesh {
+    let path = common::required_data(rel);
+    let md2 = read_md2(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    TriMesh::new(md2.frames[0].clone(), md2.faces)
 }
 
 fn tetra() -> TriMesh {
@@ -160,26 +87,7 @@ fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
 
 /// Subdivided octahedron pushed onto the ellipsoid with radii (1, 0.8, 0.6): closed, bumpy-free.
 fn ellipsoid(levels: usize) -> TriMesh {
-    let mut m = TriMesh::new(
-        vec![
-            [1.0, 0.0, 0.0],
-            [-1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0],
-            [0.0, -1.0, 0.0],
-            [0.0, 0.0, 1.0],
-            [0.0, 0.0, -1.0],
-        ],
-        vec![
-            [0, 2, 4],
-            [2, 1, 4],
-            [1, 3, 4],
-            [3, 0, 4],
-            [2, 0, 5],
-            [1, 2, 5],
-            [3, 1, 5],
-            [0, 3, 5],
-        ],
-    );
+    let mut m = common::octahedron();
     for _ in 0..levels {
         let mut mid = std::collections::HashMap::new();
         let mut faces = Vec::new();
@@ -444,7 +352,7 @@ fn two_components_and_non_manifold_vertex() {
 
 #[test]
 fn all_shared_cages_pass() {
-    let dir = data_dir();
+    let dir = common::required_data("");
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir.join("cages"))
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -456,7 +364,7 @@ fn all_shared_cages_pass() {
     paths.sort();
     assert!(paths.len() >= 30, "{}", paths.len());
     for p in &paths {
-        let m = read_obj(p);
+        let m = common::read(p);
         let (c, r) = prepare_cage(m.clone(), &p.display().to_string())
             .unwrap_or_else(|e| panic!("{}: {e}", p.display()));
         assert!(r.volume > 0.0 && signed_volume(&c.vertices, &c.faces) > 0.0);
@@ -507,7 +415,7 @@ fn winding_number_of_a_cube() {
 
 #[test]
 fn winding_number_of_a_real_cage() {
-    let cage = read_obj(&data_dir().join("cages/crane_f0_nestedcage_500.obj"));
+    let cage = common::mesh("cages/crane_f0_nestedcage_500.obj");
     let mesh = crane0();
     let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
     assert_eq!(w.len(), mesh.vertices.len());
@@ -586,7 +494,7 @@ fn point_triangle_distance_regions() {
 
 #[test]
 fn vertices_outside_of_the_crane_cage() {
-    let cage = read_obj(&data_dir().join("cages/crane_f0_nestedcage_500.obj"));
+    let cage = common::mesh("cages/crane_f0_nestedcage_500.obj");
     let (cage, _) = prepare_cage(cage, "nestedcage_500").unwrap();
     let mesh = crane0();
     assert_eq!(mesh.vertices.len(), 10002);
@@ -751,9 +659,8 @@ fn voxel_hull_of_an_ellipsoid() {
 
 #[test]
 fn voxel_hull_of_md2_characters() {
-    let dir = data_dir().join("md2");
     for name in ["faerie", "sydney"] {
-        let m = read_md2_frame0(&dir.join(format!("{name}.md2")));
+        let m = md2_frame0(&format!("md2/{name}.md2"));
         assert!(m.vertices.len() > 300);
         let (cage, _) = check_hull(&m, 80, 0.04, name);
         assert_eq!(
@@ -807,16 +714,15 @@ fn voxel_hull_rejects_bad_arguments() {
 #[test]
 fn voxel_hull_of_shared_static_meshes() {
     // Thin parts, handles (trap has genus 4 at this size), large flat areas.
-    let dir = data_dir().join("pairs");
     for n in ["trap", "spring", "umbrella"] {
-        let m = read_obj(&dir.join(n).join(format!("{n}.obj")));
+        let m = common::mesh(&format!("pairs/{n}/{n}.obj"));
         check_hull(&m, 100, 0.03, n);
     }
 }
 
 #[test]
 fn voxel_hull_extreme_arguments() {
-    let m = read_md2_frame0(&data_dir().join("md2/faerie.md2"));
+    let m = md2_frame0("md2/faerie.md2");
     let diag = bounding_box_diagonal(&m.vertices);
     for (target, offset) in [(4, 0.05), (2000, 0.01), (80, 0.001), (80, 2.0)] {
         let c = voxel_hull(&m, target, offset).unwrap();

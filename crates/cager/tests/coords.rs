@@ -3,105 +3,18 @@
 //!
 //! Speed: `cargo test --release -p cager --test coords -- --ignored --nocapture`.
 
+mod common;
+
 use cager::coords::{
     mean_value_coordinates, mean_value_coordinates_row, CageCoordinates, MeanValue, MeanValueCage,
 };
-use cager::Point;
+use cager::{Point, TriMesh};
+use common::{
+    bbox, diagonal, mesh_arrays, unit, vadd, vcross, vscale, vsub, vnorm, Rng,
+};
 use faer::Mat;
-use std::io::Read;
 
 // ---------------------------------------------------------------- helpers
-
-fn vsub(a: Point, b: Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn vadd(a: Point, b: Point) -> Point {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn vscale(a: Point, s: f64) -> Point {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn vdot(a: Point, b: Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn vcross(a: Point, b: Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn vnorm(a: Point) -> f64 {
-    vdot(a, a).sqrt()
-}
-fn unit(a: Point) -> Point {
-    vscale(a, 1.0 / vnorm(a))
-}
-
-fn bbox(v: &[Point]) -> (Point, Point) {
-    let mut lo = v[0];
-    let mut hi = v[0];
-    for p in v {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    (lo, hi)
-}
-fn diagonal(v: &[Point]) -> f64 {
-    let (lo, hi) = bbox(v);
-    vnorm(vsub(hi, lo))
-}
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn data_dir() -> std::path::PathBuf {
-    std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"))
-}
-
-/// Tiny OBJ reader (`v` and `f` lines; `f` entries may carry `/vt/vn`; 1-based; gz allowed).
-fn read_obj(path: &std::path::Path) -> (Vec<Point>, Vec<[usize; 3]>) {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let text = if path.extension().is_some_and(|e| e == "gz") {
-        let mut s = String::new();
-        flate2::read::GzDecoder::new(&bytes[..])
-            .read_to_string(&mut s)
-            .unwrap();
-        s
-    } else {
-        String::from_utf8(bytes).unwrap()
-    };
-    let mut v = Vec::new();
-    let mut f = Vec::new();
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it.take(3).map(|s| s.parse().unwrap()).collect();
-                v.push([c[0], c[1], c[2]]);
-            }
-            Some("f") => {
-                let idx: Vec<usize> = it
-                    .map(|s| s.split('/').next().unwrap().parse::<usize>().unwrap() - 1)
-                    .collect();
-                for k in 1..idx.len() - 1 {
-                    f.push([idx[0], idx[k], idx[k + 1]]);
-                }
-            }
-            _ => {}
-        }
-    }
-    (v, f)
-}
 
 /// Axis-aligned L-shaped prism with exact coordinates (several exactly coplanar faces; the plane
 /// y = 1 of the inner wall runs through the inside of the L).
@@ -136,24 +49,10 @@ fn l_prism() -> (Vec<Point>, Vec<[usize; 3]>) {
 
 /// Octahedron with vertices pushed in and out (non-convex, star-shaped), subdivided once.
 fn spiky() -> (Vec<Point>, Vec<[usize; 3]>) {
-    let mut v: Vec<Point> = vec![
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    ];
-    let base = [
-        [0, 2, 4],
-        [2, 1, 4],
-        [1, 3, 4],
-        [3, 0, 4],
-        [2, 0, 5],
-        [1, 2, 5],
-        [3, 1, 5],
-        [0, 3, 5],
-    ];
+    let TriMesh {
+        vertices: mut v,
+        faces: base,
+    } = common::octahedron();
     let mut mid = std::collections::HashMap::new();
     let mut f = Vec::new();
     let mut midpoint = |a: usize, b: usize, v: &mut Vec<Point>| -> usize {
@@ -228,10 +127,10 @@ fn assert_finite(phi: &Mat<f64>) {
 
 #[test]
 fn crane_partition_of_unity_and_linear_precision() {
-    let (mesh, _) = read_obj(&data_dir().join("sequences/crane/mesh_0000.obj.gz"));
+    let (mesh, _) = mesh_arrays("sequences/crane/mesh_0000.obj.gz");
     assert_eq!(mesh.len(), 10002);
     for cage in ["crane_f0_nestedcage_500.obj", "crane_f0_loose_raw_175.obj"] {
-        let (cv, cf) = read_obj(&data_dir().join("cages").join(cage));
+        let (cv, cf) = mesh_arrays(&format!("cages/{cage}"));
         let phi = mean_value_coordinates(&cv, &cf, &mesh).unwrap();
         assert_eq!((phi.nrows(), phi.ncols()), (mesh.len(), cv.len()));
         assert_finite(&phi);
@@ -246,8 +145,8 @@ fn crane_partition_of_unity_and_linear_precision() {
 
 #[test]
 fn results_are_bit_identical_for_one_and_two_threads() {
-    let (mesh, _) = read_obj(&data_dir().join("sequences/crane/mesh_0000.obj.gz"));
-    let (cv, cf) = read_obj(&data_dir().join("cages/crane_f0_loose_raw_49.obj"));
+    let (mesh, _) = mesh_arrays("sequences/crane/mesh_0000.obj.gz");
+    let (cv, cf) = mesh_arrays("cages/crane_f0_loose_raw_49.obj");
     let pts = &mesh[..3000];
     let run = |k: usize| {
         rayon::ThreadPoolBuilder::new()
@@ -460,7 +359,7 @@ fn random_points_inside_and_outside_have_unit_sum_and_linear_precision() {
         ("spiky", spiky()),
         (
             "crane_f0_loose_44",
-            read_obj(&data_dir().join("cages/crane_f0_loose_44.obj")),
+            mesh_arrays("cages/crane_f0_loose_44.obj"),
         ),
     ] {
         let (lo, hi) = bbox(&cv);
@@ -479,7 +378,7 @@ fn random_points_inside_and_outside_have_unit_sum_and_linear_precision() {
 
 #[test]
 fn permuting_the_cage_permutes_the_columns() {
-    let (cv, cf) = read_obj(&data_dir().join("cages/crane_f0_loose_44.obj"));
+    let (cv, cf) = mesh_arrays("cages/crane_f0_loose_44.obj");
     let m = cv.len();
     let mut r = Rng(42);
     // perm[j] = new index of old vertex j (Fisher-Yates).
@@ -592,8 +491,8 @@ fn trait_object_and_errors() {
 #[test]
 #[ignore = "timing: run with --release -- --ignored --nocapture"]
 fn speed_crane_frame0_nestedcage_500() {
-    let (mesh, _) = read_obj(&data_dir().join("sequences/crane/mesh_0000.obj.gz"));
-    let (cv, cf) = read_obj(&data_dir().join("cages/crane_f0_nestedcage_500.obj"));
+    let (mesh, _) = mesh_arrays("sequences/crane/mesh_0000.obj.gz");
+    let (cv, cf) = mesh_arrays("cages/crane_f0_nestedcage_500.obj");
     let cage = MeanValueCage::new(&cv, &cf).unwrap();
     let per = (mesh.len() * cf.len()) as f64;
     // MVC_BENCH_THREADS=k runs only k threads (e.g. under `perf stat`).
