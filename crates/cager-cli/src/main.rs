@@ -33,6 +33,16 @@ enum Command {
     Info(commands::info::InfoArgs),
     /// Compute the cage coordinates Φ of points w.r.t. a cage, as a NumPy .npy (n × m, f64).
     Coords(commands::coords::CoordsArgs),
+    /// Compress a .cager file (or frames + cage) to a .cgz file, with an optional error bound.
+    Compress(commands::codec::CompressArgs),
+    /// Decode a .cgz file to one OBJ per frame or a PC2 point cache.
+    Decompress(commands::codec::DecompressArgs),
+    /// Drive another mesh, placed inside the rest cage, with the cage sequence (one mesh per frame).
+    Transfer(commands::transfer::TransferArgs),
+    /// Blend key frames into new poses (linear or rotation-aware), mapped to the mesh through Φ.
+    Interp(commands::interp::InterpArgs),
+    /// Generate a checked cage around a mesh (or measure an existing cage with --measure).
+    Cage(commands::cage::CageArgs),
     /// Run the whole pipeline on the embedded example (an MD2 character) and print the summary.
     Demo(commands::demo::DemoArgs),
 }
@@ -45,6 +55,11 @@ fn main() -> ExitCode {
         Command::ExportCages(a) => commands::output::export_cages(a),
         Command::Info(a) => commands::info::run(a),
         Command::Coords(a) => commands::coords::run(a),
+        Command::Compress(a) => commands::codec::compress(a),
+        Command::Decompress(a) => commands::codec::decompress(a),
+        Command::Transfer(a) => commands::transfer::run(a),
+        Command::Interp(a) => commands::interp::run(a),
+        Command::Cage(a) => commands::cage::run(a),
         Command::Demo(a) => commands::demo::run(a),
     };
     match result {

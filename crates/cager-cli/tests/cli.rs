@@ -221,3 +221,59 @@ fn bad_inputs_fail_cleanly() {
     fails_with(&cager(&["info", s(&garbage)]), &["garbage.obj"]);
     assert!(!out.exists(), "a failed fit leaves no output");
 }
+
+#[test]
+fn outside_vertices_warn_and_strict_refuses_and_fits_are_deterministic() {
+    let Some(d) = data() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let frames = d.join("sequences/crane");
+    let mut cage = cager::io::read_mesh(&d.join("cages/crane_f0_nestedcage_500.obj")).unwrap();
+    let n = cage.vertices.len() as f64;
+    let c: Vec<f64> = (0..3)
+        .map(|k| cage.vertices.iter().map(|p| p[k]).sum::<f64>() / n)
+        .collect();
+    for p in &mut cage.vertices {
+        for k in 0..3 {
+            p[k] = c[k] + 0.9 * (p[k] - c[k]);
+        }
+    }
+    let shrunk = tmp.path().join("shrunk.obj");
+    cager::io::write_mesh(&shrunk, &cage).unwrap();
+    // A short explicit list of frames keeps this quick.
+    let list: Vec<String> = (0..12)
+        .map(|k| s(&frames.join(format!("mesh_{k:04}.obj.gz"))).to_string())
+        .collect();
+    let run = |cage: &Path, out: &Path, extra: &[&str]| {
+        let mut args = vec!["fit", "--cage", s(cage), "-o", s(out), "--frames"];
+        args.extend(list.iter().map(String::as_str));
+        args.extend_from_slice(extra);
+        cager(&args)
+    };
+    let a = tmp.path().join("a.cager");
+    let out = run(&shrunk, &a, &[]);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning:") && err.contains("outside the cage"),
+        "{err}"
+    );
+    let strict = tmp.path().join("strict.cager");
+    fails_with(
+        &run(&shrunk, &strict, &["--strict"]),
+        &["outside the cage", "shrunk.obj"],
+    );
+    assert!(!strict.exists());
+
+    // Same input, same thread count: the same cages, bit for bit.
+    let good = d.join("cages/crane_f0_looser_108.obj");
+    let (x, y) = (tmp.path().join("x.cager"), tmp.path().join("y.cager"));
+    assert!(run(&good, &x, &[]).status.success());
+    assert!(run(&good, &y, &[]).status.success());
+    let (fx, fy) = (
+        cager::container::CagerFile::read(&x).unwrap(),
+        cager::container::CagerFile::read(&y).unwrap(),
+    );
+    assert_eq!(fx.frame_count(), 12);
+    assert_eq!(fx.cages, fy.cages);
+    assert_eq!(fx.header.handles, fy.header.handles);
+}

@@ -52,7 +52,10 @@ fn numpy_baseline(data: &Path, seq: &str, cage: &Path) -> Option<serde_json::Val
         .output()
         .ok()?;
     if !out.status.success() {
-        eprintln!("numpy baseline failed: {}", String::from_utf8_lossy(&out.stderr));
+        eprintln!(
+            "numpy baseline failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         return None;
     }
     serde_json::from_slice(&out.stdout).ok()
@@ -71,9 +74,15 @@ fn main() {
         "Machine: {} cores; rayon threads {threads}. Best of several runs; numpy baseline run in the same process, after ours.\n",
         std::thread::available_parallelism().map_or(0, |n| n.get())
     );
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     let mut rows: Vec<(String, String, String)> = Vec::new();
-    for (seq, cage_name) in [("crane", "crane_f0_nestedcage_500"), ("samba", "samba_f0_nestedcage_1000")] {
+    for (seq, cage_name) in [
+        ("crane", "crane_f0_nestedcage_500"),
+        ("samba", "samba_f0_nestedcage_1000"),
+    ] {
         let frames_dir = data.join("sequences").join(seq);
         let cage_path = data.join("cages").join(format!("{cage_name}.obj"));
         let source = FrameSource::open(&frames_dir).unwrap();
@@ -83,14 +92,31 @@ fn main() {
         let pf = (n * faces) as f64;
 
         let (t_mvc1, _) = best_of(2, || {
-            one.install(|| mean_value_coordinates(&cage.vertices, &cage.faces, &rest.vertices).unwrap())
+            one.install(|| {
+                mean_value_coordinates(&cage.vertices, &cage.faces, &rest.vertices).unwrap()
+            })
         });
-        let (t_mvc, phi) = best_of(3, || mean_value_coordinates(&cage.vertices, &cage.faces, &rest.vertices).unwrap());
-        let (t_maxvol, _) = best_of(3, || select_handles(phi.as_ref(), None, &MaxvolOptions::default()).unwrap());
+        let (t_mvc, phi) = best_of(3, || {
+            mean_value_coordinates(&cage.vertices, &cage.faces, &rest.vertices).unwrap()
+        });
+        let (t_maxvol, _) = best_of(3, || {
+            select_handles(phi.as_ref(), None, &MaxvolOptions::default()).unwrap()
+        });
         let frame = source.read_frame(source.len() / 2).unwrap().vertices;
         let mut per_frame = Vec::new();
-        for (label, rows_kind) in [("handles (m × m)", FitRows::Handles), ("all rows, default", FitRows::AllVertices)] {
-            let fit = CageFit::new(phi.as_ref(), &cage, &FitOptions { rows: rows_kind, ..FitOptions::default() }).unwrap();
+        for (label, rows_kind) in [
+            ("handles (m × m)", FitRows::Handles),
+            ("all rows, default", FitRows::AllVertices),
+        ] {
+            let fit = CageFit::new(
+                phi.as_ref(),
+                &cage,
+                &FitOptions {
+                    rows: rows_kind,
+                    ..FitOptions::default()
+                },
+            )
+            .unwrap();
             let reps = 200;
             let (t, _) = best_of(3, || {
                 let mut c = fit.solve(&frame, None);
@@ -103,14 +129,24 @@ fn main() {
         }
         let tmp = std::env::temp_dir().join(format!("cager-bench-{seq}.cager"));
         let (t_e2e, report) = best_of(2, || {
-            fit_to_file(&source, cage.clone(), cage_name, &SequenceOptions::default(), &tmp, &|_, _| {}).unwrap()
+            fit_to_file(
+                &source,
+                cage.clone(),
+                cage_name,
+                &SequenceOptions::default(),
+                &tmp,
+                &|_, _| {},
+            )
+            .unwrap()
         });
         let _ = std::fs::remove_file(&tmp);
 
         let base = numpy_baseline(&data, seq, &cage_path);
         let bt = |k: &str| base.as_ref().and_then(|b| b["times"][k].as_f64());
         let ratio = |ours: f64, theirs: Option<f64>| {
-            theirs.map_or("(no numpy)".to_string(), |t| format!("{:.3} s → **{:.0}x**", t, t / ours))
+            theirs.map_or("(no numpy)".to_string(), |t| {
+                format!("{:.3} s → **{:.0}x**", t, t / ours)
+            })
         };
         let tag = format!("{seq} ({n} v) / {cage_name} ({m} v, {faces} f)");
         rows.push((
@@ -132,33 +168,50 @@ fn main() {
             rows.push((
                 format!("per-frame solve, {label}, {seq}"),
                 format!("{us:.1} µs"),
-                base.as_ref().and_then(|b| b["times"]["solve_all_frames_s"].as_f64()).map_or(
-                    "(no numpy)".into(),
-                    |t| {
+                base.as_ref()
+                    .and_then(|b| b["times"]["solve_all_frames_s"].as_f64())
+                    .map_or("(no numpy)".into(), |t| {
                         let per = 1e6 * t / b_frames(&base);
-                        format!("{per:.1} µs (einsum over handle rows) → **{:.1}x**", per / us)
-                    },
-                ),
+                        format!(
+                            "{per:.1} µs (einsum over handle rows) → **{:.1}x**",
+                            per / us
+                        )
+                    }),
             ));
         }
         let numpy_total = base.as_ref().map(|b| {
-            ["read_s", "mvc_s", "maxvol_s", "solve_all_frames_s", "reconstruct_s"]
-                .iter()
-                .filter_map(|k| b["times"][*k].as_f64())
-                .sum::<f64>()
+            [
+                "read_s",
+                "mvc_s",
+                "maxvol_s",
+                "solve_all_frames_s",
+                "reconstruct_s",
+            ]
+            .iter()
+            .filter_map(|k| b["times"][*k].as_f64())
+            .sum::<f64>()
         });
         rows.push((
-            format!("{seq} end to end: {} frames read, fitted, measured, written", report.frames),
+            format!(
+                "{seq} end to end: {} frames read, fitted, measured, written",
+                report.frames
+            ),
             format!(
                 "{t_e2e:.2} s (read rest {:.2}, coordinates {:.2}, precompute {:.2}, frames {:.2})",
-                report.times.read_rest, report.times.coordinates, report.times.precompute, report.times.frames
+                report.times.read_rest,
+                report.times.coordinates,
+                report.times.precompute,
+                report.times.frames
             ),
             ratio(t_e2e, numpy_total),
         ));
         if let Some(b) = &base {
             rows.push((
                 format!("accuracy check, {seq}"),
-                format!("RMS {:.3} %, KG {:.3} (default fit)", report.error.rms, report.error.kg),
+                format!(
+                    "RMS {:.3} %, KG {:.3} (default fit)",
+                    report.error.rms, report.error.kg
+                ),
                 format!(
                     "numpy maxvol RMS {:.3} % / least squares {:.3} %",
                     b["maxvol"]["rms_pct"].as_f64().unwrap_or(f64::NAN),
@@ -175,5 +228,7 @@ fn main() {
 }
 
 fn b_frames(base: &Option<serde_json::Value>) -> f64 {
-    base.as_ref().and_then(|b| b["frames"].as_f64()).unwrap_or(1.0)
+    base.as_ref()
+        .and_then(|b| b["frames"].as_f64())
+        .unwrap_or(1.0)
 }

@@ -12,9 +12,12 @@ use cager::{
 use std::path::PathBuf;
 
 fn main() -> cager::Result<()> {
-    let data = std::env::args().nth(1).map(PathBuf::from).unwrap_or_else(|| {
-        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"))
-    });
+    let data = std::env::args()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"))
+        });
     let frames = data.join("sequences/crane");
     let cage_path = data.join("cages/crane_f0_nestedcage_500.obj");
 

@@ -5,10 +5,12 @@
 //! cage with one small matrix product. [`metrics`] measures the result, [`container`] stores it.
 
 pub mod cage;
+pub mod codec;
 pub mod container;
 pub mod coords;
 pub mod error;
 pub mod fit;
+pub mod interp;
 pub mod io;
 pub mod laplacian;
 pub mod maxvol;
@@ -16,6 +18,7 @@ pub mod mesh;
 pub mod metrics;
 pub mod pipeline;
 pub mod rotation;
+pub mod transfer;
 
 pub use error::{Error, Result};
 pub use mesh::{Point, TriMesh};

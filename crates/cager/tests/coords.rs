@@ -9,43 +9,10 @@ use cager::coords::{
     mean_value_coordinates, mean_value_coordinates_row, CageCoordinates, MeanValue, MeanValueCage,
 };
 use cager::{Point, TriMesh};
-use common::{
-    bbox, diagonal, mesh_arrays, unit, vadd, vcross, vscale, vsub, vnorm, Rng,
-};
+use common::{bbox, diagonal, l_prism, mesh_arrays, unit, vadd, vcross, vnorm, vscale, vsub, Rng};
 use faer::Mat;
 
 // ---------------------------------------------------------------- helpers
-
-/// Axis-aligned L-shaped prism with exact coordinates (several exactly coplanar faces; the plane
-/// y = 1 of the inner wall runs through the inside of the L).
-fn l_prism() -> (Vec<Point>, Vec<[usize; 3]>) {
-    let poly = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
-    let n = poly.len();
-    let mut v: Vec<Point> = Vec::new();
-    for z in [0.0, 1.0] {
-        for p in poly {
-            v.push([p[0], p[1], z]);
-        }
-    }
-    let mut f = Vec::new();
-    for i in 1..n - 1 {
-        f.push([n, n + i, n + i + 1]);
-        f.push([0, i + 1, i]);
-    }
-    for i in 0..n {
-        let j = (i + 1) % n;
-        f.push([i, j, n + j]);
-        f.push([i, n + j, n + i]);
-    }
-    (v, f)
-}
 
 /// Octahedron with vertices pushed in and out (non-convex, star-shaped), subdivided once.
 fn spiky() -> (Vec<Point>, Vec<[usize; 3]>) {

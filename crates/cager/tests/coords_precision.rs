@@ -12,11 +12,13 @@
 //! required, well outside); far away (10 and 1e3 diagonals) 1e-12 relative to max |Φ|.
 //! `cargo test --test coords_precision -- --nocapture` prints the table.
 
+mod common;
+
 use astro_float::{BigFloat, Consts, RoundingMode, Sign};
 use cager::coords::mean_value_coordinates;
 use cager::Point;
+use common::{bbox, diagonal, mesh_arrays, unit, vadd, vcross, vdot, vnorm, vscale, vsub, Rng};
 use rayon::prelude::*;
-use std::io::Read;
 
 const P: usize = 256;
 const RM: RoundingMode = RoundingMode::ToEven;
@@ -159,44 +161,6 @@ fn reference_row(
 
 // ---------------------------------------------------------------- geometry helpers (f64)
 
-fn vsub(a: Point, b: Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn vadd(a: Point, b: Point) -> Point {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn vscale(a: Point, s: f64) -> Point {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn vdot(a: Point, b: Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn vcross(a: Point, b: Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn vnorm(a: Point) -> f64 {
-    vdot(a, a).sqrt()
-}
-fn unit(a: Point) -> Point {
-    vscale(a, 1.0 / vnorm(a))
-}
-
-fn diagonal(v: &[Point]) -> f64 {
-    let mut lo = v[0];
-    let mut hi = v[0];
-    for p in v {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    vnorm(vsub(hi, lo))
-}
-
 fn face_normal(cv: &[Point], t: [usize; 3]) -> Point {
     vcross(vsub(cv[t[1]], cv[t[0]]), vsub(cv[t[2]], cv[t[0]]))
 }
@@ -265,47 +229,12 @@ fn surface_distance(cv: &[Point], cf: &[[usize; 3]], x: Point) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 // ---------------------------------------------------------------- cages
 
 /// L-shaped prism (non-convex: one reflex edge), rotated and shifted so that no coordinate is
 /// dyadic and the split quads are only nearly coplanar.
 fn l_prism() -> (Vec<Point>, Vec<[usize; 3]>) {
-    let poly = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
-    let n = poly.len();
-    let mut v: Vec<Point> = Vec::new();
-    for z in [0.0, 1.0] {
-        for p in poly {
-            v.push([p[0], p[1], z]);
-        }
-    }
-    let mut f: Vec<[usize; 3]> = Vec::new();
-    // Fan from vertex 0 (it sees the whole L): top CCW from +z, bottom reversed.
-    for i in 1..n - 1 {
-        f.push([n, n + i, n + i + 1]);
-        f.push([0, i + 1, i]);
-    }
-    for i in 0..n {
-        let j = (i + 1) % n;
-        f.push([i, j, n + j]);
-        f.push([i, n + j, n + i]);
-    }
+    let (mut v, f) = common::l_prism();
     transform(&mut v, 0.3, 0.7, 1.1, [0.31, -0.17, 0.123], 0.77);
     (v, f)
 }
@@ -386,45 +315,6 @@ fn orient_outward(v: &[Point], f: &mut [[usize; 3]]) {
     }
 }
 
-fn data_dir() -> std::path::PathBuf {
-    std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"))
-}
-
-/// Tiny OBJ reader (`v` and `f` lines; `f` entries may carry `/vt/vn`; 1-based; gz allowed).
-fn read_obj(path: &std::path::Path) -> (Vec<Point>, Vec<[usize; 3]>) {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let text = if path.extension().is_some_and(|e| e == "gz") {
-        let mut s = String::new();
-        flate2::read::GzDecoder::new(&bytes[..])
-            .read_to_string(&mut s)
-            .unwrap();
-        s
-    } else {
-        String::from_utf8(bytes).unwrap()
-    };
-    let mut v = Vec::new();
-    let mut f = Vec::new();
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it.take(3).map(|s| s.parse().unwrap()).collect();
-                v.push([c[0], c[1], c[2]]);
-            }
-            Some("f") => {
-                let idx: Vec<usize> = it
-                    .map(|s| s.split('/').next().unwrap().parse::<usize>().unwrap() - 1)
-                    .collect();
-                for k in 1..idx.len() - 1 {
-                    f.push([idx[0], idx[k], idx[k + 1]]);
-                }
-            }
-            _ => {}
-        }
-    }
-    (v, f)
-}
-
 // ---------------------------------------------------------------- test points
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -467,6 +357,17 @@ fn picks(n: usize, k: usize, first: usize, seed: u64) -> Vec<usize> {
     out
 }
 
+/// Samples at `DISTANCES` (in diagonals `diag`) from `q` along `dir` and against it, in that order.
+fn offsets(case: Case, q: Point, dir: Point, diag: f64) -> impl Iterator<Item = Sample> {
+    DISTANCES.iter().flat_map(move |&dd| {
+        [1.0, -1.0].map(|sgn| Sample {
+            case,
+            dist: sgn * dd,
+            x: vadd(q, vscale(dir, sgn * dd * diag)),
+        })
+    })
+}
+
 fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<Sample> {
     let diag = diagonal(cv);
     let mut out = Vec::new();
@@ -482,15 +383,7 @@ fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<S
             vadd(vscale(cv[t[0]], 0.31), vscale(cv[t[1]], 0.33)),
             vscale(cv[t[2]], 0.36),
         );
-        for &dd in &DISTANCES {
-            for sgn in [1.0, -1.0] {
-                out.push(Sample {
-                    case: Case::Face,
-                    dist: sgn * dd,
-                    x: vadd(q, vscale(normals[fi], sgn * dd * diag)),
-                });
-            }
-        }
+        out.extend(offsets(Case::Face, q, normals[fi], diag));
     }
     // Edges (the shortest plus spread ones), along the bisector of the two face normals.
     let edges = edges_with_faces(cf);
@@ -505,15 +398,7 @@ fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<S
         let ([a, b], ref fs) = edges[ei];
         let dir = unit(fs.iter().fold([0.0; 3], |s, &f| vadd(s, normals[f])));
         let q = vadd(cv[a], vscale(vsub(cv[b], cv[a]), 0.43));
-        for &dd in &DISTANCES {
-            for sgn in [1.0, -1.0] {
-                out.push(Sample {
-                    case: Case::Edge,
-                    dist: sgn * dd,
-                    x: vadd(q, vscale(dir, sgn * dd * diag)),
-                });
-            }
-        }
+        out.extend(offsets(Case::Edge, q, dir, diag));
     }
     // Vertices, along the angle-weighted normal.
     let mut vn = vec![[0.0; 3]; cv.len()];
@@ -527,15 +412,7 @@ fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<S
     }
     for vi in picks(cv.len(), per_case, cf[smallest][0], seed ^ 0xaa) {
         let dir = unit(vn[vi]);
-        for &dd in &DISTANCES {
-            for sgn in [1.0, -1.0] {
-                out.push(Sample {
-                    case: Case::Vertex,
-                    dist: sgn * dd,
-                    x: vadd(cv[vi], vscale(dir, sgn * dd * diag)),
-                });
-            }
-        }
+        out.extend(offsets(Case::Vertex, cv[vi], dir, diag));
     }
     // Near the plane of a face, far (>= 0.05 diag) from the surface, inside the cage.
     let mut r = Rng(seed ^ 0x1234);
@@ -554,15 +431,7 @@ fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<S
             continue;
         }
         found += 1;
-        for &dd in &DISTANCES {
-            for sgn in [1.0, -1.0] {
-                out.push(Sample {
-                    case: Case::Plane,
-                    dist: sgn * dd,
-                    x: vadd(q, vscale(nrm, sgn * dd * diag)),
-                });
-            }
-        }
+        out.extend(offsets(Case::Plane, q, nrm, diag));
     }
     out
 }
@@ -571,14 +440,7 @@ fn samples(cv: &[Point], cf: &[[usize; 3]], per_case: usize, seed: u64) -> Vec<S
 /// bounding box grown by half its size on each side).
 fn well_away(cv: &[Point], cf: &[[usize; 3]], count: usize, seed: u64, inside: bool) -> Vec<Point> {
     let diag = diagonal(cv);
-    let mut lo = cv[0];
-    let mut hi = cv[0];
-    for p in cv {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
+    let (lo, hi) = bbox(cv);
     let mut r = Rng(seed);
     let mut out = Vec::new();
     let grow = if inside { 0.0 } else { 0.5 };
@@ -596,14 +458,7 @@ fn well_away(cv: &[Point], cf: &[[usize; 3]], count: usize, seed: u64, inside: b
 /// Points `dist` diagonals from the cage's bounding-box centre, in spread directions.
 fn far_points(cv: &[Point], count: usize, dist: f64, seed: u64) -> Vec<Point> {
     let diag = diagonal(cv);
-    let mut lo = cv[0];
-    let mut hi = cv[0];
-    for p in cv {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
+    let (lo, hi) = bbox(cv);
     let c = vscale(vadd(lo, hi), 0.5);
     let mut r = Rng(seed);
     (0..count)
@@ -720,8 +575,8 @@ fn compare(name: &str, cv: &[Point], cf: &[[usize; 3]], per_case: usize, inside:
 fn mean_value_coordinates_match_256_bit_reference() {
     let (lv, lf) = l_prism();
     let (sv, sf) = star();
-    let (rv, rf) = read_obj(&data_dir().join("cages/crane_f0_loose_raw_49.obj"));
-    let (hv, hf) = read_obj(&data_dir().join("cages/cgal_hand_nestedcage_200.obj"));
+    let (rv, rf) = mesh_arrays("cages/crane_f0_loose_raw_49.obj");
+    let (hv, hf) = mesh_arrays("cages/cgal_hand_nestedcage_200.obj");
     let runs = [
         ("L prism", lv, lf, 4, 20),
         ("star", sv, sf, 4, 20),

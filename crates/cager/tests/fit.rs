@@ -1,28 +1,25 @@
 //! The solver on real coordinates: exact recovery of synthetic cage motions, the rest frame,
 //! and the algebra of the regularised inverse.
 
-use cager::cage::prepare_cage;
+mod common;
+
 use cager::coords::mean_value_coordinates;
 use cager::fit::{apply_cage, CageFit, FitOptions, FitRows};
-use cager::io::read_mesh;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Point, TriMesh};
-use std::path::PathBuf;
+use common::{load, max_dist};
+use faer::Mat;
 
-fn data(rel: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
-}
-
-fn load(mesh: &str, cage: &str) -> Option<(TriMesh, TriMesh)> {
-    let m = read_mesh(&data(mesh)?).unwrap();
-    let (c, _) = prepare_cage(read_mesh(&data(cage)?).unwrap(), cage).unwrap();
-    Some((m, c))
+/// The crane's frame 0 and a checked cage from the shared data, their coordinates Φ and the
+/// mesh's bounding-box diagonal: (mesh, cage, Φ, diagonal); `None` when the data is missing.
+fn crane(cage: &str) -> Option<(TriMesh, TriMesh, Mat<f64>, f64)> {
+    let (mesh, cage) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        &format!("cages/{cage}.obj"),
+    )?;
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    Some((mesh, cage, phi, diag))
 }
 
 /// Smooth cage motion: a rotation about y plus low-frequency per-vertex waves.
@@ -42,25 +39,11 @@ fn moved_cage(c0: &[Point], t: f64, amp: f64) -> Vec<Point> {
         .collect()
 }
 
-fn max_dist(a: &[Point], b: &[Point]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| {
-            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-        })
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn synthetic_cage_motions_are_recovered_exactly() {
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_nestedcage_500.obj",
-    ) else {
+    let Some((_, cage, phi, diag)) = crane("crane_f0_nestedcage_500") else {
         return;
     };
-    let diag = bounding_box_diagonal(&mesh.vertices);
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
     for rows in [
         FitRows::AllVertices,
         FitRows::Handles,
@@ -95,14 +78,9 @@ fn synthetic_cage_motions_are_recovered_exactly() {
 
 #[test]
 fn block_solve_equals_frame_by_frame_solve_with_a_temporal_term() {
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_looser_108.obj",
-    ) else {
+    let Some((_, cage, phi, diag)) = crane("crane_f0_looser_108") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
-    let diag = bounding_box_diagonal(&mesh.vertices);
     let opts = FitOptions {
         tau: 0.2,
         temporal: 0.5,
@@ -128,14 +106,9 @@ fn block_solve_equals_frame_by_frame_solve_with_a_temporal_term() {
 
 #[test]
 fn the_rest_frame_gives_the_rest_cage_even_when_regularised() {
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_loose_raw_175.obj",
-    ) else {
+    let Some((mesh, cage, phi, diag)) = crane("crane_f0_loose_raw_175") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
-    let diag = bounding_box_diagonal(&mesh.vertices);
     for rows in [FitRows::AllVertices, FitRows::Handles] {
         for temporal in [0.0, 1.0] {
             let opts = FitOptions {
@@ -163,14 +136,9 @@ fn the_rest_frame_gives_the_rest_cage_even_when_regularised() {
 fn regularisation_bounds_the_cage_where_plain_inversion_explodes() {
     // Noise in the frame is amplified by 1/σ_min through the plain inverse; the regularised
     // fit keeps the cage near the data-fixed subspace.
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_loose_raw_175.obj",
-    ) else {
+    let Some((mesh, cage, phi, diag)) = crane("crane_f0_loose_raw_175") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
-    let diag = bounding_box_diagonal(&mesh.vertices);
     let noisy: Vec<Point> = mesh
         .vertices
         .iter()
@@ -210,13 +178,9 @@ fn regularisation_bounds_the_cage_where_plain_inversion_explodes() {
 
 #[test]
 fn bad_options_are_errors() {
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_semiloose_47.obj",
-    ) else {
+    let Some((_, cage, phi, _)) = crane("crane_f0_semiloose_47") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
     for (opts, needle) in [
         (
             FitOptions {
@@ -251,14 +215,9 @@ fn bad_options_are_errors() {
 fn the_rotated_prior_follows_a_rigid_motion_exactly() {
     // A rigidly moved rest pose: every local rotation is the same R, so the rotated Laplacian
     // coordinates are those of R C₀ + t and the cage follows exactly; the linear prior cannot.
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_looser_108.obj",
-    ) else {
+    let Some((mesh, cage, phi, diag)) = crane("crane_f0_looser_108") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
-    let diag = bounding_box_diagonal(&mesh.vertices);
     let (s, c) = 1.1f64.sin_cos();
     let rigid = |p: &Point| [c * p[0] - s * p[1] + 0.3, s * p[0] + c * p[1], p[2] - 0.2];
     let frame: Vec<Point> = mesh.vertices.iter().map(rigid).collect();
@@ -292,14 +251,9 @@ fn the_rotated_prior_follows_a_rigid_motion_exactly() {
 fn the_soft_split_interpolates_between_data_and_prior() {
     // A weak prior approaches least squares on the regularised directions, a strong one the
     // hard split.
-    let Some((mesh, cage)) = load(
-        "sequences/crane/mesh_0000.obj.gz",
-        "cages/crane_f0_looser_108.obj",
-    ) else {
+    let Some((_, cage, phi, diag)) = crane("crane_f0_looser_108") else {
         return;
     };
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
-    let diag = bounding_box_diagonal(&mesh.vertices);
     let truth = moved_cage(&cage.vertices, 0.8, 0.03 * diag);
     let frame = apply_cage(phi.as_ref(), &truth);
     let solve = |tau: f64, prior_weight: Option<f64>| {

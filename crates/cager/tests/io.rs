@@ -1,6 +1,8 @@
 //! Tests of cager::io: round trips, hand-made files of every supported flavour, real data, and
 //! every kind of bad input (which must give an error naming the file and line, never a panic).
 
+mod common;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -9,18 +11,7 @@ use cager::io::{
     read_md2, read_mesh, read_npy, write_mesh, write_npy, write_obj, FrameSource, MeshFormat,
 };
 use cager::TriMesh;
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
-
-fn data_dir() -> Option<PathBuf> {
-    let d = PathBuf::from(DATA);
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!("skipping: test data folder {DATA} is missing");
-        None
-    }
-}
+use common::data_dir;
 
 fn tmp() -> tempfile::TempDir {
     tempfile::tempdir().unwrap()

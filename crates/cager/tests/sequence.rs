@@ -1,33 +1,19 @@
 //! The quality bars of the default fit on the real captures, over every frame.
 
+mod common;
+
 use cager::cage::prepare_cage;
 use cager::coords::mean_value_coordinates;
 use cager::fit::{CageFit, FitOptions, FitRows};
-use cager::io::{list_frame_files, read_mesh};
+use cager::io::list_frame_files;
 use cager::mesh::bounding_box_diagonal;
 use cager::pipeline::{evaluate, Evaluation};
 use cager::Point;
 use rayon::prelude::*;
-use std::path::PathBuf;
-
-fn data() -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
-}
 
 fn frames(seq: &str) -> Option<Vec<Vec<Point>>> {
-    let files = list_frame_files(&data()?.join("sequences").join(seq)).unwrap();
-    Some(
-        files
-            .par_iter()
-            .map(|f| read_mesh(f).unwrap().vertices)
-            .collect(),
-    )
+    let files = list_frame_files(&common::data_dir()?.join("sequences").join(seq)).unwrap();
+    Some(files.par_iter().map(|f| common::read(f).vertices).collect())
 }
 
 struct Fitted {
@@ -37,8 +23,8 @@ struct Fitted {
 }
 
 fn fit_all(frames: &[Vec<Point>], cage: &str) -> Fitted {
-    let path = data().unwrap().join("cages").join(format!("{cage}.obj"));
-    let (cage, _) = prepare_cage(read_mesh(&path).unwrap(), cage).unwrap();
+    let path = common::required_data(&format!("cages/{cage}.obj"));
+    let (cage, _) = prepare_cage(common::read(&path), cage).unwrap();
     let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &frames[0]).unwrap();
     let diag = bounding_box_diagonal(&frames[0]);
     let run = |opts: FitOptions| {

@@ -4,7 +4,7 @@
 use super::{print_json, SolverArgs};
 use crate::summary;
 use anyhow::Result;
-use cager::cage::voxel_hull;
+use cager::cage::{generate_cage, CageOptions};
 use cager::io::{parse_md2, FrameSource};
 use cager::pipeline::{fit_sequence, fit_to_file};
 use clap::Args;
@@ -36,7 +36,12 @@ pub fn run(a: DemoArgs) -> Result<()> {
         md2.frames[a.solver.rest.min(md2.frames.len() - 1)].clone(),
         md2.faces.clone(),
     );
-    let cage = voxel_hull(&rest, a.cage_vertices, a.cage_offset)?;
+    let options = CageOptions {
+        vertices: a.cage_vertices,
+        offset: a.cage_offset,
+        ..CageOptions::default()
+    };
+    let (cage, _) = generate_cage(&rest, &options)?;
     let source = FrameSource::from_md2(md2, "faerie");
     let options = a.solver.sequence_options();
     let report = match &a.output {

@@ -13,9 +13,16 @@ pub struct FitArgs {
     /// The frames: a folder of meshes (natural order of names), an MD2 file, or a list of files.
     #[arg(long, required = true, num_args = 1..)]
     pub frames: Vec<PathBuf>,
-    /// The rest cage: a closed triangle (or polygon) mesh enclosing the rest frame.
+    /// The rest cage: a closed triangle (or polygon) mesh enclosing the rest frame, or `auto`
+    /// to generate one (see --cage-vertices, --cage-offset).
     #[arg(long)]
     pub cage: PathBuf,
+    /// With --cage auto: cage vertices to aim for.
+    #[arg(long, default_value_t = cager::cage::CageOptions::default().vertices)]
+    pub cage_vertices: usize,
+    /// With --cage auto: cage offset, as a fraction of the bounding-box diagonal.
+    #[arg(long, default_value_t = cager::cage::CageOptions::default().offset)]
+    pub cage_offset: f64,
     /// The .cager file to write.
     #[arg(short, long)]
     pub output: PathBuf,
@@ -28,7 +35,19 @@ pub struct FitArgs {
 
 pub fn run(a: FitArgs) -> Result<()> {
     let source = open_frames(&a.frames)?;
-    let cage = read_mesh(&a.cage)?;
+    let cage = if a.cage.as_os_str() == "auto" {
+        let options = cager::cage::CageOptions {
+            vertices: a.cage_vertices,
+            offset: a.cage_offset,
+            ..Default::default()
+        };
+        let rest = source.read_frame(a.solver.rest)?;
+        cager::cage::generate_cage(&rest, &options)
+            .context("--cage auto: cage generation failed")?
+            .0
+    } else {
+        read_mesh(&a.cage)?
+    };
     let options = a.solver.sequence_options();
     let bar = progress::bar(source.len(), "fitting", a.json);
     let report = fit_to_file(

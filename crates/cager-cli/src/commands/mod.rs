@@ -1,10 +1,14 @@
 //! One module per subcommand; shared argument groups live here.
 
+pub mod cage;
+pub mod codec;
 pub mod coords;
 pub mod demo;
 pub mod fit;
 pub mod info;
+pub mod interp;
 pub mod output;
+pub mod transfer;
 
 use anyhow::{Context, Result};
 use cager::fit::{FitOptions, FitRows};

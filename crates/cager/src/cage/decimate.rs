@@ -4,7 +4,8 @@
 //! the surface a 2-manifold (link condition), flips no face, makes no face thinner than
 //! [`MIN_ANGLE_DEG`], folds no edge, makes no face intersect another, moves no guard point to
 //! the other side (the change of its winding number, computed from the old and new faces around
-//! the edge only, is 0) and brings no guard point closer than the clearance to a new face.
+//! the edge only, is 0: points inside stay inside, points outside stay outside) and brings no
+//! guard point closer than its clearance to a new face.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -30,11 +31,15 @@ pub(crate) struct PointGrid {
     n: [usize; 3],
     start: Vec<usize>,
     pts: Vec<Point>,
+    /// Each point's own clearance (smallest allowed distance to the cage).
+    clear: Vec<f64>,
 }
 
 impl PointGrid {
-    /// Sorts `pts` into cells of size about `cell` (larger if there would be too many cells).
-    pub(crate) fn new(pts: Vec<Point>, cell: f64) -> Self {
+    /// Sorts `pts` into cells of size about `cell` (larger if there would be too many cells);
+    /// `clear[i]` is the clearance point i must keep from the cage.
+    pub(crate) fn new(pts: Vec<Point>, clear: Vec<f64>, cell: f64) -> Self {
+        assert_eq!(pts.len(), clear.len());
         let (lo, hi) = bounding_box(&pts).unwrap_or(([0.0; 3], [0.0; 3]));
         let mut cell = cell.max(f64::MIN_POSITIVE);
         let dims = |cell: f64| -> [usize; 3] {
@@ -58,9 +63,11 @@ impl PointGrid {
         }
         let mut fill = start.clone();
         let mut sorted = vec![[0.0; 3]; pts.len()];
-        for p in &pts {
+        let mut sorted_clear = vec![0.0; pts.len()];
+        for (p, &c) in pts.iter().zip(&clear) {
             let k = key(p);
             sorted[fill[k]] = *p;
+            sorted_clear[fill[k]] = c;
             fill[k] += 1;
         }
         PointGrid {
@@ -69,11 +76,13 @@ impl PointGrid {
             n,
             start,
             pts: sorted,
+            clear: sorted_clear,
         }
     }
 
     /// Calls `f` on every point in the box [bmin, bmax] until it returns false; false if it did.
-    fn all_in_box(&self, bmin: Point, bmax: Point, mut f: impl FnMut(Point) -> bool) -> bool {
+    /// `f` gets each point and its clearance.
+    fn all_in_box(&self, bmin: Point, bmax: Point, mut f: impl FnMut(Point, f64) -> bool) -> bool {
         let mut r = [(0usize, 0usize); 3];
         for k in 0..3 {
             let a = ((bmin[k] - self.lo[k]) / self.cell).floor();
@@ -87,8 +96,8 @@ impl PointGrid {
             for y in r[1].0..=r[1].1 {
                 let row = self.n[0] * (y + self.n[1] * z);
                 let (s, e) = (self.start[row + r[0].0], self.start[row + r[0].1 + 1]);
-                for &p in &self.pts[s..e] {
-                    if (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]) && !f(p) {
+                for (&p, &c) in self.pts[s..e].iter().zip(&self.clear[s..e]) {
+                    if (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]) && !f(p, c) {
                         return false;
                     }
                 }
@@ -199,6 +208,7 @@ struct Decimator<'g> {
     quadric: Vec<Quadric>,
     origin: Point,
     guards: &'g PointGrid,
+    /// Largest clearance of any guard point (the margin of the clearance search).
     clearance: f64,
     min_sin: f64,
 }
@@ -265,7 +275,12 @@ fn segment_meets_triangle(p0: Point, p1: Point, t: &[Point; 3]) -> bool {
 
 /// True if two triangles intersect other than at the vertices they share (by index); pairs
 /// sharing an edge are left to the fold check.
-fn triangles_clash(tv: &[usize; 3], tp: &[Point; 3], sv: &[usize; 3], sp: &[Point; 3]) -> bool {
+pub(crate) fn triangles_clash(
+    tv: &[usize; 3],
+    tp: &[Point; 3],
+    sv: &[usize; 3],
+    sp: &[Point; 3],
+) -> bool {
     let shared: Vec<(usize, usize)> = (0..3)
         .flat_map(|i| (0..3).map(move |j| (i, j)))
         .filter(|&(i, j)| tv[i] == sv[j])
@@ -480,7 +495,7 @@ impl Decimator<'_> {
             && !self.guards.all_in_box(
                 std::array::from_fn(|k| lo[k] + o[k]),
                 std::array::from_fn(|k| hi[k] + o[k]),
-                |g| stays(sub(g, o)),
+                |g, _| stays(sub(g, o)),
             )
         {
             return false;
@@ -492,10 +507,10 @@ impl Decimator<'_> {
             self.guards.all_in_box(
                 std::array::from_fn(|k| lo[k] + o[k] - c),
                 std::array::from_fn(|k| hi[k] + o[k] + c),
-                |g| {
+                |g, cg| {
                     let x = sub(g, o);
                     let q = sub(x, closest_point_on_triangle(x, t[0], t[1], t[2]));
-                    dot(q, q) >= c * c
+                    dot(q, q) >= cg * cg
                 },
             )
         })
@@ -517,6 +532,51 @@ impl Decimator<'_> {
             }
         }
         false
+    }
+
+    /// Moves vertex v to p if no check fails; false (nothing changed) otherwise.
+    fn try_move(&mut self, v: usize, p: Point) -> bool {
+        let star = self.vf[v].clone(); // sorted
+        let new: Vec<NewFace> = star
+            .iter()
+            .map(|&f| {
+                let t = self.faces[f];
+                NewFace {
+                    v: t,
+                    p: t.map(|w| if w == v { p } else { self.pos[w] }),
+                    old: f,
+                }
+            })
+            .collect();
+        // The same checks as a collapse: every new face has v (at p) as a vertex.
+        if self.geometry_ok(&star, &new)
+            && self.guards_ok(&star, &new, p)
+            && self.intersections_ok(&star, &new)
+        {
+            self.pos[v] = p;
+            for &f in &star {
+                self.face_box[f] = bbox_of(self.tri(f));
+            }
+            return true;
+        }
+        false
+    }
+
+    /// Area-weighted outward normal at v (unit; zero if undefined).
+    fn vertex_normal(&self, v: usize) -> Point {
+        let mut n = [0.0; 3];
+        for &f in &self.vf[v] {
+            let fnrm = tri_normal(&self.tri(f));
+            for k in 0..3 {
+                n[k] += fnrm[k];
+            }
+        }
+        let l = norm(n);
+        if l > 0.0 {
+            n.map(|x| x / l)
+        } else {
+            [0.0; 3]
+        }
     }
 
     fn apply(&mut self, a: usize, b: usize, p: Point, star: &[usize]) {
@@ -552,23 +612,38 @@ impl Decimator<'_> {
     }
 }
 
+/// How [`decimate_and_tighten`] pulls the cage towards the mesh after decimating.
+pub(crate) struct Tighten<'a> {
+    /// Distance from a point (absolute coordinates) to the mesh.
+    pub distance: &'a (dyn Fn(Point) -> f64 + Sync),
+    /// Distance to aim for between each cage vertex and the mesh.
+    pub goal: f64,
+    /// Passes over all vertices.
+    pub rounds: usize,
+}
+
 /// Decimates a closed, outward cage towards `target` vertices, keeping every point of `guards`
-/// inside it at distance >= `clearance` (which the input must already satisfy).
+/// inside it at distance >= its own clearance (which the input must already satisfy); then, with
+/// `tighten`, passes that move each cage vertex inward along its normal towards `tighten.goal`
+/// from the mesh, each move accepted only under the same checks as a collapse (enclosure,
+/// clearance, flips, angles, folds, self-intersections).
 ///
 /// Inputs:
 ///   cage       #C by 3 vertices, #F by 3 triangles, closed 2-manifold, outward
 ///   target     vertex count to stop at
-///   guards     points to keep inside
-///   clearance  smallest allowed distance from a guard point to the cage
-/// Output: the decimated cage, compacted (vertices in their original relative order).
-pub(crate) fn decimate(
+///   guards     points to keep inside, each with its clearance
+///   clearance  largest clearance of any guard
+///   tighten    the distance function to the mesh and the goal distance, or `None`
+/// Output: the cage, compacted (vertices in their original relative order).
+pub(crate) fn decimate_and_tighten(
     cage: TriMesh,
     target: usize,
     guards: &PointGrid,
     clearance: f64,
+    tighten: Option<&Tighten>,
 ) -> TriMesh {
     let nv = cage.vertices.len();
-    if nv <= target {
+    if nv <= target && tighten.is_none() {
         return cage;
     }
     let (lo, hi) = bbox_of(cage.vertices.iter().copied());
@@ -625,6 +700,33 @@ pub(crate) fn decimate(
             alive -= 1;
             for w in d.neighbours(c.a) {
                 heap.push(d.candidate(c.a, w));
+            }
+        }
+    }
+    if let Some(t) = tighten {
+        for _ in 0..t.rounds {
+            let mut moved = 0;
+            for v in 0..nv {
+                if d.vf[v].is_empty() {
+                    continue;
+                }
+                let p = d.pos[v];
+                let dist = (t.distance)(std::array::from_fn(|k| p[k] + origin[k]));
+                let excess = dist - t.goal;
+                if excess <= 0.02 * t.goal {
+                    continue;
+                }
+                let n = d.vertex_normal(v);
+                for frac in [0.8, 0.4, 0.15] {
+                    let q: Point = std::array::from_fn(|k| p[k] - frac * excess * n[k]);
+                    if d.try_move(v, q) {
+                        moved += 1;
+                        break;
+                    }
+                }
+            }
+            if moved == 0 {
+                break;
             }
         }
     }

@@ -1,14 +1,17 @@
 //! Cages: the checks a cage must pass before coordinates are computed ([`prepare_cage`]),
 //! generalized winding numbers and distances to tell whether a mesh lies inside its cage
-//! ([`winding_number`], [`vertices_outside`]), and a simple, correct cage generator for small and
-//! medium meshes ([`voxel_hull`]).
+//! ([`winding_number`], [`vertices_outside`]), a simple, correct cage generator
+//! ([`voxel_hull`]), and the checked automatic generator with its quality report
+//! ([`generate_cage`], [`cage_quality`]).
 
 mod check;
 mod decimate;
+mod generate;
 mod voxel_hull;
 mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
+pub use generate::{cage_quality, generate_cage, CageOptions, CageQuality};
 pub use voxel_hull::voxel_hull;
 pub use winding::{
     point_triangle_distance, vertices_outside, winding_number, winding_numbers, OutsideReport,

@@ -2,13 +2,14 @@
 //! made 2-manifold, then decimated under constraints that keep every mesh point inside.
 
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::OnceLock;
 
 use rayon::prelude::*;
 
 use super::check::prepare_cage;
-use super::decimate::{decimate, PointGrid};
+use super::decimate::{decimate_and_tighten, PointGrid, Tighten};
+use super::generate::TriangleGrid;
 use super::winding::{point_mesh_distance, point_triangle_distance, winding_numbers};
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
@@ -51,6 +52,26 @@ const MAX_CELLS: usize = 96;
 /// is nearest the target. Only solid voxels are ever added and every collapse is checked, so
 /// the result is correct whether or not the target is reached.
 pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result<TriMesh> {
+    hull(mesh, target_vertices, offset, &HullParams::default())
+}
+
+/// The refinements [`hull`] adds to the plain [`voxel_hull`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct HullParams {
+    /// Move the decimated cage's vertices towards the mesh, down to the offset.
+    pub tighten: bool,
+    /// Voxels about half the offset (down to 1/80 of the extent at first, 1/192 when refining)
+    /// instead of about the offset (down to 1/40): the shape's parts are resolved finer.
+    pub fine: bool,
+}
+
+/// [`voxel_hull`] with the refinements of `params` (same guarantees, clearance `offset · diag`).
+pub(crate) fn hull(
+    mesh: &TriMesh,
+    target_vertices: usize,
+    offset: f64,
+    params: &HullParams,
+) -> Result<TriMesh> {
     if !(offset.is_finite() && offset > 0.0) {
         return Err(Error::Invalid(format!(
             "voxel_hull: offset {offset} must be a positive fraction of the bounding-box diagonal"
@@ -89,24 +110,38 @@ pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result
     // What the decimation keeps inside: the vertices and samples of the faces (spacing about
     // the offset, but not finer than 1/128 of the mesh's extent).
     let guards = surface_samples(mesh, clearance.max(longest / 128.0));
-    let guard_grid = PointGrid::new(guards, (longest / 24.0).max(clearance));
+    let mesh_grid = params.tighten.then(|| TriangleGrid::new(mesh));
 
     let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
-        let raw = voxel_surface(
-            &mesh.vertices,
-            &prims,
-            bmin,
-            bmax,
-            longest / cells as f64,
-            clearance,
-        );
+        let h = longest / cells as f64;
+        let raw = voxel_surface(&mesh.vertices, &prims, bmin, bmax, h, clearance);
         let raw_count = raw.vertices.len();
-        let cage = decimate(raw, target_vertices, &guard_grid, clearance);
+        let clear = vec![clearance; guards.len()];
+        let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
+        let distance = |p: Point| mesh_grid.as_ref().map_or(0.0, |g| g.distance(p));
+        let tighten = Tighten {
+            distance: &distance,
+            goal: clearance,
+            rounds: 4,
+        };
+        let cage = decimate_and_tighten(
+            raw,
+            target_vertices,
+            &guard_grid,
+            clearance,
+            params.tighten.then_some(&tighten),
+        );
         Ok((raw_count, cage))
     };
 
-    // Start where voxels are about as large as the offset, within sensible bounds.
-    let mut cells = ((longest / clearance).round() as usize).clamp(8, 40);
+    // Start where voxels are about as large as the offset (half of it if fine), within bounds.
+    let (per_offset, max_start) = if params.fine { (2.0, 80) } else { (1.0, 40) };
+    let mut cells = ((per_offset * longest / clearance).round() as usize).clamp(8, max_start);
+    let max_cells = if params.fine {
+        2 * MAX_CELLS
+    } else {
+        MAX_CELLS
+    };
     let mut best: Option<TriMesh> = None;
     let score = |c: &TriMesh| {
         (c.vertices.len() as f64 / target_vertices as f64)
@@ -123,8 +158,8 @@ pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result
     keep(cage, &mut best);
     if raw_count < target_vertices {
         // Too coarse even before decimation: refine.
-        while cells < MAX_CELLS {
-            cells = (cells * 3 / 2).min(MAX_CELLS);
+        while cells < max_cells {
+            cells = (cells * 3 / 2).min(max_cells);
             let (raw_count, cage) = attempt(cells)?;
             keep(cage, &mut best);
             if raw_count >= target_vertices {
@@ -258,7 +293,8 @@ impl Grid {
     }
 }
 
-/// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`.
+/// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
+/// centre is within `clearance` + h·√3/2 of the mesh, and what (b)–(d) of [`voxel_hull`] add.
 fn voxel_surface(
     vertices: &[Point],
     prims: &[[usize; 3]],
@@ -274,12 +310,9 @@ fn voxel_surface(
         let n: [usize; 3] = std::array::from_fn(|k| {
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
-        let mut grid = Grid {
-            n,
-            lo,
-            h,
-            solid: mark_near(vertices, prims, n, lo, h, r),
-        };
+        let dist = near_distances(vertices, prims, n, lo, h, r);
+        let solid = dist.iter().map(|&d| d <= r).collect();
+        let mut grid = Grid { n, lo, h, solid };
         loop {
             let mut changed = fill_outside(&mut grid);
             changed |= connect_components(&mut grid);
@@ -295,17 +328,18 @@ fn voxel_surface(
     }
 }
 
-/// Cells whose centre lies within r of some primitive (parallel over primitives).
-fn mark_near(
+/// Distance from each cell centre to the nearest primitive, where it is at most r (∞ beyond);
+/// parallel over primitives (an atomic minimum on the bits of non-negative floats).
+fn near_distances(
     vertices: &[Point],
     prims: &[[usize; 3]],
     n: [usize; 3],
     lo: Point,
     h: f64,
     r: f64,
-) -> Vec<bool> {
-    let solid: Vec<AtomicBool> = (0..n[0] * n[1] * n[2])
-        .map(|_| AtomicBool::new(false))
+) -> Vec<f64> {
+    let dist: Vec<AtomicU64> = (0..n[0] * n[1] * n[2])
+        .map(|_| AtomicU64::new(f64::INFINITY.to_bits()))
         .collect();
     prims.par_iter().with_min_len(64).for_each(|t| {
         let [a, b, c] = t.map(|i| vertices[i]);
@@ -320,22 +354,22 @@ fn mark_near(
             for y in range(1) {
                 for x in range(0) {
                     let i = x + n[0] * (y + n[1] * z);
-                    if solid[i].load(Ordering::Relaxed) {
-                        continue;
-                    }
                     let centre = [
                         lo[0] + (x as f64 + 0.5) * h,
                         lo[1] + (y as f64 + 0.5) * h,
                         lo[2] + (z as f64 + 0.5) * h,
                     ];
-                    if point_triangle_distance(centre, a, b, c) <= r {
-                        solid[i].store(true, Ordering::Relaxed);
+                    let d = point_triangle_distance(centre, a, b, c);
+                    if d <= r {
+                        dist[i].fetch_min(d.to_bits(), Ordering::Relaxed);
                     }
                 }
             }
         }
     });
-    solid.into_iter().map(AtomicBool::into_inner).collect()
+    dist.into_iter()
+        .map(|d| f64::from_bits(d.into_inner()))
+        .collect()
 }
 
 /// Makes solid every cell not 6-connected to the grid border through empty cells.

@@ -13,8 +13,13 @@ use cager::{Point, TriMesh};
 /// The shared test data folder (meshes, cages, sequences, MD2 files), beside the project.
 pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 
-/// `rel` below the shared data folder, or `None` (noted on stderr) when it is missing: tests on
-/// real data then return early. `data("")` is the folder itself.
+/// The shared data folder, or `None` (noted on stderr) when it is missing: tests on real data
+/// then return early.
+pub fn data_dir() -> Option<PathBuf> {
+    data("")
+}
+
+/// `rel` below the shared data folder, or `None` (noted on stderr) when it is missing.
 pub fn data(rel: &str) -> Option<PathBuf> {
     let p = Path::new(DATA).join(rel);
     if p.exists() {
@@ -54,6 +59,38 @@ pub fn load(mesh: &str, cage: &str) -> Option<(TriMesh, TriMesh)> {
     let m = read(&data(mesh)?);
     let (c, _) = prepare_cage(read(&data(cage)?), cage).unwrap();
     Some((m, c))
+}
+
+/// Axis-aligned L-shaped prism with exact coordinates (several exactly coplanar faces; the plane
+/// y = 1 of the inner wall runs through the inside of the L).
+pub fn l_prism() -> (Vec<Point>, Vec<[usize; 3]>) {
+    let poly = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ];
+    let n = poly.len();
+    let mut v: Vec<Point> = Vec::new();
+    for z in [0.0, 1.0] {
+        for p in poly {
+            v.push([p[0], p[1], z]);
+        }
+    }
+    let mut f = Vec::new();
+    // Fan from vertex 0 (it sees the whole L): top CCW from +z, bottom reversed.
+    for i in 1..n - 1 {
+        f.push([n, n + i, n + i + 1]);
+        f.push([0, i + 1, i]);
+    }
+    for i in 0..n {
+        let j = (i + 1) % n;
+        f.push([i, j, n + j]);
+        f.push([i, n + j, n + i]);
+    }
+    (v, f)
 }
 
 /// The octahedron with vertices ±x, ±y, ±z (in that order), faces outward.

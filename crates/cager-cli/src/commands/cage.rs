@@ -1,0 +1,136 @@
+//! `cager cage`: a checked cage around a mesh (or measure an existing one the same way).
+
+use super::{open_frames, print_json};
+use anyhow::{Context, Result};
+use cager::cage::{cage_quality, generate_cage, CageOptions, CageQuality};
+use cager::io::{read_mesh, write_mesh};
+use clap::Args;
+use serde::Serialize;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct CageArgs {
+    /// The mesh to enclose: a mesh file, or a folder of frames / an MD2 file (see --frame).
+    pub mesh: PathBuf,
+    /// The cage to write (OBJ, OFF or PLY by extension; .gz allowed).
+    #[arg(short, long, required_unless_present = "measure")]
+    pub output: Option<PathBuf>,
+    /// Cage vertices to aim for.
+    #[arg(long, default_value_t = CageOptions::default().vertices)]
+    pub vertices: usize,
+    /// Distance between mesh and cage, as a fraction of the bounding-box diagonal (0.01 tight,
+    /// 0.05-0.10 loose).
+    #[arg(long, default_value_t = CageOptions::default().offset)]
+    pub offset: f64,
+    /// Largest genus accepted (handles of the shape wider than the offset survive).
+    #[arg(long, default_value_t = 0)]
+    pub genus: usize,
+    /// Frame to enclose when MESH is a sequence.
+    #[arg(long, default_value_t = 0)]
+    pub frame: usize,
+    /// Measure this existing cage around MESH instead of generating one (nothing is written).
+    #[arg(long, conflicts_with = "output")]
+    pub measure: Option<PathBuf>,
+    /// Print the measurements as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct Summary<'a> {
+    mesh: String,
+    mesh_vertices: usize,
+    cage: String,
+    #[serde(flatten)]
+    quality: &'a CageQuality,
+    failures: Vec<String>,
+}
+
+pub fn run(a: CageArgs) -> Result<()> {
+    let source = open_frames(std::slice::from_ref(&a.mesh))?;
+    anyhow::ensure!(
+        a.frame < source.len(),
+        "{}: frame {} asked, {} frames",
+        a.mesh.display(),
+        a.frame,
+        source.len()
+    );
+    let mesh = source.read_frame(a.frame)?;
+    let options = CageOptions {
+        vertices: a.vertices,
+        offset: a.offset,
+        max_genus: a.genus,
+        ..CageOptions::default()
+    };
+    let (quality, cage_name, failures) = match &a.measure {
+        Some(path) => {
+            let cage = read_mesh(path)?;
+            let q = cage_quality(&mesh, &cage)?;
+            let f = q.failures(&options);
+            (q, path.display().to_string(), f)
+        }
+        None => {
+            let (cage, q) = generate_cage(&mesh, &options)
+                .with_context(|| format!("no cage written for {}", a.mesh.display()))?;
+            let out = a
+                .output
+                .as_ref()
+                .expect("clap requires -o without --measure");
+            write_mesh(out, &cage)?;
+            (q, out.display().to_string(), Vec::new())
+        }
+    };
+    if a.json {
+        return print_json(&Summary {
+            mesh: a.mesh.display().to_string(),
+            mesh_vertices: mesh.vertices.len(),
+            cage: cage_name,
+            quality: &quality,
+            failures,
+        });
+    }
+    if a.measure.is_none() {
+        println!("wrote {cage_name}");
+    } else {
+        println!("measured {cage_name}");
+    }
+    print_table(&quality);
+    for f in &failures {
+        println!("FAILS: {f}");
+    }
+    Ok(())
+}
+
+fn print_table(q: &CageQuality) {
+    let yes = |b: bool| if b { "yes" } else { "NO" };
+    println!(
+        "  vertices            {} (asked {})",
+        q.vertices, q.requested_vertices
+    );
+    println!("  faces               {}", q.faces);
+    println!("  closed 2-manifold   {}", yes(q.closed_manifold));
+    println!("  outward             {}", yes(q.outward));
+    println!("  genus               {}", q.genus);
+    println!("  self-intersections  {}", q.self_intersections);
+    println!("  min angle           {:.1}°", q.min_angle_deg);
+    println!(
+        "  min winding number  {:.6} ({} mesh vertices outside)",
+        q.min_winding_number, q.vertices_outside
+    );
+    println!("  clearance           {:.4} of the diagonal", q.clearance);
+    println!(
+        "  cage-mesh distance  mean {:.4}, max {:.4} of the diagonal (offset asked {})",
+        q.mean_distance, q.max_distance, q.offset
+    );
+    if let Some(v) = q.volume_ratio {
+        println!("  volume ratio        {v:.3} (cage / mesh)");
+    }
+    println!(
+        "  Φ min column        {:.3} of the median (cage vertex {})",
+        q.min_column_ratio, q.min_column_vertex
+    );
+    println!(
+        "  time                {:.2} s build, {:.2} s checks",
+        q.seconds_build, q.seconds_check
+    );
+}

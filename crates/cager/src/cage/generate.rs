@@ -1,0 +1,565 @@
+//! Automatic cage generation with every quality check of a usable cage: [`generate_cage`] builds
+//! one, [`cage_quality`] measures any cage (generated, hand-made or from another tool) against a
+//! mesh the same way, so that cages can be compared.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::check::{min_angle, prepare_cage, signed_volume, triangle_area};
+use super::decimate::triangles_clash;
+use super::voxel_hull::{hull, HullParams};
+use super::winding::{closest_point_on_triangle, point_mesh_distance, winding_numbers};
+use crate::coords::mean_value_coordinates;
+use crate::mesh::{bounding_box, dot, norm, sub};
+use crate::{Error, Point, Result, TriMesh};
+
+/// What [`generate_cage`] is asked for.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CageOptions {
+    /// Cage vertices to aim for (>= 4, at most the mesh's vertex count).
+    pub vertices: usize,
+    /// Distance between mesh and cage, as a fraction of the mesh's bounding-box diagonal (> 0):
+    /// about 0.01 is tight (like Nested Cages), 0.05–0.10 loose (like hand-made cages).
+    pub offset: f64,
+    /// Largest genus accepted (0: the cage must be a topological sphere). The voxel offset keeps
+    /// the handles of the shape that are wider than the offset.
+    pub max_genus: usize,
+    /// Smallest clearance accepted, as a fraction of `offset` (the generator keeps the full
+    /// offset; this bounds what the measurement of any cage accepts).
+    pub min_clearance: f64,
+    /// Largest relative difference between the vertex count reached and the one asked for.
+    pub vertex_tolerance: f64,
+    /// Smallest interior angle accepted, in degrees.
+    pub min_angle_deg: f64,
+    /// Smallest accepted ratio of Φ's smallest column norm to its median column norm (a cage
+    /// vertex the mesh barely sees makes Φ ill-conditioned).
+    pub min_column_ratio: f64,
+}
+
+impl Default for CageOptions {
+    fn default() -> Self {
+        CageOptions {
+            vertices: 150,
+            offset: 0.03,
+            max_genus: 0,
+            min_clearance: 0.25,
+            vertex_tolerance: 0.2,
+            min_angle_deg: 5.0,
+            min_column_ratio: 0.05,
+        }
+    }
+}
+
+/// Every measurement of a cage around a mesh. Lengths are fractions of the mesh's bounding-box
+/// diagonal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CageQuality {
+    /// Cage vertices #C.
+    pub vertices: usize,
+    /// Vertices asked for (0 when an existing cage is measured).
+    pub requested_vertices: usize,
+    /// Cage triangles.
+    pub faces: usize,
+    /// Closed, 2-manifold, one component, consistently oriented ([`prepare_cage`] passed).
+    pub closed_manifold: bool,
+    /// The faces point outward (positive enclosed volume as given).
+    pub outward: bool,
+    /// Genus from the Euler characteristic, 1 − χ/2.
+    pub genus: usize,
+    /// Pairs of faces that intersect other than at shared vertices or edges.
+    pub self_intersections: usize,
+    /// Smallest interior angle of any face, in degrees.
+    pub min_angle_deg: f64,
+    /// Smallest generalized winding number of a mesh vertex (≈ 1 when all are inside).
+    pub min_winding_number: f64,
+    /// Mesh vertices with winding number below ½ (outside).
+    pub vertices_outside: usize,
+    /// Smallest distance from a mesh vertex to the cage surface.
+    pub clearance: f64,
+    /// Offset asked for (0 when an existing cage is measured).
+    pub offset: f64,
+    /// Mean distance from the cage surface to the mesh surface (area-weighted samples).
+    pub mean_distance: f64,
+    /// Largest such distance (over the samples).
+    pub max_distance: f64,
+    /// Cage volume over mesh volume, for closed meshes (1 would be a perfect fit); `None` when
+    /// the mesh encloses no volume of its own.
+    pub volume_ratio: Option<f64>,
+    /// Smallest column norm of Φ (mesh vertices × cage vertices) over the median column norm.
+    pub min_column_ratio: f64,
+    /// The cage vertex with that column.
+    pub min_column_vertex: usize,
+    /// Seconds spent building the cage (0 when measured only).
+    pub seconds_build: f64,
+    /// Seconds spent measuring it.
+    pub seconds_check: f64,
+}
+
+impl CageQuality {
+    /// The checks of `options` this cage fails, one sentence each (empty if it passes).
+    pub fn failures(&self, options: &CageOptions) -> Vec<String> {
+        let mut f = Vec::new();
+        if !self.closed_manifold {
+            f.push("not a closed, connected, consistently oriented 2-manifold".into());
+        }
+        if !self.outward {
+            f.push("faces point inward".into());
+        }
+        if self.genus > options.max_genus {
+            f.push(format!(
+                "genus {} > {} allowed (the shape has handles wider than the offset: allow them \
+                 with a larger genus, or close them with a larger offset)",
+                self.genus, options.max_genus
+            ));
+        }
+        if self.self_intersections > 0 {
+            f.push(format!(
+                "{} pairs of intersecting faces",
+                self.self_intersections
+            ));
+        }
+        if self.min_angle_deg < options.min_angle_deg {
+            f.push(format!(
+                "smallest angle {:.2}° < {}°",
+                self.min_angle_deg, options.min_angle_deg
+            ));
+        }
+        if self.vertices_outside > 0 || self.min_winding_number < 0.99 {
+            f.push(format!(
+                "{} mesh vertices outside (smallest winding number {:.4}, expected about 1)",
+                self.vertices_outside, self.min_winding_number
+            ));
+        }
+        if self.offset > 0.0 && self.clearance < options.min_clearance * self.offset {
+            f.push(format!(
+                "clearance {:.5} of the diagonal < {} × offset {}",
+                self.clearance, options.min_clearance, self.offset
+            ));
+        }
+        if self.requested_vertices > 0 {
+            let rel = (self.vertices as f64 / self.requested_vertices as f64 - 1.0).abs();
+            if rel > options.vertex_tolerance {
+                f.push(format!(
+                    "{} vertices for {} asked (more than {:.0} % off: the enclosure constraints \
+                     stopped the decimation; try more vertices or a larger offset)",
+                    self.vertices,
+                    self.requested_vertices,
+                    100.0 * options.vertex_tolerance
+                ));
+            }
+        }
+        if self.min_column_ratio < options.min_column_ratio {
+            f.push(format!(
+                "cage vertex {} is barely seen by the mesh: its column of Φ has {:.2e} of the \
+                 median norm (< {})",
+                self.min_column_vertex, self.min_column_ratio, options.min_column_ratio
+            ));
+        }
+        f
+    }
+}
+
+/// A closed, outward cage around `mesh` with about `options.vertices` vertices at about
+/// `options.offset` from it, checked.
+///
+/// Inputs:
+///   mesh     #V by 3 vertices, #F by 3 triangles; may be open, have holes and several pieces
+///   options  the vertex count, offset and acceptance thresholds
+/// Outputs:
+///   cage     #C by 3 vertices and triangles
+///   quality  every measurement of [`cage_quality`]
+/// Errors: [`Error::Invalid`] for an empty mesh, non-finite coordinates, bad indices, a vertex
+///   count below 4 or above the mesh's, a non-positive or non-finite offset; [`Error::Numerical`]
+///   naming every failed check if the cage built does not pass them.
+///
+/// Method (why: robust for any input, open or not, with no numerical optimisation that can
+/// stall): a voxel offset of the mesh with voxels half the offset, outside flood fill (the inside
+/// of open meshes and holes becomes solid), manifold repair, then quadric edge collapses each
+/// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
+/// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
+/// under the same checks; see [`super::voxel_hull`].
+pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
+    validate_request(mesh, options)?;
+    let t0 = Instant::now();
+    let params = HullParams {
+        tighten: true,
+        fine: true,
+    };
+    let cage = hull(mesh, options.vertices, options.offset, &params)?;
+    let seconds_build = t0.elapsed().as_secs_f64();
+    let mut quality = cage_quality(mesh, &cage)?;
+    quality.requested_vertices = options.vertices;
+    quality.offset = options.offset;
+    quality.seconds_build = seconds_build;
+    let failures = quality.failures(options);
+    if !failures.is_empty() {
+        return Err(Error::Numerical(format!(
+            "the generated cage ({} vertices, offset {}) fails {} check(s): {}",
+            quality.vertices,
+            options.offset,
+            failures.len(),
+            failures.join("; ")
+        )));
+    }
+    Ok((cage, quality))
+}
+
+fn validate_request(mesh: &TriMesh, options: &CageOptions) -> Result<()> {
+    if mesh.vertices.is_empty() {
+        return Err(Error::Invalid(
+            "cage generation: the mesh has no vertices".into(),
+        ));
+    }
+    mesh.validate_indices("cage generation: mesh")?;
+    if mesh.faces.is_empty() {
+        return Err(Error::Invalid(
+            "cage generation: the mesh has no faces (a cage is built around a surface)".into(),
+        ));
+    }
+    if !(options.offset.is_finite() && options.offset > 0.0) {
+        return Err(Error::Invalid(format!(
+            "cage generation: offset {} must be a positive fraction of the bounding-box diagonal \
+             (e.g. 0.01 tight, 0.05 loose)",
+            options.offset
+        )));
+    }
+    if options.vertices < 4 {
+        return Err(Error::Invalid(format!(
+            "cage generation: {} cage vertices asked; a closed cage needs at least 4",
+            options.vertices
+        )));
+    }
+    if options.vertices > mesh.vertices.len() {
+        return Err(Error::Invalid(format!(
+            "cage generation: {} cage vertices asked for a mesh of {} vertices; a cage must be \
+             coarser than its mesh",
+            options.vertices,
+            mesh.vertices.len()
+        )));
+    }
+    let (lo, hi) = bounding_box(&mesh.vertices).expect("non-empty");
+    if norm(sub(hi, lo)) <= 0.0 {
+        return Err(Error::Invalid(
+            "cage generation: all mesh vertices coincide (the offset is a fraction of the \
+             diagonal, which is 0)"
+                .into(),
+        ));
+    }
+    Ok(())
+}
+
+/// Measures a cage around a mesh: topology, orientation, self-intersections, angles, enclosure,
+/// clearance, distance to the mesh, volume and Φ's smallest column.
+///
+/// Inputs:
+///   mesh  #V by 3 vertices, #F by 3 triangles (open or closed)
+///   cage  #C by 3 vertices, #CF by 3 triangles, as it will be used (not flipped here)
+/// Output: a [`CageQuality`] with `requested_vertices`, `offset` and `seconds_build` 0.
+/// Errors: [`Error::Invalid`] if the mesh is empty or either has bad indices or coordinates.
+///   A cage that is not a closed manifold is measured as far as that makes sense (its Φ column
+///   ratio is then 0).
+pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
+    let t0 = Instant::now();
+    mesh.validate_indices("mesh")?;
+    cage.validate_indices("cage")?;
+    let (lo, hi) = bounding_box(&mesh.vertices)
+        .ok_or_else(|| Error::Invalid("cage quality: the mesh has no vertices".into()))?;
+    let diag = norm(sub(hi, lo));
+    let prepared = prepare_cage(cage.clone(), "measured");
+    let (closed_manifold, outward) = match &prepared {
+        Ok((_, r)) => (true, !r.flipped),
+        Err(_) => (false, signed_volume(&cage.vertices, &cage.faces) > 0.0),
+    };
+    let euler =
+        cage.vertices.len() as i64 - (3 * cage.faces.len() as i64) / 2 + cage.faces.len() as i64;
+    let genus = ((2 - euler) / 2).max(0) as usize;
+    let min_angle_deg = cage
+        .faces
+        .iter()
+        .map(|t| {
+            min_angle(
+                cage.vertices[t[0]],
+                cage.vertices[t[1]],
+                cage.vertices[t[2]],
+            )
+        })
+        .fold(f64::INFINITY, f64::min)
+        .to_degrees();
+    let self_intersections = self_intersections(cage);
+
+    // Enclosure, with the faces as given (an inward cage gives winding numbers ≈ −1).
+    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+    let min_winding_number = w.iter().copied().fold(f64::INFINITY, f64::min);
+    let vertices_outside = w.iter().filter(|&&w| w < 0.5).count();
+    let clearance = mesh
+        .vertices
+        .par_iter()
+        .map(|&p| point_mesh_distance(&cage.vertices, &cage.faces, p))
+        .reduce(|| f64::INFINITY, f64::min)
+        / diag;
+
+    // Cage → mesh distance on area-weighted samples of the cage (about diag/64 apart).
+    let grid = TriangleGrid::new(mesh);
+    let samples = area_samples(cage, diag / 64.0);
+    let dist: Vec<(f64, f64)> = samples
+        .par_iter()
+        .map(|&(p, a)| (grid.distance(p), a))
+        .collect();
+    let area: f64 = dist.iter().map(|d| d.1).sum();
+    let mean_distance =
+        dist.iter().map(|d| d.0 * d.1).sum::<f64>() / area.max(f64::MIN_POSITIVE) / diag;
+    let max_distance = dist.iter().map(|d| d.0).fold(0.0, f64::max) / diag;
+
+    let mesh_volume = signed_volume(&mesh.vertices, &mesh.faces);
+    let cage_volume = signed_volume(&cage.vertices, &cage.faces).abs();
+    let volume_ratio =
+        (is_closed(mesh) && mesh_volume > 1e-9 * diag.powi(3)).then(|| cage_volume / mesh_volume);
+
+    let (min_column_ratio, min_column_vertex) = if closed_manifold {
+        column_ratio(cage, &mesh.vertices)?
+    } else {
+        (0.0, 0)
+    };
+    Ok(CageQuality {
+        vertices: cage.vertices.len(),
+        requested_vertices: 0,
+        faces: cage.faces.len(),
+        closed_manifold,
+        outward,
+        genus,
+        self_intersections,
+        min_angle_deg,
+        min_winding_number,
+        vertices_outside,
+        clearance,
+        offset: 0.0,
+        mean_distance,
+        max_distance,
+        volume_ratio,
+        min_column_ratio,
+        min_column_vertex,
+        seconds_build: 0.0,
+        seconds_check: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// Smallest column norm of Φ over the median one, and its column.
+fn column_ratio(cage: &TriMesh, points: &[Point]) -> Result<(f64, usize)> {
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, points)?;
+    let m = phi.ncols();
+    let norms: Vec<f64> = (0..m)
+        .into_par_iter()
+        .map(|j| {
+            (0..phi.nrows())
+                .map(|i| phi[(i, j)] * phi[(i, j)])
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
+    let mut sorted = norms.clone();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted[m / 2];
+    let (j, &min) = norms
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .expect("a cage has vertices");
+    Ok((if median > 0.0 { min / median } else { 0.0 }, j))
+}
+
+/// True if every edge of the mesh lies in exactly two faces.
+fn is_closed(mesh: &TriMesh) -> bool {
+    let mut edges: Vec<(usize, usize)> = mesh
+        .faces
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
+        .collect();
+    edges.sort_unstable();
+    let mut i = 0;
+    while i < edges.len() {
+        let mut j = i;
+        while j < edges.len() && edges[j] == edges[i] {
+            j += 1;
+        }
+        if j - i != 2 {
+            return false;
+        }
+        i = j;
+    }
+    !edges.is_empty()
+}
+
+/// Pairs of faces that intersect other than at what they share (sweep over x-sorted boxes).
+pub(crate) fn self_intersections(cage: &TriMesh) -> usize {
+    let tris: Vec<[Point; 3]> = cage
+        .faces
+        .iter()
+        .map(|t| t.map(|v| cage.vertices[v]))
+        .collect();
+    let boxes: Vec<(Point, Point)> = tris
+        .iter()
+        .map(|t| bounding_box(t).expect("three points"))
+        .collect();
+    let mut order: Vec<usize> = (0..tris.len()).collect();
+    order.sort_by(|&a, &b| boxes[a].0[0].total_cmp(&boxes[b].0[0]));
+    (0..order.len())
+        .into_par_iter()
+        .map(|oi| {
+            let i = order[oi];
+            let mut n = 0;
+            for &j in &order[oi + 1..] {
+                if boxes[j].0[0] > boxes[i].1[0] {
+                    break;
+                }
+                let overlap = (1..3)
+                    .all(|k| boxes[i].0[k] <= boxes[j].1[k] && boxes[j].0[k] <= boxes[i].1[k]);
+                if overlap && triangles_clash(&cage.faces[i], &tris[i], &cage.faces[j], &tris[j]) {
+                    n += 1;
+                }
+            }
+            n
+        })
+        .sum()
+}
+
+/// Points on each face at spacing about `spacing` (centroids of a regular subdivision), with the
+/// area each stands for.
+fn area_samples(cage: &TriMesh, spacing: f64) -> Vec<(Point, f64)> {
+    let mut out = Vec::new();
+    for t in &cage.faces {
+        let [a, b, c] = t.map(|v| cage.vertices[v]);
+        let longest = norm(sub(b, a)).max(norm(sub(c, b))).max(norm(sub(a, c)));
+        let k = ((longest / spacing).ceil() as usize).clamp(1, 64);
+        let w = triangle_area(a, b, c) / (k * k) as f64;
+        let at = |u: f64, v: f64| -> Point {
+            std::array::from_fn(|d| a[d] + u * (b[d] - a[d]) + v * (c[d] - a[d]))
+        };
+        let kf = k as f64;
+        for i in 0..k {
+            for j in 0..k - i {
+                out.push((
+                    at((i as f64 + 1.0 / 3.0) / kf, (j as f64 + 1.0 / 3.0) / kf),
+                    w,
+                ));
+                if i + j + 2 <= k {
+                    out.push((
+                        at((i as f64 + 2.0 / 3.0) / kf, (j as f64 + 2.0 / 3.0) / kf),
+                        w,
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Triangles in a uniform grid of cells, for nearest-distance queries.
+pub(crate) struct TriangleGrid {
+    lo: Point,
+    cell: f64,
+    n: [usize; 3],
+    start: Vec<usize>,
+    items: Vec<usize>,
+    tris: Vec<[Point; 3]>,
+}
+
+impl TriangleGrid {
+    /// Buckets the faces of `mesh` (about 8 faces per occupied cell).
+    pub(crate) fn new(mesh: &TriMesh) -> Self {
+        let tris: Vec<[Point; 3]> = mesh
+            .faces
+            .iter()
+            .map(|t| t.map(|v| mesh.vertices[v]))
+            .collect();
+        let (lo, hi) = bounding_box(&mesh.vertices).unwrap_or(([0.0; 3], [0.0; 3]));
+        let ext = sub(hi, lo);
+        let diag = norm(ext).max(f64::MIN_POSITIVE);
+        let cell = diag / (0.5 * (tris.len() as f64).sqrt()).clamp(8.0, 128.0);
+        let n: [usize; 3] = std::array::from_fn(|k| (ext[k] / cell) as usize + 1);
+        let cells = |p: Point| -> [usize; 3] {
+            std::array::from_fn(|k| (((p[k] - lo[k]) / cell).max(0.0) as usize).min(n[k] - 1))
+        };
+        let mut ranges = Vec::with_capacity(tris.len());
+        let mut count = vec![0usize; n[0] * n[1] * n[2] + 1];
+        for t in &tris {
+            let (a, b) = bounding_box(t).expect("three points");
+            let (a, b) = (cells(a), cells(b));
+            for z in a[2]..=b[2] {
+                for y in a[1]..=b[1] {
+                    for x in a[0]..=b[0] {
+                        count[x + n[0] * (y + n[1] * z) + 1] += 1;
+                    }
+                }
+            }
+            ranges.push((a, b));
+        }
+        for i in 1..count.len() {
+            count[i] += count[i - 1];
+        }
+        let start = count.clone();
+        let mut items = vec![0; *count.last().unwrap()];
+        for (f, (a, b)) in ranges.iter().enumerate() {
+            for z in a[2]..=b[2] {
+                for y in a[1]..=b[1] {
+                    for x in a[0]..=b[0] {
+                        let c = x + n[0] * (y + n[1] * z);
+                        items[count[c]] = f;
+                        count[c] += 1;
+                    }
+                }
+            }
+        }
+        TriangleGrid {
+            lo,
+            cell,
+            n,
+            start,
+            items,
+            tris,
+        }
+    }
+
+    /// Distance from p to the nearest triangle (∞ for none): rings of cells around p's cell until
+    /// the next ring cannot hold anything nearer.
+    pub(crate) fn distance(&self, p: Point) -> f64 {
+        let n = self.n;
+        let c: [isize; 3] = std::array::from_fn(|k| {
+            (((p[k] - self.lo[k]) / self.cell).floor() as isize).clamp(0, n[k] as isize - 1)
+        });
+        let mut best2 = f64::INFINITY;
+        let max_ring = n.iter().copied().max().unwrap_or(1) as isize;
+        for r in 0..=max_ring {
+            for z in c[2] - r..=c[2] + r {
+                if z < 0 || z >= n[2] as isize {
+                    continue;
+                }
+                for y in c[1] - r..=c[1] + r {
+                    if y < 0 || y >= n[1] as isize {
+                        continue;
+                    }
+                    let on_shell = (z - c[2]).abs() == r || (y - c[1]).abs() == r;
+                    let step = if on_shell { 1 } else { (2 * r).max(1) };
+                    let mut x = c[0] - r;
+                    while x <= c[0] + r {
+                        if x >= 0 && x < n[0] as isize {
+                            let cell = x as usize + n[0] * (y as usize + n[1] * z as usize);
+                            for &f in &self.items[self.start[cell]..self.start[cell + 1]] {
+                                let t = &self.tris[f];
+                                let q = sub(p, closest_point_on_triangle(p, t[0], t[1], t[2]));
+                                best2 = best2.min(dot(q, q));
+                            }
+                        }
+                        x += step;
+                    }
+                }
+            }
+            let reach = r as f64 * self.cell;
+            if best2 <= reach * reach {
+                break;
+            }
+        }
+        best2.sqrt()
+    }
+}

@@ -1,0 +1,276 @@
+//! Reading a `.cgz` file and decoding its frames, a block at a time.
+
+use super::format::{
+    parse_file_header, parse_section, tag_str, FILE_HEADER_LEN, REQUIRED, TAG_CAGE, TAG_MESH,
+    TAG_META, TAG_RESI, TAG_TRAJ,
+};
+use super::payload::{decode_cage, decode_mesh, decode_resi, decode_traj, Residual};
+use super::{local, CgzMeta, ResidualFrame};
+use crate::coords::{CageCoordinates, MeanValue};
+use crate::pipeline::reconstruct_block;
+use crate::{Error, Point, Result, TriMesh};
+use faer::Mat;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Frames decoded together: one matrix product Φ · [C_k …] per block. Encoder and decoder use the
+/// same block boundaries (multiples of `BLOCK`), so both compute bit-identical base meshes.
+pub const BLOCK: usize = 16;
+
+/// Everything in a `.cgz` file, decoded, except Φ.
+pub(crate) struct Parsed {
+    pub rest_mesh: TriMesh,
+    pub rest_cage: TriMesh,
+    pub cages: Vec<Vec<Point>>,
+    pub residual: Residual,
+    pub meta: CgzMeta,
+}
+
+/// A `.cgz` file ready to decode frames.
+///
+/// Holds the rest mesh, Φ (n × m), the F decoded cages (m × 3 each) and the residual layer
+/// (3n × r basis, F × r coefficients); frames are produced on demand, [`BLOCK`] at a time.
+pub struct Decoder {
+    name: PathBuf,
+    parsed: Parsed,
+    phi: Mat<f64>,
+    neighbours: Vec<u32>,
+}
+
+impl std::fmt::Debug for Decoder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Decoder")
+            .field("name", &self.name)
+            .field("vertices", &self.vertex_count())
+            .field("frames", &self.frame_count())
+            .field("rank", &self.residual_rank())
+            .finish()
+    }
+}
+
+/// A frame name usable as a file name inside the output folder.
+fn check_name(name: &str) -> std::result::Result<(), String> {
+    let bad = name.is_empty()
+        || name == "."
+        || name == ".."
+        || name.chars().any(|c| c == '/' || c == '\\' || c == '\0');
+    if bad {
+        return Err(format!(
+            "section META: frame name {name:?} is not a plain file name"
+        ));
+    }
+    Ok(())
+}
+
+/// Parses and validates all sections of `data` (see `docs/codec.md`).
+pub(crate) fn parse(data: &[u8]) -> std::result::Result<Parsed, String> {
+    let count = parse_file_header(data)?;
+    let mut payloads: [Option<Vec<u8>>; 5] = Default::default();
+    let mut offset = FILE_HEADER_LEN;
+    for s in 0..count {
+        if offset >= data.len() {
+            return Err(format!(
+                "truncated: the header announces {count} sections, the file ends after {s}"
+            ));
+        }
+        let sec = parse_section(&data[offset..], offset)?;
+        if let Some(i) = REQUIRED.iter().position(|t| *t == sec.tag) {
+            if payloads[i].is_some() {
+                return Err(format!("section {} appears twice", tag_str(&sec.tag)));
+            }
+            payloads[i] = Some(sec.payload()?);
+        }
+        offset += sec.stored_total;
+    }
+    if offset != data.len() {
+        return Err(format!(
+            "{} unexpected bytes after the last of the {count} sections",
+            data.len() - offset
+        ));
+    }
+    let take = |i: usize| {
+        payloads[i]
+            .as_deref()
+            .ok_or_else(|| format!("section {} is missing", tag_str(&REQUIRED[i])))
+    };
+    debug_assert_eq!(REQUIRED, [TAG_MESH, TAG_CAGE, TAG_TRAJ, TAG_RESI, TAG_META]);
+    let rest_mesh = decode_mesh(take(0)?)?;
+    let rest_cage = decode_cage(take(1)?)?;
+    let cages = decode_traj(take(2)?, rest_cage.vertices.len())?;
+    let residual = decode_resi(take(3)?, rest_mesh.vertices.len(), cages.len())?;
+    let meta: CgzMeta = serde_json::from_slice(take(4)?)
+        .map_err(|e| format!("section META: not valid metadata JSON: {e}"))?;
+    if meta.frame_names.len() != cages.len() {
+        return Err(format!(
+            "section META: {} frame names for {} frames",
+            meta.frame_names.len(),
+            cages.len()
+        ));
+    }
+    for name in &meta.frame_names {
+        check_name(name)?;
+    }
+    if !(meta.diagonal.is_finite() && meta.diagonal > 0.0) {
+        return Err(format!(
+            "section META: diagonal {} is not a positive length",
+            meta.diagonal
+        ));
+    }
+    Ok(Parsed {
+        rest_mesh,
+        rest_cage,
+        cages,
+        residual,
+        meta,
+    })
+}
+
+impl Decoder {
+    /// Reads and fully validates the `.cgz` file at `path`, then computes Φ.
+    pub fn open(path: &Path) -> Result<Decoder> {
+        let data = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        Decoder::from_bytes(&data, path)
+    }
+
+    /// As [`Decoder::open`] on bytes held in memory; `name` only names them in errors.
+    pub fn from_bytes(data: &[u8], name: &Path) -> Result<Decoder> {
+        let parsed = parse(data).map_err(|msg| Error::file(name, msg))?;
+        let phi = MeanValue
+            .compute(
+                &parsed.rest_cage.vertices,
+                &parsed.rest_cage.faces,
+                &parsed.rest_mesh.vertices,
+            )
+            .map_err(|e| Error::file(name, format!("cannot compute the coordinates: {e}")))?;
+        Ok(Decoder::with_phi(parsed, phi, name))
+    }
+
+    /// A decoder over parsed content and its (already computed) Φ.
+    pub(crate) fn with_phi(parsed: Parsed, phi: Mat<f64>, name: &Path) -> Decoder {
+        let neighbours =
+            local::tangent_neighbours(parsed.rest_mesh.vertices.len(), &parsed.rest_mesh.faces);
+        Decoder {
+            name: name.to_path_buf(),
+            parsed,
+            phi,
+            neighbours,
+        }
+    }
+
+    /// Gives Φ back (the encoder reuses it across verification rounds).
+    pub(crate) fn into_phi(self) -> Mat<f64> {
+        self.phi
+    }
+
+    /// Number of frames F.
+    pub fn frame_count(&self) -> usize {
+        self.parsed.cages.len()
+    }
+    /// Number of mesh vertices n.
+    pub fn vertex_count(&self) -> usize {
+        self.parsed.rest_mesh.vertices.len()
+    }
+    /// Triangles of every frame (indices < n).
+    pub fn faces(&self) -> &[[usize; 3]] {
+        &self.parsed.rest_mesh.faces
+    }
+    /// The decoded rest mesh (positions on the stored grid).
+    pub fn rest_mesh(&self) -> &TriMesh {
+        &self.parsed.rest_mesh
+    }
+    /// The rest cage (exact).
+    pub fn rest_cage(&self) -> &TriMesh {
+        &self.parsed.rest_cage
+    }
+    /// The decoded cage of every frame: F × m × 3.
+    pub fn cages(&self) -> &[Vec<Point>] {
+        &self.parsed.cages
+    }
+    /// The residual layer (rank 0 when the cage alone met the bound).
+    pub fn residual(&self) -> &Residual {
+        &self.parsed.residual
+    }
+    /// Residual rank r.
+    pub fn residual_rank(&self) -> usize {
+        self.parsed.residual.rank()
+    }
+    /// The `META` section.
+    pub fn meta(&self) -> &CgzMeta {
+        &self.parsed.meta
+    }
+    /// Name of frame `k` (a plain file name stem).
+    pub fn frame_name(&self, k: usize) -> &str {
+        &self.parsed.meta.frame_names[k]
+    }
+    /// Number of blocks, ceil(F / [`BLOCK`]).
+    pub fn block_count(&self) -> usize {
+        self.frame_count().div_ceil(BLOCK)
+    }
+
+    /// Frames `BLOCK·b ..` (at most [`BLOCK`] of them), n × 3 each. Panics if `b >= block_count()`.
+    pub fn decode_block(&self, b: usize) -> Vec<Vec<Point>> {
+        let start = b * BLOCK;
+        let end = (start + BLOCK).min(self.frame_count());
+        assert!(
+            start < end,
+            "block {b} is beyond the {} frames",
+            self.frame_count()
+        );
+        let mut meshes = reconstruct_block(&self.phi, &self.parsed.cages[start..end]);
+        let res = &self.parsed.residual;
+        let r = res.rank();
+        if r == 0 {
+            return meshes;
+        }
+        let coefs = Mat::<f64>::from_fn(r, end - start, |j, i| res.coefs[(start + i, j)]);
+        let d = &res.basis * &coefs;
+        let faces = &self.parsed.rest_mesh.faces;
+        meshes.par_iter_mut().enumerate().for_each(|(i, x)| {
+            let col = d.col(i);
+            match res.frame {
+                ResidualFrame::World => {
+                    for (v, p) in x.iter_mut().enumerate() {
+                        for a in 0..3 {
+                            p[a] += col[3 * v + a];
+                        }
+                    }
+                }
+                ResidualFrame::Local => {
+                    let frames = local::frames(x, faces, &self.neighbours);
+                    for (v, p) in x.iter_mut().enumerate() {
+                        let w = local::to_world(
+                            &frames[v],
+                            &[col[3 * v], col[3 * v + 1], col[3 * v + 2]],
+                        );
+                        for a in 0..3 {
+                            p[a] += w[a];
+                        }
+                    }
+                }
+            }
+        });
+        meshes
+    }
+
+    /// Frame `k` alone (decodes its block). Errors if `k >= frame_count()`.
+    pub fn frame(&self, k: usize) -> Result<Vec<Point>> {
+        if k >= self.frame_count() {
+            return Err(Error::Invalid(format!(
+                "{}: frame {k} is beyond the {} frames",
+                self.name.display(),
+                self.frame_count()
+            )));
+        }
+        Ok(self.decode_block(k / BLOCK).swap_remove(k % BLOCK))
+    }
+
+    /// Every frame in order, decoded a block at a time: (frame index, n × 3 positions).
+    pub fn frames(&self) -> impl Iterator<Item = (usize, Vec<Point>)> + '_ {
+        (0..self.block_count()).flat_map(move |b| {
+            self.decode_block(b)
+                .into_iter()
+                .enumerate()
+                .map(move |(i, x)| (b * BLOCK + i, x))
+        })
+    }
+}

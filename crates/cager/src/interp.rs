@@ -1,0 +1,838 @@
+//! Shape-space interpolation: new poses as weighted blends of key poses.
+//!
+//! Two blends are offered. [`blend_linear`] averages positions, which is exact for translations
+//! but shrinks rotating parts. [`RigidInterpolator`] is rotation-aware: per triangle it takes the
+//! deformation gradient of every key w.r.t. the rest pose (with a 4th virtual vertex along the
+//! scaled normal, as in deformation transfer), splits it by polar decomposition into a rotation
+//! and a stretch, blends rotations on SO(3) (weighted log-exp around the first key, i.e. slerp for
+//! two keys) and stretches linearly, then finds positions whose edges best follow the blended
+//! gradients (a Poisson least-squares solve whose normal matrix is factored once).
+//!
+//! Run on the cage (m vertices) and mapped to the mesh through Φ, a new pose costs a small
+//! solve and one product; [`PoseSpace`] packages that over a `.cager` file. The same
+//! [`RigidInterpolator`] run on the mesh's own triangles is the reference it is compared with.
+
+// 3×3 matrix and xyz code indexes several arrays with one counter; iterators would hide that.
+#![allow(clippy::needless_range_loop)]
+
+use std::path::Path;
+
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::Llt;
+use faer::sparse::{SparseColMat, Triplet};
+use faer::{Mat, Side};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::container::CagerFile;
+use crate::coords::mean_value_coordinates;
+use crate::fit::apply_cage;
+use crate::io::write_mesh;
+use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
+use crate::transfer::check_extension;
+use crate::{Error, Point, Result, TriMesh};
+
+/// Weights must sum to 1 within this tolerance.
+pub const WEIGHT_SUM_TOLERANCE: f64 = 1e-6;
+
+/// How key poses are blended.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InterpMethod {
+    /// Weighted average of cage positions.
+    Linear,
+    /// Rotation-aware blend of cage triangle gradients, then a Poisson solve.
+    #[default]
+    Rigid,
+}
+
+impl std::str::FromStr for InterpMethod {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "linear" => Ok(InterpMethod::Linear),
+            "rigid" => Ok(InterpMethod::Rigid),
+            _ => Err(format!("unknown method '{s}': expected linear or rigid")),
+        }
+    }
+}
+
+/// Errors unless there is one finite weight per key and the weights sum to 1
+/// (within [`WEIGHT_SUM_TOLERANCE`]). Negative weights (extrapolation) are allowed.
+pub fn check_weights(weights: &[f64], keys: usize) -> Result<()> {
+    if keys == 0 {
+        return Err(Error::Invalid("no key frames given".into()));
+    }
+    if weights.len() != keys {
+        return Err(Error::Invalid(format!(
+            "{} weights for {keys} key frames: give one weight per key",
+            weights.len()
+        )));
+    }
+    if let Some((i, w)) = weights.iter().enumerate().find(|(_, w)| !w.is_finite()) {
+        return Err(Error::Invalid(format!("weight {i} is not finite ({w})")));
+    }
+    let sum: f64 = weights.iter().sum();
+    if (sum - 1.0).abs() > WEIGHT_SUM_TOLERANCE {
+        return Err(Error::Invalid(format!(
+            "the weights sum to {}, not 1: normalise them (each pose is an affine blend)",
+            (sum * 1e9).round() / 1e9
+        )));
+    }
+    Ok(())
+}
+
+/// Errors unless every key is a frame index below `frames` and there is at least one.
+pub fn check_keys(keys: &[usize], frames: usize) -> Result<()> {
+    if keys.is_empty() {
+        return Err(Error::Invalid("no key frames given".into()));
+    }
+    if let Some(&k) = keys.iter().find(|&&k| k >= frames) {
+        return Err(Error::Invalid(format!(
+            "unknown key frame {k}: the sequence has {frames} frames (0 to {})",
+            frames.saturating_sub(1)
+        )));
+    }
+    Ok(())
+}
+
+/// Weighted average of key poses.
+///
+/// * `keys`     K poses, #V by 3 each (same #V)
+/// * `weights`  K weights summing to 1
+///
+/// Returns #V by 3 positions Σ_k w_k keys_k.
+pub fn blend_linear(keys: &[&[Point]], weights: &[f64]) -> Result<Vec<Point>> {
+    check_weights(weights, keys.len())?;
+    let n = keys[0].len();
+    if let Some((k, p)) = keys.iter().enumerate().find(|(_, p)| p.len() != n) {
+        return Err(Error::Invalid(format!(
+            "key pose {k} has {} vertices, key pose 0 has {n}",
+            p.len()
+        )));
+    }
+    let mut out = vec![[0.0; 3]; n];
+    for (pose, &w) in keys.iter().zip(weights) {
+        for (o, p) in out.iter_mut().zip(pose.iter()) {
+            for c in 0..3 {
+                o[c] += w * p[c];
+            }
+        }
+    }
+    Ok(out)
+}
+
+type M3 = [[f64; 3]; 3];
+type Quat = [f64; 4]; // (w, x, y, z)
+
+/// One triangle of the energy: its vertices and rest edges e1 = v1 − v0, e2 = v2 − v0.
+#[derive(Clone, Debug)]
+struct Tri {
+    v: [usize; 3],
+    e: [Point; 2],
+}
+
+/// Per key, per triangle: the rotation relative to key 0 as a log (axis × half angle), and the
+/// stretched rest edges S_k e1, S_k e2.
+#[derive(Clone, Debug)]
+struct KeyGradients {
+    log_rel: Vec<Point>,
+    stretched: Vec<[Point; 2]>,
+    /// Centroid of each connected component in this key.
+    centroids: Vec<Point>,
+}
+
+/// Rotation-aware interpolation of key poses of one triangle mesh (a cage or a full mesh).
+///
+/// Built once from the rest pose and K key poses (gradients, polar decompositions, and the
+/// Cholesky factor of the Poisson normal matrix); [`RigidInterpolator::pose`] then costs one
+/// pass over the triangles and one sparse triangular solve with 3 right-hand sides.
+///
+/// Energy for weights w: Σ_t Σ_{edges (i,j) of t} ‖(x_i − x_j) − R_t(w) S_t(w) (v_i − v_j)‖²,
+/// with R_t(w) = R_t,0 exp(Σ_k w_k log(R_t,0ᵀ R_t,k)) and S_t(w) = Σ_k w_k S_t,k. It is
+/// translation-invariant; each connected component is placed so that its centroid is the
+/// weighted blend of its key centroids. With weights e_k the solve returns key k exactly.
+pub struct RigidInterpolator {
+    n: usize,
+    tris: Vec<Tri>,
+    keys: Vec<KeyGradients>,
+    key_positions: Vec<Vec<Point>>,
+    /// Component of each vertex (`usize::MAX`: in no usable triangle; blended linearly).
+    component: Vec<usize>,
+    component_size: Vec<usize>,
+    /// Index of each vertex among the unknowns (`usize::MAX`: pinned or isolated).
+    free_index: Vec<usize>,
+    free: usize,
+    llt: Option<Llt<usize, f64>>,
+    q0: Vec<Quat>,
+    degenerate: usize,
+}
+
+impl RigidInterpolator {
+    /// Prepares the interpolation of `keys` over the mesh (`rest`, `faces`).
+    ///
+    /// * `rest`   #V by 3 rest positions: gradients are measured from here
+    /// * `faces`  #F by 3 triangles
+    /// * `keys`   K ≥ 1 poses, #V by 3 each
+    ///
+    /// Triangles of (near) zero rest area carry no gradient and are left out (counted in
+    /// [`RigidInterpolator::degenerate_triangles`]). Errors on mismatched counts, bad indices,
+    /// non-finite positions, or a failed factorisation.
+    pub fn new(rest: &[Point], faces: &[[usize; 3]], keys: &[&[Point]]) -> Result<Self> {
+        let n = rest.len();
+        if keys.is_empty() {
+            return Err(Error::Invalid("no key poses given".into()));
+        }
+        TriMesh::new(rest.to_vec(), faces.to_vec()).validate_indices("rest pose")?;
+        for (k, p) in keys.iter().enumerate() {
+            if p.len() != n {
+                return Err(Error::Invalid(format!(
+                    "key pose {k} has {} vertices, the rest pose has {n}",
+                    p.len()
+                )));
+            }
+            if let Some(i) = p.iter().position(|q| !q.iter().all(|c| c.is_finite())) {
+                return Err(Error::Invalid(format!(
+                    "key pose {k}: vertex {i} has a non-finite coordinate"
+                )));
+            }
+        }
+        let diag = bounding_box_diagonal(rest).max(f64::MIN_POSITIVE);
+        let min_area2 = (1e-10 * diag * diag).powi(2);
+        let mut tris = Vec::with_capacity(faces.len());
+        let mut degenerate = 0;
+        for t in faces {
+            let e1 = sub(rest[t[1]], rest[t[0]]);
+            let e2 = sub(rest[t[2]], rest[t[0]]);
+            let nrm = cross(e1, e2);
+            if dot(nrm, nrm) <= min_area2 || t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
+                degenerate += 1;
+            } else {
+                tris.push(Tri { v: *t, e: [e1, e2] });
+            }
+        }
+
+        // Components of the usable triangles (union-find).
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        let mut used = vec![false; n];
+        for t in &tris {
+            for &i in &t.v {
+                used[i] = true;
+            }
+            for j in 1..3 {
+                let (a, b) = (find(&mut parent, t.v[0]), find(&mut parent, t.v[j]));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+        let mut component = vec![usize::MAX; n];
+        let mut root_comp = vec![usize::MAX; n];
+        let mut component_size = Vec::new();
+        let mut free_index = vec![usize::MAX; n];
+        let mut free = 0;
+        for i in 0..n {
+            if !used[i] {
+                continue;
+            }
+            let r = find(&mut parent, i);
+            if root_comp[r] == usize::MAX {
+                // The first vertex of each component is pinned: it removes the translation.
+                root_comp[r] = component_size.len();
+                component_size.push(0);
+            } else {
+                free_index[i] = free;
+                free += 1;
+            }
+            component[i] = root_comp[r];
+            component_size[root_comp[r]] += 1;
+        }
+
+        // Normal matrix: a graph Laplacian, every triangle edge counted once per triangle.
+        let mut entries: Vec<(usize, usize, f64)> = Vec::with_capacity(9 * tris.len());
+        for t in &tris {
+            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                let (i, j) = (free_index[t.v[a]], free_index[t.v[b]]);
+                if i != usize::MAX {
+                    entries.push((i, i, 1.0));
+                }
+                if j != usize::MAX {
+                    entries.push((j, j, 1.0));
+                }
+                if i != usize::MAX && j != usize::MAX {
+                    entries.push((i, j, -1.0));
+                    entries.push((j, i, -1.0));
+                }
+            }
+        }
+        entries.sort_unstable_by_key(|e| (e.1, e.0));
+        let mut triplets: Vec<Triplet<usize, usize, f64>> = Vec::with_capacity(entries.len());
+        for (i, j, v) in entries {
+            match triplets.last_mut() {
+                Some(t) if t.row == i && t.col == j => t.val += v,
+                _ => triplets.push(Triplet::new(i, j, v)),
+            }
+        }
+        let llt = if free > 0 {
+            let a = SparseColMat::<usize, f64>::try_new_from_triplets(free, free, &triplets)
+                .map_err(|e| Error::Numerical(format!("cannot build the Poisson matrix: {e:?}")))?;
+            Some(a.sp_cholesky(Side::Lower).map_err(|e| {
+                Error::Numerical(format!("cannot factor the Poisson matrix: {e:?}"))
+            })?)
+        } else {
+            None
+        };
+
+        // Per key: rotations and stretches of every triangle.
+        let polar_of = |p: &[Point]| -> Vec<(M3, M3)> {
+            tris.par_iter()
+                .map(|t| {
+                    let f = [p[t.v[0]], p[t.v[1]], p[t.v[2]]];
+                    polar(deformation_gradient(t, f))
+                })
+                .collect()
+        };
+        let key0 = polar_of(keys[0]);
+        let q0: Vec<Quat> = key0.iter().map(|(r, _)| quat_from_matrix(r)).collect();
+        let ncomp = component_size.len();
+        let mut key_grads = Vec::with_capacity(keys.len());
+        for (k, p) in keys.iter().enumerate() {
+            let pk = if k == 0 { key0.clone() } else { polar_of(p) };
+            let log_rel = pk
+                .iter()
+                .zip(&q0)
+                .map(|((r, _), q)| quat_log(quat_mul(quat_conj(*q), quat_from_matrix(r))))
+                .collect();
+            let stretched = pk
+                .iter()
+                .zip(&tris)
+                .map(|((_, s), t)| [mat_vec(s, t.e[0]), mat_vec(s, t.e[1])])
+                .collect();
+            let mut centroids = vec![[0.0; 3]; ncomp];
+            for i in 0..n {
+                if component[i] != usize::MAX {
+                    for c in 0..3 {
+                        centroids[component[i]][c] += p[i][c];
+                    }
+                }
+            }
+            for (c, &size) in centroids.iter_mut().zip(&component_size) {
+                for x in c.iter_mut() {
+                    *x /= size as f64;
+                }
+            }
+            key_grads.push(KeyGradients {
+                log_rel,
+                stretched,
+                centroids,
+            });
+        }
+        Ok(RigidInterpolator {
+            n,
+            tris,
+            keys: key_grads,
+            key_positions: keys.iter().map(|p| p.to_vec()).collect(),
+            component,
+            component_size,
+            free_index,
+            free,
+            llt,
+            q0,
+            degenerate,
+        })
+    }
+
+    /// Number of key poses K.
+    pub fn key_count(&self) -> usize {
+        self.keys.len()
+    }
+
+    /// Number of vertices #V.
+    pub fn vertex_count(&self) -> usize {
+        self.n
+    }
+
+    /// Triangles left out for a (near) zero rest area.
+    pub fn degenerate_triangles(&self) -> usize {
+        self.degenerate
+    }
+
+    /// The blended pose for `weights` (K weights summing to 1): #V by 3 positions.
+    pub fn pose(&self, weights: &[f64]) -> Result<Vec<Point>> {
+        check_weights(weights, self.keys.len())?;
+        // Blended target edges of every triangle: T_t e1, T_t e2.
+        let targets: Vec<[Point; 2]> = if self.tris.len() >= 4096 {
+            (0..self.tris.len())
+                .into_par_iter()
+                .map(|t| self.target_edges(t, weights))
+                .collect()
+        } else {
+            (0..self.tris.len())
+                .map(|t| self.target_edges(t, weights))
+                .collect()
+        };
+        let mut rhs = Mat::<f64>::zeros(self.free, 3);
+        for (t, d) in self.tris.iter().zip(&targets) {
+            // Edges (1,0) → e1, (2,0) → e2, (2,1) → e2 − e1, each as (head, tail, target).
+            let d21 = sub(d[1], d[0]);
+            for (a, b, e) in [(1, 0, d[0]), (2, 0, d[1]), (2, 1, d21)] {
+                let (i, j) = (self.free_index[t.v[a]], self.free_index[t.v[b]]);
+                for c in 0..3 {
+                    if i != usize::MAX {
+                        rhs[(i, c)] += e[c];
+                    }
+                    if j != usize::MAX {
+                        rhs[(j, c)] -= e[c];
+                    }
+                }
+            }
+        }
+        if let Some(llt) = &self.llt {
+            llt.solve_in_place(rhs.as_mut());
+        }
+        let mut x = vec![[0.0; 3]; self.n];
+        let ncomp = self.component_size.len();
+        let mut sums = vec![[0.0; 3]; ncomp];
+        for i in 0..self.n {
+            let c = self.component[i];
+            if c == usize::MAX {
+                for (k, &w) in weights.iter().enumerate() {
+                    for d in 0..3 {
+                        x[i][d] += w * self.key_positions[k][i][d];
+                    }
+                }
+                continue;
+            }
+            if self.free_index[i] != usize::MAX {
+                for d in 0..3 {
+                    x[i][d] = rhs[(self.free_index[i], d)];
+                }
+            }
+            for d in 0..3 {
+                sums[c][d] += x[i][d];
+            }
+        }
+        // Translate each component onto the blend of its key centroids.
+        let mut shift = vec![[0.0; 3]; ncomp];
+        for c in 0..ncomp {
+            let size = self.component_size[c] as f64;
+            for d in 0..3 {
+                let target: f64 = weights
+                    .iter()
+                    .zip(&self.keys)
+                    .map(|(&w, k)| w * k.centroids[c][d])
+                    .sum();
+                shift[c][d] = target - sums[c][d] / size;
+            }
+        }
+        for i in 0..self.n {
+            let c = self.component[i];
+            if c != usize::MAX {
+                for d in 0..3 {
+                    x[i][d] += shift[c][d];
+                }
+            }
+        }
+        Ok(x)
+    }
+
+    fn target_edges(&self, t: usize, weights: &[f64]) -> [Point; 2] {
+        let mut l = [0.0; 3];
+        let mut s = [[0.0; 3]; 2];
+        for (k, &w) in self.keys.iter().zip(weights) {
+            let lk = k.log_rel[t];
+            let sk = k.stretched[t];
+            for c in 0..3 {
+                l[c] += w * lk[c];
+                s[0][c] += w * sk[0][c];
+                s[1][c] += w * sk[1][c];
+            }
+        }
+        let r = matrix_from_quat(quat_mul(self.q0[t], quat_exp(l)));
+        [mat_vec(&r, s[0]), mat_vec(&r, s[1])]
+    }
+}
+
+/// Deformation gradient of triangle `t` to positions `f`: E_f E_rest⁻¹, with the frames
+/// E = [e1, e2, n/√|n|] (n = e1 × e2), so that the third column scales like an edge.
+fn deformation_gradient(t: &Tri, f: [Point; 3]) -> M3 {
+    let frame = |e1: Point, e2: Point| -> M3 {
+        let n = cross(e1, e2);
+        let l = norm(n).sqrt();
+        let n = if l > 0.0 {
+            [n[0] / l, n[1] / l, n[2] / l]
+        } else {
+            [0.0; 3]
+        };
+        // Columns e1, e2, n.
+        [
+            [e1[0], e2[0], n[0]],
+            [e1[1], e2[1], n[1]],
+            [e1[2], e2[2], n[2]],
+        ]
+    };
+    let rest = frame(t.e[0], t.e[1]);
+    let def = frame(sub(f[1], f[0]), sub(f[2], f[0]));
+    let inv = inverse(&rest).unwrap_or(IDENTITY);
+    mat_mul(&def, &inv)
+}
+
+const IDENTITY: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+fn det(a: &M3) -> f64 {
+    a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+}
+
+fn inverse(a: &M3) -> Option<M3> {
+    let d = det(a);
+    let scale = frob(a);
+    if d.is_nan() || d.abs() <= 1e-14 * scale * scale * scale {
+        return None;
+    }
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let (i1, i2) = ((j + 1) % 3, (j + 2) % 3);
+            let (j1, j2) = ((i + 1) % 3, (i + 2) % 3);
+            r[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / d;
+        }
+    }
+    Some(r)
+}
+
+fn frob(a: &M3) -> f64 {
+    a.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn transpose(a: &M3) -> M3 {
+    let mut t = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            t[i][j] = a[j][i];
+        }
+    }
+    t
+}
+
+fn mat_mul(a: &M3, b: &M3) -> M3 {
+    let mut c = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            c[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    c
+}
+
+fn mat_vec(a: &M3, v: Point) -> Point {
+    [dot(a[0], v), dot(a[1], v), dot(a[2], v)]
+}
+
+/// Polar decomposition A = R S (R a rotation, S symmetric), by scaled Newton iteration
+/// (Higham), which converges quadratically for det A > 0 — always the case for gradients of
+/// non-degenerate triangles with the normal frame. A singular or inverted A (a collapsed key
+/// triangle) falls back to the SVD, with the sign fixed so that det R = +1.
+fn polar(a: M3) -> (M3, M3) {
+    let mut x = a;
+    let mut ok = det(&a) > 0.0;
+    if ok {
+        ok = false;
+        for _ in 0..40 {
+            let Some(xi) = inverse(&x) else { break };
+            let xit = transpose(&xi);
+            let g = (frob(&xi) / frob(&x)).sqrt();
+            let mut next = [[0.0; 3]; 3];
+            let mut diff = 0.0;
+            for i in 0..3 {
+                for j in 0..3 {
+                    next[i][j] = 0.5 * (g * x[i][j] + xit[i][j] / g);
+                    diff += (next[i][j] - x[i][j]).powi(2);
+                }
+            }
+            x = next;
+            if diff.sqrt() <= 1e-14 * 3f64.sqrt() {
+                ok = true;
+                break;
+            }
+        }
+    }
+    if !ok {
+        x = rotation_by_svd(&a);
+    }
+    let s = mat_mul(&transpose(&x), &a);
+    let mut sym = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            sym[i][j] = 0.5 * (s[i][j] + s[j][i]);
+        }
+    }
+    (x, sym)
+}
+
+fn rotation_by_svd(a: &M3) -> M3 {
+    let m = Mat::<f64>::from_fn(3, 3, |i, j| a[i][j]);
+    let Ok(svd) = m.svd() else { return IDENTITY };
+    let (u, v) = (svd.U(), svd.V());
+    let mut u = Mat::<f64>::from_fn(3, 3, |i, j| u[(i, j)]);
+    let r0 = &u * v.transpose();
+    let d = det(&[
+        [r0[(0, 0)], r0[(0, 1)], r0[(0, 2)]],
+        [r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]],
+        [r0[(2, 0)], r0[(2, 1)], r0[(2, 2)]],
+    ]);
+    if d < 0.0 {
+        for i in 0..3 {
+            u[(i, 2)] = -u[(i, 2)];
+        }
+    }
+    let r = &u * v.transpose();
+    let mut out = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = r[(i, j)];
+        }
+    }
+    out
+}
+
+fn quat_from_matrix(r: &M3) -> Quat {
+    // Shepperd: pick the largest of the four squared components for stability.
+    let tr = r[0][0] + r[1][1] + r[2][2];
+    let q = if tr > r[0][0].max(r[1][1]).max(r[2][2]) {
+        let s = (1.0 + tr).sqrt() * 2.0;
+        [
+            0.25 * s,
+            (r[2][1] - r[1][2]) / s,
+            (r[0][2] - r[2][0]) / s,
+            (r[1][0] - r[0][1]) / s,
+        ]
+    } else if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] {
+        let s = (1.0 + r[0][0] - r[1][1] - r[2][2]).sqrt() * 2.0;
+        [
+            (r[2][1] - r[1][2]) / s,
+            0.25 * s,
+            (r[0][1] + r[1][0]) / s,
+            (r[0][2] + r[2][0]) / s,
+        ]
+    } else if r[1][1] >= r[2][2] {
+        let s = (1.0 + r[1][1] - r[0][0] - r[2][2]).sqrt() * 2.0;
+        [
+            (r[0][2] - r[2][0]) / s,
+            (r[0][1] + r[1][0]) / s,
+            0.25 * s,
+            (r[1][2] + r[2][1]) / s,
+        ]
+    } else {
+        let s = (1.0 + r[2][2] - r[0][0] - r[1][1]).sqrt() * 2.0;
+        [
+            (r[1][0] - r[0][1]) / s,
+            (r[0][2] + r[2][0]) / s,
+            (r[1][2] + r[2][1]) / s,
+            0.25 * s,
+        ]
+    };
+    let l = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    [q[0] / l, q[1] / l, q[2] / l, q[3] / l]
+}
+
+fn matrix_from_quat(q: Quat) -> M3 {
+    let [w, x, y, z] = q;
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
+fn quat_mul(a: Quat, b: Quat) -> Quat {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+fn quat_conj(q: Quat) -> Quat {
+    [q[0], -q[1], -q[2], -q[3]]
+}
+
+/// Log of a unit quaternion on the short arc (w ≥ 0): axis × half angle.
+fn quat_log(q: Quat) -> Point {
+    let q = if q[0] < 0.0 {
+        [-q[0], -q[1], -q[2], -q[3]]
+    } else {
+        q
+    };
+    let v = [q[1], q[2], q[3]];
+    let s = norm(v);
+    if s < 1e-300 {
+        return [0.0; 3];
+    }
+    let half = s.atan2(q[0]);
+    [v[0] * half / s, v[1] * half / s, v[2] * half / s]
+}
+
+fn quat_exp(l: Point) -> Quat {
+    let half = norm(l);
+    if half < 1e-300 {
+        return [1.0, 0.0, 0.0, 0.0];
+    }
+    let k = half.sin() / half;
+    [half.cos(), l[0] * k, l[1] * k, l[2] * k]
+}
+
+/// Poses of a `.cager` sequence blended in shape space: key cages, their blend, and Φ.
+pub struct PoseSpace {
+    /// Frame indices of the keys.
+    pub keys: Vec<usize>,
+    pub method: InterpMethod,
+    /// n by m coordinates of the rest mesh.
+    pub phi: Mat<f64>,
+    /// Rest mesh faces (the output connectivity).
+    pub faces: Vec<[usize; 3]>,
+    key_cages: Vec<Vec<Point>>,
+    rigid: Option<RigidInterpolator>,
+}
+
+impl PoseSpace {
+    /// Prepares blending of the cages of frames `keys` of `file` (computes Φ of the rest mesh).
+    ///
+    /// Errors on an unknown key frame or a cage the interpolator cannot use.
+    pub fn new(file: &CagerFile, keys: &[usize], method: InterpMethod) -> Result<Self> {
+        let h = &file.header;
+        let phi = mean_value_coordinates(
+            &h.rest_cage.vertices,
+            &h.rest_cage.faces,
+            &h.rest_mesh.vertices,
+        )?;
+        Self::with_coordinates(file, phi, keys, method)
+    }
+
+    /// As [`PoseSpace::new`] with Φ (n by m) already computed.
+    pub fn with_coordinates(
+        file: &CagerFile,
+        phi: Mat<f64>,
+        keys: &[usize],
+        method: InterpMethod,
+    ) -> Result<Self> {
+        let h = &file.header;
+        check_keys(keys, file.frame_count())?;
+        if phi.nrows() != h.rest_mesh.vertices.len() || phi.ncols() != h.rest_cage.vertices.len() {
+            return Err(Error::Invalid(format!(
+                "coordinates are {} by {}, the file needs {} by {}",
+                phi.nrows(),
+                phi.ncols(),
+                h.rest_mesh.vertices.len(),
+                h.rest_cage.vertices.len()
+            )));
+        }
+        let key_cages: Vec<Vec<Point>> = keys.iter().map(|&k| file.cage_f64(k)).collect();
+        let rigid = match method {
+            InterpMethod::Linear => None,
+            InterpMethod::Rigid => {
+                let refs: Vec<&[Point]> = key_cages.iter().map(Vec::as_slice).collect();
+                Some(RigidInterpolator::new(
+                    &h.rest_cage.vertices,
+                    &h.rest_cage.faces,
+                    &refs,
+                )?)
+            }
+        };
+        Ok(PoseSpace {
+            keys: keys.to_vec(),
+            method,
+            phi,
+            faces: h.rest_mesh.faces.clone(),
+            key_cages,
+            rigid,
+        })
+    }
+
+    /// The blended cage for `weights` (one per key, summing to 1): m by 3.
+    pub fn cage(&self, weights: &[f64]) -> Result<Vec<Point>> {
+        match &self.rigid {
+            Some(r) => r.pose(weights),
+            None => {
+                let refs: Vec<&[Point]> = self.key_cages.iter().map(Vec::as_slice).collect();
+                blend_linear(&refs, weights)
+            }
+        }
+    }
+
+    /// The blended mesh: Φ · [`PoseSpace::cage`] (n vertices, the rest mesh's faces).
+    pub fn mesh(&self, weights: &[f64]) -> Result<TriMesh> {
+        let c = self.cage(weights)?;
+        Ok(TriMesh::new(
+            apply_cage(self.phi.as_ref(), &c),
+            self.faces.clone(),
+        ))
+    }
+}
+
+/// Weights of `steps` ≥ 2 evenly spaced in-betweens of two keys, both ends included:
+/// step i has weights (1 − t_i, t_i) with t_i = i / (steps − 1).
+pub fn inbetween_weights(steps: usize) -> Result<Vec<[f64; 2]>> {
+    if steps < 2 {
+        return Err(Error::Invalid(format!(
+            "--steps {steps}: at least 2 steps are needed (both end frames are included)"
+        )));
+    }
+    Ok((0..steps)
+        .map(|i| {
+            let t = i as f64 / (steps - 1) as f64;
+            [1.0 - t, t]
+        })
+        .collect())
+}
+
+/// Writes the in-betweens of a two-key [`PoseSpace`] as `inbetween_NNNN.<ext>` in `out_dir`
+/// (created if missing), each file atomically, streamed; `progress` gets (done, steps).
+///
+/// Returns the file names written, in order.
+pub fn write_inbetweens(
+    space: &PoseSpace,
+    steps: usize,
+    out_dir: &Path,
+    ext: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<String>> {
+    check_extension(ext)?;
+    if space.keys.len() != 2 {
+        return Err(Error::Invalid(format!(
+            "in-betweens need exactly 2 keys, not {}",
+            space.keys.len()
+        )));
+    }
+    let weights = inbetween_weights(steps)?;
+    std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
+    let mut names = Vec::with_capacity(steps);
+    for (i, w) in weights.iter().enumerate() {
+        let name = format!("inbetween_{i:04}.{ext}");
+        write_mesh(&out_dir.join(&name), &space.mesh(w)?)?;
+        names.push(name);
+        progress(i + 1, steps);
+    }
+    Ok(names)
+}

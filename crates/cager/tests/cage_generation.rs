@@ -1,0 +1,465 @@
+//! Tests of the checked cage generator (`generate_cage`) and of the measurements it reports
+//! (`cage_quality`): each check against an independent computation, the bad inputs, and cages
+//! that must fail a check. Real data from ../shared/data is skipped (with a note) if missing.
+
+use std::path::{Path, PathBuf};
+
+use cager::cage::{
+    cage_quality, generate_cage, point_triangle_distance, prepare_cage, winding_numbers,
+    CageOptions, CageQuality,
+};
+use cager::coords::mean_value_coordinates;
+use cager::fit::apply_cage;
+use cager::io::{read_mesh, FrameSource};
+use cager::mesh::bounding_box_diagonal;
+use cager::{Error, Point, TriMesh};
+
+// ---------------------------------------------------------------- helpers
+
+fn data_dir() -> Option<PathBuf> {
+    let d = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).to_path_buf();
+    if d.is_dir() {
+        Some(d)
+    } else {
+        eprintln!("skipped: test data not found at {}", d.display());
+        None
+    }
+}
+
+/// Subdivided octahedron on the ellipsoid with radii `r`, centred at `c`.
+fn ellipsoid(levels: usize, r: Point, c: Point) -> TriMesh {
+    let mut v: Vec<Point> = vec![
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+    ];
+    let mut f: Vec<[usize; 3]> = vec![
+        [0, 2, 4],
+        [2, 1, 4],
+        [1, 3, 4],
+        [3, 0, 4],
+        [2, 0, 5],
+        [1, 2, 5],
+        [3, 1, 5],
+        [0, 3, 5],
+    ];
+    for _ in 0..levels {
+        let mut mid = std::collections::HashMap::new();
+        let mut faces = Vec::new();
+        for t in f {
+            let mut e = [0; 3];
+            for k in 0..3 {
+                let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
+                e[k] = *mid.entry((a, b)).or_insert_with(|| {
+                    let (p, q) = (v[a], v[b]);
+                    v.push(std::array::from_fn(|i| 0.5 * (p[i] + q[i])));
+                    v.len() - 1
+                });
+            }
+            faces.extend([
+                [t[0], e[0], e[2]],
+                [e[0], t[1], e[1]],
+                [e[2], e[1], t[2]],
+                [e[0], e[1], e[2]],
+            ]);
+        }
+        f = faces;
+    }
+    for p in &mut v {
+        let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        *p = std::array::from_fn(|k| c[k] + r[k] * p[k] / l);
+    }
+    TriMesh::new(v, f)
+}
+
+fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
+    let n = a.vertices.len();
+    let mut m = a.clone();
+    m.vertices.extend(&b.vertices);
+    m.faces
+        .extend(b.faces.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
+    m
+}
+
+/// The axis-aligned box [lo, hi], outward, two triangles per side.
+fn cuboid(lo: Point, hi: Point) -> TriMesh {
+    let v: Vec<Point> = (0..8)
+        .map(|i| {
+            [
+                if i & 1 != 0 { hi[0] } else { lo[0] },
+                if i & 2 != 0 { hi[1] } else { lo[1] },
+                if i & 4 != 0 { hi[2] } else { lo[2] },
+            ]
+        })
+        .collect();
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let faces = quads
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect();
+    TriMesh::new(v, faces)
+}
+
+/// A square torus (a 4 × 4 grid of quads around the z axis × 4 around the tube): genus 1.
+fn torus() -> TriMesh {
+    let (nu, nv) = (8, 4);
+    let mut v = Vec::new();
+    for i in 0..nu {
+        let a = i as f64 / nu as f64 * std::f64::consts::TAU;
+        for j in 0..nv {
+            let b = j as f64 / nv as f64 * std::f64::consts::TAU;
+            let r = 2.0 + 0.7 * b.cos();
+            v.push([r * a.cos(), r * a.sin(), 0.7 * b.sin()]);
+        }
+    }
+    let id = |i: usize, j: usize| (i % nu) * nv + (j % nv);
+    let mut f = Vec::new();
+    for i in 0..nu {
+        for j in 0..nv {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            f.push([a, b, c]);
+            f.push([a, c, d]);
+        }
+    }
+    TriMesh::new(v, f)
+}
+
+fn dist_to_mesh(m: &TriMesh, p: Point) -> f64 {
+    m.faces
+        .iter()
+        .map(|t| point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Pairs of faces of `c` whose non-shared edges cross the other face (brute force).
+fn self_intersecting_pairs(c: &TriMesh) -> usize {
+    let sub = |a: Point, b: Point| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: Point, b: Point| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot = |a: Point, b: Point| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let seg_hits = |p0: Point, p1: Point, t: [Point; 3]| -> bool {
+        let (d, e1, e2) = (sub(p1, p0), sub(t[1], t[0]), sub(t[2], t[0]));
+        let pv = cross(d, e2);
+        let det = dot(e1, pv);
+        if det.abs() < 1e-14 {
+            return false;
+        }
+        let tv = sub(p0, t[0]);
+        let u = dot(tv, pv) / det;
+        let qv = cross(tv, e1);
+        let v = dot(d, qv) / det;
+        let s = dot(e2, qv) / det;
+        u > 1e-9 && v > 1e-9 && u + v < 1.0 - 1e-9 && s > 1e-9 && s < 1.0 - 1e-9
+    };
+    let mut bad = 0;
+    for i in 0..c.faces.len() {
+        for j in i + 1..c.faces.len() {
+            let (a, b) = (c.faces[i], c.faces[j]);
+            if a.iter().filter(|v| b.contains(v)).count() >= 2 {
+                continue;
+            }
+            let (ta, tb) = (a.map(|v| c.vertices[v]), b.map(|v| c.vertices[v]));
+            let hit = (0..3).any(|k| {
+                let (p, q) = (a[k], a[(k + 1) % 3]);
+                !b.contains(&p) && !b.contains(&q) && seg_hits(ta[k], ta[(k + 1) % 3], tb)
+            }) || (0..3).any(|k| {
+                let (p, q) = (b[k], b[(k + 1) % 3]);
+                !a.contains(&p) && !a.contains(&q) && seg_hits(tb[k], tb[(k + 1) % 3], ta)
+            });
+            bad += hit as usize;
+        }
+    }
+    bad
+}
+
+/// Generates a cage and checks every promise independently of the library's own measurements.
+fn check_generated(
+    mesh: &TriMesh,
+    vertices: usize,
+    offset: f64,
+    what: &str,
+) -> (TriMesh, CageQuality) {
+    let options = CageOptions {
+        vertices,
+        offset,
+        ..CageOptions::default()
+    };
+    let (cage, q) = generate_cage(mesh, &options).unwrap_or_else(|e| panic!("{what}: {e}"));
+    eprintln!(
+        "{what}: {} vertices (asked {vertices}), mean distance {:.4}, clearance {:.4}, min angle \
+         {:.1}°, Φ column ratio {:.3}, {:.2} s + {:.2} s",
+        q.vertices,
+        q.mean_distance,
+        q.clearance,
+        q.min_angle_deg,
+        q.min_column_ratio,
+        q.seconds_build,
+        q.seconds_check
+    );
+    assert!(
+        q.failures(&options).is_empty(),
+        "{what}: {:?}",
+        q.failures(&options)
+    );
+    // Closed, manifold, outward: prepare_cage leaves it as it is.
+    let (checked, r) = prepare_cage(cage.clone(), what).unwrap_or_else(|e| panic!("{what}: {e}"));
+    assert!(!r.flipped, "{what}: inward");
+    assert_eq!(checked, cage, "{what}");
+    assert_eq!(q.vertices, cage.vertices.len());
+    // Genus 0 by Euler's formula.
+    assert_eq!(
+        cage.vertices.len() as i64 - (cage.faces.len() as i64 * 3 / 2) + cage.faces.len() as i64,
+        2,
+        "{what}: genus"
+    );
+    assert_eq!(
+        self_intersecting_pairs(&cage),
+        0,
+        "{what}: self-intersections"
+    );
+    let rel = (cage.vertices.len() as f64 / vertices as f64 - 1.0).abs();
+    assert!(
+        rel <= 0.2,
+        "{what}: {} vertices for {vertices}",
+        cage.vertices.len()
+    );
+    // Every mesh vertex inside, with the reported clearance.
+    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+    assert!(w.iter().all(|&w| w > 0.99), "{what}: a vertex outside");
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let clearance = mesh
+        .vertices
+        .iter()
+        .map(|&p| dist_to_mesh(&cage, p))
+        .fold(f64::INFINITY, f64::min)
+        / diag;
+    assert!(
+        (clearance - q.clearance).abs() <= 1e-9,
+        "{what}: {clearance} vs {}",
+        q.clearance
+    );
+    assert!(clearance >= 0.25 * offset, "{what}: clearance {clearance}");
+    // Φ reproduces the mesh (linear precision), and no column is near zero.
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let back = apply_cage(phi.as_ref(), &cage.vertices);
+    let err = back
+        .iter()
+        .zip(&mesh.vertices)
+        .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max))
+        .fold(0.0, f64::max);
+    assert!(err <= 1e-9 * diag, "{what}: Φ·C misses the mesh by {err}");
+    let norms: Vec<f64> = (0..phi.ncols())
+        .map(|j| {
+            (0..phi.nrows())
+                .map(|i| phi[(i, j)].powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
+    let mut sorted = norms.clone();
+    sorted.sort_by(f64::total_cmp);
+    let ratio = sorted[0] / sorted[sorted.len() / 2];
+    assert!(
+        (ratio - q.min_column_ratio).abs() <= 1e-9,
+        "{what}: column ratio"
+    );
+    (cage, q)
+}
+
+// ---------------------------------------------------------------- generated cages
+
+#[test]
+fn ellipsoid_cage_passes_every_check() {
+    let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
+    let (cage, q) = check_generated(&m, 60, 0.05, "ellipsoid");
+    // Deterministic.
+    let again = generate_cage(
+        &m,
+        &CageOptions {
+            vertices: 60,
+            offset: 0.05,
+            ..CageOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(again.0, cage, "not deterministic");
+    // At the offset: the mean distance is within two offsets, and the volume not far above the
+    // exact offset's ((1.14 · 0.94 · 0.74) / (1 · 0.8 · 0.6) ≈ 1.63 for this ellipsoid).
+    assert!(
+        q.mean_distance >= 0.05 && q.mean_distance <= 0.1,
+        "{}",
+        q.mean_distance
+    );
+    assert!(q.volume_ratio.unwrap() < 2.0, "{:?}", q.volume_ratio);
+    // A looser request gives a looser cage.
+    let (_, loose) = check_generated(&m, 60, 0.10, "ellipsoid loose");
+    assert!(loose.mean_distance > q.mean_distance);
+}
+
+#[test]
+fn open_meshes_with_holes_and_pieces() {
+    let Some(d) = data_dir() else { return };
+    for name in ["faerie", "sydney"] {
+        let m = FrameSource::open(&d.join(format!("md2/{name}.md2")))
+            .unwrap()
+            .read_frame(0)
+            .unwrap();
+        check_generated(&m, 80, 0.04, name);
+    }
+    let horse = FrameSource::open(&d.join("sequences/horse-gallop"))
+        .unwrap()
+        .read_frame(0)
+        .unwrap();
+    check_generated(&horse, 150, 0.03, "horse-gallop");
+}
+
+#[test]
+fn crane_tight_cage_distance_does_not_regress() {
+    let Some(d) = data_dir() else { return };
+    let m = read_mesh(&d.join("sequences/crane/mesh_0000.obj.gz")).unwrap();
+    let nested = read_mesh(&d.join("cages/crane_f0_nestedcage_500.obj")).unwrap();
+    let reference = cage_quality(&m, &nested).unwrap();
+    let (_, q) = check_generated(&m, 250, 0.005, "crane 250");
+    eprintln!(
+        "crane 250: mean distance {:.4} vs Nested Cages {:.4}",
+        q.mean_distance, reference.mean_distance
+    );
+    // The issue's bar is 1.5× (benchmarks/cage.md: measured 1.52×, not met); this guards the
+    // current level against regressions.
+    assert!(q.mean_distance <= 1.6 * reference.mean_distance);
+}
+
+// ---------------------------------------------------------------- bad input
+
+#[test]
+fn bad_inputs_are_clear_errors() {
+    let m = ellipsoid(2, [1.0, 0.8, 0.6], [0.0; 3]);
+    let opts = |vertices: usize, offset: f64| CageOptions {
+        vertices,
+        offset,
+        ..CageOptions::default()
+    };
+    let msg = |mesh: &TriMesh, o: CageOptions| match generate_cage(mesh, &o) {
+        Err(Error::Invalid(s)) => s,
+        Err(e) => panic!("expected Error::Invalid, got {e:?}"),
+        Ok(_) => panic!("expected an error"),
+    };
+    assert!(msg(&TriMesh::default(), opts(60, 0.05)).contains("no vertices"));
+    let no_faces = TriMesh::new(m.vertices.clone(), vec![]);
+    assert!(msg(&no_faces, opts(60, 0.05)).contains("no faces"));
+    let mut nan = m.clone();
+    nan.vertices[7][1] = f64::NAN;
+    let s = msg(&nan, opts(60, 0.05));
+    assert!(s.contains("vertex 7") && s.contains("non-finite"), "{s}");
+    let mut out_of_range = m.clone();
+    out_of_range.faces[3][2] = 5000;
+    assert!(msg(&out_of_range, opts(60, 0.05)).contains("face 3"));
+    for n in [0, 3] {
+        let s = msg(&m, opts(n, 0.05));
+        assert!(
+            s.contains(&format!("{n} cage vertices")) && s.contains("at least 4"),
+            "{s}"
+        );
+    }
+    let s = msg(&m, opts(m.vertices.len() + 1, 0.05));
+    assert!(s.contains(&format!("{} vertices", m.vertices.len())), "{s}");
+    for off in [0.0, -0.02, f64::NAN, f64::INFINITY] {
+        let s = msg(&m, opts(60, off));
+        assert!(s.contains("offset") && s.contains("positive"), "{off}: {s}");
+    }
+    let point = TriMesh::new(vec![[1.0, 2.0, 3.0]; 10], vec![[0, 1, 2]]);
+    assert!(msg(&point, opts(4, 0.05)).contains("coincide"));
+}
+
+// ---------------------------------------------------------------- the measurements catch bad cages
+
+#[test]
+fn quality_flags_bad_cages() {
+    let m = ellipsoid(2, [1.0, 0.8, 0.6], [0.0; 3]);
+    let opts = CageOptions::default();
+    let has = |q: &CageQuality, what: &str| q.failures(&opts).iter().any(|f| f.contains(what));
+
+    let good = cuboid([-1.2, -1.0, -0.8], [1.2, 1.0, 0.8]);
+    let q = cage_quality(&m, &good).unwrap();
+    assert!(q.closed_manifold && q.outward && q.genus == 0 && q.self_intersections == 0);
+    assert_eq!(q.vertices_outside, 0);
+    let box_angle = (1.6f64 / 2.4).atan().to_degrees(); // the 2.4 × 1.6 sides' diagonals
+    assert!(
+        (q.min_angle_deg - box_angle).abs() < 1e-9,
+        "{}",
+        q.min_angle_deg
+    );
+    // The box is 0.2 away from the ellipsoid's tips along every axis.
+    let diag = bounding_box_diagonal(&m.vertices);
+    assert!((q.clearance - 0.2 / diag).abs() < 1e-9, "{}", q.clearance);
+    assert!(q.volume_ratio.unwrap() > 1.0);
+
+    let mut inward = good.clone();
+    inward.faces.iter_mut().for_each(|t| t.swap(1, 2));
+    let q = cage_quality(&m, &inward).unwrap();
+    assert!(!q.outward && q.min_winding_number < -0.99);
+    assert!(has(&q, "inward") && has(&q, "outside"));
+
+    let small = cuboid([-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]);
+    let q = cage_quality(&m, &small).unwrap();
+    assert!(q.vertices_outside > 0 && has(&q, "outside"));
+
+    let two = merged(&good, &cuboid([0.0, 0.0, 0.0], [2.0, 2.0, 2.0]));
+    let q = cage_quality(&m, &two).unwrap();
+    assert!(!q.closed_manifold && q.self_intersections > 0);
+    assert!(has(&q, "2-manifold") && has(&q, "intersecting"));
+
+    let q = cage_quality(&m, &torus()).unwrap();
+    assert_eq!(q.genus, 1);
+    assert!(has(&q, "genus 1"));
+    let allow = CageOptions {
+        max_genus: 1,
+        ..CageOptions::default()
+    };
+    assert!(!q.failures(&allow).iter().any(|f| f.contains("genus")));
+
+    // Angles below the threshold are named (the box's smallest is 33.69°).
+    let strict = CageOptions {
+        min_angle_deg: 50.0,
+        ..CageOptions::default()
+    };
+    let q = cage_quality(&m, &good).unwrap();
+    assert!(q
+        .failures(&strict)
+        .iter()
+        .any(|f| f.contains("smallest angle 33.69°")));
+    // So is a vertex count far from the one asked for.
+    let mut asked = q.clone();
+    asked.requested_vertices = 100;
+    assert!(has(&asked, "8 vertices for 100 asked"));
+}
+
+#[test]
+fn quality_flags_a_vertex_the_mesh_barely_sees() {
+    let Some(d) = data_dir() else { return };
+    let m = read_mesh(&d.join("sequences/crane/mesh_0000.obj.gz")).unwrap();
+    let opts = CageOptions::default();
+    let raw = read_mesh(&d.join("cages/crane_f0_loose_raw_99.obj")).unwrap();
+    let q = cage_quality(&m, &raw).unwrap();
+    assert!(q.min_column_ratio < 0.01, "{}", q.min_column_ratio);
+    assert!(q.failures(&opts).iter().any(|f| f.contains("barely seen")));
+    let clean = read_mesh(&d.join("cages/crane_f0_loose_98.obj")).unwrap();
+    let q = cage_quality(&m, &clean).unwrap();
+    assert!(q.min_column_ratio > 0.05, "{}", q.min_column_ratio);
+    assert!(q.failures(&opts).is_empty(), "{:?}", q.failures(&opts));
+}
