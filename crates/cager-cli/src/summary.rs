@@ -46,8 +46,8 @@ pub fn table(r: &FitReport) -> String {
     row(
         "time",
         format!(
-            "read rest {:.3} s, coordinates {:.3} s, precompute {:.3} s, frames {:.3} s, total {:.3} s",
-            t.read_rest, t.coordinates, t.precompute, t.frames, t.total
+            "read rest {:.3} s, checks {:.3} s, coordinates {:.3} s, precompute {:.3} s, frames {:.3} s, total {:.3} s",
+            t.read_rest, t.checks, t.coordinates, t.precompute, t.frames, t.total
         ),
     );
     s

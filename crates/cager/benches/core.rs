@@ -197,8 +197,9 @@ fn main() {
                 report.frames
             ),
             format!(
-                "{t_e2e:.2} s (read rest {:.2}, coordinates {:.2}, precompute {:.2}, frames {:.2})",
+                "{t_e2e:.2} s (read rest {:.2}, checks {:.2}, coordinates {:.2}, precompute {:.2}, frames {:.2})",
                 report.times.read_rest,
+                report.times.checks,
                 report.times.coordinates,
                 report.times.precompute,
                 report.times.frames

@@ -12,7 +12,7 @@
 //! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
 
 use crate::laplacian::{cage_laplacian, LaplacianKind};
-use crate::maxvol::{select_handles, MaxvolOptions};
+use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::rotation::{closest_rotation, Mat3};
 use crate::{Error, Point, Result, TriMesh};
 use faer::{Mat, MatRef};
@@ -154,6 +154,12 @@ impl CageFit {
                 rest_cage.vertices.len()
             )));
         }
+        if n < m {
+            return Err(Error::Invalid(format!(
+                "the rest mesh has {n} vertices, fewer than the cage's {m}: the cage cannot be \
+                 recovered from the mesh"
+            )));
+        }
         if !(0.0..=1.0).contains(&options.tau) {
             return Err(Error::Invalid(format!(
                 "tau must be in [0, 1], got {}",
@@ -170,25 +176,44 @@ impl CageFit {
             delta: options.maxvol_delta,
             ..MaxvolOptions::default()
         };
-        let handles = select_handles(phi, None, &mv)?.rows;
-        let rows: Vec<usize> = match options.rows {
-            FitRows::Handles => handles.clone(),
-            FitRows::AllVertices => (0..n).collect(),
+        let (rows, handles, svd) = match options.rows {
+            FitRows::AllVertices => {
+                // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
+                // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
+                // goes through select_handles, whose error names the cage vertex at fault.
+                let svd = thin_svd(phi)?;
+                let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
+                let handles = if sm > 1e-10 * s1 {
+                    square_maxvol(svd.U(), &mv)?.rows
+                } else {
+                    select_handles(phi, None, &mv)?.rows
+                };
+                ((0..n).collect(), handles, svd)
+            }
+            FitRows::Handles => {
+                let handles = select_handles(phi, None, &mv)?.rows;
+                let svd = thin_svd(gather_rows(phi, &handles).as_ref())?;
+                (handles.clone(), handles, svd)
+            }
             FitRows::Rectangular(k) => {
                 if k < m || k > n {
                     return Err(Error::Invalid(format!(
                         "rectangular maxvol needs between m = {m} and n = {n} rows, got {k}"
                     )));
                 }
-                select_handles(phi, Some(k), &mv)?.rows
+                let handles = select_handles(phi, None, &mv)?.rows;
+                let rows = select_handles(phi, Some(k), &mv)?.rows;
+                let svd = thin_svd(gather_rows(phi, &rows).as_ref())?;
+                (rows, handles, svd)
             }
         };
         let phi_h = gather_rows(phi, &handles);
         let sigma_handles = singular_values(phi_h.as_ref())?;
-        let phi_s = gather_rows(phi, &rows);
-        let svd = phi_s
-            .thin_svd()
-            .map_err(|e| Error::Numerical(format!("SVD of the fitted rows failed: {e:?}")))?;
+        let phi_s = if rows.len() == n {
+            phi.to_owned()
+        } else {
+            gather_rows(phi, &rows)
+        };
         let sigma: Vec<f64> = (0..m).map(|i| svd.S()[i]).collect();
         let s1 = sigma[0];
         if s1.is_nan() || s1 <= 0.0 {
@@ -476,6 +501,12 @@ fn one_rings(m: usize, faces: &[[usize; 3]]) -> Vec<Vec<usize>> {
 /// Rows `rows` of `a`, in that order.
 pub fn gather_rows(a: MatRef<'_, f64>, rows: &[usize]) -> Mat<f64> {
     Mat::from_fn(rows.len(), a.ncols(), |i, j| a[(rows[i], j)])
+}
+
+/// Thin SVD of `a` (errors instead of panics if it does not converge).
+fn thin_svd(a: MatRef<'_, f64>) -> Result<faer::linalg::solvers::Svd<f64>> {
+    a.thin_svd()
+        .map_err(|e| Error::Numerical(format!("SVD of the fitted rows failed: {e:?}")))
 }
 
 /// Singular values of `a`, largest first.

@@ -46,6 +46,9 @@ impl Default for SequenceOptions {
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct StageTimes {
     pub read_rest: f64,
+    /// Cage checks and the inside/outside test of the rest mesh.
+    #[serde(default)]
+    pub checks: f64,
     pub coordinates: f64,
     pub precompute: f64,
     pub frames: f64,
@@ -156,6 +159,7 @@ pub fn prepare(
         cond_phi,
         times: StageTimes {
             read_rest: 0.0,
+            checks: (t1 - t0).as_secs_f64(),
             coordinates: (t2 - t1).as_secs_f64(),
             precompute: (t3 - t2).as_secs_f64(),
             frames: 0.0,
