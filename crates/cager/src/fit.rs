@@ -126,6 +126,8 @@ struct Prior {
 /// Holds the handles, the fitted rows and the affine map C = K M_S + D + E C_prev.
 pub struct CageFit {
     options: FitOptions,
+    /// Mesh vertices n of the rest mesh the solver was built for.
+    mesh_len: usize,
     handles: Vec<usize>,
     rows: Vec<usize>,
     /// m × |S|
@@ -317,6 +319,7 @@ impl CageFit {
         };
         Ok(CageFit {
             options: options.clone(),
+            mesh_len: n,
             handles,
             rows,
             k,
@@ -339,7 +342,12 @@ impl CageFit {
     ///   rest cage
     ///
     /// Returns the m by 3 cage positions.
+    ///
+    /// # Panics
+    /// If `frame` does not have the rest mesh's n vertices or `prev` the cage's m (a caller's
+    /// bug: the pipeline checks every frame it reads and says which file is wrong).
     pub fn solve(&self, frame: &[Point], prev: Option<&[Point]>) -> Vec<Point> {
+        self.check_lengths(frame.len(), prev);
         let m = self.cage_len();
         let mut y = vec![[0.0; 3]; m];
         // Column-major K: stream each column once, adding K[:, s] · M[row_s].
@@ -382,7 +390,13 @@ impl CageFit {
 
     /// Cages of consecutive frames in one matrix product (faster than [`CageFit::solve`] per
     /// frame for many frames). `prev` is the cage before the first frame (`None`: rest cage).
+    ///
+    /// # Panics
+    /// As [`CageFit::solve`], for any frame of the block.
     pub fn solve_block(&self, frames: &[&[Point]], prev: Option<&[Point]>) -> Vec<Vec<Point>> {
+        for f in frames {
+            self.check_lengths(f.len(), prev);
+        }
         let b = frames.len();
         let ms = Mat::<f64>::from_fn(self.rows.len(), 3 * b, |s, c| {
             frames[c / 3][self.rows[s]][c % 3]
@@ -402,6 +416,28 @@ impl CageFit {
             cages.push(c);
         }
         cages
+    }
+
+    fn check_lengths(&self, frame_len: usize, prev: Option<&[Point]>) {
+        assert_eq!(
+            frame_len, self.mesh_len,
+            "CageFit::solve: the frame has {frame_len} vertices, the rest mesh {}",
+            self.mesh_len
+        );
+        if let Some(p) = prev {
+            assert_eq!(
+                p.len(),
+                self.cage_len(),
+                "CageFit::solve: the previous cage has {} vertices, the cage {}",
+                p.len(),
+                self.cage_len()
+            );
+        }
+    }
+
+    /// Number of mesh vertices n the solver expects per frame.
+    pub fn mesh_len(&self) -> usize {
+        self.mesh_len
     }
 
     /// Number of cage vertices m.
@@ -516,6 +552,11 @@ pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
 }
 
 /// 2-norm condition number σ_max / σ_min (infinite for a singular matrix).
+///
+/// ```
+/// assert_eq!(cager::fit::condition_number(&[4.0, 2.0, 0.5]), 8.0);
+/// assert!(cager::fit::condition_number(&[1.0, 0.0]).is_infinite());
+/// ```
 pub fn condition_number(sigma: &[f64]) -> f64 {
     match (sigma.first(), sigma.last()) {
         (Some(&hi), Some(&lo)) if lo > 0.0 => hi / lo,

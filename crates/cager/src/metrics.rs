@@ -230,6 +230,13 @@ pub struct Compression {
 }
 
 /// Compression of `frames` frames of an `n`-vertex mesh by `m`-vertex cages (module docs).
+///
+/// ```
+/// // crane: 10002 vertices, a 252-vertex cage, 175 frames.
+/// let c = cager::metrics::compression(10002, 252, 175);
+/// assert!((c.ratio - 0.96895).abs() < 1e-4);
+/// assert!((c.bits_per_vertex_per_frame - 32.0 * 3.0 * 252.0 / 10002.0).abs() < 1e-12);
+/// ```
 pub fn compression(n: usize, m: usize, frames: usize) -> Compression {
     let (n, m, f) = (n as u64, m as u64, frames as u64);
     let stored = 3 * m * f + 3 * n + 3 * m;

@@ -12,6 +12,12 @@ use crate::{Error, Result, TriMesh};
 /// Natural order of names: digit runs compare as numbers ("frame2" < "frame10",
 /// "mesh_0009" < "mesh_0010"), everything else byte by byte; names that are equal this way
 /// ("01" and "1") fall back to plain string order, so the order is total and deterministic.
+///
+/// ```
+/// let mut names = vec!["f10.obj", "f2.obj", "f1.obj", "f11.obj"];
+/// names.sort_by(|a, b| cager::io::natural_cmp(a, b));
+/// assert_eq!(names, ["f1.obj", "f2.obj", "f10.obj", "f11.obj"]);
+/// ```
 pub fn natural_cmp(a: &str, b: &str) -> Ordering {
     let (x, y) = (a.as_bytes(), b.as_bytes());
     let (mut i, mut j) = (0, 0);
