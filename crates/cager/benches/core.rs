@@ -118,7 +118,7 @@ fn main() {
             )
             .unwrap();
             let reps = 200;
-            let (t, _) = best_of(3, || {
+            let (t, _) = best_of(5, || {
                 let mut c = fit.solve(&frame, None);
                 for _ in 1..reps {
                     c = fit.solve(&frame, Some(&c));
@@ -128,7 +128,7 @@ fn main() {
             per_frame.push((label, 1e6 * t / reps as f64));
         }
         let tmp = std::env::temp_dir().join(format!("cager-bench-{seq}.cager"));
-        let (t_e2e, report) = best_of(2, || {
+        let (t_e2e, report) = best_of(3, || {
             fit_to_file(
                 &source,
                 cage.clone(),
