@@ -13,16 +13,18 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+/// The fastest of `runs` runs: its time and its result (so stage times match the total).
 fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut best = f64::INFINITY;
-    let mut out = None;
+    let mut best: Option<(f64, T)> = None;
     for _ in 0..runs {
         let t = Instant::now();
         let r = f();
-        best = best.min(t.elapsed().as_secs_f64());
-        out = Some(r);
+        let dt = t.elapsed().as_secs_f64();
+        if best.as_ref().is_none_or(|(b, _)| dt < *b) {
+            best = Some((dt, r));
+        }
     }
-    (best, out.unwrap())
+    best.expect("at least one run")
 }
 
 fn python() -> Option<PathBuf> {

@@ -3,6 +3,13 @@
 
 mod common;
 
+use common::{dist_to_mesh, merged, self_intersecting_pairs};
+
+/// Subdivided octahedron on the ellipsoid with radii (1, 0.8, 0.6).
+fn ellipsoid(levels: usize) -> TriMesh {
+    common::ellipsoid(levels, [1.0, 0.8, 0.6], [0.0; 3])
+}
+
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -76,48 +83,6 @@ fn translated(m: &TriMesh, t: Point) -> TriMesh {
     )
 }
 
-fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
-    let n = a.vertices.len();
-    let mut m = a.clone();
-    m.vertices.extend(&b.vertices);
-    m.faces
-        .extend(b.faces.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
-    m
-}
-
-/// Subdivided octahedron pushed onto the ellipsoid with radii (1, 0.8, 0.6): closed, bumpy-free.
-fn ellipsoid(levels: usize) -> TriMesh {
-    let mut m = common::octahedron();
-    for _ in 0..levels {
-        let mut mid = std::collections::HashMap::new();
-        let mut faces = Vec::new();
-        for t in m.faces.clone() {
-            let mut e = [0; 3];
-            for k in 0..3 {
-                let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
-                e[k] = *mid.entry((a, b)).or_insert_with(|| {
-                    let (p, q) = (m.vertices[a], m.vertices[b]);
-                    m.vertices
-                        .push(std::array::from_fn(|i| 0.5 * (p[i] + q[i])));
-                    m.vertices.len() - 1
-                });
-            }
-            faces.extend([
-                [t[0], e[0], e[2]],
-                [e[0], t[1], e[1]],
-                [e[2], e[1], t[2]],
-                [e[0], e[1], e[2]],
-            ]);
-        }
-        m.faces = faces;
-    }
-    for p in &mut m.vertices {
-        let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-        *p = [p[0] / l, 0.8 * p[1] / l, 0.6 * p[2] / l];
-    }
-    m
-}
-
 fn invalid_msg(r: cager::Result<(TriMesh, cager::cage::CageReport)>) -> String {
     match r {
         Err(Error::Invalid(m)) => m,
@@ -130,13 +95,6 @@ fn assert_contains(msg: &str, parts: &[&str]) {
     for p in parts {
         assert!(msg.contains(p), "message {msg:?} lacks {p:?}");
     }
-}
-
-fn dist_to_mesh(m: &TriMesh, p: Point) -> f64 {
-    m.faces
-        .iter()
-        .map(|t| point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
-        .fold(f64::INFINITY, f64::min)
 }
 
 // ---------------------------------------------------------------- prepare_cage
@@ -544,56 +502,6 @@ fn vertices_outside_small_example() {
 }
 
 // ---------------------------------------------------------------- voxel_hull
-
-/// No two faces of `c` intersect except at shared vertices/edges (brute force, non-coplanar
-/// edge–triangle crossings).
-fn self_intersecting_pairs(c: &TriMesh) -> usize {
-    let seg_hits = |p0: Point, p1: Point, t: [Point; 3]| -> bool {
-        let sub = |a: Point, b: Point| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-        let cross = |a: Point, b: Point| {
-            [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ]
-        };
-        let dot = |a: Point, b: Point| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        let (d, e1, e2) = (sub(p1, p0), sub(t[1], t[0]), sub(t[2], t[0]));
-        let pv = cross(d, e2);
-        let det = dot(e1, pv);
-        if det.abs() < 1e-14 {
-            return false;
-        }
-        let tv = sub(p0, t[0]);
-        let u = dot(tv, pv) / det;
-        let qv = cross(tv, e1);
-        let v = dot(d, qv) / det;
-        let s = dot(e2, qv) / det;
-        u > 1e-9 && v > 1e-9 && u + v < 1.0 - 1e-9 && s > 1e-9 && s < 1.0 - 1e-9
-    };
-    let mut bad = 0;
-    for i in 0..c.faces.len() {
-        for j in i + 1..c.faces.len() {
-            let (a, b) = (c.faces[i], c.faces[j]);
-            let ta = a.map(|v| c.vertices[v]);
-            let tb = b.map(|v| c.vertices[v]);
-            let shared = a.iter().filter(|v| b.contains(v)).count();
-            if shared >= 2 {
-                continue;
-            }
-            // Edges not touching a shared vertex.
-            let hit = (0..3).any(|k| {
-                let (p, q) = (a[k], a[(k + 1) % 3]);
-                !b.contains(&p) && !b.contains(&q) && seg_hits(ta[k], ta[(k + 1) % 3], tb)
-            }) || (0..3).any(|k| {
-                let (p, q) = (b[k], b[(k + 1) % 3]);
-                !a.contains(&p) && !a.contains(&q) && seg_hits(tb[k], tb[(k + 1) % 3], ta)
-            });
-            bad += hit as usize;
-        }
-    }
-    bad
-}
 
 #[test]
 fn self_intersection_checker_works() {

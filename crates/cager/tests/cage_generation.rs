@@ -2,87 +2,19 @@
 //! (`cage_quality`): each check against an independent computation, the bad inputs, and cages
 //! that must fail a check. Real data from ../shared/data is skipped (with a note) if missing.
 
-use std::path::{Path, PathBuf};
+mod common;
 
 use cager::cage::{
-    cage_quality, generate_cage, point_triangle_distance, prepare_cage, winding_numbers,
-    CageOptions, CageQuality,
+    cage_quality, generate_cage, prepare_cage, winding_numbers, CageOptions, CageQuality,
 };
 use cager::coords::mean_value_coordinates;
 use cager::fit::apply_cage;
-use cager::io::{read_mesh, FrameSource};
+use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Point, TriMesh};
+use common::{data_dir, dist_to_mesh, ellipsoid, merged, read, self_intersecting_pairs};
 
 // ---------------------------------------------------------------- helpers
-
-fn data_dir() -> Option<PathBuf> {
-    let d = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).to_path_buf();
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!("skipped: test data not found at {}", d.display());
-        None
-    }
-}
-
-/// Subdivided octahedron on the ellipsoid with radii `r`, centred at `c`.
-fn ellipsoid(levels: usize, r: Point, c: Point) -> TriMesh {
-    let mut v: Vec<Point> = vec![
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    ];
-    let mut f: Vec<[usize; 3]> = vec![
-        [0, 2, 4],
-        [2, 1, 4],
-        [1, 3, 4],
-        [3, 0, 4],
-        [2, 0, 5],
-        [1, 2, 5],
-        [3, 1, 5],
-        [0, 3, 5],
-    ];
-    for _ in 0..levels {
-        let mut mid = std::collections::HashMap::new();
-        let mut faces = Vec::new();
-        for t in f {
-            let mut e = [0; 3];
-            for k in 0..3 {
-                let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
-                e[k] = *mid.entry((a, b)).or_insert_with(|| {
-                    let (p, q) = (v[a], v[b]);
-                    v.push(std::array::from_fn(|i| 0.5 * (p[i] + q[i])));
-                    v.len() - 1
-                });
-            }
-            faces.extend([
-                [t[0], e[0], e[2]],
-                [e[0], t[1], e[1]],
-                [e[2], e[1], t[2]],
-                [e[0], e[1], e[2]],
-            ]);
-        }
-        f = faces;
-    }
-    for p in &mut v {
-        let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-        *p = std::array::from_fn(|k| c[k] + r[k] * p[k] / l);
-    }
-    TriMesh::new(v, f)
-}
-
-fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
-    let n = a.vertices.len();
-    let mut m = a.clone();
-    m.vertices.extend(&b.vertices);
-    m.faces
-        .extend(b.faces.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
-    m
-}
 
 /// The axis-aligned box [lo, hi], outward, two triangles per side.
 fn cuboid(lo: Point, hi: Point) -> TriMesh {
@@ -132,59 +64,6 @@ fn torus() -> TriMesh {
         }
     }
     TriMesh::new(v, f)
-}
-
-fn dist_to_mesh(m: &TriMesh, p: Point) -> f64 {
-    m.faces
-        .iter()
-        .map(|t| point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// Pairs of faces of `c` whose non-shared edges cross the other face (brute force).
-fn self_intersecting_pairs(c: &TriMesh) -> usize {
-    let sub = |a: Point, b: Point| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let cross = |a: Point, b: Point| {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    };
-    let dot = |a: Point, b: Point| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let seg_hits = |p0: Point, p1: Point, t: [Point; 3]| -> bool {
-        let (d, e1, e2) = (sub(p1, p0), sub(t[1], t[0]), sub(t[2], t[0]));
-        let pv = cross(d, e2);
-        let det = dot(e1, pv);
-        if det.abs() < 1e-14 {
-            return false;
-        }
-        let tv = sub(p0, t[0]);
-        let u = dot(tv, pv) / det;
-        let qv = cross(tv, e1);
-        let v = dot(d, qv) / det;
-        let s = dot(e2, qv) / det;
-        u > 1e-9 && v > 1e-9 && u + v < 1.0 - 1e-9 && s > 1e-9 && s < 1.0 - 1e-9
-    };
-    let mut bad = 0;
-    for i in 0..c.faces.len() {
-        for j in i + 1..c.faces.len() {
-            let (a, b) = (c.faces[i], c.faces[j]);
-            if a.iter().filter(|v| b.contains(v)).count() >= 2 {
-                continue;
-            }
-            let (ta, tb) = (a.map(|v| c.vertices[v]), b.map(|v| c.vertices[v]));
-            let hit = (0..3).any(|k| {
-                let (p, q) = (a[k], a[(k + 1) % 3]);
-                !b.contains(&p) && !b.contains(&q) && seg_hits(ta[k], ta[(k + 1) % 3], tb)
-            }) || (0..3).any(|k| {
-                let (p, q) = (b[k], b[(k + 1) % 3]);
-                !a.contains(&p) && !a.contains(&q) && seg_hits(tb[k], tb[(k + 1) % 3], ta)
-            });
-            bad += hit as usize;
-        }
-    }
-    bad
 }
 
 /// Generates a cage and checks every promise independently of the library's own measurements.
@@ -331,8 +210,8 @@ fn open_meshes_with_holes_and_pieces() {
 #[test]
 fn crane_tight_cage_distance_does_not_regress() {
     let Some(d) = data_dir() else { return };
-    let m = read_mesh(&d.join("sequences/crane/mesh_0000.obj.gz")).unwrap();
-    let nested = read_mesh(&d.join("cages/crane_f0_nestedcage_500.obj")).unwrap();
+    let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));
+    let nested = read(&d.join("cages/crane_f0_nestedcage_500.obj"));
     let reference = cage_quality(&m, &nested).unwrap();
     let (_, q) = check_generated(&m, 250, 0.005, "crane 250");
     eprintln!(
@@ -452,13 +331,13 @@ fn quality_flags_bad_cages() {
 #[test]
 fn quality_flags_a_vertex_the_mesh_barely_sees() {
     let Some(d) = data_dir() else { return };
-    let m = read_mesh(&d.join("sequences/crane/mesh_0000.obj.gz")).unwrap();
+    let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));
     let opts = CageOptions::default();
-    let raw = read_mesh(&d.join("cages/crane_f0_loose_raw_99.obj")).unwrap();
+    let raw = read(&d.join("cages/crane_f0_loose_raw_99.obj"));
     let q = cage_quality(&m, &raw).unwrap();
     assert!(q.min_column_ratio < 0.01, "{}", q.min_column_ratio);
     assert!(q.failures(&opts).iter().any(|f| f.contains("barely seen")));
-    let clean = read_mesh(&d.join("cages/crane_f0_loose_98.obj")).unwrap();
+    let clean = read(&d.join("cages/crane_f0_loose_98.obj"));
     let q = cage_quality(&m, &clean).unwrap();
     assert!(q.min_column_ratio > 0.05, "{}", q.min_column_ratio);
     assert!(q.failures(&opts).is_empty(), "{:?}", q.failures(&opts));

@@ -2,6 +2,8 @@
 //! truncated files refused with clear errors, argument checks, determinism, output writers, and
 //! the bound on real captured data.
 
+mod common;
+
 use cager::codec::{
     compress, compress_to_file, parse_percent, pca_frames, wavelet, write_obj_frames, write_pc2,
     CodecInput, CompressOptions, CompressReport, Decoder, ErrorKind, ResidualFrame, CGZ_MAGIC,
@@ -10,7 +12,6 @@ use cager::coords::mean_value_coordinates;
 use cager::fit::apply_cage;
 use cager::metrics::frame_error;
 use cager::{Error, Point, TriMesh};
-use std::collections::HashMap;
 use std::path::Path;
 
 fn no_progress(_: &str, _: usize, _: usize) {}
@@ -27,50 +28,19 @@ impl Lcg {
     }
 }
 
-/// Unit sphere: an octahedron subdivided `levels` times (closed, 4^levels · 8 triangles).
+/// Unit sphere: an octahedron subdivided `levels` times (closed, 4^levels · 8 triangles), each
+/// new midpoint pushed onto the sphere.
 fn sphere(levels: usize) -> TriMesh {
-    let mut v: Vec<Point> = vec![
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    ];
-    let mut f: Vec<[usize; 3]> = vec![
-        [0, 2, 4],
-        [2, 1, 4],
-        [1, 3, 4],
-        [3, 0, 4],
-        [2, 0, 5],
-        [1, 2, 5],
-        [3, 1, 5],
-        [0, 3, 5],
-    ];
+    let mut m = common::octahedron();
     for _ in 0..levels {
-        let mut mid: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut nf = Vec::new();
-        let mut get = |a: usize, b: usize, v: &mut Vec<Point>| {
-            *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                let p = [
-                    (v[a][0] + v[b][0]) / 2.0,
-                    (v[a][1] + v[b][1]) / 2.0,
-                    (v[a][2] + v[b][2]) / 2.0,
-                ];
-                let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-                v.push([p[0] / l, p[1] / l, p[2] / l]);
-                v.len() - 1
-            })
-        };
-        for t in &f {
-            let ab = get(t[0], t[1], &mut v);
-            let bc = get(t[1], t[2], &mut v);
-            let ca = get(t[2], t[0], &mut v);
-            nf.extend([[t[0], ab, ca], [ab, t[1], bc], [ca, bc, t[2]], [ab, bc, ca]]);
+        let old = m.vertices.len();
+        m = common::subdivide(&m).0;
+        for p in &mut m.vertices[old..] {
+            let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+            *p = [p[0] / l, p[1] / l, p[2] / l];
         }
-        f = nf;
     }
-    TriMesh::new(v, f)
+    m
 }
 
 /// A synthetic capture: a sphere inside a box cage; the cage bends and moves, and the surface
@@ -517,16 +487,6 @@ fn pca_baseline_error_falls_with_k() {
 // ---------------------------------------------------------------------------------------------
 // Real data.
 
-fn data() -> Option<std::path::PathBuf> {
-    let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    if p.join("sequences/crane").is_dir() {
-        Some(p.to_path_buf())
-    } else {
-        eprintln!("skipping: no real data at {}", p.display());
-        None
-    }
-}
-
 /// Rest mesh, rest cage, F cages, F frames, F names.
 type Real = (
     TriMesh,
@@ -536,11 +496,13 @@ type Real = (
     Vec<String>,
 );
 
-/// Fits `seq` with `cage` (the shared Nested Cages cage) and reads its frames.
+/// Fits `seq` with `cage` (the shared Nested Cages cage) and reads its frames; `None` (skipped)
+/// without the shared crane sequence.
 fn fit_real(seq: &str, cage: &str) -> Option<Real> {
-    let d = data()?;
-    let source = cager::io::FrameSource::open(&d.join("sequences").join(seq)).unwrap();
-    let cage = cager::io::read_mesh(&d.join("cages").join(cage)).unwrap();
+    common::data("sequences/crane")?;
+    let source =
+        cager::io::FrameSource::open(&common::required_data(&format!("sequences/{seq}"))).unwrap();
+    let cage = common::mesh(&format!("cages/{cage}"));
     let mut cages = Vec::new();
     let (fitted, _) = cager::pipeline::fit_sequence(
         &source,

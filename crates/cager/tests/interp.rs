@@ -1,89 +1,30 @@
 //! Shape-space interpolation: exact rotations and stretches on synthetic poses, key poses
 //! reproduced, cage-space against mesh-space interpolation on crane, and the argument errors.
 
+mod common;
+
 use cager::container::CagerFile;
 use cager::interp::{
     blend_linear, check_keys, check_weights, inbetween_weights, write_inbetweens, InterpMethod,
     PoseSpace, RigidInterpolator,
 };
-use cager::io::{read_mesh, FrameSource};
+use cager::io::read_mesh;
 use cager::mesh::bounding_box_diagonal;
-use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager::Point;
-use std::path::PathBuf;
+use common::max_dist;
 use std::sync::OnceLock;
-
-fn data(rel: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
-}
 
 /// Crane frames 0, 8, .., 168 fitted with the tight 252-vertex Nested Cage.
 fn crane() -> Option<&'static CagerFile> {
     static F: OnceLock<Option<CagerFile>> = OnceLock::new();
-    F.get_or_init(|| {
-        let seq = data("sequences/crane")?;
-        let cage = read_mesh(&data("cages/crane_f0_nestedcage_500.obj")?).unwrap();
-        let all = FrameSource::open(&seq).unwrap();
-        let files: Vec<PathBuf> = all.files().unwrap().iter().step_by(8).cloned().collect();
-        let source = FrameSource::from_files(files).unwrap();
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("crane.cager");
-        let opts = SequenceOptions::default();
-        fit_to_file(&source, cage, "nestedcage_500", &opts, &path, &|_, _| {}).unwrap();
-        Some(CagerFile::read(&path).unwrap())
-    })
-    .as_ref()
+    F.get_or_init(|| common::crane_every_8th().map(|(_, file, _)| file))
+        .as_ref()
 }
 
 /// A closed octahedron centred at the origin, subdivided once (18 vertices, 32 faces).
 fn octahedron() -> (Vec<Point>, Vec<[usize; 3]>) {
-    let v: Vec<Point> = vec![
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    ];
-    let f = vec![
-        [0, 2, 4],
-        [2, 1, 4],
-        [1, 3, 4],
-        [3, 0, 4],
-        [2, 0, 5],
-        [1, 2, 5],
-        [3, 1, 5],
-        [0, 3, 5],
-    ];
-    let mut v2 = v.clone();
-    let mut mid = std::collections::HashMap::new();
-    let mut f2 = Vec::new();
-    let mut m = |a: usize, b: usize, v2: &mut Vec<Point>| -> usize {
-        *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-            let p = [
-                0.5 * (v[a][0] + v[b][0]),
-                0.5 * (v[a][1] + v[b][1]),
-                0.5 * (v[a][2] + v[b][2]),
-            ];
-            v2.push(p);
-            v2.len() - 1
-        })
-    };
-    for t in &f {
-        let (ab, bc, ca) = (
-            m(t[0], t[1], &mut v2),
-            m(t[1], t[2], &mut v2),
-            m(t[2], t[0], &mut v2),
-        );
-        f2.extend([[t[0], ab, ca], [ab, t[1], bc], [ca, bc, t[2]], [ab, bc, ca]]);
-    }
-    (v2, f2)
+    let (m, _) = common::subdivide(&common::octahedron());
+    (m.vertices, m.faces)
 }
 
 fn rot_z(p: &[Point], deg: f64, t: Point) -> Vec<Point> {
@@ -97,15 +38,6 @@ fn rot_z(p: &[Point], deg: f64, t: Point) -> Vec<Point> {
             ]
         })
         .collect()
-}
-
-fn max_dist(a: &[Point], b: &[Point]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| {
-            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-        })
-        .fold(0.0, f64::max)
 }
 
 #[test]

@@ -3,26 +3,17 @@
 //!
 //! The fixture fits every 8th crane frame (22 frames) with the tight 252-vertex Nested Cage.
 
+mod common;
+
 use cager::container::CagerFile;
 use cager::coords::mean_value_coordinates;
 use cager::fit::apply_cage;
-use cager::io::{read_mesh, FrameSource};
+use cager::io::read_mesh;
 use cager::mesh::bounding_box_diagonal;
-use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager::transfer::{edge_stretch, fit_bounding_box, transfer_to_dir, Transfer, TransferOptions};
 use cager::{Point, TriMesh};
-use std::path::PathBuf;
+use common::dist;
 use std::sync::OnceLock;
-
-fn data(rel: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
-}
 
 struct Fixture {
     _dir: tempfile::TempDir,
@@ -34,27 +25,12 @@ struct Fixture {
 fn fixture() -> Option<&'static Fixture> {
     static F: OnceLock<Option<Fixture>> = OnceLock::new();
     F.get_or_init(|| {
-        let seq = data("sequences/crane")?;
-        let cage = read_mesh(&data("cages/crane_f0_nestedcage_500.obj")?).unwrap();
-        let all = FrameSource::open(&seq).unwrap();
-        let files: Vec<PathBuf> = all.files().unwrap().iter().step_by(8).cloned().collect();
-        let source = FrameSource::from_files(files).unwrap();
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("crane.cager");
-        fit_to_file(
-            &source,
-            cage,
-            "nestedcage_500",
-            &SequenceOptions::default(),
-            &path,
-            &|_, _| {},
-        )
-        .unwrap();
+        let (dir, file, source) = common::crane_every_8th()?;
         let frames = (0..source.len())
             .map(|k| source.read_frame(k).unwrap())
             .collect();
         Some(Fixture {
-            file: CagerFile::read(&path).unwrap(),
+            file,
             _dir: dir,
             frames,
         })
@@ -62,36 +38,15 @@ fn fixture() -> Option<&'static Fixture> {
     .as_ref()
 }
 
-fn dist(p: Point, q: Point) -> f64 {
-    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-}
-
 /// 1-to-4 midpoint subdivision; also returns, for every new vertex, the rest-mesh vertices and
 /// barycentric weights of its (exact) position on the original surface.
 fn subdivide(m: &TriMesh) -> (TriMesh, Vec<Vec<(usize, f64)>>) {
-    let mut v = m.vertices.clone();
-    let mut bary: Vec<Vec<(usize, f64)>> = (0..v.len()).map(|i| vec![(i, 1.0)]).collect();
-    let mut mid = std::collections::HashMap::new();
-    let mut faces = Vec::new();
-    let mut midpoint = |a: usize, b: usize, v: &mut Vec<Point>| -> usize {
-        *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-            let (p, q) = (v[a], v[b]);
-            v.push([
-                0.5 * (p[0] + q[0]),
-                0.5 * (p[1] + q[1]),
-                0.5 * (p[2] + q[2]),
-            ]);
-            bary.push(vec![(a, 0.5), (b, 0.5)]);
-            v.len() - 1
-        })
-    };
-    for t in &m.faces {
-        let ab = midpoint(t[0], t[1], &mut v);
-        let bc = midpoint(t[1], t[2], &mut v);
-        let ca = midpoint(t[2], t[0], &mut v);
-        faces.extend([[t[0], ab, ca], [ab, t[1], bc], [ca, bc, t[2]], [ab, bc, ca]]);
-    }
-    (TriMesh::new(v, faces), bary)
+    let (sub, parents) = common::subdivide(m);
+    let bary = (0..m.vertices.len())
+        .map(|i| vec![(i, 1.0)])
+        .chain(parents.iter().map(|&[a, b]| vec![(a, 0.5), (b, 0.5)]))
+        .collect();
+    (sub, bary)
 }
 
 #[test]
@@ -184,7 +139,7 @@ fn a_subdivided_copy_follows_the_original_motion() {
 #[test]
 fn an_aligned_static_mesh_gives_a_plausible_sequence() {
     let Some(fx) = fixture() else { return };
-    let Some(path) = data("meshes/hand.off") else {
+    let Some(path) = common::data("meshes/hand.off") else {
         return;
     };
     let target = read_mesh(&path).unwrap();

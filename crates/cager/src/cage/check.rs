@@ -137,18 +137,7 @@ pub fn prepare_cage(mut cage: TriMesh, name: &str) -> Result<(TriMesh, CageRepor
         }
         volume = -volume;
     }
-    let min_angle_deg = cage
-        .faces
-        .iter()
-        .map(|t| {
-            min_angle(
-                cage.vertices[t[0]],
-                cage.vertices[t[1]],
-                cage.vertices[t[2]],
-            )
-        })
-        .fold(f64::INFINITY, f64::min)
-        .to_degrees();
+    let min_angle_deg = smallest_angle_deg(&cage);
     if welded > 0 {
         let mut index = vec![usize::MAX; nv];
         let mut kept = Vec::with_capacity(nv - welded);
@@ -207,6 +196,15 @@ fn coincident_first(vertices: &[Point]) -> Vec<usize> {
 
 pub(crate) fn triangle_area(a: Point, b: Point, c: Point) -> f64 {
     0.5 * norm(cross(sub(b, a), sub(c, a)))
+}
+
+/// Smallest interior angle over all triangles of `m`, in degrees (infinity when it has no faces).
+pub(crate) fn smallest_angle_deg(m: &TriMesh) -> f64 {
+    m.faces
+        .iter()
+        .map(|t| min_angle(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
+        .fold(f64::INFINITY, f64::min)
+        .to_degrees()
 }
 
 /// Smallest interior angle of a triangle, in radians.

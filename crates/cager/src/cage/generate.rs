@@ -7,7 +7,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::check::{min_angle, prepare_cage, signed_volume, triangle_area};
+use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::voxel_hull::{hull, HullParams};
 use super::winding::{closest_point_on_triangle, point_mesh_distance, winding_numbers};
@@ -275,18 +275,7 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
     let euler =
         cage.vertices.len() as i64 - (3 * cage.faces.len() as i64) / 2 + cage.faces.len() as i64;
     let genus = ((2 - euler) / 2).max(0) as usize;
-    let min_angle_deg = cage
-        .faces
-        .iter()
-        .map(|t| {
-            min_angle(
-                cage.vertices[t[0]],
-                cage.vertices[t[1]],
-                cage.vertices[t[2]],
-            )
-        })
-        .fold(f64::INFINITY, f64::min)
-        .to_degrees();
+    let min_angle_deg = smallest_angle_deg(cage);
     let self_intersections = self_intersections(cage);
 
     // Enclosure, with the faces as given (an inward cage gives winding numbers ≈ −1).

@@ -1,13 +1,16 @@
-//! Helpers shared by the integration tests: the shared data folder, reading meshes from it,
-//! small vector helpers, distances between point sets and a seeded generator.
+//! Helpers shared by the integration tests: the shared data folder, reading meshes from it, the
+//! crane fixture, small test shapes, small vector helpers, distances between point sets and
+//! meshes, a brute-force self-intersection count and a seeded generator.
 //!
 //! Each test crate uses only some of them.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 
-use cager::cage::prepare_cage;
-use cager::io::read_mesh;
+use cager::cage::{point_triangle_distance, prepare_cage};
+use cager::container::CagerFile;
+use cager::io::{read_mesh, FrameSource};
+use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager::{Point, TriMesh};
 
 /// The shared test data folder (meshes, cages, sequences, MD2 files), beside the project.
@@ -60,6 +63,32 @@ pub fn load(mesh: &str, cage: &str) -> Option<(TriMesh, TriMesh)> {
     let (c, _) = prepare_cage(read(&data(cage)?), cage).unwrap();
     Some((m, c))
 }
+
+/// Every 8th crane frame (0, 8, .., 168: 22 frames) fitted with the tight 252-vertex Nested Cage
+/// (`SequenceOptions::default()`) into a `.cager` file in a new temporary folder: (the folder,
+/// the file read back, the fitted frames), or `None` when the data is missing.
+pub fn crane_every_8th() -> Option<(tempfile::TempDir, CagerFile, FrameSource)> {
+    let seq = data("sequences/crane")?;
+    let cage = read(&data("cages/crane_f0_nestedcage_500.obj")?);
+    let all = FrameSource::open(&seq).unwrap();
+    let files: Vec<PathBuf> = all.files().unwrap().iter().step_by(8).cloned().collect();
+    let source = FrameSource::from_files(files).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("crane.cager");
+    fit_to_file(
+        &source,
+        cage,
+        "nestedcage_500",
+        &SequenceOptions::default(),
+        &path,
+        &|_, _| {},
+    )
+    .unwrap();
+    let file = CagerFile::read(&path).unwrap();
+    Some((dir, file, source))
+}
+
+// ---------------------------------------------------------------- shapes
 
 /// Axis-aligned L-shaped prism with exact coordinates (several exactly coplanar faces; the plane
 /// y = 1 of the inner wall runs through the inside of the L).
@@ -117,6 +146,56 @@ pub fn octahedron() -> TriMesh {
     )
 }
 
+/// One 1-to-4 midpoint subdivision: each edge's midpoint is appended (in the order the faces
+/// meet the edges), each triangle `[a, b, c]` becomes `[a, ab, ca]`, `[ab, b, bc]`,
+/// `[ca, bc, c]`, `[ab, bc, ca]`. Also returns, for every new vertex, the two vertices it is the
+/// midpoint of.
+pub fn subdivide(m: &TriMesh) -> (TriMesh, Vec<[usize; 2]>) {
+    let mut v = m.vertices.clone();
+    let mut parents = Vec::new();
+    let mut mid = std::collections::HashMap::new();
+    let mut faces = Vec::with_capacity(4 * m.faces.len());
+    let mut midpoint = |a: usize, b: usize, v: &mut Vec<Point>| -> usize {
+        *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
+            let (p, q) = (v[a], v[b]);
+            v.push(std::array::from_fn(|i| 0.5 * (p[i] + q[i])));
+            parents.push([a, b]);
+            v.len() - 1
+        })
+    };
+    for t in &m.faces {
+        let ab = midpoint(t[0], t[1], &mut v);
+        let bc = midpoint(t[1], t[2], &mut v);
+        let ca = midpoint(t[2], t[0], &mut v);
+        faces.extend([[t[0], ab, ca], [ab, t[1], bc], [ca, bc, t[2]], [ab, bc, ca]]);
+    }
+    (TriMesh::new(v, faces), parents)
+}
+
+/// The octahedron subdivided `levels` times, pushed onto the ellipsoid with radii `r` centred at
+/// `c` (closed, 8 · 4^levels triangles).
+pub fn ellipsoid(levels: usize, r: Point, c: Point) -> TriMesh {
+    let mut m = octahedron();
+    for _ in 0..levels {
+        m = subdivide(&m).0;
+    }
+    for p in &mut m.vertices {
+        let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        *p = std::array::from_fn(|k| c[k] + r[k] * p[k] / l);
+    }
+    m
+}
+
+/// `a` and `b` as one mesh (`b`'s vertices after `a`'s).
+pub fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
+    let n = a.vertices.len();
+    let mut m = a.clone();
+    m.vertices.extend(&b.vertices);
+    m.faces
+        .extend(b.faces.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
+    m
+}
+
 // ---------------------------------------------------------------- vectors and point sets
 
 pub fn vsub(a: Point, b: Point) -> Point {
@@ -164,14 +243,63 @@ pub fn diagonal(v: &[Point]) -> f64 {
     vnorm(vsub(hi, lo))
 }
 
+/// |p − q|.
+pub fn dist(p: Point, q: Point) -> f64 {
+    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+}
+
 /// max_i |a_i − b_i| over corresponding points.
 pub fn max_dist(a: &[Point], b: &[Point]) -> f64 {
     a.iter()
         .zip(b)
-        .map(|(p, q)| {
-            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-        })
+        .map(|(p, q)| dist(*p, *q))
         .fold(0.0, f64::max)
+}
+
+/// Distance from `p` to the nearest triangle of `m` (brute force).
+pub fn dist_to_mesh(m: &TriMesh, p: Point) -> f64 {
+    m.faces
+        .iter()
+        .map(|t| point_triangle_distance(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Pairs of faces of `c` that intersect other than at shared vertices or edges: an edge touching
+/// no shared vertex crosses the other face (brute force, coplanar crossings not counted).
+pub fn self_intersecting_pairs(c: &TriMesh) -> usize {
+    let seg_hits = |p0: Point, p1: Point, t: [Point; 3]| -> bool {
+        let (d, e1, e2) = (vsub(p1, p0), vsub(t[1], t[0]), vsub(t[2], t[0]));
+        let pv = vcross(d, e2);
+        let det = vdot(e1, pv);
+        if det.abs() < 1e-14 {
+            return false;
+        }
+        let tv = vsub(p0, t[0]);
+        let u = vdot(tv, pv) / det;
+        let qv = vcross(tv, e1);
+        let v = vdot(d, qv) / det;
+        let s = vdot(e2, qv) / det;
+        u > 1e-9 && v > 1e-9 && u + v < 1.0 - 1e-9 && s > 1e-9 && s < 1.0 - 1e-9
+    };
+    let mut bad = 0;
+    for i in 0..c.faces.len() {
+        for j in i + 1..c.faces.len() {
+            let (a, b) = (c.faces[i], c.faces[j]);
+            if a.iter().filter(|v| b.contains(v)).count() >= 2 {
+                continue;
+            }
+            let (ta, tb) = (a.map(|v| c.vertices[v]), b.map(|v| c.vertices[v]));
+            let hit = (0..3).any(|k| {
+                let (p, q) = (a[k], a[(k + 1) % 3]);
+                !b.contains(&p) && !b.contains(&q) && seg_hits(ta[k], ta[(k + 1) % 3], tb)
+            }) || (0..3).any(|k| {
+                let (p, q) = (b[k], b[(k + 1) % 3]);
+                !a.contains(&p) && !a.contains(&q) && seg_hits(tb[k], tb[(k + 1) % 3], ta)
+            });
+            bad += hit as usize;
+        }
+    }
+    bad
 }
 
 /// Xorshift64: a small deterministic generator (no rand crate); the seed must not be 0.
