@@ -317,6 +317,7 @@ impl CageFit {
             };
             (k, d, e, Some(prior))
         };
+        crate::simd::clear_upper_vector_state();
         Ok(CageFit {
             options: options.clone(),
             mesh_len: n,
@@ -415,6 +416,7 @@ impl CageFit {
             let c = self.finish(yf, last);
             cages.push(c);
         }
+        crate::simd::clear_upper_vector_state();
         cages
     }
 
@@ -573,6 +575,7 @@ pub fn condition_number(sigma: &[f64]) -> f64 {
 pub fn apply_cage(phi: MatRef<'_, f64>, cage: &[Point]) -> Vec<Point> {
     let c = Mat::<f64>::from_fn(cage.len(), 3, |i, j| cage[i][j]);
     let x = phi * &c;
+    crate::simd::clear_upper_vector_state();
     (0..phi.nrows())
         .map(|i| [x[(i, 0)], x[(i, 1)], x[(i, 2)]])
         .collect()

@@ -18,6 +18,7 @@ pub mod mesh;
 pub mod metrics;
 pub mod pipeline;
 pub mod rotation;
+pub mod simd;
 pub mod transfer;
 
 pub use error::{Error, Result};

@@ -145,7 +145,9 @@ pub fn prepare(
     let cond_phi = if solver.fitted_rows().len() == phi.nrows() {
         condition_number(&solver.spectrum().sigma_fitted)
     } else {
-        condition_number(&singular_values(phi.as_ref())?)
+        let c = condition_number(&singular_values(phi.as_ref())?);
+        crate::simd::clear_upper_vector_state();
+        c
     };
     let t3 = Instant::now();
     Ok(Fitted {
@@ -331,6 +333,7 @@ pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>
     let m = phi.ncols();
     let c = Mat::<f64>::from_fn(m, 3 * cages.len(), |i, j| cages[j / 3][i][j % 3]);
     let x = phi * &c;
+    crate::simd::clear_upper_vector_state();
     (0..cages.len())
         .map(|f| {
             (0..phi.nrows())
