@@ -277,3 +277,86 @@ fn outside_vertices_warn_and_strict_refuses_and_fits_are_deterministic() {
     assert_eq!(fx.cages, fy.cages);
     assert_eq!(fx.header.handles, fy.header.handles);
 }
+
+#[test]
+fn the_application_commands_run_end_to_end_on_the_demo() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let file = t.join("demo.cager");
+    assert!(cager(&["demo", "-o", s(&file)]).status.success());
+    let recon = t.join("recon");
+    assert!(cager(&["reconstruct", s(&file), "-o", s(&recon)])
+        .status
+        .success());
+    let rest = recon.join("stand01.obj");
+    assert!(rest.exists(), "the first faerie frame is named stand01");
+
+    // A generated cage around the rest frame passes the library's own checks.
+    let cage = t.join("cage.obj");
+    assert!(cager(&[
+        "cage",
+        s(&rest),
+        "-o",
+        s(&cage),
+        "--vertices",
+        "60",
+        "--offset",
+        "0.05"
+    ])
+    .status
+    .success());
+    let (_, report) =
+        cager::cage::prepare_cage(cager::io::read_mesh(&cage).unwrap(), "cage.obj").unwrap();
+    assert!(!report.flipped);
+
+    // Compression round trip to a point cache: 198 frames of 366 points.
+    let cgz = t.join("demo.cgz");
+    assert!(cager(&["compress", s(&file), "-o", s(&cgz)])
+        .status
+        .success());
+    let pc2 = t.join("demo.pc2");
+    assert!(
+        cager(&["decompress", s(&cgz), "-o", s(&pc2), "--format", "pc2"])
+            .status
+            .success()
+    );
+    let bytes = std::fs::read(&pc2).unwrap();
+    assert_eq!(&bytes[..12], b"POINTCACHE2\0");
+    assert_eq!(bytes.len(), 32 + 198 * 366 * 12);
+
+    // Interpolation: one pose from two keys; transfer: the rest mesh driven by the cages.
+    let pose = t.join("pose.obj");
+    assert!(cager(&[
+        "interp",
+        s(&file),
+        "--keys",
+        "0,10",
+        "--weights",
+        "0.5,0.5",
+        "-o",
+        s(&pose)
+    ])
+    .status
+    .success());
+    assert_eq!(cager::io::read_mesh(&pose).unwrap().vertices.len(), 366);
+    let moved = t.join("moved");
+    assert!(
+        cager(&["transfer", s(&file), "--target", s(&rest), "-o", s(&moved)])
+            .status
+            .success()
+    );
+    assert_eq!(std::fs::read_dir(&moved).unwrap().count(), 198);
+    fails_with(
+        &cager(&[
+            "interp",
+            s(&file),
+            "--keys",
+            "0,10",
+            "--weights",
+            "0.5,0.6",
+            "-o",
+            s(&pose),
+        ]),
+        &["sum"],
+    );
+}
