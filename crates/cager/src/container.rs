@@ -60,12 +60,32 @@ pub struct CagerHeader {
     pub rest_cage: TriMesh,
     /// k distinct handle row indices into the rest mesh vertices (each < n).
     pub handles: Vec<usize>,
-    /// Name of the cage coordinates that define Φ, e.g. `"mean_value"`.
+    /// Name of the cage coordinates that define Φ (`"mvc"`: mean value coordinates).
     pub coordinates: String,
     /// Solver parameters, free-form JSON.
     pub params: serde_json::Value,
     /// One name per frame: F names for the F cages.
     pub frame_names: Vec<String>,
+}
+
+impl CagerHeader {
+    /// Φ of the rest mesh w.r.t. the rest cage (n × m), recomputed with the coordinates the file
+    /// names: a file made with coordinates this build does not know is refused, not misread.
+    pub fn rest_coordinates(&self) -> Result<faer::Mat<f64>> {
+        use crate::coords::{CageCoordinates, MeanValue};
+        if self.coordinates != MeanValue.name() {
+            return Err(Error::Invalid(format!(
+                "the file's cage coordinates are '{}'; this cager computes '{}' only",
+                self.coordinates,
+                MeanValue.name()
+            )));
+        }
+        MeanValue.compute(
+            &self.rest_cage.vertices,
+            &self.rest_cage.faces,
+            &self.rest_mesh.vertices,
+        )
+    }
 }
 
 /// A whole `.cager` file in memory (cages are small: F × m × 3 f32).

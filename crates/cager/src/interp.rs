@@ -25,7 +25,6 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::container::CagerFile;
-use crate::coords::mean_value_coordinates;
 use crate::fit::apply_cage;
 use crate::io::write_mesh;
 use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
@@ -721,12 +720,7 @@ impl PoseSpace {
     ///
     /// Errors on an unknown key frame or a cage the interpolator cannot use.
     pub fn new(file: &CagerFile, keys: &[usize], method: InterpMethod) -> Result<Self> {
-        let h = &file.header;
-        let phi = mean_value_coordinates(
-            &h.rest_cage.vertices,
-            &h.rest_cage.faces,
-            &h.rest_mesh.vertices,
-        )?;
+        let phi = file.header.rest_coordinates()?;
         Self::with_coordinates(file, phi, keys, method)
     }
 

@@ -918,3 +918,14 @@ fn repair_crcs(b: &mut [u8]) {
         pos = end;
     }
 }
+
+#[test]
+fn unknown_coordinates_are_refused_not_misread() {
+    let mut f = sample();
+    f.header.coordinates = "mvc".into();
+    let phi = f.header.rest_coordinates().unwrap();
+    assert_eq!((phi.nrows(), phi.ncols()), (9, 4));
+    f.header.coordinates = "harmonic".into();
+    let e = f.header.rest_coordinates().unwrap_err().to_string();
+    assert!(e.contains("harmonic") && e.contains("mvc"), "{e}");
+}

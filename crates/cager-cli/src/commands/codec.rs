@@ -8,7 +8,6 @@ use cager::codec::{
     Decoder, ErrorKind, ResidualFrame,
 };
 use cager::container::CagerFile;
-use cager::coords::{CageCoordinates, MeanValue};
 use cager::io::read_mesh;
 use cager::pipeline::{fit_sequence, reconstruct_block};
 use cager::{Point, TriMesh};
@@ -128,11 +127,7 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
         let h = f.header.clone();
         let cages: Vec<Vec<Point>> = (0..f.frame_count()).map(|k| f.cage_f64(k)).collect();
         let frames = if a.frames.is_empty() {
-            let phi = MeanValue.compute(
-                &h.rest_cage.vertices,
-                &h.rest_cage.faces,
-                &h.rest_mesh.vertices,
-            )?;
+            let phi = h.rest_coordinates()?;
             cages
                 .chunks(16)
                 .flat_map(|c| reconstruct_block(&phi, c))

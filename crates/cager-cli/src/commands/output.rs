@@ -3,7 +3,6 @@
 use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
-use cager::coords::{CageCoordinates, MeanValue};
 use cager::fit::apply_cage;
 use cager::io::write_mesh;
 use cager::TriMesh;
@@ -66,11 +65,7 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let ext = check_format(&a.format)?;
     let f = CagerFile::read(&a.file)?;
     let h = &f.header;
-    let phi = MeanValue.compute(
-        &h.rest_cage.vertices,
-        &h.rest_cage.faces,
-        &h.rest_mesh.vertices,
-    )?;
+    let phi = h.rest_coordinates()?;
     write_frames(&f, &a.output, ext, "mesh", &|k| {
         TriMesh::new(
             apply_cage(phi.as_ref(), &f.cage_f64(k)),
