@@ -360,3 +360,47 @@ fn the_application_commands_run_end_to_end_on_the_demo() {
         &["sum"],
     );
 }
+
+#[test]
+fn the_command_line_defaults_are_the_library_defaults() {
+    // On a loose cage, where the prior matters: the cages `cager fit` stores equal (to f32) those
+    // of CageFit with FitOptions::default().
+    let Some(d) = data() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let frames: Vec<PathBuf> = (0..20)
+        .map(|k| d.join(format!("sequences/crane/mesh_{k:04}.obj.gz")))
+        .collect();
+    let cage_path = d.join("cages/crane_f0_looser_108.obj");
+    let out = tmp.path().join("x.cager");
+    let mut args = vec!["fit", "--cage", s(&cage_path), "-o", s(&out), "--frames"];
+    args.extend(frames.iter().map(|p| s(p)));
+    assert!(cager(&args).status.success());
+    let file = cager::container::CagerFile::read(&out).unwrap();
+
+    let meshes: Vec<Vec<cager::Point>> = frames
+        .iter()
+        .map(|p| cager::io::read_mesh(p).unwrap().vertices)
+        .collect();
+    let (cage, _) =
+        cager::cage::prepare_cage(cager::io::read_mesh(&cage_path).unwrap(), "cage").unwrap();
+    let phi =
+        cager::coords::mean_value_coordinates(&cage.vertices, &cage.faces, &meshes[0]).unwrap();
+    let fit =
+        cager::fit::CageFit::new(phi.as_ref(), &cage, &cager::fit::FitOptions::default()).unwrap();
+    assert!(fit.regularised() > 0);
+    let refs: Vec<&[cager::Point]> = meshes.iter().map(Vec::as_slice).collect();
+    let mut prev: Option<Vec<cager::Point>> = None;
+    for (k, chunk) in refs.chunks(16).enumerate() {
+        let cages = fit.solve_block(chunk, prev.as_deref());
+        for (i, c) in cages.iter().enumerate() {
+            let stored = file.cage_f64(16 * k + i);
+            let worst = c
+                .iter()
+                .zip(&stored)
+                .flat_map(|(a, b)| (0..3).map(move |j| (a[j] - b[j]).abs()))
+                .fold(0.0, f64::max);
+            assert!(worst < 1e-5, "frame {}: {worst:e}", 16 * k + i);
+        }
+        prev = cages.last().cloned();
+    }
+}

@@ -56,6 +56,9 @@ impl std::str::FromStr for FitRows {
     }
 }
 
+/// The default weight of the soft split (see [`FitOptions::prior_weight`]).
+pub const DEFAULT_PRIOR_WEIGHT: f64 = 0.5;
+
 /// Parameters of the fit; see the module documentation for the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FitOptions {
@@ -92,7 +95,7 @@ impl Default for FitOptions {
             rows: FitRows::AllVertices,
             maxvol_delta: 0.01,
             rotation_iterations: 0,
-            prior_weight: Some(0.5),
+            prior_weight: Some(DEFAULT_PRIOR_WEIGHT),
         }
     }
 }

@@ -11,7 +11,7 @@ pub mod output;
 pub mod transfer;
 
 use anyhow::{Context, Result};
-use cager::fit::{FitOptions, FitRows};
+use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
 use cager::io::FrameSource;
 use cager::laplacian::LaplacianKind;
 use cager::pipeline::SequenceOptions;
@@ -43,9 +43,13 @@ pub struct SolverArgs {
     #[arg(long, default_value_t = FitOptions::default().rotation_iterations)]
     pub rotation_iterations: usize,
     /// Weight of the prior against the data on the regularised directions (1: equal strength
-    /// at the cut); leave it out for the hard split, where the prior alone fixes them.
+    /// at the cut).
+    #[arg(long, default_value_t = DEFAULT_PRIOR_WEIGHT)]
+    pub prior_weight: f64,
+    /// The paper's hard split: the prior alone fixes the regularised directions (ignores
+    /// --prior-weight).
     #[arg(long)]
-    pub prior_weight: Option<f64>,
+    pub hard_split: bool,
     /// Index of the rest frame.
     #[arg(long, default_value_t = 0)]
     pub rest: usize,
@@ -64,7 +68,7 @@ impl SolverArgs {
                 rows: self.rows,
                 maxvol_delta: self.maxvol_delta,
                 rotation_iterations: self.rotation_iterations,
-                prior_weight: self.prior_weight,
+                prior_weight: (!self.hard_split).then_some(self.prior_weight),
             },
             rest: self.rest,
             strict: self.strict,
