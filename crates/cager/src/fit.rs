@@ -212,8 +212,11 @@ impl CageFit {
                 (rows, handles, svd)
             }
         };
-        let phi_h = gather_rows(phi, &handles);
-        let sigma_handles = singular_values(phi_h.as_ref())?;
+        let sigma_handles = if options.rows == FitRows::Handles {
+            (0..m).map(|i| svd.S()[i]).collect()
+        } else {
+            singular_values(gather_rows(phi, &handles).as_ref())?
+        };
         let phi_s = if rows.len() == n {
             phi.to_owned()
         } else {

@@ -186,11 +186,7 @@ pub fn fit_sequence(
     progress: &(dyn Fn(usize, usize) + Sync),
     sink: &mut dyn FnMut(usize, &[Point]) -> Result<()>,
 ) -> Result<(Fitted, FitReport)> {
-    let t0 = Instant::now();
-    let rest_mesh = read_rest_frame(source, options.rest)?;
-    let read_rest = t0.elapsed().as_secs_f64();
-    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
-    fitted.times.read_rest = read_rest;
+    let mut fitted = prepare_source(source, cage, cage_name, options)?;
     let report = fit_frames(&mut fitted, source, options, progress, sink)?;
     Ok((fitted, report))
 }
@@ -205,10 +201,7 @@ pub fn fit_to_file(
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<FitReport> {
     let t0 = Instant::now();
-    let rest_mesh = read_rest_frame(source, options.rest)?;
-    let read_rest = t0.elapsed().as_secs_f64();
-    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
-    fitted.times.read_rest = read_rest;
+    let mut fitted = prepare_source(source, cage, cage_name, options)?;
     let header = CagerHeader {
         rest_mesh: fitted.rest_mesh.clone(),
         rest_cage: fitted.rest_cage.clone(),
@@ -227,6 +220,21 @@ pub fn fit_to_file(
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
     writer.finish(&summary)?;
     Ok(report)
+}
+
+/// [`prepare`] on the rest frame of `source`, timing its reading too.
+fn prepare_source(
+    source: &FrameSource,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+) -> Result<Fitted> {
+    let t0 = Instant::now();
+    let rest_mesh = read_rest_frame(source, options.rest)?;
+    let read_rest = t0.elapsed().as_secs_f64();
+    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
+    fitted.times.read_rest = read_rest;
+    Ok(fitted)
 }
 
 fn read_rest_frame(source: &FrameSource, rest: usize) -> Result<TriMesh> {
@@ -255,10 +263,7 @@ pub fn fit_frames(
     let n = fitted.rest_mesh.vertices.len();
     let m = fitted.rest_cage.vertices.len();
     let diag = bounding_box_diagonal(&fitted.rest_mesh.vertices);
-    let mut errors = ErrorAccumulator::new(diag);
-    let mut mesh_motion = MotionAccumulator::new();
-    let mut cage_motion = MotionAccumulator::new();
-    let mut prev: Option<Vec<Point>> = None;
+    let mut track = Tracker::new(diag);
     let block = options.block.max(1);
     let mut start = 0;
     while start < frames {
@@ -277,21 +282,16 @@ pub fn fit_frames(
                 Ok(mesh.vertices)
             })
             .collect::<Result<_>>()?;
-        let refs: Vec<&[Point]> = meshes.iter().map(Vec::as_slice).collect();
-        let cages = fitted.solver.solve_block(&refs, prev.as_deref());
-        let recon = reconstruct_block(&fitted.phi, &cages);
+        let cages = track.step(&fitted.solver, &fitted.phi, &meshes);
         for (i, k) in (start..end).enumerate() {
-            errors.push(&meshes[i], &recon[i]);
-            mesh_motion.push(&meshes[i]);
-            cage_motion.push(&cages[i]);
             sink(k, &cages[i])?;
         }
-        prev = cages.last().cloned();
         start = end;
         progress(end, frames);
     }
     fitted.times.frames = t1.elapsed().as_secs_f64();
     fitted.times.total = fitted.times.read_rest
+        + fitted.times.checks
         + fitted.times.coordinates
         + fitted.times.precompute
         + fitted.times.frames;
@@ -306,12 +306,12 @@ pub fn fit_frames(
         cond_handles: condition_number(&spectrum.sigma_handles),
         cond_fitted: condition_number(&spectrum.sigma_fitted),
         regularised_directions: fitted.solver.regularised(),
-        error: errors.total(),
-        per_frame: errors.frames().to_vec(),
-        cage_jitter: cage_motion.jitter(),
-        mesh_jitter: mesh_motion.jitter(),
-        jitter_ratio: jitter_ratio(cage_motion.jitter(), mesh_motion.jitter()),
-        extent: cage_motion.max_diagonal() / rest_diag,
+        error: track.errors.total(),
+        per_frame: track.errors.frames().to_vec(),
+        cage_jitter: track.cage_motion.jitter(),
+        mesh_jitter: track.mesh_motion.jitter(),
+        jitter_ratio: jitter_ratio(track.cage_motion.jitter(), track.mesh_motion.jitter()),
+        extent: track.cage_motion.max_diagonal() / rest_diag,
         compression: compression(n, m, frames),
         cage: fitted.cage_report.clone(),
         outside: fitted.outside.clone(),
@@ -363,24 +363,46 @@ pub fn evaluate(
     rest_cage: &[Point],
     diag: f64,
 ) -> Evaluation {
-    let mut errors = ErrorAccumulator::new(diag);
-    let mut mesh_motion = MotionAccumulator::new();
-    let mut cage_motion = MotionAccumulator::new();
-    let mut prev: Option<Vec<Point>> = None;
-    for chunk in frames.chunks(16) {
-        let refs: Vec<&[Point]> = chunk.iter().map(Vec::as_slice).collect();
-        let cages = solver.solve_block(&refs, prev.as_deref());
-        let recon = reconstruct_block(phi, &cages);
-        for i in 0..chunk.len() {
-            errors.push(&chunk[i], &recon[i]);
-            mesh_motion.push(&chunk[i]);
-            cage_motion.push(&cages[i]);
-        }
-        prev = cages.last().cloned();
+    let mut track = Tracker::new(diag);
+    for chunk in frames.chunks(SequenceOptions::default().block) {
+        track.step(solver, phi, chunk);
     }
     Evaluation {
-        error: errors.total(),
-        jitter_ratio: jitter_ratio(cage_motion.jitter(), mesh_motion.jitter()),
-        extent: cage_motion.max_diagonal() / bounding_box_diagonal(rest_cage),
+        error: track.errors.total(),
+        jitter_ratio: jitter_ratio(track.cage_motion.jitter(), track.mesh_motion.jitter()),
+        extent: track.cage_motion.max_diagonal() / bounding_box_diagonal(rest_cage),
+    }
+}
+
+/// The running state of a sequence fit: the previous cage and the measures so far.
+struct Tracker {
+    errors: ErrorAccumulator,
+    mesh_motion: MotionAccumulator,
+    cage_motion: MotionAccumulator,
+    prev: Option<Vec<Point>>,
+}
+
+impl Tracker {
+    fn new(diag: f64) -> Self {
+        Tracker {
+            errors: ErrorAccumulator::new(diag),
+            mesh_motion: MotionAccumulator::new(),
+            cage_motion: MotionAccumulator::new(),
+            prev: None,
+        }
+    }
+
+    /// Solves the next consecutive frames in one product, measures them, returns their cages.
+    fn step(&mut self, solver: &CageFit, phi: &Mat<f64>, meshes: &[Vec<Point>]) -> Vec<Vec<Point>> {
+        let refs: Vec<&[Point]> = meshes.iter().map(Vec::as_slice).collect();
+        let cages = solver.solve_block(&refs, self.prev.as_deref());
+        let recon = reconstruct_block(phi, &cages);
+        for ((mesh, rec), cage) in meshes.iter().zip(&recon).zip(&cages) {
+            self.errors.push(mesh, rec);
+            self.mesh_motion.push(mesh);
+            self.cage_motion.push(cage);
+        }
+        self.prev = cages.last().cloned();
+        cages
     }
 }
