@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 
 use cager::io::{
     atomic_write, atomic_write_bytes, list_frame_files, natural_cmp, parse_md2, parse_mesh,
-    read_md2, read_mesh, read_npy, write_mesh, write_npy, write_obj, FrameSource, MeshFormat,
+    read_md2, read_mesh, read_npy, write_mesh, write_npy, write_obj, CoordPrecision, FrameSource,
+    MeshFormat, ObjFrameWriter,
 };
 use cager::TriMesh;
 use common::data_dir;
@@ -107,6 +108,52 @@ fn round_trips_are_bit_exact_for_every_format() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     assert!(names.iter().all(|n| !n.contains(".tmp.")), "{names:?}");
+}
+
+#[test]
+fn obj_frame_writer_round_trips_at_its_precision() {
+    // Awkward values: tiny, huge, negative zero, integers, and ones with 17 significant digits.
+    let v: Vec<[f64; 3]> = vec![
+        [0.1, -0.0, 1e-300],
+        [123456789.123456789, -2.0, 3.0e21],
+        [std::f64::consts::PI, -std::f64::consts::E, 7.0 / 3.0],
+    ];
+    let faces = vec![[0, 1, 2], [2, 1, 0]];
+    let d = tmp();
+    for precision in [CoordPrecision::F64, CoordPrecision::F32] {
+        let w = ObjFrameWriter::new(3, &faces, precision).unwrap();
+        let mut buf = Vec::new();
+        w.write(&mut buf, &v).unwrap();
+        let path = write_file(d.path(), "p.obj", &buf);
+        let back = read_mesh(&path).unwrap();
+        assert_eq!(back.faces, faces);
+        for (a, b) in v.iter().zip(&back.vertices) {
+            for c in 0..3 {
+                match precision {
+                    // Lossless: the very same double.
+                    CoordPrecision::F64 => assert_eq!(a[c].to_bits(), b[c].to_bits()),
+                    // The f32 nearest to the value, nothing coarser.
+                    CoordPrecision::F32 => assert_eq!(b[c] as f32, a[c] as f32, "{a:?} {b:?}"),
+                }
+            }
+        }
+        // The same writer serves any number of frames, and refuses a frame of another size.
+        let mut again = Vec::new();
+        w.write(&mut again, &v).unwrap();
+        assert_eq!(again, buf);
+        assert!(w.write(&mut Vec::new(), &v[..2]).is_err());
+    }
+    // f32 text is shorter than f64 text for values that are not f32-exact.
+    let long = |p| {
+        let mut b = Vec::new();
+        ObjFrameWriter::new(3, &faces, p)
+            .unwrap()
+            .write(&mut b, &v)
+            .unwrap();
+        b.len()
+    };
+    assert!(long(CoordPrecision::F32) < long(CoordPrecision::F64));
+    assert!(ObjFrameWriter::new(2, &faces, CoordPrecision::F64).is_err());
 }
 
 #[test]

@@ -1,13 +1,16 @@
 //! Writing decoded frames: one OBJ per frame, or one Blender point cache (PC2) file.
 
 use super::decode::Decoder;
-use crate::io::{atomic_write, write_obj};
+use crate::io::{atomic_write, CoordPrecision, ObjFrameWriter};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::path::Path;
 
 /// Writes every frame of `decoder` as `dir/<frame name>.obj` (created if missing), each file
 /// atomically, a block at a time (memory does not grow with F).
+///
+/// Coordinates are written at f32 round-trip precision: decoded positions carry the codec's
+/// error (1e-3 of the diagonal and more), so f64 digits would only double the text.
 ///
 /// * `progress`  called with (frames written, F)
 ///
@@ -19,12 +22,14 @@ pub fn write_obj_frames(
 ) -> Result<usize> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let frames = decoder.frame_count();
+    let obj = ObjFrameWriter::new(decoder.vertex_count(), decoder.faces(), CoordPrecision::F32)
+        .map_err(|e| Error::io(dir, e))?;
     for b in 0..decoder.block_count() {
         let block = decoder.decode_block(b);
         block.par_iter().enumerate().try_for_each(|(i, x)| {
             let k = b * super::BLOCK + i;
             let path = dir.join(format!("{}.obj", decoder.frame_name(k)));
-            atomic_write(&path, |w| write_obj(w, x, decoder.faces()))
+            atomic_write(&path, |w| obj.write(w, x))
         })?;
         progress((b * super::BLOCK + block.len()).min(frames), frames);
     }

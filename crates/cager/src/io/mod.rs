@@ -21,7 +21,7 @@ pub use atomic::{atomic_write, atomic_write_bytes};
 pub use frames::{list_frame_files, natural_cmp, FrameSource};
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
-pub use obj::write_obj;
+pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
 
 use crate::{Error, Result, TriMesh};
 

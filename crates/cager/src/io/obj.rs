@@ -161,27 +161,101 @@ fn vertex_index(tok: &[u8]) -> Option<i64> {
 /// * `faces`     #F by 3 zero-based indices into `vertices`, written 1-based as `f a b c`
 ///
 /// Errors with `InvalidInput` if a face refers to a vertex beyond `vertices`.
-pub fn write_obj<W: Write>(
-    mut w: W,
-    vertices: &[Point],
-    faces: &[[usize; 3]],
-) -> std::io::Result<()> {
-    let n = vertices.len();
-    if let Some((f, t)) = faces
-        .iter()
-        .enumerate()
-        .find(|(_, t)| t.iter().any(|&i| i >= n))
-    {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            format!("face {f} {t:?} refers to a vertex beyond the {n} vertices"),
-        ));
+pub fn write_obj<W: Write>(w: W, vertices: &[Point], faces: &[[usize; 3]]) -> std::io::Result<()> {
+    ObjFrameWriter::new(vertices.len(), faces, CoordPrecision::F64)?.write(w, vertices)
+}
+
+/// How many digits written vertex coordinates keep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CoordPrecision {
+    /// The shortest text that reads back to the same f64: lossless.
+    F64,
+    /// The shortest text that reads back to the same f32: about half the digits, for positions
+    /// that are only f32-accurate anyway (decoded or quantised frames).
+    F32,
+}
+
+/// Writes many frames of one connectivity as OBJ files: the face lines are formatted once, and
+/// coordinates go through `ryu` (shortest round-trip digits, several times faster than `{}`).
+#[derive(Clone, Debug)]
+pub struct ObjFrameWriter {
+    vertex_count: usize,
+    precision: CoordPrecision,
+    /// The `f a b c` lines of every face, as written.
+    face_text: Vec<u8>,
+}
+
+impl ObjFrameWriter {
+    /// * `vertex_count`  #V of every frame
+    /// * `faces`         #F by 3 zero-based indices (< `vertex_count`)
+    ///
+    /// Errors with `InvalidInput` if a face refers to a vertex beyond `vertex_count`.
+    pub fn new(
+        vertex_count: usize,
+        faces: &[[usize; 3]],
+        precision: CoordPrecision,
+    ) -> std::io::Result<ObjFrameWriter> {
+        let n = vertex_count;
+        if let Some((f, t)) = faces
+            .iter()
+            .enumerate()
+            .find(|(_, t)| t.iter().any(|&i| i >= n))
+        {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!("face {f} {t:?} refers to a vertex beyond the {n} vertices"),
+            ));
+        }
+        let mut face_text = Vec::with_capacity(faces.len() * 20);
+        let mut num = itoa::Buffer::new();
+        for t in faces {
+            face_text.push(b'f');
+            for &i in t {
+                face_text.push(b' ');
+                face_text.extend_from_slice(num.format(i + 1).as_bytes());
+            }
+            face_text.push(b'\n');
+        }
+        Ok(ObjFrameWriter {
+            vertex_count,
+            precision,
+            face_text,
+        })
     }
-    for p in vertices {
-        writeln!(w, "v {} {} {}", p[0], p[1], p[2])?;
+
+    /// Writes one frame: `vertices` (#V by 3) as `v` lines, then the faces.
+    ///
+    /// Errors with `InvalidInput` if `vertices` does not have #V rows.
+    pub fn write<W: Write>(&self, mut w: W, vertices: &[Point]) -> std::io::Result<()> {
+        if vertices.len() != self.vertex_count {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!(
+                    "{} vertices given, the faces were set up for {}",
+                    vertices.len(),
+                    self.vertex_count
+                ),
+            ));
+        }
+        let mut num = ryu::Buffer::new();
+        let mut line = Vec::with_capacity(80);
+        for p in vertices {
+            line.clear();
+            line.push(b'v');
+            for &c in p {
+                line.push(b' ');
+                let text = match self.precision {
+                    CoordPrecision::F64 => num.format(c),
+                    CoordPrecision::F32 => num.format(c as f32),
+                };
+                // ryu writes integers as "1.0"; keep OBJ text free of the redundant ".0".
+                let text = text.strip_suffix(".0").unwrap_or(text);
+                line.extend_from_slice(text.as_bytes());
+            }
+            line.push(b'\n');
+            w.write_all(&line)?;
+        }
+        w.write_all(&self.face_text)?;
+        w.flush()
     }
-    for t in faces {
-        writeln!(w, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1)?;
-    }
-    w.flush()
 }
