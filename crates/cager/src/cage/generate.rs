@@ -7,12 +7,13 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::voxel_hull::{hull, HullParams};
-use super::winding::{closest_point_on_triangle, point_mesh_distance, winding_numbers};
+use super::winding::{point_mesh_distance, winding_numbers};
 use crate::coords::mean_value_coordinates;
-use crate::mesh::{bounding_box, dot, norm, sub};
+use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
 
 /// What [`generate_cage`] is asked for.
@@ -290,11 +291,11 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
         / diag;
 
     // Cage → mesh distance on area-weighted samples of the cage (about diag/64 apart).
-    let grid = TriangleGrid::new(mesh);
+    let tree = TriangleTree::new(mesh);
     let samples = area_samples(cage, diag / 64.0);
     let dist: Vec<(f64, f64)> = samples
         .par_iter()
-        .map(|&(p, a)| (grid.distance(p), a))
+        .map(|&(p, a)| (tree.distance(p), a))
         .collect();
     let area: f64 = dist.iter().map(|d| d.1).sum();
     let mean_distance =
@@ -442,113 +443,4 @@ fn area_samples(cage: &TriMesh, spacing: f64) -> Vec<(Point, f64)> {
         }
     }
     out
-}
-
-/// Triangles in a uniform grid of cells, for nearest-distance queries.
-pub(crate) struct TriangleGrid {
-    lo: Point,
-    cell: f64,
-    n: [usize; 3],
-    start: Vec<usize>,
-    items: Vec<usize>,
-    tris: Vec<[Point; 3]>,
-}
-
-impl TriangleGrid {
-    /// Buckets the faces of `mesh` (about 8 faces per occupied cell).
-    pub(crate) fn new(mesh: &TriMesh) -> Self {
-        let tris: Vec<[Point; 3]> = mesh
-            .faces
-            .iter()
-            .map(|t| t.map(|v| mesh.vertices[v]))
-            .collect();
-        let (lo, hi) = bounding_box(&mesh.vertices).unwrap_or(([0.0; 3], [0.0; 3]));
-        let ext = sub(hi, lo);
-        let diag = norm(ext).max(f64::MIN_POSITIVE);
-        let cell = diag / (0.5 * (tris.len() as f64).sqrt()).clamp(8.0, 128.0);
-        let n: [usize; 3] = std::array::from_fn(|k| (ext[k] / cell) as usize + 1);
-        let cells = |p: Point| -> [usize; 3] {
-            std::array::from_fn(|k| (((p[k] - lo[k]) / cell).max(0.0) as usize).min(n[k] - 1))
-        };
-        let mut ranges = Vec::with_capacity(tris.len());
-        let mut count = vec![0usize; n[0] * n[1] * n[2] + 1];
-        for t in &tris {
-            let (a, b) = bounding_box(t).expect("three points");
-            let (a, b) = (cells(a), cells(b));
-            for z in a[2]..=b[2] {
-                for y in a[1]..=b[1] {
-                    for x in a[0]..=b[0] {
-                        count[x + n[0] * (y + n[1] * z) + 1] += 1;
-                    }
-                }
-            }
-            ranges.push((a, b));
-        }
-        for i in 1..count.len() {
-            count[i] += count[i - 1];
-        }
-        let start = count.clone();
-        let mut items = vec![0; *count.last().unwrap()];
-        for (f, (a, b)) in ranges.iter().enumerate() {
-            for z in a[2]..=b[2] {
-                for y in a[1]..=b[1] {
-                    for x in a[0]..=b[0] {
-                        let c = x + n[0] * (y + n[1] * z);
-                        items[count[c]] = f;
-                        count[c] += 1;
-                    }
-                }
-            }
-        }
-        TriangleGrid {
-            lo,
-            cell,
-            n,
-            start,
-            items,
-            tris,
-        }
-    }
-
-    /// Distance from p to the nearest triangle (∞ for none): rings of cells around p's cell until
-    /// the next ring cannot hold anything nearer.
-    pub(crate) fn distance(&self, p: Point) -> f64 {
-        let n = self.n;
-        let c: [isize; 3] = std::array::from_fn(|k| {
-            (((p[k] - self.lo[k]) / self.cell).floor() as isize).clamp(0, n[k] as isize - 1)
-        });
-        let mut best2 = f64::INFINITY;
-        let max_ring = n.iter().copied().max().unwrap_or(1) as isize;
-        for r in 0..=max_ring {
-            for z in c[2] - r..=c[2] + r {
-                if z < 0 || z >= n[2] as isize {
-                    continue;
-                }
-                for y in c[1] - r..=c[1] + r {
-                    if y < 0 || y >= n[1] as isize {
-                        continue;
-                    }
-                    let on_shell = (z - c[2]).abs() == r || (y - c[1]).abs() == r;
-                    let step = if on_shell { 1 } else { (2 * r).max(1) };
-                    let mut x = c[0] - r;
-                    while x <= c[0] + r {
-                        if x >= 0 && x < n[0] as isize {
-                            let cell = x as usize + n[0] * (y as usize + n[1] * z as usize);
-                            for &f in &self.items[self.start[cell]..self.start[cell + 1]] {
-                                let t = &self.tris[f];
-                                let q = sub(p, closest_point_on_triangle(p, t[0], t[1], t[2]));
-                                best2 = best2.min(dot(q, q));
-                            }
-                        }
-                        x += step;
-                    }
-                }
-            }
-            let reach = r as f64 * self.cell;
-            if best2 <= reach * reach {
-                break;
-            }
-        }
-        best2.sqrt()
-    }
 }

@@ -4,6 +4,7 @@
 //! ([`voxel_hull`]), and the checked automatic generator with its quality report
 //! ([`generate_cage`], [`cage_quality`]).
 
+mod aabb;
 mod check;
 mod decimate;
 mod generate;

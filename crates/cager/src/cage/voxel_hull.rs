@@ -7,9 +7,9 @@ use std::sync::OnceLock;
 
 use rayon::prelude::*;
 
+use super::aabb::TriangleTree;
 use super::check::prepare_cage;
 use super::decimate::{decimate_and_tighten, PointGrid, Tighten};
-use super::generate::TriangleGrid;
 use super::winding::{point_mesh_distance, point_triangle_distance, winding_numbers};
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
@@ -110,7 +110,7 @@ pub(crate) fn hull(
     // What the decimation keeps inside: the vertices and samples of the faces (spacing about
     // the offset, but not finer than 1/128 of the mesh's extent).
     let guards = surface_samples(mesh, clearance.max(longest / 128.0));
-    let mesh_grid = params.tighten.then(|| TriangleGrid::new(mesh));
+    let mesh_grid = params.tighten.then(|| TriangleTree::new(mesh));
 
     let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
         let h = longest / cells as f64;

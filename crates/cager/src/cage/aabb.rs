@@ -1,0 +1,220 @@
+//! A bounding-box tree over a mesh's triangles, for nearest-distance queries.
+//!
+//! The cage checks and the tightening flow ask "how far is this point from the mesh" for points
+//! that sit an offset away from it; a uniform grid must then scan every cell within the offset
+//! (thousands of triangles per query at 50k vertices), where the tree prunes by box distance and
+//! visits a few dozen.
+
+use super::winding::closest_point_on_triangle;
+use crate::mesh::{dot, sub};
+use crate::{Point, TriMesh};
+
+/// Triangles per leaf: small leaves prune best, the closest-point test is cheap.
+const LEAF_SIZE: usize = 4;
+
+#[derive(Clone, Debug)]
+struct Node {
+    lo: Point,
+    hi: Point,
+    /// Leaf: range `first..first + count` of `TriangleTree::order`. Inner: `count == 0` and the
+    /// children are `first` and `first + 1`.
+    first: usize,
+    count: usize,
+}
+
+/// Bounding-box hierarchy of triangles (median split on the longest axis of the centroids).
+#[derive(Clone, Debug)]
+pub(crate) struct TriangleTree {
+    nodes: Vec<Node>,
+    /// Triangle corners, in leaf order.
+    tris: Vec<[Point; 3]>,
+}
+
+impl TriangleTree {
+    /// Builds the tree over the faces of `mesh` (O(F log F)); an empty mesh gives an empty tree.
+    pub(crate) fn new(mesh: &TriMesh) -> TriangleTree {
+        let tris: Vec<[Point; 3]> = mesh
+            .faces
+            .iter()
+            .map(|t| t.map(|v| mesh.vertices[v]))
+            .collect();
+        let centroid = |t: &[Point; 3]| -> Point {
+            std::array::from_fn(|d| (t[0][d] + t[1][d] + t[2][d]) / 3.0)
+        };
+        let mut order: Vec<usize> = (0..tris.len()).collect();
+        let cents: Vec<Point> = tris.iter().map(centroid).collect();
+        let mut nodes = Vec::with_capacity(2 * tris.len() / LEAF_SIZE + 1);
+        if !tris.is_empty() {
+            nodes.push(Node {
+                lo: [0.0; 3],
+                hi: [0.0; 3],
+                first: 0,
+                count: tris.len(),
+            });
+            // (node, range start, range end) still to split.
+            let mut todo = vec![(0usize, 0usize, tris.len())];
+            while let Some((node, a, b)) = todo.pop() {
+                let (lo, hi) = bounds(order[a..b].iter().flat_map(|&f| tris[f]));
+                nodes[node].lo = lo;
+                nodes[node].hi = hi;
+                if b - a <= LEAF_SIZE {
+                    nodes[node].first = a;
+                    nodes[node].count = b - a;
+                    continue;
+                }
+                let (clo, chi) = bounds(order[a..b].iter().map(|&f| cents[f]));
+                let axis = (0..3)
+                    .max_by(|&i, &j| (chi[i] - clo[i]).total_cmp(&(chi[j] - clo[j])))
+                    .unwrap_or(0);
+                let mid = (a + b) / 2;
+                order[a..b].select_nth_unstable_by(mid - a, |&i, &j| {
+                    cents[i][axis].total_cmp(&cents[j][axis]).then(i.cmp(&j))
+                });
+                let left = nodes.len();
+                for _ in 0..2 {
+                    nodes.push(Node {
+                        lo: [0.0; 3],
+                        hi: [0.0; 3],
+                        first: 0,
+                        count: 0,
+                    });
+                }
+                nodes[node].first = left;
+                nodes[node].count = 0;
+                todo.push((left, a, mid));
+                todo.push((left + 1, mid, b));
+            }
+        }
+        let tris = order.iter().map(|&f| tris[f]).collect();
+        TriangleTree { nodes, tris }
+    }
+
+    /// Distance from `p` to the nearest triangle (∞ for an empty tree).
+    pub(crate) fn distance(&self, p: Point) -> f64 {
+        let Some(root) = self.nodes.first() else {
+            return f64::INFINITY;
+        };
+        let mut best2 = f64::INFINITY;
+        let mut stack: Vec<(f64, usize)> = Vec::with_capacity(64);
+        stack.push((box_distance2(p, root), 0));
+        while let Some((d2, i)) = stack.pop() {
+            if d2 >= best2 {
+                continue;
+            }
+            let node = &self.nodes[i];
+            if node.count > 0 {
+                for t in &self.tris[node.first..node.first + node.count] {
+                    let q = sub(p, closest_point_on_triangle(p, t[0], t[1], t[2]));
+                    best2 = best2.min(dot(q, q));
+                }
+                continue;
+            }
+            let (l, r) = (node.first, node.first + 1);
+            let (dl, dr) = (
+                box_distance2(p, &self.nodes[l]),
+                box_distance2(p, &self.nodes[r]),
+            );
+            // The nearer child is popped first.
+            if dl <= dr {
+                stack.push((dr, r));
+                stack.push((dl, l));
+            } else {
+                stack.push((dl, l));
+                stack.push((dr, r));
+            }
+        }
+        best2.sqrt()
+    }
+}
+
+/// Bounding box of the points (zeros for none).
+fn bounds(points: impl Iterator<Item = Point>) -> (Point, Point) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for q in points {
+        for d in 0..3 {
+            lo[d] = lo[d].min(q[d]);
+            hi[d] = hi[d].max(q[d]);
+        }
+    }
+    (lo, hi)
+}
+
+/// Squared distance from `p` to the node's box (0 inside).
+fn box_distance2(p: Point, node: &Node) -> f64 {
+    (0..3)
+        .map(|d| {
+            let e = (node.lo[d] - p[d]).max(p[d] - node.hi[d]).max(0.0);
+            e * e
+        })
+        .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A bumpy open grid surface: many triangles, not convex, so pruning matters.
+    fn surface(k: usize) -> TriMesh {
+        let mut v = Vec::new();
+        for i in 0..=k {
+            for j in 0..=k {
+                let (x, y) = (i as f64 / k as f64, j as f64 / k as f64);
+                v.push([x, y, 0.1 * (7.0 * x).sin() * (5.0 * y).cos()]);
+            }
+        }
+        let mut f = Vec::new();
+        for i in 0..k {
+            for j in 0..k {
+                let a = i * (k + 1) + j;
+                f.push([a, a + 1, a + k + 2]);
+                f.push([a, a + k + 2, a + k + 1]);
+            }
+        }
+        TriMesh::new(v, f)
+    }
+
+    #[test]
+    fn matches_brute_force_distance() {
+        let mesh = surface(30);
+        let tree = TriangleTree::new(&mesh);
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..500 {
+            let p = [
+                2.0 * rnd() - 0.5,
+                2.0 * rnd() - 0.5,
+                rnd() - 0.5, // near the surface and far from it
+            ];
+            let brute = mesh
+                .faces
+                .iter()
+                .map(|t| {
+                    let [a, b, c] = t.map(|i| mesh.vertices[i]);
+                    let q = sub(p, closest_point_on_triangle(p, a, b, c));
+                    dot(q, q).sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            // The same closest-point routine on the same triangle: bit-identical minimum.
+            assert_eq!(tree.distance(p), brute, "at {p:?}");
+        }
+    }
+
+    #[test]
+    fn empty_and_single_triangle() {
+        let empty = TriangleTree::new(&TriMesh::new(vec![], vec![]));
+        assert_eq!(empty.distance([0.0; 3]), f64::INFINITY);
+        let one = TriMesh::new(
+            vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            vec![[0, 1, 2]],
+        );
+        let t = TriangleTree::new(&one);
+        assert_eq!(t.distance([0.25, 0.25, 2.0]), 2.0);
+        assert_eq!(t.distance([-3.0, 0.0, 4.0]), 5.0);
+    }
+}
