@@ -127,6 +127,38 @@ impl TriangleTree {
     }
 }
 
+impl TriangleTree {
+    /// Whether some triangle lies within distance `r` of `p` (stops at the first one found).
+    pub(crate) fn within(&self, p: Point, r: f64) -> bool {
+        let Some(root) = self.nodes.first() else {
+            return false;
+        };
+        let r2 = r * r;
+        let mut stack: Vec<usize> = Vec::with_capacity(64);
+        if box_distance2(p, root) <= r2 {
+            stack.push(0);
+        }
+        while let Some(i) = stack.pop() {
+            let node = &self.nodes[i];
+            if node.count > 0 {
+                for t in &self.tris[node.first..node.first + node.count] {
+                    let q = sub(p, closest_point_on_triangle(p, t[0], t[1], t[2]));
+                    if dot(q, q) <= r2 {
+                        return true;
+                    }
+                }
+                continue;
+            }
+            for c in [node.first, node.first + 1] {
+                if box_distance2(p, &self.nodes[c]) <= r2 {
+                    stack.push(c);
+                }
+            }
+        }
+        false
+    }
+}
+
 /// Bounding box of the points (zeros for none).
 fn bounds(points: impl Iterator<Item = Point>) -> (Point, Point) {
     let mut lo = [f64::INFINITY; 3];
@@ -201,7 +233,9 @@ mod tests {
                 })
                 .fold(f64::INFINITY, f64::min);
             // The same closest-point routine on the same triangle: bit-identical minimum.
-            assert_eq!(tree.distance(p), brute, "at {p:?}");
+            let d = tree.distance(p);
+            assert_eq!(d, brute, "at {p:?}");
+            assert!(tree.within(p, d * (1.0 + 1e-12) + 1e-300) && !tree.within(p, d * 0.999));
         }
     }
 

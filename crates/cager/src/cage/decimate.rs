@@ -8,7 +8,7 @@
 //! guard point closer than its clearance to a new face.
 
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, HashMap};
 
 use super::check::min_angle;
 use super::winding::{closest_point_on_triangle, solid_angle_sum};
@@ -202,6 +202,10 @@ struct Decimator<'g> {
     face_alive: Vec<bool>,
     /// Bounding box of each face (empty for removed faces): the intersection test's filter.
     face_box: Vec<(Point, Point)>,
+    /// Faces by the cells their boxes overlap, so the intersection test looks at nearby faces
+    /// only (a scan of all faces per collapse made decimation quadratic).
+    face_hash: FaceHash,
+    live_faces: usize,
     /// Alive faces around each vertex.
     vf: Vec<Vec<usize>>,
     stamp: Vec<u32>,
@@ -211,6 +215,77 @@ struct Decimator<'g> {
     /// Largest clearance of any guard point (the margin of the clearance search).
     clearance: f64,
     min_sin: f64,
+}
+
+/// A uniform hash grid of face boxes. Entries go stale when a face moves or dies (they are
+/// filtered by the current box); the grid is rebuilt, with cells sized to the faces, whenever
+/// the number of faces halves, so each face stays in a few cells as the cage coarsens.
+struct FaceHash {
+    cell: f64,
+    cells: HashMap<[i64; 3], Vec<usize>>,
+    /// Alive faces when last rebuilt.
+    built_with: usize,
+}
+
+impl FaceHash {
+    fn new(boxes: &[(Point, Point)], alive: &[bool]) -> FaceHash {
+        let live: Vec<usize> = (0..boxes.len()).filter(|&f| alive[f]).collect();
+        let mean_extent = live
+            .iter()
+            .map(|&f| {
+                (0..3)
+                    .map(|k| boxes[f].1[k] - boxes[f].0[k])
+                    .fold(0.0, f64::max)
+            })
+            .sum::<f64>()
+            / live.len().max(1) as f64;
+        let mut h = FaceHash {
+            cell: mean_extent.max(f64::MIN_POSITIVE),
+            cells: HashMap::new(),
+            built_with: live.len(),
+        };
+        for f in live {
+            h.insert(f, &boxes[f]);
+        }
+        h
+    }
+
+    fn range(&self, b: &(Point, Point)) -> ([i64; 3], [i64; 3]) {
+        let c = |x: f64| (x / self.cell).floor() as i64;
+        (
+            std::array::from_fn(|k| c(b.0[k])),
+            std::array::from_fn(|k| c(b.1[k])),
+        )
+    }
+
+    fn insert(&mut self, f: usize, b: &(Point, Point)) {
+        let (lo, hi) = self.range(b);
+        for z in lo[2]..=hi[2] {
+            for y in lo[1]..=hi[1] {
+                for x in lo[0]..=hi[0] {
+                    self.cells.entry([x, y, z]).or_default().push(f);
+                }
+            }
+        }
+    }
+
+    /// Faces whose boxes may overlap `b` (sorted, distinct; stale entries included).
+    fn near(&self, b: &(Point, Point)) -> Vec<usize> {
+        let (lo, hi) = self.range(b);
+        let mut out = Vec::new();
+        for z in lo[2]..=hi[2] {
+            for y in lo[1]..=hi[1] {
+                for x in lo[0]..=hi[0] {
+                    if let Some(v) = self.cells.get(&[x, y, z]) {
+                        out.extend_from_slice(v);
+                    }
+                }
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
 }
 
 /// A face after the collapse: its vertices (b renamed a), positions, and the face it came from.
@@ -423,7 +498,8 @@ impl Decimator<'_> {
     fn intersections_ok(&self, star: &[usize], new: &[NewFace]) -> bool {
         let boxes: Vec<(Point, Point)> = new.iter().map(|f| bbox_of(f.p)).collect();
         let all = bbox_of(boxes.iter().flat_map(|b| [b.0, b.1]));
-        for (g, sb) in self.face_box.iter().enumerate() {
+        for g in self.face_hash.near(&all) {
+            let sb = &self.face_box[g];
             if !boxes_overlap(&all, sb) || star.binary_search(&g).is_ok() {
                 continue;
             }
@@ -555,7 +631,7 @@ impl Decimator<'_> {
         {
             self.pos[v] = p;
             for &f in &star {
-                self.face_box[f] = bbox_of(self.tri(f));
+                self.set_face_box(f);
             }
             return true;
         }
@@ -579,11 +655,18 @@ impl Decimator<'_> {
         }
     }
 
+    /// Recomputes face f's box after a move and files it in the hash under the new box.
+    fn set_face_box(&mut self, f: usize) {
+        self.face_box[f] = bbox_of(self.tri(f));
+        self.face_hash.insert(f, &self.face_box[f]);
+    }
+
     fn apply(&mut self, a: usize, b: usize, p: Point, star: &[usize]) {
         for &f in star {
             let t = self.faces[f];
             if t.contains(&a) && t.contains(&b) {
                 self.face_alive[f] = false;
+                self.live_faces -= 1;
                 self.face_box[f] = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
                 for w in t {
                     self.vf[w].retain(|&g| g != f);
@@ -604,7 +687,10 @@ impl Decimator<'_> {
         self.pos[a] = p;
         for i in 0..self.vf[a].len() {
             let f = self.vf[a][i];
-            self.face_box[f] = bbox_of(self.tri(f));
+            self.set_face_box(f);
+        }
+        if 2 * self.live_faces < self.face_hash.built_with {
+            self.face_hash = FaceHash::new(&self.face_box, &self.face_alive);
         }
         self.quadric[a] = self.quadric[a].add(&self.quadric[b]);
         self.stamp[a] += 1;
@@ -663,14 +749,17 @@ pub(crate) fn decimate_and_tighten(
         }
     }
     let nf = cage.faces.len();
-    let face_box = cage
+    let face_box: Vec<(Point, Point)> = cage
         .faces
         .iter()
         .map(|t| bbox_of(t.map(|v| pos[v])))
         .collect();
+    let face_alive = vec![true; nf];
     let mut d = Decimator {
         faces: cage.faces,
-        face_alive: vec![true; nf],
+        face_hash: FaceHash::new(&face_box, &face_alive),
+        live_faces: nf,
+        face_alive,
         face_box,
         pos,
         vf,

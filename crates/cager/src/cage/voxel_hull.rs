@@ -2,7 +2,6 @@
 //! made 2-manifold, then decimated under constraints that keep every mesh point inside.
 
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::OnceLock;
 
 use rayon::prelude::*;
@@ -10,7 +9,7 @@ use rayon::prelude::*;
 use super::aabb::TriangleTree;
 use super::check::prepare_cage;
 use super::decimate::{decimate_and_tighten, PointGrid, Tighten};
-use super::winding::{point_mesh_distance, point_triangle_distance, winding_numbers};
+use super::winding::{point_mesh_distance, winding_numbers};
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
 
@@ -110,15 +109,19 @@ pub(crate) fn hull(
     // What the decimation keeps inside: the vertices and samples of the faces (spacing about
     // the offset, but not finer than 1/128 of the mesh's extent).
     let guards = surface_samples(mesh, clearance.max(longest / 128.0));
-    let mesh_grid = params.tighten.then(|| TriangleTree::new(mesh));
+    // One tree answers both "is a cell near the mesh" and the tightening's distances.
+    let prim_tree = TriangleTree::new(&TriMesh {
+        vertices: mesh.vertices.clone(),
+        faces: prims,
+    });
 
     let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
         let h = longest / cells as f64;
-        let raw = voxel_surface(&mesh.vertices, &prims, bmin, bmax, h, clearance);
+        let raw = voxel_surface(&prim_tree, bmin, bmax, h, clearance);
         let raw_count = raw.vertices.len();
         let clear = vec![clearance; guards.len()];
         let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
-        let distance = |p: Point| mesh_grid.as_ref().map_or(0.0, |g| g.distance(p));
+        let distance = |p: Point| prim_tree.distance(p);
         let tighten = Tighten {
             distance: &distance,
             goal: clearance,
@@ -296,8 +299,7 @@ impl Grid {
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
 /// centre is within `clearance` + h·√3/2 of the mesh, and what (b)–(d) of [`voxel_hull`] add.
 fn voxel_surface(
-    vertices: &[Point],
-    prims: &[[usize; 3]],
+    prims: &TriangleTree,
     bmin: Point,
     bmax: Point,
     h: f64,
@@ -310,8 +312,7 @@ fn voxel_surface(
         let n: [usize; 3] = std::array::from_fn(|k| {
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
-        let dist = near_distances(vertices, prims, n, lo, h, r);
-        let solid = dist.iter().map(|&d| d <= r).collect();
+        let solid = near_cells(prims, n, lo, h, r);
         let mut grid = Grid { n, lo, h, solid };
         loop {
             let mut changed = fill_outside(&mut grid);
@@ -328,48 +329,25 @@ fn voxel_surface(
     }
 }
 
-/// Distance from each cell centre to the nearest primitive, where it is at most r (∞ beyond);
-/// parallel over primitives (an atomic minimum on the bits of non-negative floats).
-fn near_distances(
-    vertices: &[Point],
-    prims: &[[usize; 3]],
-    n: [usize; 3],
-    lo: Point,
-    h: f64,
-    r: f64,
-) -> Vec<f64> {
-    let dist: Vec<AtomicU64> = (0..n[0] * n[1] * n[2])
-        .map(|_| AtomicU64::new(f64::INFINITY.to_bits()))
-        .collect();
-    prims.par_iter().with_min_len(64).for_each(|t| {
-        let [a, b, c] = t.map(|i| vertices[i]);
-        let range = |k: usize| {
-            let lo_k = a[k].min(b[k]).min(c[k]) - r;
-            let hi_k = a[k].max(b[k]).max(c[k]) + r;
-            let i0 = ((lo_k - lo[k]) / h - 0.5).floor().max(0.0) as usize;
-            let i1 = (((hi_k - lo[k]) / h - 0.5).ceil().max(0.0) as usize).min(n[k] - 1);
-            i0..=i1
-        };
-        for z in range(2) {
-            for y in range(1) {
-                for x in range(0) {
-                    let i = x + n[0] * (y + n[1] * z);
+/// Whether each cell centre lies within r of a primitive; parallel over z-slices of cells.
+fn near_cells(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) -> Vec<bool> {
+    let mut solid = vec![false; n[0] * n[1] * n[2]];
+    solid
+        .par_chunks_mut(n[0] * n[1])
+        .enumerate()
+        .for_each(|(z, slice)| {
+            for y in 0..n[1] {
+                for x in 0..n[0] {
                     let centre = [
                         lo[0] + (x as f64 + 0.5) * h,
                         lo[1] + (y as f64 + 0.5) * h,
                         lo[2] + (z as f64 + 0.5) * h,
                     ];
-                    let d = point_triangle_distance(centre, a, b, c);
-                    if d <= r {
-                        dist[i].fetch_min(d.to_bits(), Ordering::Relaxed);
-                    }
+                    slice[x + n[0] * y] = prims.within(centre, r);
                 }
             }
-        }
-    });
-    dist.into_iter()
-        .map(|d| f64::from_bits(d.into_inner()))
-        .collect()
+        });
+    solid
 }
 
 /// Makes solid every cell not 6-connected to the grid border through empty cells.
