@@ -208,19 +208,30 @@ fn open_meshes_with_holes_and_pieces() {
 }
 
 #[test]
-fn crane_tight_cage_distance_does_not_regress() {
+fn crane_250_cage_is_within_the_bar_of_nested_cages() {
     let Some(d) = data_dir() else { return };
     let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));
     let nested = read(&d.join("cages/crane_f0_nestedcage_500.obj"));
     let reference = cage_quality(&m, &nested).unwrap();
-    let (_, q) = check_generated(&m, 250, 0.005, "crane 250");
+    // Offset 0.004: at 0.003 the voxel offset keeps the arm-body handle (genus 1, refused).
+    let (_, q) = check_generated(&m, 250, 0.004, "crane 250");
     eprintln!(
         "crane 250: mean distance {:.4} vs Nested Cages {:.4}",
         q.mean_distance, reference.mean_distance
     );
-    // The bar is 1.5× (benchmarks/cage.md: measured 1.52×, not met); this guards the
-    // current level against regressions.
-    assert!(q.mean_distance <= 1.6 * reference.mean_distance);
+    // The bar: within 1.5× of the Nested Cages cage of the same size (measured 1.35×).
+    assert!(q.mean_distance <= 1.5 * reference.mean_distance);
+}
+
+#[test]
+fn eight_vertex_requests_on_spiky_shapes_get_a_box() {
+    // The hand-made cages of these pairs have 8 vertices; decimation alone stops at 11-19.
+    let Some(d) = data_dir() else { return };
+    for name in ["seahorse", "spikybox", "wiresphere", "worm"] {
+        let m = read(&d.join(format!("pairs/{name}/{name}.obj")));
+        let (cage, q) = check_generated(&m, 8, 0.05, name);
+        assert_eq!((cage.vertices.len(), q.method.as_str()), (8, "offset box"));
+    }
 }
 
 // ---------------------------------------------------------------- bad input

@@ -115,7 +115,7 @@ fn obj_frame_writer_round_trips_at_its_precision() {
     // Awkward values: tiny, huge, negative zero, integers, and ones with 17 significant digits.
     let v: Vec<[f64; 3]> = vec![
         [0.1, -0.0, 1e-300],
-        [123456789.123456789, -2.0, 3.0e21],
+        [123456789.12345679, -2.0, 3.0e21],
         [std::f64::consts::PI, -std::f64::consts::E, 7.0 / 3.0],
     ];
     let faces = vec![[0, 1, 2], [2, 1, 0]];

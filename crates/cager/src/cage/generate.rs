@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
+use super::offset_box::offset_box;
 use super::voxel_hull::{hull, HullParams};
 use super::winding::{point_mesh_distance, winding_numbers};
 use crate::coords::mean_value_coordinates;
@@ -92,6 +93,10 @@ pub struct CageQuality {
     pub min_column_ratio: f64,
     /// The cage vertex with that column.
     pub min_column_vertex: usize,
+    /// How the cage was made: `"voxel offset + checked decimation"`, `"offset box"`, or
+    /// `"measured"` for an existing cage.
+    #[serde(default)]
+    pub method: String,
     /// Seconds spent building the cage (0 when measured only).
     pub seconds_build: f64,
     /// Seconds spent measuring it.
@@ -180,7 +185,8 @@ impl CageQuality {
 /// of open meshes and holes becomes solid), manifold repair, then quadric edge collapses each
 /// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
 /// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
-/// under the same checks; see [`super::voxel_hull`].
+/// under the same checks; see [`super::voxel_hull`]. For targets of about 8 vertices, a box
+/// around the mesh ([`super::offset_box`]) when the decimation stops farther from the target.
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
@@ -189,11 +195,26 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
         fine: true,
     };
     let cage = hull(mesh, options.vertices, options.offset, &params)?;
-    let seconds_build = t0.elapsed().as_secs_f64();
     let mut quality = cage_quality(mesh, &cage)?;
     quality.requested_vertices = options.vertices;
     quality.offset = options.offset;
-    quality.seconds_build = seconds_build;
+    quality.method = "voxel offset + checked decimation".into();
+    let mut cage = cage;
+    // Where a box is nearer the requested count than the decimation got (targets of
+    // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
+    let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
+    if off(8) <= options.vertex_tolerance && off(8) < off(cage.vertices.len()) {
+        if let Some(b) = offset_box(mesh, options.offset) {
+            let mut q = cage_quality(mesh, &b)?;
+            q.requested_vertices = options.vertices;
+            q.offset = options.offset;
+            q.method = "offset box".into();
+            if q.failures(options).is_empty() {
+                (cage, quality) = (b, q);
+            }
+        }
+    }
+    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
     let failures = quality.failures(options);
     if !failures.is_empty() {
         return Err(Error::Numerical(format!(
@@ -330,6 +351,7 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
         volume_ratio,
         min_column_ratio,
         min_column_vertex,
+        method: "measured".into(),
         seconds_build: 0.0,
         seconds_check: t0.elapsed().as_secs_f64(),
     })

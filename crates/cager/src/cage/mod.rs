@@ -8,11 +8,13 @@ mod aabb;
 mod check;
 mod decimate;
 mod generate;
+mod offset_box;
 mod voxel_hull;
 mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
 pub use generate::{cage_quality, generate_cage, CageOptions, CageQuality};
+pub use offset_box::offset_box;
 pub use voxel_hull::voxel_hull;
 pub use winding::{
     point_triangle_distance, vertices_outside, winding_number, winding_numbers, OutsideReport,
