@@ -5,7 +5,9 @@ use std::cmp::Ordering;
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
+use super::gltf::GltfAnimation;
 use super::md2::{read_md2, Md2};
+use super::pointcache::{PointCache, PointCacheFormat};
 use super::{mesh_stem, read_mesh, MeshFormat};
 use crate::{Error, Result, TriMesh};
 
@@ -89,7 +91,9 @@ pub fn list_frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
 /// The frames of an animation, read on demand.
 ///
 /// Either a list of mesh files (one per frame: only the requested file is read, so memory does
-/// not grow with the number of frames) or an MD2 animation (held in memory: it is small).
+/// not grow with the number of frames), an MD2 animation (held in memory: it is small), a point
+/// cache with a rest mesh for the connectivity (frame k is read by seeking), or a glTF animation
+/// (its buffers are in memory; frame k is evaluated at its time on demand).
 /// `Sync`: frames can be read from several threads at once.
 #[derive(Clone, Debug)]
 pub struct FrameSource {
@@ -104,11 +108,53 @@ enum Kind {
         name: String,
         names: Vec<String>,
     },
+    PointCache {
+        cache: PointCache,
+        faces: Vec<[usize; 3]>,
+        name: String,
+    },
+    Gltf {
+        anim: Box<GltfAnimation>,
+        times: Vec<f64>,
+        name: String,
+    },
+}
+
+/// How [`FrameSource::open_with`] reads files that need more than their own content.
+#[derive(Clone, Debug, Default)]
+pub struct FrameOptions {
+    /// Rest mesh giving the connectivity of a point cache (`.pc2`, `.mdd`).
+    pub mesh: Option<PathBuf>,
+    /// glTF: sample at this rate (frames per second) instead of the animation's keyframe times.
+    pub fps: Option<f64>,
+    /// glTF: the animation to play (index into the file's animations; default 0).
+    pub animation: Option<usize>,
 }
 
 impl FrameSource {
     /// A folder of mesh files (see [`list_frame_files`]) or one `.md2` file.
     pub fn open(path: &Path) -> Result<FrameSource> {
+        Self::open_with(path, &FrameOptions::default())
+    }
+
+    /// A folder of mesh files, an `.md2` file, a point cache (`.pc2` / `.mdd`, optionally `.gz`,
+    /// with `options.mesh`) or a glTF (`.gltf` / `.glb`, optionally `.gz`, see
+    /// [`GltfAnimation::sample_times`] for the frame times).
+    pub fn open_with(path: &Path, options: &FrameOptions) -> Result<FrameSource> {
+        if PointCacheFormat::from_path(path).is_some() && !path.is_dir() {
+            let mesh = options.mesh.as_deref().ok_or_else(|| {
+                Error::file(
+                    path,
+                    "a point cache holds positions only: give the rest mesh for its connectivity (--mesh rest.obj)",
+                )
+            })?;
+            return Self::from_point_cache(PointCache::open(path)?, &read_mesh(mesh)?, mesh);
+        }
+        if super::gltf::is_gltf_path(path) && !path.is_dir() {
+            let anim = GltfAnimation::read(path, options.animation)?;
+            let times = anim.sample_times(options.fps)?;
+            return Ok(Self::from_gltf(anim, times, &stem_of(path)));
+        }
         if path.is_dir() {
             return Self::from_files(list_frame_files(path)?);
         }
@@ -150,6 +196,45 @@ impl FrameSource {
         })
     }
 
+    /// A point cache with `rest` giving the connectivity (its vertices are ignored).
+    ///
+    /// Errors if the cache's point count is not `rest`'s vertex count; `rest_path` names the mesh.
+    pub fn from_point_cache(
+        cache: PointCache,
+        rest: &TriMesh,
+        rest_path: &Path,
+    ) -> Result<FrameSource> {
+        if cache.points != rest.vertices.len() {
+            return Err(Error::file(
+                rest_path,
+                format!(
+                    "the rest mesh has {} vertices but the point cache has {} points per frame: they must match (same vertex order)",
+                    rest.vertices.len(),
+                    cache.points
+                ),
+            ));
+        }
+        let name = safe_name(&stem_of(cache.path()));
+        Ok(FrameSource {
+            kind: Kind::PointCache {
+                cache,
+                faces: rest.faces.clone(),
+                name,
+            },
+        })
+    }
+
+    /// A glTF animation sampled at `times` (seconds); `name` names the frames (`<name>_0000`).
+    pub fn from_gltf(anim: GltfAnimation, times: Vec<f64>, name: &str) -> FrameSource {
+        FrameSource {
+            kind: Kind::Gltf {
+                anim: Box::new(anim),
+                times,
+                name: safe_name(name),
+            },
+        }
+    }
+
     /// An MD2 animation; `name` names the source in errors and unnamed frames.
     pub fn from_md2(md2: Md2, name: &str) -> FrameSource {
         let names = unique_frame_names(&md2.frame_names, name);
@@ -167,6 +252,8 @@ impl FrameSource {
         match &self.kind {
             Kind::Files(f) => f.len(),
             Kind::Md2 { md2, .. } => md2.frames.len(),
+            Kind::PointCache { cache, .. } => cache.frames,
+            Kind::Gltf { times, .. } => times.len(),
         }
     }
 
@@ -175,23 +262,24 @@ impl FrameSource {
         self.len() == 0
     }
 
-    /// The mesh files, one per frame (`None` for MD2).
+    /// The mesh files, one per frame (`None` for the other kinds).
     pub fn files(&self) -> Option<&[PathBuf]> {
         match &self.kind {
             Kind::Files(f) => Some(f),
-            Kind::Md2 { .. } => None,
+            _ => None,
         }
     }
 
     /// Name of frame `k`, unique within the source and safe in a file name: the file name without
     /// its mesh extension(s) (`mesh_0003` for `mesh_0003.obj.gz`), or the MD2 frame's name (with
-    /// the index appended when names repeat).
+    /// the index appended when names repeat), or `<file stem>_<k>` for point caches and glTF.
     ///
     /// Panics if `k >= self.len()`.
     pub fn frame_name(&self, k: usize) -> String {
         match &self.kind {
             Kind::Files(f) => mesh_stem(&f[k]),
             Kind::Md2 { names, .. } => names[k].clone(),
+            Kind::PointCache { name, .. } | Kind::Gltf { name, .. } => format!("{name}_{k:04}"),
         }
     }
 
@@ -212,7 +300,45 @@ impl FrameSource {
                     md2.frames.len()
                 ))),
             },
+            Kind::PointCache { cache, faces, .. } => {
+                Ok(TriMesh::new(cache.read_frame(k)?, faces.clone()))
+            }
+            Kind::Gltf { anim, times, name } => match times.get(k) {
+                Some(&t) => anim.evaluate(t),
+                None => Err(Error::Invalid(format!(
+                    "{name}: frame {k} out of range: the animation has {} frames",
+                    times.len()
+                ))),
+            },
         }
+    }
+}
+
+/// A file name without its extensions (`walk` for `walk.glb.gz`).
+fn stem_of(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    name.split('.').next().unwrap_or_default().to_string()
+}
+
+/// `name` with every character outside `[A-Za-z0-9_-]` replaced by `_` (`frame` if empty).
+fn safe_name(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() {
+        "frame".into()
+    } else {
+        s
     }
 }
 

@@ -1,5 +1,6 @@
 //! File input/output: triangle meshes (OBJ, OFF, PLY, each optionally gzip-compressed), Quake II
-//! MD2 animations, frame sequences read one frame at a time, NumPy arrays, atomic writes.
+//! MD2 animations, PC2 / MDD point caches, glTF 2.0 animations (skinning, morph targets), frame
+//! sequences read one frame at a time, NumPy arrays, atomic writes.
 //!
 //! Vertex order is always the file's order (no renumbering, no dropping of unused vertices):
 //! correspondence across the frames of an animation relies on it. Malformed input gives an
@@ -7,21 +8,25 @@
 
 mod atomic;
 mod frames;
+mod gltf;
 mod md2;
 mod npy;
 mod obj;
 mod off;
 mod ply;
+mod pointcache;
 mod text;
 
 use std::io::{Read, Write};
 use std::path::Path;
 
-pub use atomic::{atomic_write, atomic_write_bytes};
-pub use frames::{list_frame_files, natural_cmp, FrameSource};
+pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
+pub use frames::{list_frame_files, natural_cmp, FrameOptions, FrameSource};
+pub use gltf::{write_glb_animation, GltfAnimation};
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::write_obj;
+pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
 
 use crate::{Error, Result, TriMesh};
 

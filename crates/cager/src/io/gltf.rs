@@ -1,0 +1,1118 @@
+//! glTF 2.0 (`.gltf` with its buffers, `.glb`, either optionally `.gz`): animated meshes read as a
+//! frame sequence, and sequences written as a GLB morph-target animation that any viewer plays.
+//!
+//! Reading merges the triangle primitives of every mesh node of the scene into one mesh (world
+//! transforms of the node hierarchy applied) and evaluates, at any time t, the node TRS animation
+//! (step, linear with slerp for rotations, cubic spline), morph-target weights and skinning
+//! (JOINTS_0 / WEIGHTS_0, inverse bind matrices). The `gltf` crate parses and validates the JSON;
+//! buffers, accessors and the GLB container are read here with every offset and count checked
+//! against the data, so malformed files give an error, never a panic or a huge allocation.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use gltf::accessor::{DataType, Dimensions};
+use gltf::animation::{Interpolation, Property};
+use gltf::mesh::{Mode, Semantic};
+use rayon::prelude::*;
+
+use super::atomic::OutFile;
+use crate::{Error, Point, Result, TriMesh};
+
+/// 4 × 4 matrix, row-major (`m[row][col]`), acting on column vectors.
+type Mat4 = [[f64; 4]; 4];
+
+const IDENTITY: Mat4 = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+/// True if `path` names a glTF file (`.gltf`, `.glb`, optionally `.gz`, any case).
+pub(crate) fn is_gltf_path(path: &Path) -> bool {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let base = name.strip_suffix(".gz").unwrap_or(&name);
+    base.ends_with(".gltf") || base.ends_with(".glb")
+}
+
+/// A node's rest transform and morph weights.
+#[derive(Clone, Debug)]
+struct NodeRest {
+    translation: [f64; 3],
+    rotation: [f64; 4],
+    scale: [f64; 3],
+    /// The node's matrix when it was given as one (nodes with a matrix are not animated).
+    matrix: Option<Mat4>,
+    weights: Vec<f64>,
+}
+
+/// Skinning data of one primitive.
+#[derive(Clone, Debug)]
+struct Skin {
+    /// #V by 4 indices into `joint_nodes`.
+    joints: Vec<[usize; 4]>,
+    /// #V by 4 weights.
+    weights: Vec<[f64; 4]>,
+    /// #J node index of each joint.
+    joint_nodes: Vec<usize>,
+    /// #J inverse bind matrices.
+    inverse_bind: Vec<Mat4>,
+}
+
+/// One primitive of one mesh node, placed in the merged mesh at `offset`.
+#[derive(Clone, Debug)]
+struct Primitive {
+    node: usize,
+    offset: usize,
+    /// #V by 3 positions.
+    positions: Vec<Point>,
+    /// #T by #V by 3 displacements.
+    targets: Vec<Vec<Point>>,
+    skin: Option<Skin>,
+}
+
+/// One animation channel with its sampler's keyframes.
+#[derive(Clone, Debug)]
+struct Channel {
+    node: usize,
+    property: Property,
+    interpolation: Interpolation,
+    /// K keyframe times, non-decreasing.
+    times: Vec<f64>,
+    /// K (× 3 for cubic spline: in-tangent, value, out-tangent) by `width` values.
+    values: Vec<f64>,
+    width: usize,
+}
+
+/// A glTF scene with one of its animations, ready to be evaluated at any time.
+///
+/// * `faces`  #F by 3 triangles of the merged mesh (all primitives, vertex order: primitives in
+///   scene traversal order, each in its accessor's order)
+#[derive(Clone, Debug)]
+pub struct GltfAnimation {
+    path: PathBuf,
+    pub faces: Vec<[usize; 3]>,
+    vertex_count: usize,
+    nodes: Vec<NodeRest>,
+    /// (node, parent) in an order where parents come first.
+    order: Vec<(usize, Option<usize>)>,
+    primitives: Vec<Primitive>,
+    channels: Vec<Channel>,
+}
+
+impl GltfAnimation {
+    /// Reads a `.gltf` (buffers from data: URIs or files beside it) or `.glb` file, optionally
+    /// gzip-compressed, and prepares animation `animation` (default: the first; none: the rest
+    /// pose only).
+    ///
+    /// Errors name the file and the element (accessor, node, primitive) that is malformed:
+    /// bad GLB chunks, accessors outside their buffers, indices out of range, non-finite numbers,
+    /// count mismatches, unsupported features (sparse accessors, non-triangle primitives).
+    pub fn read(path: &Path, animation: Option<usize>) -> Result<GltfAnimation> {
+        let raw = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let data = if raw.starts_with(&[0x1f, 0x8b]) {
+            super::gunzip(&raw, path)?
+        } else {
+            raw
+        };
+        Self::parse(&data, path, animation)
+    }
+
+    /// Parses the bytes of a glTF / GLB file; `path` names it in errors and locates external
+    /// buffers.
+    pub fn parse(data: &[u8], path: &Path, animation: Option<usize>) -> Result<GltfAnimation> {
+        let err = |m: String| Error::file(path, m);
+        let (json, blob) = if data.starts_with(b"glTF") {
+            split_glb(data).map_err(err)?
+        } else {
+            (data, None)
+        };
+        let gltf = gltf::Gltf::from_slice(json).map_err(|e| err(format!("invalid glTF: {e}")))?;
+        let doc = &gltf.document;
+        let buffers = load_buffers(doc, blob, path)?;
+        let acc = Accessors {
+            buffers: &buffers,
+            path,
+        };
+
+        let nodes: Vec<NodeRest> = doc
+            .nodes()
+            .map(|n| {
+                let (t, r, s) = n.transform().decomposed();
+                let matrix = match n.transform() {
+                    gltf::scene::Transform::Matrix { matrix } => Some(from_columns(&matrix)),
+                    _ => None,
+                };
+                let weights = n
+                    .weights()
+                    .or_else(|| n.mesh().and_then(|m| m.weights()))
+                    .map(|w| w.iter().map(|&x| f64::from(x)).collect())
+                    .unwrap_or_default();
+                NodeRest {
+                    translation: t.map(f64::from),
+                    rotation: r.map(f64::from),
+                    scale: s.map(f64::from),
+                    matrix,
+                    weights,
+                }
+            })
+            .collect();
+        for (i, n) in nodes.iter().enumerate() {
+            let all = n.translation.iter().chain(&n.rotation).chain(&n.scale);
+            if !all.chain(&n.weights).all(|x| x.is_finite())
+                || n.matrix
+                    .is_some_and(|m| !m.iter().flatten().all(|x| x.is_finite()))
+            {
+                return Err(err(format!(
+                    "node {i} has a non-finite transform or weight"
+                )));
+            }
+        }
+
+        // Scene traversal: parents before children; a node reached twice is a malformed graph.
+        let roots: Vec<usize> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+            Some(s) => s.nodes().map(|n| n.index()).collect(),
+            None => {
+                let mut is_child = vec![false; nodes.len()];
+                for n in doc.nodes() {
+                    for c in n.children() {
+                        is_child[c.index()] = true;
+                    }
+                }
+                (0..nodes.len()).filter(|&i| !is_child[i]).collect()
+            }
+        };
+        let mut order = Vec::new();
+        let mut seen = vec![false; nodes.len()];
+        let mut stack: Vec<(usize, Option<usize>)> =
+            roots.iter().rev().map(|&r| (r, None)).collect();
+        while let Some((n, parent)) = stack.pop() {
+            if std::mem::replace(&mut seen[n], true) {
+                return Err(err(format!(
+                    "node {n} is reached twice in the scene graph (a cycle or a shared child)"
+                )));
+            }
+            order.push((n, parent));
+            if let Some(node) = doc.nodes().nth(n) {
+                let children: Vec<usize> = node.children().map(|c| c.index()).collect();
+                stack.extend(children.into_iter().rev().map(|c| (c, Some(n))));
+            }
+        }
+
+        let mut primitives = Vec::new();
+        let mut faces = Vec::new();
+        let mut offset = 0usize;
+        for &(n, _) in &order {
+            let Some(node) = doc.nodes().nth(n) else {
+                continue;
+            };
+            let Some(mesh) = node.mesh() else { continue };
+            let skin = node.skin();
+            for prim in mesh.primitives() {
+                let what = format!("mesh {} primitive {}", mesh.index(), prim.index());
+                if prim.mode() != Mode::Triangles {
+                    return Err(err(format!(
+                        "{what}: mode {:?} is not supported, only triangles",
+                        prim.mode()
+                    )));
+                }
+                let pos = prim
+                    .get(&Semantic::Positions)
+                    .ok_or_else(|| err(format!("{what} has no POSITION attribute")))?;
+                let positions = acc.points(&pos, &format!("{what} POSITION"))?;
+                let nv = positions.len();
+                let indices: Vec<usize> = match prim.indices() {
+                    Some(a) => acc.indices(&a, nv, &format!("{what} indices"))?,
+                    None => (0..nv).collect(),
+                };
+                if indices.len() % 3 != 0 {
+                    return Err(err(format!(
+                        "{what}: {} indices is not a multiple of 3",
+                        indices.len()
+                    )));
+                }
+                faces.extend(
+                    indices
+                        .chunks_exact(3)
+                        .map(|t| [t[0] + offset, t[1] + offset, t[2] + offset]),
+                );
+                let mut targets = Vec::new();
+                for (ti, t) in prim.morph_targets().enumerate() {
+                    let d = match t.positions() {
+                        Some(a) => acc.points(&a, &format!("{what} morph target {ti} POSITION"))?,
+                        None => vec![[0.0; 3]; nv],
+                    };
+                    if d.len() != nv {
+                        return Err(err(format!(
+                            "{what} morph target {ti} has {} positions, the primitive has {nv}",
+                            d.len()
+                        )));
+                    }
+                    targets.push(d);
+                }
+                let w = &nodes[n].weights;
+                if !targets.is_empty() && !w.is_empty() && w.len() != targets.len() {
+                    return Err(err(format!(
+                        "node {n}: {} morph weights for {} morph targets of {what}",
+                        w.len(),
+                        targets.len()
+                    )));
+                }
+                let skin = match (&skin, prim.get(&Semantic::Joints(0))) {
+                    (Some(s), Some(ja)) => {
+                        let wa = prim
+                            .get(&Semantic::Weights(0))
+                            .ok_or_else(|| err(format!("{what} has JOINTS_0 but no WEIGHTS_0")))?;
+                        let joint_nodes: Vec<usize> = s.joints().map(|j| j.index()).collect();
+                        let jw = format!("{what} JOINTS_0");
+                        let joints = acc.vec4(&ja, nv, &jw)?;
+                        let mut ji = Vec::with_capacity(nv);
+                        for (v, j) in joints.iter().enumerate() {
+                            let mut out = [0usize; 4];
+                            for (o, &x) in out.iter_mut().zip(j) {
+                                if x < 0.0 || x >= joint_nodes.len() as f64 || x.fract() != 0.0 {
+                                    return Err(err(format!(
+                                        "{jw}: vertex {v} refers to joint {x}, but skin {} has {} joints",
+                                        s.index(),
+                                        joint_nodes.len()
+                                    )));
+                                }
+                                *o = x as usize;
+                            }
+                            ji.push(out);
+                        }
+                        let weights = acc.vec4(&wa, nv, &format!("{what} WEIGHTS_0"))?;
+                        let inverse_bind = match s.inverse_bind_matrices() {
+                            Some(a) => {
+                                let w = format!("skin {} inverse bind matrices", s.index());
+                                let m = acc.values(&a, &w)?;
+                                if a.dimensions() != Dimensions::Mat4
+                                    || a.count() < joint_nodes.len()
+                                {
+                                    return Err(err(format!(
+                                        "{w}: expected {} MAT4 elements, got {} {:?}",
+                                        joint_nodes.len(),
+                                        a.count(),
+                                        a.dimensions()
+                                    )));
+                                }
+                                m.chunks_exact(16).map(|c| from_column_slice(c)).collect()
+                            }
+                            None => vec![IDENTITY; joint_nodes.len()],
+                        };
+                        Some(Skin {
+                            joints: ji,
+                            weights,
+                            joint_nodes,
+                            inverse_bind,
+                        })
+                    }
+                    _ => None,
+                };
+                primitives.push(Primitive {
+                    node: n,
+                    offset,
+                    positions,
+                    targets,
+                    skin,
+                });
+                offset += nv;
+            }
+        }
+        if offset == 0 {
+            return Err(err("no triangle mesh in the scene".into()));
+        }
+
+        let mut channels = Vec::new();
+        let chosen = animation.unwrap_or(0);
+        let count = doc.animations().count();
+        if animation.is_some() && chosen >= count {
+            return Err(err(format!(
+                "animation {chosen} does not exist: the file has {count}"
+            )));
+        }
+        if let Some(anim) = doc.animations().nth(chosen) {
+            for (ci, ch) in anim.channels().enumerate() {
+                let what = format!("animation {chosen} channel {ci}");
+                let s = ch.sampler();
+                let times = acc.values(&s.input(), &format!("{what} input"))?;
+                if times.windows(2).any(|w| w[1] < w[0]) {
+                    return Err(err(format!("{what}: keyframe times are not increasing")));
+                }
+                let values = acc.values(&s.output(), &format!("{what} output"))?;
+                let per_key = if s.interpolation() == Interpolation::CubicSpline {
+                    3
+                } else {
+                    1
+                };
+                let node = ch.target().node().index();
+                let property = ch.target().property();
+                let width = match property {
+                    Property::Translation | Property::Scale => 3,
+                    Property::Rotation => 4,
+                    Property::MorphTargetWeights => primitives
+                        .iter()
+                        .find(|p| p.node == node)
+                        .map_or(0, |p| p.targets.len()),
+                };
+                if times.is_empty() || width == 0 || values.len() != times.len() * per_key * width {
+                    return Err(err(format!(
+                        "{what}: {} output values for {} keyframes of width {width} ({:?}, {:?})",
+                        values.len(),
+                        times.len(),
+                        property,
+                        s.interpolation()
+                    )));
+                }
+                channels.push(Channel {
+                    node,
+                    property,
+                    interpolation: s.interpolation(),
+                    times,
+                    values,
+                    width,
+                });
+            }
+        }
+        Ok(GltfAnimation {
+            path: path.to_path_buf(),
+            faces,
+            vertex_count: offset,
+            nodes,
+            order,
+            primitives,
+            channels,
+        })
+    }
+
+    /// Vertices of the merged mesh.
+    pub fn vertex_count(&self) -> usize {
+        self.vertex_count
+    }
+
+    /// The frame times (seconds): the union of every channel's keyframe times, or, with `fps`,
+    /// every 1 / fps from the first keyframe to the last. A file without animation has one
+    /// frame, its rest pose, at t = 0.
+    pub fn sample_times(&self, fps: Option<f64>) -> Result<Vec<f64>> {
+        let mut keys: Vec<f64> = self
+            .channels
+            .iter()
+            .flat_map(|c| c.times.iter().copied())
+            .collect();
+        keys.sort_by(f64::total_cmp);
+        keys.dedup();
+        let (Some(&lo), Some(&hi)) = (keys.first(), keys.last()) else {
+            return Ok(vec![0.0]);
+        };
+        match fps {
+            None => Ok(keys),
+            Some(f) if f.is_finite() && f > 0.0 => {
+                let n = ((hi - lo) * f + 1e-9).floor();
+                if n > 1e7 {
+                    return Err(Error::file(
+                        &self.path,
+                        format!("{:.3} s at {f} fps is more than 10 million frames", hi - lo),
+                    ));
+                }
+                Ok((0..=n as usize).map(|k| lo + k as f64 / f).collect())
+            }
+            Some(f) => Err(Error::Invalid(format!("frame rate {f} must be positive"))),
+        }
+    }
+
+    /// The merged mesh at time `t` (seconds): #V by 3 world positions and the faces.
+    pub fn evaluate(&self, t: f64) -> Result<TriMesh> {
+        let mut local = self.nodes.clone();
+        let mut animated = vec![false; local.len()];
+        for c in &self.channels {
+            let v = c.sample(t);
+            let n = &mut local[c.node];
+            animated[c.node] |= c.property != Property::MorphTargetWeights;
+            match c.property {
+                Property::Translation => n.translation = [v[0], v[1], v[2]],
+                Property::Rotation => n.rotation = normalize4([v[0], v[1], v[2], v[3]]),
+                Property::Scale => n.scale = [v[0], v[1], v[2]],
+                Property::MorphTargetWeights => n.weights = v,
+            }
+        }
+        let mut world = vec![IDENTITY; local.len()];
+        for &(n, parent) in &self.order {
+            let l = match local[n].matrix {
+                Some(m) if !animated[n] => m,
+                _ => trs(local[n].translation, local[n].rotation, local[n].scale),
+            };
+            world[n] = match parent {
+                Some(p) => mul(&world[p], &l),
+                None => l,
+            };
+        }
+        let mut out = vec![[0.0; 3]; self.vertex_count];
+        for p in &self.primitives {
+            let w = &local[p.node].weights;
+            let joint_mats: Vec<Mat4> = p.skin.as_ref().map_or_else(Vec::new, |s| {
+                s.joint_nodes
+                    .iter()
+                    .zip(&s.inverse_bind)
+                    .map(|(&j, ibm)| mul(&world[j], ibm))
+                    .collect()
+            });
+            for (v, &x0) in p.positions.iter().enumerate() {
+                let mut x = x0;
+                for (d, &wt) in p.targets.iter().zip(w) {
+                    for k in 0..3 {
+                        x[k] += wt * d[v][k];
+                    }
+                }
+                out[p.offset + v] = match &p.skin {
+                    Some(s) => {
+                        let mut acc = [0.0; 3];
+                        for (&j, &wt) in s.joints[v].iter().zip(&s.weights[v]) {
+                            if wt != 0.0 {
+                                let y = transform(&joint_mats[j], x);
+                                for k in 0..3 {
+                                    acc[k] += wt * y[k];
+                                }
+                            }
+                        }
+                        acc
+                    }
+                    None => transform(&world[p.node], x),
+                };
+            }
+        }
+        Ok(TriMesh::new(out, self.faces.clone()))
+    }
+}
+
+impl Channel {
+    /// The channel's `width` values at time `t` (clamped to the keyframe range).
+    fn sample(&self, t: f64) -> Vec<f64> {
+        let w = self.width;
+        let cubic = self.interpolation == Interpolation::CubicSpline;
+        let per_key = if cubic { 3 } else { 1 };
+        // Value element of keyframe k (the middle one of a cubic spline's three).
+        let value = |k: usize| {
+            let at = (k * per_key + usize::from(cubic)) * w;
+            &self.values[at..at + w]
+        };
+        let last = self.times.len() - 1;
+        if t <= self.times[0] {
+            return value(0).to_vec();
+        }
+        if t >= self.times[last] {
+            return value(last).to_vec();
+        }
+        let k = self.times.partition_point(|&x| x <= t) - 1;
+        let td = self.times[k + 1] - self.times[k];
+        let s = if td > 0.0 {
+            (t - self.times[k]) / td
+        } else {
+            0.0
+        };
+        let (a, b) = (value(k), value(k + 1));
+        match self.interpolation {
+            Interpolation::Step => a.to_vec(),
+            Interpolation::Linear if self.property == Property::Rotation => {
+                slerp([a[0], a[1], a[2], a[3]], [b[0], b[1], b[2], b[3]], s).to_vec()
+            }
+            Interpolation::Linear => a.iter().zip(b).map(|(x, y)| x + s * (y - x)).collect(),
+            Interpolation::CubicSpline => {
+                let out_tangent = &self.values[(k * 3 + 2) * w..(k * 3 + 3) * w];
+                let in_tangent = &self.values[(k + 1) * 3 * w..((k + 1) * 3 + 1) * w];
+                let (s2, s3) = (s * s, s * s * s);
+                let h = [
+                    2.0 * s3 - 3.0 * s2 + 1.0,
+                    s3 - 2.0 * s2 + s,
+                    -2.0 * s3 + 3.0 * s2,
+                    s3 - s2,
+                ];
+                let v: Vec<f64> = (0..w)
+                    .map(|i| {
+                        h[0] * a[i]
+                            + h[1] * td * out_tangent[i]
+                            + h[2] * b[i]
+                            + h[3] * td * in_tangent[i]
+                    })
+                    .collect();
+                if self.property == Property::Rotation {
+                    normalize4([v[0], v[1], v[2], v[3]]).to_vec()
+                } else {
+                    v
+                }
+            }
+        }
+    }
+}
+
+/// Splits a GLB into its JSON chunk and optional BIN chunk, checking every length.
+fn split_glb(data: &[u8]) -> std::result::Result<(&[u8], Option<&[u8]>), String> {
+    let u32_at = |i: usize| -> Option<u32> {
+        data.get(i..i + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    let (Some(version), Some(length)) = (u32_at(4), u32_at(8)) else {
+        return Err(format!(
+            "truncated GLB: {} bytes, the header has 12",
+            data.len()
+        ));
+    };
+    if version != 2 {
+        return Err(format!("unsupported GLB version {version}, expected 2"));
+    }
+    if length as usize > data.len() || length < 20 {
+        return Err(format!(
+            "the GLB header gives a length of {length} bytes, the file has {} (truncated?)",
+            data.len()
+        ));
+    }
+    let data = &data[..length as usize];
+    let mut chunks = Vec::new();
+    let mut at = 12usize;
+    while at < data.len() {
+        let (Some(len), Some(kind)) = (u32_at(at), data.get(at + 4..at + 8)) else {
+            return Err(format!("truncated GLB chunk header at byte {at}"));
+        };
+        let start = at + 8;
+        let end = start
+            .checked_add(len as usize)
+            .filter(|&e| e <= data.len())
+            .ok_or_else(|| {
+                format!(
+                    "GLB chunk {:?} at byte {at} declares {len} bytes, only {} remain",
+                    String::from_utf8_lossy(kind),
+                    data.len() - start
+                )
+            })?;
+        chunks.push((kind, &data[start..end]));
+        at = (end + 3) & !3;
+    }
+    match chunks.as_slice() {
+        [(k, json), rest @ ..] if *k == b"JSON" => {
+            let bin = rest.iter().find(|(k, _)| *k == b"BIN\0").map(|(_, b)| *b);
+            Ok((json, bin))
+        }
+        _ => Err("the first GLB chunk is not JSON".into()),
+    }
+}
+
+/// The bytes of every buffer: the GLB's BIN chunk, a base64 data: URI, or a file beside `path`.
+fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Result<Vec<Vec<u8>>> {
+    use base64::Engine;
+    let err = |m: String| Error::file(path, m);
+    let mut out = Vec::new();
+    for b in doc.buffers() {
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => blob
+                .ok_or_else(|| {
+                    err(format!(
+                        "buffer {} refers to a GLB binary chunk that is missing",
+                        b.index()
+                    ))
+                })?
+                .to_vec(),
+            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
+                let payload = uri.split_once(";base64,").map(|(_, p)| p).ok_or_else(|| {
+                    err(format!(
+                        "buffer {}: only base64 data: URIs are supported",
+                        b.index()
+                    ))
+                })?;
+                base64::engine::general_purpose::STANDARD
+                    .decode(payload)
+                    .map_err(|e| err(format!("buffer {}: bad base64 data: {e}", b.index())))?
+            }
+            gltf::buffer::Source::Uri(uri) => {
+                if uri.contains("://") {
+                    return Err(err(format!(
+                        "buffer {}: remote URI {uri:?} is not supported",
+                        b.index()
+                    )));
+                }
+                let file = path.parent().unwrap_or(Path::new(".")).join(uri);
+                std::fs::read(&file).map_err(|e| Error::io(&file, e))?
+            }
+        };
+        if data.len() < b.length() {
+            return Err(err(format!(
+                "buffer {} declares {} bytes but has {} (truncated?)",
+                b.index(),
+                b.length(),
+                data.len()
+            )));
+        }
+        out.push(data);
+    }
+    Ok(out)
+}
+
+/// Reads accessors out of the loaded buffers, checking bounds and values.
+struct Accessors<'a> {
+    buffers: &'a [Vec<u8>],
+    path: &'a Path,
+}
+
+impl Accessors<'_> {
+    fn err(&self, m: String) -> Error {
+        Error::file(self.path, m)
+    }
+
+    /// All components of accessor `a`, count × components, as f64 (normalised integers mapped
+    /// to [0, 1] / [-1, 1]); `what` names it in errors.
+    fn values(&self, a: &gltf::Accessor, what: &str) -> Result<Vec<f64>> {
+        let what = format!("{what} (accessor {})", a.index());
+        if a.sparse().is_some() {
+            return Err(self.err(format!("{what}: sparse accessors are not supported")));
+        }
+        let comps = a.dimensions().multiplicity();
+        let size = a.data_type().size();
+        if matches!(a.dimensions(), Dimensions::Mat2 | Dimensions::Mat3) && size < 4 {
+            return Err(self.err(format!(
+                "{what}: padded 8/16-bit matrices are not supported"
+            )));
+        }
+        let count = a.count();
+        let Some(view) = a.view() else {
+            // No buffer view: all zeros (count is bounded by the JSON's own number).
+            if count > 1 << 26 {
+                return Err(self.err(format!("{what}: {count} elements without data")));
+            }
+            return Ok(vec![0.0; count * comps]);
+        };
+        let buffer = self
+            .buffers
+            .get(view.buffer().index())
+            .ok_or_else(|| self.err(format!("{what}: buffer {} missing", view.buffer().index())))?;
+        let view_data = view
+            .offset()
+            .checked_add(view.length())
+            .and_then(|end| buffer.get(view.offset()..end))
+            .ok_or_else(|| {
+                self.err(format!(
+                    "{what}: buffer view {} (bytes {}..+{}) lies outside buffer {} ({} bytes)",
+                    view.index(),
+                    view.offset(),
+                    view.length(),
+                    view.buffer().index(),
+                    buffer.len()
+                ))
+            })?;
+        let elem = comps * size;
+        let stride = view.stride().unwrap_or(elem);
+        if stride < elem {
+            return Err(self.err(format!(
+                "{what}: byte stride {stride} is smaller than an element ({elem} bytes)"
+            )));
+        }
+        if count == 0 {
+            return Ok(Vec::new());
+        }
+        let end = (count - 1)
+            .checked_mul(stride)
+            .and_then(|x| x.checked_add(a.offset()))
+            .and_then(|x| x.checked_add(elem));
+        if end.is_none_or(|e| e > view_data.len()) {
+            return Err(self.err(format!(
+                "{what}: {count} elements of {elem} bytes (stride {stride}, offset {}) run past the end of buffer view {} ({} bytes)",
+                a.offset(),
+                view.index(),
+                view_data.len()
+            )));
+        }
+        let norm = a.normalized();
+        let mut out = Vec::with_capacity(count * comps);
+        for i in 0..count {
+            let e = &view_data[a.offset() + i * stride..][..elem];
+            for c in e.chunks_exact(size) {
+                let x = match a.data_type() {
+                    DataType::F32 => f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
+                    DataType::U32 => f64::from(u32::from_le_bytes([c[0], c[1], c[2], c[3]])),
+                    DataType::U16 => {
+                        let v = f64::from(u16::from_le_bytes([c[0], c[1]]));
+                        if norm {
+                            v / 65535.0
+                        } else {
+                            v
+                        }
+                    }
+                    DataType::I16 => {
+                        let v = f64::from(i16::from_le_bytes([c[0], c[1]]));
+                        if norm {
+                            (v / 32767.0).max(-1.0)
+                        } else {
+                            v
+                        }
+                    }
+                    DataType::U8 => {
+                        let v = f64::from(c[0]);
+                        if norm {
+                            v / 255.0
+                        } else {
+                            v
+                        }
+                    }
+                    DataType::I8 => {
+                        let v = f64::from(c[0] as i8);
+                        if norm {
+                            (v / 127.0).max(-1.0)
+                        } else {
+                            v
+                        }
+                    }
+                };
+                if !x.is_finite() {
+                    return Err(self.err(format!("{what}: element {i} is not finite ({x})")));
+                }
+                out.push(x);
+            }
+        }
+        Ok(out)
+    }
+
+    /// A VEC3 accessor as points.
+    fn points(&self, a: &gltf::Accessor, what: &str) -> Result<Vec<Point>> {
+        if a.dimensions() != Dimensions::Vec3 {
+            return Err(self.err(format!(
+                "{what} (accessor {}) is {:?}, expected VEC3",
+                a.index(),
+                a.dimensions()
+            )));
+        }
+        Ok(self
+            .values(a, what)?
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect())
+    }
+
+    /// A VEC4 accessor with exactly `n` elements.
+    fn vec4(&self, a: &gltf::Accessor, n: usize, what: &str) -> Result<Vec<[f64; 4]>> {
+        if a.dimensions() != Dimensions::Vec4 || a.count() != n {
+            return Err(self.err(format!(
+                "{what} (accessor {}): {} {:?} elements, expected {n} VEC4 (one per vertex)",
+                a.index(),
+                a.count(),
+                a.dimensions()
+            )));
+        }
+        Ok(self
+            .values(a, what)?
+            .chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2], c[3]])
+            .collect())
+    }
+
+    /// A scalar unsigned-integer index accessor, every index below `n`.
+    fn indices(&self, a: &gltf::Accessor, n: usize, what: &str) -> Result<Vec<usize>> {
+        if a.dimensions() != Dimensions::Scalar
+            || !matches!(a.data_type(), DataType::U8 | DataType::U16 | DataType::U32)
+        {
+            return Err(self.err(format!(
+                "{what} (accessor {}): {:?} {:?}, expected unsigned integer scalars",
+                a.index(),
+                a.data_type(),
+                a.dimensions()
+            )));
+        }
+        let v = self.values(a, what)?;
+        if let Some((i, &x)) = v.iter().enumerate().find(|(_, &x)| x >= n as f64) {
+            return Err(self.err(format!(
+                "{what} (accessor {}): index {i} is {x}, but the primitive has {n} vertices",
+                a.index()
+            )));
+        }
+        Ok(v.into_iter().map(|x| x as usize).collect())
+    }
+}
+
+fn from_columns(m: &[[f32; 4]; 4]) -> Mat4 {
+    let mut out = IDENTITY;
+    for (c, col) in m.iter().enumerate() {
+        for (r, &x) in col.iter().enumerate() {
+            out[r][c] = f64::from(x);
+        }
+    }
+    out
+}
+
+/// A matrix from 16 column-major values (glTF's layout).
+fn from_column_slice(v: &[f64]) -> Mat4 {
+    let mut out = IDENTITY;
+    for c in 0..4 {
+        for r in 0..4 {
+            out[r][c] = v[c * 4 + r];
+        }
+    }
+    out
+}
+
+fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+    let mut out = [[0.0; 4]; 4];
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, x) in row.iter_mut().enumerate() {
+            *x = (0..4).map(|k| a[r][k] * b[k][c]).sum();
+        }
+    }
+    out
+}
+
+fn transform(m: &Mat4, p: Point) -> Point {
+    let row = |r: usize| m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3];
+    [row(0), row(1), row(2)]
+}
+
+/// T · R · S for a translation, a unit quaternion (x, y, z, w) and a scale.
+fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Mat4 {
+    let [x, y, z, w] = q;
+    let r = [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ];
+    let mut m = IDENTITY;
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] = r[i][j] * s[j];
+        }
+        m[i][3] = t[i];
+    }
+    m
+}
+
+fn normalize4(q: [f64; 4]) -> [f64; 4] {
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if n > 0.0 {
+        q.map(|x| x / n)
+    } else {
+        [0.0, 0.0, 0.0, 1.0]
+    }
+}
+
+/// Spherical linear interpolation of unit quaternions along the shorter arc.
+fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
+    let mut d: f64 = (0..4).map(|i| a[i] * b[i]).sum();
+    let b = if d < 0.0 {
+        d = -d;
+        b.map(|x| -x)
+    } else {
+        b
+    };
+    if d > 0.9995 {
+        return normalize4(std::array::from_fn(|i| a[i] + s * (b[i] - a[i])));
+    }
+    let theta = d.clamp(-1.0, 1.0).acos();
+    let (wa, wb) = (
+        ((1.0 - s) * theta).sin() / theta.sin(),
+        (s * theta).sin() / theta.sin(),
+    );
+    std::array::from_fn(|i| wa * a[i] + wb * b[i])
+}
+
+/// Writes a sequence as a GLB that any glTF viewer plays: the rest mesh (positions + indices)
+/// with one morph target per frame (its displacement from rest) and a weights animation keyed
+/// per frame (LINEAR: frame k has weight 1 on target k at time k / fps).
+///
+/// * `path`    `.glb`, optionally `.glb.gz`; written atomically
+/// * `rest`    #V by 3 rest positions and #F by 3 faces
+/// * `names`   F frame names (stored as the mesh's `extras.targetNames`)
+/// * `fps`     frame rate of the animation
+/// * `frame`   frame k → #V by 3 positions; called twice per frame (bounds, then data), so
+///   memory stays at one frame's size whatever F is
+///
+/// Positions are stored as f32. The weights animation holds F × F floats.
+pub fn write_glb_animation(
+    path: &Path,
+    rest: &TriMesh,
+    names: &[String],
+    fps: f64,
+    frame: &(dyn Fn(usize) -> Result<Vec<Point>> + Sync),
+) -> Result<()> {
+    let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
+    let (n, f) = (rest.vertices.len(), names.len());
+    if n == 0 || f == 0 {
+        return Err(invalid(format!(
+            "{n} vertices and {f} frames: both must be positive"
+        )));
+    }
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(invalid(format!("frame rate {fps} must be positive")));
+    }
+    rest.validate_indices(&path.display().to_string())?;
+    let rest32: Vec<[f32; 3]> = rest.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
+    let displacement = |k: usize| -> Result<Vec<[f32; 3]>> {
+        let x = frame(k)?;
+        if x.len() != n {
+            return Err(invalid(format!(
+                "frame {k} has {} vertices, the rest mesh has {n}",
+                x.len()
+            )));
+        }
+        x.iter()
+            .zip(&rest32)
+            .enumerate()
+            .map(|(i, (p, r))| {
+                let d = [0, 1, 2].map(|c| p[c] as f32 - r[c]);
+                if d.iter().all(|v| v.is_finite()) {
+                    Ok(d)
+                } else {
+                    Err(invalid(format!(
+                        "frame {k}, vertex {i}: non-finite position {p:?}"
+                    )))
+                }
+            })
+            .collect()
+    };
+    let bounds = |v: &[[f32; 3]]| -> ([f32; 3], [f32; 3]) {
+        v.iter()
+            .fold(([f32::MAX; 3], [f32::MIN; 3]), |(lo, hi), p| {
+                (
+                    std::array::from_fn(|c| lo[c].min(p[c])),
+                    std::array::from_fn(|c| hi[c].max(p[c])),
+                )
+            })
+    };
+    let target_bounds: Vec<([f32; 3], [f32; 3])> = (0..f)
+        .into_par_iter()
+        .map(|k| displacement(k).map(|d| bounds(&d)))
+        .collect::<Result<_>>()?;
+
+    let pos_len = n * 12;
+    let idx_len = rest.faces.len() * 12;
+    let tgt_len = f * n * 12;
+    let times_len = f * 4;
+    let weights_len = f * f * 4;
+    let offsets = [
+        0,
+        pos_len,
+        pos_len + idx_len,
+        pos_len + idx_len + tgt_len,
+        pos_len + idx_len + tgt_len + times_len,
+    ];
+    let bin_len = offsets[4] + weights_len;
+    let (lo, hi) = bounds(&rest32);
+    let mut accessors = vec![
+        serde_json::json!({"bufferView": 0, "componentType": 5126, "count": n, "type": "VEC3", "min": lo, "max": hi}),
+        serde_json::json!({"bufferView": 1, "componentType": 5125, "count": rest.faces.len() * 3, "type": "SCALAR"}),
+    ];
+    for (k, (lo, hi)) in target_bounds.iter().enumerate() {
+        accessors.push(
+            serde_json::json!({"bufferView": 2, "byteOffset": k * n * 12, "componentType": 5126,
+            "count": n, "type": "VEC3", "min": lo, "max": hi}),
+        );
+    }
+    let t_last = (f - 1) as f64 / fps;
+    accessors.push(
+        serde_json::json!({"bufferView": 3, "componentType": 5126, "count": f, "type": "SCALAR",
+        "min": [0.0], "max": [t_last as f32]}),
+    );
+    accessors.push(serde_json::json!({"bufferView": 4, "componentType": 5126, "count": f * f, "type": "SCALAR"}));
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let json = serde_json::json!({
+        "asset": {"version": "2.0", "generator": concat!("cager ", env!("CARGO_PKG_VERSION"))},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0, "name": name}],
+        "meshes": [{
+            "primitives": [{
+                "attributes": {"POSITION": 0},
+                "indices": 1,
+                "mode": 4,
+                "targets": (0..f).map(|k| serde_json::json!({"POSITION": 2 + k})).collect::<Vec<_>>(),
+            }],
+            "weights": vec![0.0; f],
+            "extras": {"targetNames": names},
+        }],
+        "buffers": [{"byteLength": bin_len}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": offsets[0], "byteLength": pos_len, "target": 34962},
+            {"buffer": 0, "byteOffset": offsets[1], "byteLength": idx_len, "target": 34963},
+            {"buffer": 0, "byteOffset": offsets[2], "byteLength": tgt_len, "byteStride": 12, "target": 34962},
+            {"buffer": 0, "byteOffset": offsets[3], "byteLength": times_len},
+            {"buffer": 0, "byteOffset": offsets[4], "byteLength": weights_len},
+        ],
+        "accessors": accessors,
+        "animations": [{
+            "name": "cager",
+            "samplers": [{"input": 2 + f, "output": 3 + f, "interpolation": "LINEAR"}],
+            "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}],
+        }],
+    });
+    let mut json =
+        serde_json::to_vec(&json).map_err(|e| invalid(format!("cannot encode JSON: {e}")))?;
+    while json.len() % 4 != 0 {
+        json.push(b' ');
+    }
+    let total = 12 + 8 + json.len() + 8 + bin_len;
+    let total32 = u32::try_from(total).map_err(|_| {
+        invalid(format!(
+            "{total} bytes exceed the 4 GiB limit of a GLB file"
+        ))
+    })?;
+
+    let gz = path.to_string_lossy().to_ascii_lowercase().ends_with(".gz");
+    let mut out = OutFile::create(path, gz)?;
+    let io = |e| Error::io(path, e);
+    let mut head = Vec::with_capacity(28 + json.len());
+    head.extend_from_slice(b"glTF");
+    head.extend_from_slice(&2u32.to_le_bytes());
+    head.extend_from_slice(&total32.to_le_bytes());
+    head.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    head.extend_from_slice(b"JSON");
+    head.extend_from_slice(&json);
+    head.extend_from_slice(&(bin_len as u32).to_le_bytes());
+    head.extend_from_slice(b"BIN\0");
+    out.write_all(&head).map_err(io)?;
+    let f32s = |v: &mut Vec<u8>, x: &[[f32; 3]]| {
+        v.clear();
+        for p in x {
+            for c in p {
+                v.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+    };
+    let mut buf = Vec::with_capacity(n * 12);
+    f32s(&mut buf, &rest32);
+    out.write_all(&buf).map_err(io)?;
+    buf.clear();
+    for t in &rest.faces {
+        for &i in t {
+            buf.extend_from_slice(&(i as u32).to_le_bytes());
+        }
+    }
+    out.write_all(&buf).map_err(io)?;
+    for k in 0..f {
+        f32s(&mut buf, &displacement(k)?);
+        out.write_all(&buf).map_err(io)?;
+    }
+    buf.clear();
+    for k in 0..f {
+        buf.extend_from_slice(&((k as f64 / fps) as f32).to_le_bytes());
+    }
+    out.write_all(&buf).map_err(io)?;
+    for k in 0..f {
+        buf.clear();
+        for j in 0..f {
+            buf.extend_from_slice(&(if j == k { 1f32 } else { 0f32 }).to_le_bytes());
+        }
+        out.write_all(&buf).map_err(io)?;
+    }
+    out.commit()
+}
