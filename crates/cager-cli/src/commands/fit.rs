@@ -1,6 +1,6 @@
 //! `cager fit`: frames + cage → .cager file and a summary.
 
-use super::{open_frames, print_json, SolverArgs};
+use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
 use crate::{progress, summary};
 use anyhow::{Context, Result};
 use cager::io::read_mesh;
@@ -10,9 +10,12 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct FitArgs {
-    /// The frames: a folder of meshes (natural order of names), an MD2 file, or a list of files.
+    /// The frames: a folder of meshes (natural order of names), an MD2 file, a point cache
+    /// (.pc2 / .mdd, with --mesh), a glTF (.glb / .gltf), or a list of files.
     #[arg(long, required = true, num_args = 1..)]
     pub frames: Vec<PathBuf>,
+    #[command(flatten)]
+    pub input: FrameInputArgs,
     /// The rest cage: a closed triangle (or polygon) mesh enclosing the rest frame, or `auto`
     /// to generate one (see --cage-vertices, --cage-offset).
     #[arg(long)]
@@ -34,7 +37,7 @@ pub struct FitArgs {
 }
 
 pub fn run(a: FitArgs) -> Result<()> {
-    let source = open_frames(&a.frames)?;
+    let source = open_frames_with(&a.frames, &a.input.options())?;
     let cage = if a.cage.as_os_str() == "auto" {
         let options = cager::cage::CageOptions {
             vertices: a.cage_vertices,

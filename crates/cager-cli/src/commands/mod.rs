@@ -12,7 +12,7 @@ pub mod transfer;
 
 use anyhow::{Context, Result};
 use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
-use cager::io::FrameSource;
+use cager::io::{FrameOptions, FrameSource};
 use cager::laplacian::LaplacianKind;
 use cager::pipeline::SequenceOptions;
 use clap::Args;
@@ -79,9 +79,41 @@ impl SolverArgs {
 
 /// Frames from one folder, one MD2 file, or an explicit list of mesh files.
 pub fn open_frames(paths: &[PathBuf]) -> Result<FrameSource> {
+    open_frames_with(paths, &FrameOptions::default())
+}
+
+/// Options for frames from a point cache or a glTF file (`cager fit`).
+#[derive(Args, Clone, Debug, Default)]
+pub struct FrameInputArgs {
+    /// Rest mesh giving the connectivity of a point cache (--frames anim.pc2 / anim.mdd): same
+    /// vertex count and order as the cache.
+    #[arg(long)]
+    pub mesh: Option<PathBuf>,
+    /// glTF input: sample the animation at this rate (frames per second) instead of at its
+    /// keyframe times.
+    #[arg(long)]
+    pub fps: Option<f64>,
+    /// glTF input: index of the animation to play (default: the first).
+    #[arg(long)]
+    pub animation: Option<usize>,
+}
+
+impl FrameInputArgs {
+    pub fn options(&self) -> FrameOptions {
+        FrameOptions {
+            mesh: self.mesh.clone(),
+            fps: self.fps,
+            animation: self.animation,
+        }
+    }
+}
+
+/// Frames from one folder, MD2, point cache (with `options.mesh`) or glTF file, or an explicit
+/// list of mesh files.
+pub fn open_frames_with(paths: &[PathBuf], options: &FrameOptions) -> Result<FrameSource> {
     match paths {
         [] => anyhow::bail!("no frames given"),
-        [one] if one.is_dir() || !is_mesh_file(one) => FrameSource::open(one)
+        [one] if one.is_dir() || !is_mesh_file(one) => FrameSource::open_with(one, options)
             .with_context(|| format!("cannot open the frames {}", one.display())),
         many => Ok(FrameSource::from_files(many.to_vec())?),
     }

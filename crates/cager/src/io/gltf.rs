@@ -39,6 +39,15 @@ pub(crate) fn is_gltf_path(path: &Path) -> bool {
     base.ends_with(".gltf") || base.ends_with(".glb")
 }
 
+/// True if `path` names a GLB to write (`.glb`, optionally `.gz`).
+pub(crate) fn is_glb_output(path: &Path) -> bool {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    name.strip_suffix(".gz").unwrap_or(&name).ends_with(".glb")
+}
+
 /// A node's rest transform and morph weights.
 #[derive(Clone, Debug)]
 struct NodeRest {
@@ -933,6 +942,7 @@ fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
 /// * `fps`     frame rate of the animation
 /// * `frame`   frame k → #V by 3 positions; called twice per frame (bounds, then data), so
 ///   memory stays at one frame's size whatever F is
+/// * `progress`  called with (frames written, F)
 ///
 /// Positions are stored as f32. The weights animation holds F × F floats.
 pub fn write_glb_animation(
@@ -941,6 +951,7 @@ pub fn write_glb_animation(
     names: &[String],
     fps: f64,
     frame: &(dyn Fn(usize) -> Result<Vec<Point>> + Sync),
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<()> {
     let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let (n, f) = (rest.vertices.len(), names.len());
@@ -1101,6 +1112,7 @@ pub fn write_glb_animation(
     for k in 0..f {
         f32s(&mut buf, &displacement(k)?);
         out.write_all(&buf).map_err(io)?;
+        progress(k + 1, f);
     }
     buf.clear();
     for k in 0..f {

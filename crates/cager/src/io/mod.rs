@@ -23,6 +23,7 @@ use std::path::Path;
 pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
 pub use frames::{list_frame_files, natural_cmp, FrameOptions, FrameSource};
 pub use gltf::{write_glb_animation, GltfAnimation};
+
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::write_obj;
@@ -160,4 +161,79 @@ pub fn write_mesh(path: &Path, mesh: &TriMesh) -> Result<()> {
             body(w)
         }
     })
+}
+
+/// True if `path` names a sequence file that [`write_animation`] writes (`.pc2`, `.mdd`, `.glb`,
+/// each optionally `.gz`) rather than a folder of mesh files.
+pub fn is_animation_file(path: &Path) -> bool {
+    PointCacheFormat::from_path(path).is_some() || gltf::is_glb_output(path)
+}
+
+/// Writes a frame sequence as one animation file, chosen by the extension of `path`.
+///
+/// * `path`    `.pc2` / `.mdd` (point cache; the rest mesh goes beside it as `<stem>.rest.obj`,
+///   the mesh to load the cache on) or `.glb` (rest mesh + morph-target animation); each
+///   optionally `.gz`; written atomically
+/// * `rest`    #V by 3 rest positions and #F by 3 faces
+/// * `names`   F frame names
+/// * `fps`     frame rate (MDD times, GLB keyframe times; PC2 stores one sample per frame)
+/// * `frame`   frame k → #V by 3 positions (called from several threads)
+/// * `progress`  called with (frames written, F)
+///
+/// Returns the rest mesh file written beside a point cache (`None` for GLB).
+pub fn write_animation(
+    path: &Path,
+    rest: &TriMesh,
+    names: &[String],
+    fps: f64,
+    frame: &(dyn Fn(usize) -> Result<Vec<crate::Point>> + Sync),
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Option<std::path::PathBuf>> {
+    use rayon::prelude::*;
+    if gltf::is_glb_output(path) {
+        write_glb_animation(path, rest, names, fps, frame, progress)?;
+        return Ok(None);
+    }
+    if PointCacheFormat::from_path(path).is_none() {
+        return Err(Error::file(
+            path,
+            "unknown animation extension: expected .pc2, .mdd or .glb, optionally followed by .gz",
+        ));
+    }
+    let f = names.len();
+    let mut w = PointCacheWriter::create(path, rest.vertices.len(), f, fps)?;
+    // Frames are computed a block at a time in parallel, written in order.
+    const BLOCK: usize = 32;
+    for start in (0..f).step_by(BLOCK) {
+        let block: Vec<Vec<crate::Point>> = (start..(start + BLOCK).min(f))
+            .into_par_iter()
+            .map(frame)
+            .collect::<Result<_>>()?;
+        for x in &block {
+            w.push_frame(x)?;
+        }
+        progress(start + block.len(), f);
+    }
+    let rest_path = rest_mesh_path(path);
+    write_mesh(&rest_path, rest)?;
+    w.finish()?;
+    Ok(Some(rest_path))
+}
+
+/// `<stem>.rest.obj` beside a point cache `<stem>.pc2[.gz]` / `<stem>.mdd[.gz]`.
+pub fn rest_mesh_path(cache: &Path) -> std::path::PathBuf {
+    let name = cache
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let lower = name.to_ascii_lowercase();
+    let base = lower.strip_suffix(".gz").unwrap_or(&lower);
+    let stem_len = [".pc2", ".mdd", ".glb"]
+        .iter()
+        .find_map(|e| base.strip_suffix(e).map(str::len))
+        .unwrap_or(base.len());
+    cache.with_file_name(format!(
+        "{}.rest.obj",
+        name.get(..stem_len).unwrap_or("cache")
+    ))
 }

@@ -176,10 +176,12 @@ impl PointCache {
         };
         let (points, frames) = match (usize::try_from(points), usize::try_from(frames)) {
             (Ok(p), Ok(f)) if p > 0 && f > 0 => (p, f),
-            _ => return Err(cache.err(format!(
+            _ => {
+                return Err(cache.err(format!(
                 "the {} header declares {points} points and {frames} frames; both must be positive",
                 format.name()
-            ))),
+            )))
+            }
         };
         // Counts are at most 2^31 each: the products fit u64.
         let expected = format.header_len(frames as u64) + frames as u64 * points as u64 * 12;
