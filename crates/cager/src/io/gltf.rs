@@ -140,8 +140,7 @@ impl GltfAnimation {
         } else {
             (data, None)
         };
-        let gltf = gltf::Gltf::from_slice(json).map_err(|e| err(format!("invalid glTF: {e}")))?;
-        let doc = &gltf.document;
+        let doc = &parse_document(json).map_err(err)?;
         let buffers = load_buffers(doc, blob, path)?;
         let acc = Accessors {
             buffers: &buffers,
@@ -554,6 +553,28 @@ impl Channel {
                 }
             }
         }
+    }
+}
+
+/// Parses and validates the glTF JSON (every index in range, required fields present). The
+/// `min` / `max` of POSITION accessors, required by the specification but missing from many
+/// exported files and never used here, are not insisted on.
+fn parse_document(json: &[u8]) -> std::result::Result<gltf::Document, String> {
+    use gltf::json::validation::{Error as V, Validate};
+    let root: gltf::json::Root =
+        gltf::json::deserialize::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    let mut errors = Vec::new();
+    root.validate(&root, gltf::json::Path::new, &mut |path, e| {
+        let p = path();
+        let bounds = p.as_str().ends_with(".min") || p.as_str().ends_with(".max");
+        if !(bounds && matches!(e, V::Missing)) {
+            errors.push(format!("{p}: {e}"));
+        }
+    });
+    if errors.is_empty() {
+        Ok(gltf::Document::from_json_without_validation(root))
+    } else {
+        Err(format!("invalid glTF: {}", errors.join("; ")))
     }
 }
 

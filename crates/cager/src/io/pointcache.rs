@@ -183,12 +183,13 @@ impl PointCache {
             )))
             }
         };
-        // Counts are at most 2^31 each: the products fit u64.
-        let expected = format.header_len(frames as u64) + frames as u64 * points as u64 * 12;
-        if file_len != expected {
+        // Counts are below 2^31 each: the products fit u128.
+        let expected = u128::from(format.header_len(frames as u64))
+            + frames as u128 * points as u128 * 12;
+        if u128::from(file_len) != expected {
             return Err(cache.err(format!(
                 "{} the header's {frames} frames × {points} points need {expected} bytes, the file has {file_len}",
-                if file_len < expected { "truncated:" } else { "wrong counts:" }
+                if u128::from(file_len) < expected { "truncated:" } else { "wrong counts:" }
             )));
         }
         cache.points = points;
