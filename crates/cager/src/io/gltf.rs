@@ -468,9 +468,17 @@ impl GltfAnimation {
                     .map(|(&j, ibm)| mul(&world[j], ibm))
                     .collect()
             });
+            // Only targets with a non-zero weight: a per-frame morph animation has one or two.
+            let active: Vec<(&Vec<Point>, f64)> = p
+                .targets
+                .iter()
+                .zip(w)
+                .filter(|(_, &wt)| wt != 0.0)
+                .map(|(d, &wt)| (d, wt))
+                .collect();
             for (v, &x0) in p.positions.iter().enumerate() {
                 let mut x = x0;
-                for (d, &wt) in p.targets.iter().zip(w) {
+                for &(d, wt) in &active {
                     for k in 0..3 {
                         x[k] += wt * d[v][k];
                     }
