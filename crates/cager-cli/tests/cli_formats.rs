@@ -57,9 +57,20 @@ fn fit_from_a_pc2_matches_the_fit_from_the_md2() {
     let pc2 = dir.path().join("faerie.pc2");
     write_point_cache(&pc2, &md2.frames, 30.0).unwrap();
     let rest = dir.path().join("rest.obj");
-    write_mesh(&rest, &TriMesh::new(md2.frames[0].clone(), md2.faces.clone())).unwrap();
+    write_mesh(
+        &rest,
+        &TriMesh::new(md2.frames[0].clone(), md2.faces.clone()),
+    )
+    .unwrap();
     let cage = dir.path().join("cage.obj");
-    ok(&cager(&["cage", s(&rest), "-o", s(&cage), "--vertices", "80"]));
+    ok(&cager(&[
+        "cage",
+        s(&rest),
+        "-o",
+        s(&cage),
+        "--vertices",
+        "80",
+    ]));
 
     let fit = |frames: &[&str], out: &Path| -> serde_json::Value {
         let mut args = vec!["fit", "--frames"];
@@ -83,7 +94,15 @@ fn fit_from_a_pc2_matches_the_fit_from_the_md2() {
     assert_eq!(names[7], "faerie_0007");
 
     // Without the rest mesh: a clear error naming the missing option.
-    let out = cager(&["fit", "--frames", s(&pc2), "--cage", s(&cage), "-o", "x.cager"]);
+    let out = cager(&[
+        "fit",
+        "--frames",
+        s(&pc2),
+        "--cage",
+        s(&cage),
+        "-o",
+        "x.cager",
+    ]);
     fails_with(&out, &["--mesh"]);
     // A rest mesh with another vertex count.
     let small = dir.path().join("small.obj");
@@ -93,7 +112,15 @@ fn fit_from_a_pc2_matches_the_fit_from_the_md2() {
     )
     .unwrap();
     let out = cager(&[
-        "fit", "--frames", s(&pc2), "--mesh", s(&small), "--cage", s(&cage), "-o", "x.cager",
+        "fit",
+        "--frames",
+        s(&pc2),
+        "--mesh",
+        s(&small),
+        "--cage",
+        s(&cage),
+        "-o",
+        "x.cager",
     ]);
     fails_with(&out, &["10 vertices", "366 points"]);
 }
@@ -115,7 +142,14 @@ fn reconstruct_to_pc2_and_glb_matches_the_obj_reconstruction() {
     let text = ok(&cager(&["reconstruct", s(&file), "-o", s(&pc2)]));
     assert!(text.contains("recon.rest.obj"), "{text}");
     let glb = dir.path().join("recon.glb");
-    ok(&cager(&["reconstruct", s(&file), "-o", s(&glb), "--fps", "25"]));
+    ok(&cager(&[
+        "reconstruct",
+        s(&file),
+        "-o",
+        s(&glb),
+        "--fps",
+        "25",
+    ]));
 
     let c = CagerFile::read(&file).unwrap();
     let cache = PointCache::open(&pc2).unwrap();
@@ -125,7 +159,11 @@ fn reconstruct_to_pc2_and_glb_matches_the_obj_reconstruction() {
     let anim = GltfAnimation::read(&glb, None).unwrap();
     let times = anim.sample_times(None).unwrap();
     assert_eq!(times.len(), c.frame_count());
-    assert!((times[50] - 2.0).abs() < 1e-6, "50 / 25 fps = 2 s: {}", times[50]);
+    assert!(
+        (times[50] - 2.0).abs() < 1e-6,
+        "50 / 25 fps = 2 s: {}",
+        times[50]
+    );
     for k in [0, 1, 77, c.frame_count() - 1] {
         let obj = read_mesh(&objs.join(format!("{}.obj", c.header.frame_names[k]))).unwrap();
         let scale = cager::mesh::bounding_box_diagonal(&obj.vertices);
@@ -144,12 +182,22 @@ fn export_cages_to_mdd_and_glb_reads_back() {
     let file = demo(dir.path());
     let c = CagerFile::read(&file).unwrap();
     let mdd = dir.path().join("cages.mdd");
-    let text = ok(&cager(&["export-cages", s(&file), "-o", s(&mdd), "--fps", "24"]));
+    let text = ok(&cager(&[
+        "export-cages",
+        s(&file),
+        "-o",
+        s(&mdd),
+        "--fps",
+        "24",
+    ]));
     assert!(text.contains("cages.rest.obj"), "{text}");
     let rest = read_mesh(&dir.path().join("cages.rest.obj")).unwrap();
     assert_eq!(rest.faces, c.header.rest_cage.faces);
     let cache = PointCache::open(&mdd).unwrap();
-    assert_eq!((cache.frames, cache.points), (c.frame_count(), rest.vertices.len()));
+    assert_eq!(
+        (cache.frames, cache.points),
+        (c.frame_count(), rest.vertices.len())
+    );
     assert!((cache.times[24] - 1.0).abs() < 1e-6);
     let glb = dir.path().join("cages.glb.gz");
     ok(&cager(&["export-cages", s(&file), "-o", s(&glb)]));
@@ -157,7 +205,10 @@ fn export_cages_to_mdd_and_glb_reads_back() {
     let times = anim.sample_times(None).unwrap();
     for k in [0, 5, c.frame_count() - 1] {
         let want = c.cage_f64(k);
-        assert!(max_diff(&cache.read_frame(k).unwrap(), &want) < 1e-4, "mdd {k}");
+        assert!(
+            max_diff(&cache.read_frame(k).unwrap(), &want) < 1e-4,
+            "mdd {k}"
+        );
         let got = anim.evaluate(times[k]).unwrap().vertices;
         assert!(max_diff(&got, &want) < 1e-4, "glb {k}");
     }
@@ -176,8 +227,16 @@ fn fit_reads_a_glb_sequence() {
     ok(&cager(&["export-cages", s(&file), "-o", s(&cage)]));
     let rest_cage = dir.path().join("cages.rest.obj");
     let out = cager(&[
-        "fit", "--frames", s(&glb), "--fps", "10", "--cage", s(&rest_cage), "-o",
-        s(&dir.path().join("g.cager")), "--json",
+        "fit",
+        "--frames",
+        s(&glb),
+        "--fps",
+        "10",
+        "--cage",
+        s(&rest_cage),
+        "-o",
+        s(&dir.path().join("g.cager")),
+        "--json",
     ]);
     let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
     // 198 frames at 30 fps span 197/30 s: 66 frames at 10 fps.
@@ -187,7 +246,13 @@ fn fit_reads_a_glb_sequence() {
     let bad = dir.path().join("bad.glb");
     std::fs::write(&bad, &bytes[..bytes.len() / 2]).unwrap();
     let out = cager(&[
-        "fit", "--frames", s(&bad), "--cage", s(&rest_cage), "-o", "x.cager",
+        "fit",
+        "--frames",
+        s(&bad),
+        "--cage",
+        s(&rest_cage),
+        "-o",
+        "x.cager",
     ]);
     fails_with(&out, &["bad.glb", "truncated"]);
 }

@@ -18,7 +18,12 @@ fn read_all(src: &FrameSource) -> Result<Vec<Vec<cager::Point>>> {
 
 fn main() -> Result<()> {
     let dir = std::env::args().nth(1).map_or_else(
-        || PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/sequences/crane")),
+        || {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/data/sequences/crane"
+            ))
+        },
         PathBuf::from,
     );
     let out = tempfile_dir()?;
@@ -44,7 +49,14 @@ fn main() -> Result<()> {
     for name in ["anim.pc2", "anim.mdd", "anim.glb", "anim.pc2.gz"] {
         let path = out.join(name);
         let t = Instant::now();
-        write_animation(&path, &rest, &names, 30.0, &|k| Ok(frames[k].clone()), &|_, _| {})?;
+        write_animation(
+            &path,
+            &rest,
+            &names,
+            30.0,
+            &|k| Ok(frames[k].clone()),
+            &|_, _| {},
+        )?;
         let w = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let opts = FrameOptions {
@@ -55,7 +67,9 @@ fn main() -> Result<()> {
         let back = read_all(&src)?;
         let r = t.elapsed().as_secs_f64();
         assert_eq!(back.len(), f);
-        let size = std::fs::metadata(&path).map_err(|e| cager::Error::io(&path, e))?.len();
+        let size = std::fs::metadata(&path)
+            .map_err(|e| cager::Error::io(&path, e))?
+            .len();
         println!(
             "| {name} | {:.0} | {:.0} | {:.1}× | {:.1} |",
             f as f64 / w,
@@ -79,7 +93,10 @@ fn folder_size(dir: &Path) -> Result<u64> {
     let mut total = 0;
     for e in std::fs::read_dir(dir).map_err(|e| cager::Error::io(dir, e))? {
         let e = e.map_err(|e| cager::Error::io(dir, e))?;
-        total += e.metadata().map_err(|err| cager::Error::io(e.path(), err))?.len();
+        total += e
+            .metadata()
+            .map_err(|err| cager::Error::io(e.path(), err))?
+            .len();
     }
     Ok(total)
 }

@@ -18,7 +18,11 @@ fn frames(n: usize, f: usize) -> Vec<Vec<Point>> {
             (0..n)
                 .map(|i| {
                     let (a, t) = (i as f64 * 0.37, k as f64 * 0.21);
-                    [a.sin() + t, (a * 1.3).cos() * (1.0 + t), 0.01 * i as f64 - t * t]
+                    [
+                        a.sin() + t,
+                        (a * 1.3).cos() * (1.0 + t),
+                        0.01 * i as f64 - t * t,
+                    ]
                 })
                 .collect()
         })
@@ -59,12 +63,20 @@ fn point_caches_round_trip_plain_and_gz() {
         let path = dir.path().join(name);
         write_point_cache(&path, &seq, 24.0).unwrap();
         let raw = std::fs::read(&path).unwrap();
-        assert_eq!(raw.starts_with(&[0x1f, 0x8b]), name.ends_with(".gz"), "{name}");
+        assert_eq!(
+            raw.starts_with(&[0x1f, 0x8b]),
+            name.ends_with(".gz"),
+            "{name}"
+        );
         let c = PointCache::open(&path).unwrap();
         assert_eq!((c.points, c.frames), (37, 9), "{name}");
         let mdd = name.to_lowercase().contains(".mdd");
         for (k, t) in c.times.iter().enumerate() {
-            let expect = if mdd { (k as f64 / 24.0) as f32 as f64 } else { k as f64 };
+            let expect = if mdd {
+                (k as f64 / 24.0) as f32 as f64
+            } else {
+                k as f64
+            };
             assert_eq!(*t, expect, "{name} time {k}");
         }
         for (k, f) in seq.iter().enumerate() {
@@ -108,18 +120,36 @@ fn point_cache_bad_files_give_clear_errors() {
     // Truncated: one byte short of the declared samples.
     let mut b = pc2_bytes(10, 4, 4, 10);
     b.pop();
-    assert_err(PointCache::open(&put("t.pc2", &b)), &["truncated", "4 frames", "10 points"]);
-    assert_err(PointCache::open(&put("h.pc2", &b[..20])), &["truncated", "header"]);
+    assert_err(
+        PointCache::open(&put("t.pc2", &b)),
+        &["truncated", "4 frames", "10 points"],
+    );
+    assert_err(
+        PointCache::open(&put("h.pc2", &b[..20])),
+        &["truncated", "header"],
+    );
     // Wrong counts: more data than the header says.
     let b = pc2_bytes(10, 3, 4, 10);
-    assert_err(PointCache::open(&put("w.pc2", &b)), &["wrong counts", "3 frames"]);
+    assert_err(
+        PointCache::open(&put("w.pc2", &b)),
+        &["wrong counts", "3 frames"],
+    );
     // Huge counts in a tiny file: an error from the size check, no allocation of ~ 2^31 × 2^31.
     let b = pc2_bytes(i32::MAX, i32::MAX, 1, 1);
-    assert_err(PointCache::open(&put("huge.pc2", &b)), &["truncated", "2147483647 frames"]);
+    assert_err(
+        PointCache::open(&put("huge.pc2", &b)),
+        &["truncated", "2147483647 frames"],
+    );
     let mut m = (i32::MAX).to_be_bytes().to_vec();
     m.extend_from_slice(&(1i32 << 30).to_be_bytes());
-    assert_err(PointCache::open(&put("huge.mdd", &m)), &["truncated", "2147483647 frames"]);
-    assert_err(PointCache::open(&put("neg.pc2", &pc2_bytes(-5, 2, 0, 0))), &["-5 points"]);
+    assert_err(
+        PointCache::open(&put("huge.mdd", &m)),
+        &["truncated", "2147483647 frames"],
+    );
+    assert_err(
+        PointCache::open(&put("neg.pc2", &pc2_bytes(-5, 2, 0, 0))),
+        &["-5 points"],
+    );
     let mut b = pc2_bytes(10, 1, 1, 10);
     b[0] = b'X';
     assert_err(PointCache::open(&put("magic.pc2", &b)), &["not a PC2 file"]);
@@ -138,9 +168,15 @@ fn point_cache_bad_files_give_clear_errors() {
     m.extend_from_slice(&1i32.to_be_bytes());
     m.extend_from_slice(&f32::INFINITY.to_be_bytes());
     m.extend_from_slice(&[0; 12]);
-    assert_err(PointCache::open(&put("inf.mdd", &m)), &["time of frame 0", "not finite"]);
+    assert_err(
+        PointCache::open(&put("inf.mdd", &m)),
+        &["time of frame 0", "not finite"],
+    );
     // Not gzip after all: a .gz name with garbage is a gzip error, not a panic.
-    assert_err(PointCache::open(&put("bad.pc2.gz", &[0x1f, 0x8b, 1, 2, 3])), &["gzip"]);
+    assert_err(
+        PointCache::open(&put("bad.pc2.gz", &[0x1f, 0x8b, 1, 2, 3])),
+        &["gzip"],
+    );
 }
 
 #[test]
@@ -149,13 +185,19 @@ fn point_cache_writer_refuses_bad_frames_and_leaves_no_partial_file() {
     let path = dir.path().join("w.mdd");
     let mut w = PointCacheWriter::create(&path, 3, 2, 30.0).unwrap();
     assert_err(w.push_frame(&[[0.0; 3]; 2]), &["frame 0 has 2 points", "3"]);
-    assert_err(w.push_frame(&[[0.0, f64::NAN, 0.0]; 3]), &["frame 0, point 0"]);
+    assert_err(
+        w.push_frame(&[[0.0, f64::NAN, 0.0]; 3]),
+        &["frame 0, point 0"],
+    );
     w.push_frame(&[[1.0; 3]; 3]).unwrap();
     assert_err(w.finish(), &["only 1 of the 2 frames"]);
     assert!(!path.exists());
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert!(left.is_empty(), "temporary file left behind: {left:?}");
-    assert_err(PointCacheWriter::create(&dir.path().join("x.txt"), 3, 2, 30.0), &[".pc2 or .mdd"]);
+    assert_err(
+        PointCacheWriter::create(&dir.path().join("x.txt"), 3, 2, 30.0),
+        &[".pc2 or .mdd"],
+    );
 }
 
 #[test]
@@ -184,7 +226,10 @@ fn frame_source_reads_point_caches_with_a_rest_mesh() {
         mesh: Some(small),
         ..Default::default()
     };
-    assert_err(FrameSource::open_with(&cache, &opts), &["3 vertices", "4 points"]);
+    assert_err(
+        FrameSource::open_with(&cache, &opts),
+        &["3 vertices", "4 points"],
+    );
 }
 
 #[test]
@@ -196,8 +241,15 @@ fn glb_writer_round_trips_through_the_reader() {
     let names: Vec<String> = (0..7).map(|k| format!("f{k}")).collect();
     for name in ["seq.glb", "seq.glb.gz"] {
         let path = dir.path().join(name);
-        write_glb_animation(&path, &rest, &names, 12.0, &|k| Ok(seq[k].clone()), &|_, _| {})
-            .unwrap();
+        write_glb_animation(
+            &path,
+            &rest,
+            &names,
+            12.0,
+            &|k| Ok(seq[k].clone()),
+            &|_, _| {},
+        )
+        .unwrap();
         let anim = GltfAnimation::read(&path, None).unwrap();
         assert_eq!(anim.faces, faces);
         assert_eq!(anim.vertex_count(), 30);
@@ -220,7 +272,14 @@ fn glb_writer_round_trips_through_the_reader() {
         assert_eq!(anim.sample_times(Some(4.0)).unwrap(), vec![0.0, 0.25, 0.5]);
     }
     let bad = dir.path().join("bad.glb");
-    let r = write_glb_animation(&bad, &rest, &names, 12.0, &|_| Ok(vec![[0.0; 3]; 3]), &|_, _| {});
+    let r = write_glb_animation(
+        &bad,
+        &rest,
+        &names,
+        12.0,
+        &|_| Ok(vec![[0.0; 3]; 3]),
+        &|_, _| {},
+    );
     assert_err(r, &["frame 0 has 3 vertices", "30"]);
     assert!(!bad.exists());
 }
@@ -228,13 +287,9 @@ fn glb_writer_round_trips_through_the_reader() {
 /// A GLB from a JSON document and its binary chunk.
 fn glb(doc: &serde_json::Value, bin: &[u8]) -> Vec<u8> {
     let mut j = serde_json::to_vec(doc).unwrap();
-    while j.len() % 4 != 0 {
-        j.push(b' ');
-    }
+    j.resize(j.len().next_multiple_of(4), b' ');
     let mut b = bin.to_vec();
-    while b.len() % 4 != 0 {
-        b.push(0);
-    }
+    b.resize(b.len().next_multiple_of(4), 0);
     let total = 12 + 8 + j.len() + 8 + b.len();
     let mut out = b"glTF".to_vec();
     out.extend_from_slice(&2u32.to_le_bytes());
@@ -276,12 +331,17 @@ impl Bin {
         for x in v {
             self.bytes.extend_from_slice(&x.to_le_bytes());
         }
-        while self.bytes.len() % 4 != 0 {
-            self.bytes.push(0);
-        }
+        self.bytes.resize(self.bytes.len().next_multiple_of(4), 0);
         self.view_and_accessor(off, v.len() * 2, 5123, v.len() / comps, ty)
     }
-    fn view_and_accessor(&mut self, off: usize, len: usize, ct: u32, count: usize, ty: &str) -> usize {
+    fn view_and_accessor(
+        &mut self,
+        off: usize,
+        len: usize,
+        ct: u32,
+        count: usize,
+        ty: &str,
+    ) -> usize {
         self.views
             .push(json!({"buffer": 0, "byteOffset": off, "byteLength": len}));
         self.accessors.push(
@@ -404,7 +464,10 @@ fn skinned_two_bone_cylinder_matches_the_analytic_pose() {
     }
     // The top ring at t = 1 points along -x from the elbow: x = 2 - 1 = 1 (plus the radius).
     let top = anim.evaluate(1.0).unwrap().vertices[8 * 8];
-    assert!((top[0] - 1.0).abs() < 1e-6 && (top[1] - 1.2).abs() < 1e-6, "{top:?}");
+    assert!(
+        (top[0] - 1.0).abs() < 1e-6 && (top[1] - 1.2).abs() < 1e-6,
+        "{top:?}"
+    );
 }
 
 /// One quad with two morph targets under a translated, scaled parent; weights animated.
@@ -444,7 +507,12 @@ fn morph_targets_and_hierarchy_evaluate_per_interpolation() {
         for (t, w) in [(0.0, 0.0), (1.0, half), (2.0, 1.0), (5.0, 1.0)] {
             let v = anim.evaluate(t).unwrap().vertices;
             assert_close(&v[..1], &[world0(w, w)], 1e-9, &format!("{interp} t = {t}"));
-            assert_close(&v[2..3], &[[12.0, 2.0, 2.0 * w]], 1e-9, &format!("{interp} v2 t = {t}"));
+            assert_close(
+                &v[2..3],
+                &[[12.0, 2.0, 2.0 * w]],
+                1e-9,
+                &format!("{interp} v2 t = {t}"),
+            );
         }
     }
     // Cubic spline with zero tangents is smoothstep: at s = 1/4, 3s² - 2s³ = 0.15625.
@@ -467,13 +535,19 @@ fn frame_source_reads_glb_at_keyframes_or_fps() {
     };
     let src = FrameSource::open_with(&path, &opts).unwrap();
     assert_eq!(src.len(), 5);
-    let direct = GltfAnimation::read(&path, None).unwrap().evaluate(0.5).unwrap();
+    let direct = GltfAnimation::read(&path, None)
+        .unwrap()
+        .evaluate(0.5)
+        .unwrap();
     assert_eq!(src.read_frame(2).unwrap(), direct);
     let opts = FrameOptions {
         animation: Some(3),
         ..Default::default()
     };
-    assert_err(FrameSource::open_with(&path, &opts), &["animation 3", "has 1"]);
+    assert_err(
+        FrameSource::open_with(&path, &opts),
+        &["animation 3", "has 1"],
+    );
 }
 
 /// The skinned GLB with its JSON edited by `edit`.
@@ -505,7 +579,10 @@ fn malformed_gltf_gives_clear_errors() {
     assert_err(parse(&b), &["JSON", "declares 4294967295 bytes"]);
     // An accessor with a huge count: bounded by its buffer view, no allocation.
     let b = edited(|d| d["accessors"][0]["count"] = json!(1u64 << 31));
-    assert_err(parse(&b), &["accessor 0", "run past the end of buffer view"]);
+    assert_err(
+        parse(&b),
+        &["accessor 0", "run past the end of buffer view"],
+    );
     // A buffer view outside its buffer.
     let b = edited(|d| d["bufferViews"][0]["byteOffset"] = json!(1 << 20));
     assert_err(parse(&b), &["buffer view 0", "outside buffer 0"]);
@@ -520,7 +597,10 @@ fn malformed_gltf_gives_clear_errors() {
     assert_err(parse(&b), &["JOINTS_0", "refers to joint 1", "1 joints"]);
     // Keyframe count mismatch between input and output.
     let b = edited(|d| d["animations"][0]["samplers"][0]["interpolation"] = json!("CUBICSPLINE"));
-    assert_err(parse(&b), &["animation 0 channel 0", "output values for 2 keyframes"]);
+    assert_err(
+        parse(&b),
+        &["animation 0 channel 0", "output values for 2 keyframes"],
+    );
     // A reference to a missing accessor: the gltf crate's validation, named.
     let b = edited(|d| d["meshes"][0]["primitives"][0]["indices"] = json!(99));
     assert_err(parse(&b), &["invalid glTF"]);
@@ -543,6 +623,11 @@ fn non_finite_gltf_positions_are_named() {
         "meshes": [{"primitives": [{"attributes": {"POSITION": pos}, "indices": ind}]}]}));
     assert_err(
         GltfAnimation::parse(&b, Path::new("nan.glb"), None),
-        &["nan.glb", "POSITION", "accessor 0", "element 2 is not finite"],
+        &[
+            "nan.glb",
+            "POSITION",
+            "accessor 0",
+            "element 2 is not finite",
+        ],
     );
 }

@@ -151,7 +151,7 @@ pub fn atomic_write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
 /// An [`AtomicFile`], gzip-compressed or not: the sink of the streaming writers.
 pub(crate) enum OutFile {
     Plain(AtomicFile),
-    Gz(flate2::write::GzEncoder<AtomicFile>),
+    Gz(Box<flate2::write::GzEncoder<AtomicFile>>),
 }
 
 impl OutFile {
@@ -159,10 +159,10 @@ impl OutFile {
     pub(crate) fn create(path: &Path, gz: bool) -> Result<OutFile> {
         let f = AtomicFile::create(path)?;
         Ok(if gz {
-            OutFile::Gz(flate2::write::GzEncoder::new(
+            OutFile::Gz(Box::new(flate2::write::GzEncoder::new(
                 f,
                 flate2::Compression::new(6),
-            ))
+            )))
         } else {
             OutFile::Plain(f)
         })

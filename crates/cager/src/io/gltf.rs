@@ -237,7 +237,7 @@ impl GltfAnimation {
                     Some(a) => acc.indices(&a, nv, &format!("{what} indices"))?,
                     None => (0..nv).collect(),
                 };
-                if indices.len() % 3 != 0 {
+                if !indices.chunks_exact(3).remainder().is_empty() {
                     return Err(err(format!(
                         "{what}: {} indices is not a multiple of 3",
                         indices.len()
@@ -308,7 +308,7 @@ impl GltfAnimation {
                                         a.dimensions()
                                     )));
                                 }
-                                m.chunks_exact(16).map(|c| from_column_slice(c)).collect()
+                                m.chunks_exact(16).map(from_column_slice).collect()
                             }
                             None => vec![IDENTITY; joint_nodes.len()],
                         };
@@ -1097,9 +1097,7 @@ pub fn write_glb_animation(
     });
     let mut json =
         serde_json::to_vec(&json).map_err(|e| invalid(format!("cannot encode JSON: {e}")))?;
-    while json.len() % 4 != 0 {
-        json.push(b' ');
-    }
+    json.resize(json.len().next_multiple_of(4), b' ');
     let total = 12 + 8 + json.len() + 8 + bin_len;
     let total32 = u32::try_from(total).map_err(|_| {
         invalid(format!(

@@ -184,8 +184,8 @@ impl PointCache {
             }
         };
         // Counts are below 2^31 each: the products fit u128.
-        let expected = u128::from(format.header_len(frames as u64))
-            + frames as u128 * points as u128 * 12;
+        let expected =
+            u128::from(format.header_len(frames as u64)) + frames as u128 * points as u128 * 12;
         if u128::from(file_len) != expected {
             return Err(cache.err(format!(
                 "{} the header's {frames} frames × {points} points need {expected} bytes, the file has {file_len}",
