@@ -462,8 +462,9 @@ fn obj_and_pc2_writers_hold_the_decoded_frames() {
     assert_eq!(write_obj_frames(&dec, &objs, &|_, _| {}).unwrap(), 18);
     let m = cager::io::read_mesh(&objs.join("frame_017.obj")).unwrap();
     assert_eq!(m.faces, fx.mesh.faces);
+    // OBJ frames hold the decoded positions at f32 round-trip precision: the nearest f32 exactly.
     for (p, q) in m.vertices.iter().zip(&f17) {
-        assert!((0..3).all(|a| (p[a] - q[a]).abs() <= 1e-12 * (1.0 + q[a].abs())));
+        assert!((0..3).all(|a| p[a] == f64::from(q[a] as f32)), "{p:?} {q:?}");
     }
 }
 
