@@ -45,6 +45,8 @@ enum Command {
     Cage(commands::cage::CageArgs),
     /// Run the whole pipeline on the embedded example (an MD2 character) and print the summary.
     Demo(commands::demo::DemoArgs),
+    /// Write a visual report of a .cager file: PNG renders, SVG plots and an offline index.html.
+    Report(commands::report::ReportCmdArgs),
 }
 
 fn main() -> ExitCode {
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Command::Interp(a) => commands::interp::run(a),
         Command::Cage(a) => commands::cage::run(a),
         Command::Demo(a) => commands::demo::run(a),
+        Command::Report(a) => commands::report::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -66,6 +66,10 @@ pub struct CagerHeader {
     pub params: serde_json::Value,
     /// One name per frame: F names for the F cages.
     pub frame_names: Vec<String>,
+    /// Where the frames were read from when the file was made (an absolute path to a folder or
+    /// an `.md2` file), so that a later report can find them; `None` when unknown (older files,
+    /// explicit file lists). Stored in META only when present.
+    pub source: Option<String>,
 }
 
 impl CagerHeader {
@@ -204,6 +208,7 @@ pub struct CagerWriter {
     coordinates: String,
     params: serde_json::Value,
     frame_names: Vec<String>,
+    source: Option<String>,
     /// Vertices per cage.
     m: usize,
     pushed: usize,
@@ -250,6 +255,7 @@ impl CagerWriter {
             coordinates: header.coordinates.clone(),
             params: header.params.clone(),
             frame_names: header.frame_names.clone(),
+            source: header.source.clone(),
             m,
             pushed: 0,
             frms_crc_at,
@@ -310,6 +316,7 @@ impl CagerWriter {
             coordinates: &self.coordinates,
             params: &self.params,
             frame_names: &self.frame_names,
+            source: self.source.as_deref(),
             summary,
             created_by: CREATED_BY,
         };
@@ -383,6 +390,8 @@ struct MetaOut<'a> {
     coordinates: &'a str,
     params: &'a serde_json::Value,
     frame_names: &'a [String],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    source: Option<&'a str>,
     summary: &'a serde_json::Value,
     created_by: &'a str,
 }
@@ -394,6 +403,8 @@ struct MetaIn {
     params: serde_json::Value,
     frame_names: Vec<String>,
     #[serde(default)]
+    source: Option<String>,
+    #[serde(default)]
     summary: serde_json::Value,
 }
 
@@ -402,6 +413,7 @@ fn meta_payload(h: &CagerHeader, summary: &serde_json::Value) -> Result<Vec<u8>>
         coordinates: &h.coordinates,
         params: &h.params,
         frame_names: &h.frame_names,
+        source: h.source.as_deref(),
         summary,
         created_by: CREATED_BY,
     })
@@ -755,6 +767,7 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
             coordinates: meta.coordinates,
             params: meta.params,
             frame_names: meta.frame_names,
+            source: meta.source,
         },
         cages,
         summary: meta.summary,

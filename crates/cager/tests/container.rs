@@ -54,6 +54,7 @@ fn sample() -> CagerFile {
             coordinates: "mean_value".to_string(),
             params: json!({"lambda": 0.25, "handles": 3, "solver": {"name": "tikhonov"}}),
             frame_names,
+            source: None,
         },
         cages,
         summary: json!({"rms": 1.5e-4, "max": 0.003, "frames": 4}),
@@ -928,4 +929,33 @@ fn unknown_coordinates_are_refused_not_misread() {
     f.header.coordinates = "harmonic".into();
     let e = f.header.rest_coordinates().unwrap_err().to_string();
     assert!(e.contains("harmonic") && e.contains("mvc"), "{e}");
+}
+
+#[test]
+fn source_is_optional_and_round_trips() {
+    // Without a source, META has no "source" key: files stay byte-identical to older writers.
+    let plain = sample_bytes();
+    let (_, secs) = split(&plain);
+    let meta = &secs.iter().find(|s| &s.tag == b"META").expect("META").payload;
+    let meta: serde_json::Value = serde_json::from_slice(meta).expect("META is JSON");
+    assert!(meta.get("source").is_none(), "{meta}");
+    let back = CagerFile::from_bytes(&plain, Path::new("plain.cager")).expect("reads");
+    assert_eq!(back.header.source, None);
+
+    let mut with = sample();
+    with.header.source = Some("/captures/crane".to_string());
+    let bytes = with.to_bytes().expect("encodes");
+    let back = CagerFile::from_bytes(&bytes, Path::new("with.cager")).expect("reads");
+    assert_eq!(back.header.source.as_deref(), Some("/captures/crane"));
+    assert_eq!(back, with);
+
+    // The streaming writer stores it too, with the same bytes.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("s.cager");
+    let mut w = CagerWriter::create(&path, &with.header).expect("create");
+    for k in 0..with.frame_count() {
+        w.push_cage(&cage_points(&with, k)).expect("push");
+    }
+    w.finish(&with.summary).expect("finish");
+    assert_eq!(std::fs::read(&path).expect("read"), bytes);
 }

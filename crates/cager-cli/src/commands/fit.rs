@@ -31,6 +31,11 @@ pub struct FitArgs {
     /// Print the summary as JSON (no progress bar).
     #[arg(long)]
     pub json: bool,
+    /// After the fit, write the visual report (PNG renders, plots, index.html) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
+    #[command(flatten)]
+    pub report_args: super::report::ReportArgs,
 }
 
 pub fn run(a: FitArgs) -> Result<()> {
@@ -63,11 +68,35 @@ pub fn run(a: FitArgs) -> Result<()> {
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }
+    let visual = match &a.report {
+        Some(dir) => {
+            let file = cager::container::CagerFile::read(&a.output)?;
+            Some(super::report::make(
+                &file,
+                Some(&source),
+                &a.report_args,
+                dir,
+                a.json,
+            )?)
+        }
+        None => None,
+    };
     if a.json {
-        print_json(&report)
+        let mut value = serde_json::to_value(&report)?;
+        if let (Some(v), Some(obj)) = (&visual, value.as_object_mut()) {
+            obj.insert("report".into(), serde_json::to_value(v)?);
+        }
+        print_json(&value)
     } else {
         println!("wrote {}", a.output.display());
         print!("{}", summary::table(&report));
+        if let Some(v) = &visual {
+            println!(
+                "wrote {} ({} files)",
+                v.out_dir.join("index.html").display(),
+                v.files.len()
+            );
+        }
         Ok(())
     }
 }

@@ -8,6 +8,7 @@ pub mod fit;
 pub mod info;
 pub mod interp;
 pub mod output;
+pub mod report;
 pub mod transfer;
 
 use anyhow::{Context, Result};

@@ -94,6 +94,8 @@ pub fn list_frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
 #[derive(Clone, Debug)]
 pub struct FrameSource {
     kind: Kind,
+    /// The absolute path [`FrameSource::open`] was given (`None` for lists and in-memory MD2).
+    origin: Option<PathBuf>,
 }
 
 #[derive(Clone, Debug)]
@@ -109,8 +111,12 @@ enum Kind {
 impl FrameSource {
     /// A folder of mesh files (see [`list_frame_files`]) or one `.md2` file.
     pub fn open(path: &Path) -> Result<FrameSource> {
+        // Absolute, so that a `.cager` file can name its frames wherever it is read from.
+        let origin = std::path::absolute(path).ok();
         if path.is_dir() {
-            return Self::from_files(list_frame_files(path)?);
+            let mut source = Self::from_files(list_frame_files(path)?)?;
+            source.origin = origin;
+            return Ok(source);
         }
         let is_md2 = path
             .extension()
@@ -120,7 +126,9 @@ impl FrameSource {
             let name = path
                 .file_stem()
                 .map_or_else(|| "md2".to_string(), |s| s.to_string_lossy().into_owned());
-            return Ok(Self::from_md2(md2, &name));
+            let mut source = Self::from_md2(md2, &name);
+            source.origin = origin;
+            return Ok(source);
         }
         if !path.exists() {
             return Err(Error::file(path, "no such file or folder"));
@@ -147,6 +155,7 @@ impl FrameSource {
         }
         Ok(FrameSource {
             kind: Kind::Files(files),
+            origin: None,
         })
     }
 
@@ -159,7 +168,14 @@ impl FrameSource {
                 name: name.to_string(),
                 names,
             },
+            origin: None,
         }
+    }
+
+    /// The folder or `.md2` file the frames were opened from, as an absolute path; `None` for
+    /// an explicit file list or an MD2 animation given in memory.
+    pub fn origin(&self) -> Option<&Path> {
+        self.origin.as_deref()
     }
 
     /// Number of frames.

@@ -1,0 +1,515 @@
+//! cager-report: the visual report of a `.cager` fit, made without a GPU.
+//!
+//! [`write_report`] writes into one folder:
+//!
+//! * `rest.png`: the rest mesh, its cage as a wireframe, the handle vertices (maxvol rows) as dots
+//! * `frame_NNNN.png` per shown frame: the input beside the reconstruction, coloured by
+//!   per-vertex error in % of the rest bounding-box diagonal, with a colour bar (reconstruction
+//!   only, neutral grey, when the input frames are not available)
+//! * `error.svg` (RMS and max error per frame), `jitter.svg` (cage and mesh jitter per frame),
+//!   `spectrum.svg` (singular values of Φ and Φ□ with the regularisation cut-off τ·σ₁)
+//! * `index.html`: an offline page with the summary table and every image
+//!
+//! The software rasteriser is [`render`], the colour map [`colour`], the plots [`plots`].
+
+pub mod colour;
+mod html;
+pub mod plots;
+pub mod render;
+
+use cager::container::CagerFile;
+use cager::fit::{apply_cage, gather_rows, singular_values};
+use cager::io::{atomic_write_bytes, FrameSource};
+use cager::mesh::bounding_box_diagonal;
+use cager::metrics::{frame_error, ErrorAccumulator, FrameError, MotionAccumulator};
+use cager::pipeline::reconstruct_block;
+use cager::{Error, Point, Result};
+use rayon::prelude::*;
+use render::{draw_mesh, draw_wireframe, Camera, Canvas, Image, Rgb, View};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How the report is drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReportOptions {
+    /// Size of one mesh panel in pixels (a frame image holds two panels and a colour bar).
+    pub panel_width: usize,
+    pub panel_height: usize,
+    /// Samples per pixel along each axis (anti-aliasing); 1 disables it.
+    pub supersample: usize,
+    /// Camera direction; `None`: [`View::auto`] on the rest mesh.
+    pub view: Option<View>,
+    /// Frames to render; `None`: the rest frame, the worst-RMS frame and the middle frame.
+    pub show_frames: Option<Vec<usize>>,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        ReportOptions {
+            panel_width: 480,
+            panel_height: 560,
+            supersample: 3,
+            view: None,
+            show_frames: None,
+        }
+    }
+}
+
+/// What [`write_report`] wrote and found.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReportSummary {
+    /// The report folder.
+    pub out_dir: PathBuf,
+    /// The files written, relative to `out_dir`, `index.html` last.
+    pub files: Vec<String>,
+    /// The frames rendered.
+    pub shown_frames: Vec<usize>,
+    /// Whether the input frames were used (per-vertex errors, mesh jitter).
+    pub with_input: bool,
+    /// Top of the error colour bar, % of the diagonal (the largest vertex error of the shown
+    /// frames; 0 without input).
+    pub colour_bar_max: f64,
+    /// Sequence RMS and max error measured against the input (None without input).
+    pub rms: Option<f64>,
+    pub max: Option<f64>,
+    /// Things the reader should know (e.g. that the input frames were missing).
+    pub notes: Vec<String>,
+    /// Seconds taken.
+    pub seconds: f64,
+}
+
+/// Stage names passed to the progress callback.
+pub const STAGE_MEASURE: &str = "measuring";
+pub const STAGE_RENDER: &str = "rendering";
+
+/// Writes the visual report of `file` into `out_dir` (created if missing); see the crate docs.
+///
+/// * `file`     the fit
+/// * `frames`   the input frames (F frames of n vertices), for per-vertex errors and the mesh's
+///   jitter; `None` renders the reconstruction only and says so in the page
+/// * `options`  sizes, camera, frames to show
+/// * `out_dir`  the report folder; every file is written atomically
+///
+/// Errors if the frames do not match the file (frame count, vertex count), a shown frame is out
+/// of range, or a file cannot be written.
+pub fn write_report(
+    file: &CagerFile,
+    frames: Option<&FrameSource>,
+    options: &ReportOptions,
+    out_dir: &Path,
+) -> Result<ReportSummary> {
+    write_report_with_progress(file, frames, options, out_dir, &|_, _, _| {})
+}
+
+/// [`write_report`], calling `progress(stage, done, total)` as frames are measured
+/// ([`STAGE_MEASURE`]) and rendered ([`STAGE_RENDER`]).
+pub fn write_report_with_progress(
+    file: &CagerFile,
+    frames: Option<&FrameSource>,
+    options: &ReportOptions,
+    out_dir: &Path,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+) -> Result<ReportSummary> {
+    let t0 = Instant::now();
+    let h = &file.header;
+    let f = file.frame_count();
+    let n = h.rest_mesh.vertices.len();
+    if f == 0 {
+        return Err(Error::Invalid("the .cager file has no frames to report".into()));
+    }
+    if options.panel_width < 64 || options.panel_height < 64 || options.supersample == 0 {
+        return Err(Error::Invalid(format!(
+            "report panels must be at least 64 × 64 pixels with supersampling >= 1, not {} × {} × {}",
+            options.panel_width, options.panel_height, options.supersample
+        )));
+    }
+    if let Some(src) = frames {
+        if src.len() != f {
+            return Err(Error::Invalid(format!(
+                "the input has {} frames but the .cager file has {f}",
+                src.len()
+            )));
+        }
+    }
+    std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
+    let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
+    let phi = h.rest_coordinates()?;
+    let cages: Vec<Vec<Point>> = (0..f).map(|k| file.cage_f64(k)).collect();
+
+    let mut notes = Vec::new();
+    let measured = match frames {
+        Some(src) => Some(measure(src, &phi, &cages, n, diag, progress)?),
+        None => {
+            notes.push(
+                "The input frames were not available: the images show the reconstruction \
+                 only, and the error plot comes from the fit's stored summary."
+                    .to_string(),
+            );
+            None
+        }
+    };
+    let per_frame: Option<Vec<FrameError>> = match &measured {
+        Some(m) => Some(m.errors.frames().to_vec()),
+        None => stored_per_frame(&file.summary, f),
+    };
+    if per_frame.is_none() {
+        notes.push("No per-frame errors: the file's summary has none and no input was given.".into());
+    }
+    let mut cage_motion = MotionAccumulator::new();
+    for c in &cages {
+        cage_motion.push(c);
+    }
+
+    let shown = shown_frames(file, per_frame.as_deref(), options)?;
+    let view = options.view.unwrap_or_else(|| View::auto(&h.rest_mesh.vertices));
+    let mut files = Vec::new();
+    let write = |name: &str, bytes: &[u8], files: &mut Vec<String>| -> Result<()> {
+        atomic_write_bytes(&out_dir.join(name), bytes)?;
+        files.push(name.to_string());
+        Ok(())
+    };
+
+    // The rest pose with its cage and handles.
+    progress(STAGE_RENDER, 0, shown.len() + 1);
+    let rest = render_rest(file, &view, options)?;
+    write("rest.png", &rest.encode_png()?, &mut files)?;
+
+    // The shown frames: input and reconstruction, read again (a few frames) for the images.
+    let mut panels = Vec::new();
+    for &k in &shown {
+        let recon = apply_cage(phi.as_ref(), &cages[k]);
+        let input = match frames {
+            Some(src) => Some(read_checked(src, k, n)?),
+            None => None,
+        };
+        let errors = input.as_ref().map(|x| vertex_errors(x, &recon, diag));
+        let fe = input.as_ref().map(|x| frame_error(x, &recon, diag));
+        panels.push((k, input, recon, errors, fe));
+    }
+    let bar_max = panels
+        .iter()
+        .filter_map(|p| p.3.as_ref())
+        .flatten()
+        .fold(0.0f64, |a, &b| a.max(b));
+    let mut frame_files = Vec::new();
+    for (i, (k, input, recon, errors, fe)) in panels.iter().enumerate() {
+        let with_input = match (input, errors, fe) {
+            (Some(x), Some(e), Some(fe)) => Some((x.as_slice(), e.as_slice(), fe)),
+            _ => None,
+        };
+        let img = render_frame(file, *k, with_input, recon, bar_max, &view, options)?;
+        let name = format!("frame_{k:04}.png");
+        write(&name, &img.encode_png()?, &mut files)?;
+        frame_files.push(html::FrameImage {
+            frame: *k,
+            name: h.frame_names.get(*k).cloned().unwrap_or_default(),
+            file: name,
+            error: *fe,
+        });
+        progress(STAGE_RENDER, i + 2, shown.len() + 1);
+    }
+
+    // Plots.
+    let mut plot_files = Vec::new();
+    if let Some(pf) = &per_frame {
+        let svg = plots::plot_svg(&plots::error_plot(pf));
+        write("error.svg", svg.as_bytes(), &mut files)?;
+        plot_files.push("error.svg".to_string());
+    }
+    let mesh_jitter = measured.as_ref().map(|m| m.mesh_motion.per_frame());
+    let svg = plots::plot_svg(&plots::jitter_plot(
+        cage_motion.per_frame(),
+        mesh_jitter,
+        diag,
+    ));
+    write("jitter.svg", svg.as_bytes(), &mut files)?;
+    plot_files.push("jitter.svg".to_string());
+    let sigma_phi = singular_values(phi.as_ref())?;
+    let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
+    cager::simd::clear_upper_vector_state();
+    let tau = h.params.pointer("/fit/tau").and_then(|t| t.as_f64());
+    if tau.is_none() {
+        notes.push("The file's parameters give no τ: the spectrum has no cut-off marked.".into());
+    }
+    let svg = plots::plot_svg(&plots::spectrum_plot(&sigma_phi, &sigma_handles, tau));
+    write("spectrum.svg", svg.as_bytes(), &mut files)?;
+    plot_files.push("spectrum.svg".to_string());
+
+    let page = html::index_html(&html::Page {
+        file,
+        measured: measured.as_ref().map(|m| m.errors.total()),
+        frames: &frame_files,
+        plots: &plot_files,
+        notes: &notes,
+        colour_bar_max: bar_max,
+        spectrum: (&sigma_phi, &sigma_handles, tau),
+    });
+    write("index.html", page.as_bytes(), &mut files)?;
+    let total = measured.as_ref().map(|m| m.errors.total());
+    Ok(ReportSummary {
+        out_dir: out_dir.to_path_buf(),
+        files,
+        shown_frames: shown,
+        with_input: measured.is_some(),
+        colour_bar_max: bar_max,
+        rms: total.map(|t| t.rms),
+        max: total.map(|t| t.max),
+        notes,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// Errors and mesh motion of the whole sequence against the input.
+struct Measured {
+    errors: ErrorAccumulator,
+    mesh_motion: MotionAccumulator,
+}
+
+/// Reads every frame (in parallel blocks, memory bounded by the block), reconstructs it from
+/// its cage and accumulates errors and the mesh's motion.
+fn measure(
+    src: &FrameSource,
+    phi: &faer::Mat<f64>,
+    cages: &[Vec<Point>],
+    n: usize,
+    diag: f64,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+) -> Result<Measured> {
+    let f = cages.len();
+    let mut errors = ErrorAccumulator::new(diag);
+    let mut mesh_motion = MotionAccumulator::new();
+    const BLOCK: usize = 16;
+    let mut start = 0;
+    while start < f {
+        let end = (start + BLOCK).min(f);
+        let meshes: Vec<Vec<Point>> = (start..end)
+            .into_par_iter()
+            .map(|k| read_checked(src, k, n))
+            .collect::<Result<_>>()?;
+        let recon = reconstruct_block(phi, &cages[start..end]);
+        for (x, r) in meshes.iter().zip(&recon) {
+            errors.push(x, r);
+            mesh_motion.push(x);
+        }
+        start = end;
+        progress(STAGE_MEASURE, end, f);
+    }
+    Ok(Measured {
+        errors,
+        mesh_motion,
+    })
+}
+
+/// Frame `k` of `src`, which must have `n` vertices like the rest mesh.
+fn read_checked(src: &FrameSource, k: usize, n: usize) -> Result<Vec<Point>> {
+    let mesh = src.read_frame(k)?;
+    if mesh.vertices.len() != n {
+        return Err(Error::Invalid(format!(
+            "input frame {k} ({}) has {} vertices, the .cager rest mesh has {n}: these are not \
+             the frames this file was fitted to",
+            src.frame_name(k),
+            mesh.vertices.len()
+        )));
+    }
+    Ok(mesh.vertices)
+}
+
+/// Per-vertex distance between `input` and `recon` (n by 3 each), % of `diag`.
+pub fn vertex_errors(input: &[Point], recon: &[Point], diag: f64) -> Vec<f64> {
+    input
+        .iter()
+        .zip(recon)
+        .map(|(a, b)| {
+            let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+            100.0 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() / diag
+        })
+        .collect()
+}
+
+/// The per-frame errors the fit stored in the summary, if there are F of them.
+fn stored_per_frame(summary: &serde_json::Value, f: usize) -> Option<Vec<FrameError>> {
+    let v: Vec<FrameError> = serde_json::from_value(summary.get("per_frame")?.clone()).ok()?;
+    (v.len() == f).then_some(v)
+}
+
+/// The frames to render: as asked (checked against F), or rest, worst-RMS and middle frames
+/// (sorted, without repeats).
+fn shown_frames(
+    file: &CagerFile,
+    per_frame: Option<&[FrameError]>,
+    options: &ReportOptions,
+) -> Result<Vec<usize>> {
+    let f = file.frame_count();
+    if let Some(asked) = &options.show_frames {
+        if let Some(&bad) = asked.iter().find(|&&k| k >= f) {
+            return Err(Error::Invalid(format!(
+                "frame {bad} cannot be shown: the file has {f} frames (0..{})",
+                f - 1
+            )));
+        }
+        return Ok(asked.clone());
+    }
+    let rest = file
+        .header
+        .params
+        .get("rest")
+        .and_then(|r| r.as_u64())
+        .map_or(0, |r| r as usize)
+        .min(f - 1);
+    let mut v = vec![rest, f / 2];
+    if let Some(pf) = per_frame {
+        let worst = pf
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.rms.total_cmp(&b.1.rms))
+            .map_or(0, |(k, _)| k);
+        v.push(worst);
+    }
+    v.sort_unstable();
+    v.dedup();
+    Ok(v)
+}
+
+const BACKGROUND: Rgb = [1.0, 1.0, 1.0];
+const NEUTRAL: Rgb = [0.80, 0.81, 0.84];
+const CAGE: Rgb = [0.85, 0.33, 0.05];
+const HANDLE: Rgb = [0.86, 0.08, 0.24];
+const INK: [u8; 3] = [30, 30, 30];
+/// Height of the title strip above the panels.
+const TITLE: usize = 40;
+/// Width of the colour bar column.
+const BAR: usize = 150;
+
+/// Renders one mesh panel (supersampled, then filtered down).
+fn render_panel(
+    camera: &Camera,
+    options: &ReportOptions,
+    vertices: &[Point],
+    faces: &[[usize; 3]],
+    colours: &[Rgb],
+    overlay: impl FnOnce(&mut Canvas, &Camera),
+) -> Image {
+    let ss = options.supersample;
+    let cam = camera.scaled(ss);
+    let mut canvas = Canvas::new(cam.width, cam.height, BACKGROUND);
+    draw_mesh(&mut canvas, &cam, vertices, faces, colours);
+    overlay(&mut canvas, &cam);
+    canvas.downsample(ss)
+}
+
+/// `rest.png`: the rest mesh, the rest cage's wireframe and the handles.
+fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result<Image> {
+    let h = &file.header;
+    let (w, ht) = (options.panel_width * 3 / 2, options.panel_height * 3 / 2);
+    let scene: Vec<Point> = h
+        .rest_mesh
+        .vertices
+        .iter()
+        .chain(&h.rest_cage.vertices)
+        .copied()
+        .collect();
+    let camera = Camera::framing(&scene, view, w, ht, 0.04)?;
+    let colours = vec![NEUTRAL; h.rest_mesh.vertices.len()];
+    let ss = options.supersample as f64;
+    let panel = render_panel(
+        &camera,
+        options,
+        &h.rest_mesh.vertices,
+        &h.rest_mesh.faces,
+        &colours,
+        |canvas, cam| {
+            draw_wireframe(
+                canvas,
+                cam,
+                &h.rest_cage.vertices,
+                &h.rest_cage.faces,
+                1.6 * ss,
+                CAGE,
+            );
+            let bias = 0.004 * (cam.width.max(cam.height) as f64) / cam.pixels_per_unit();
+            for &r in &h.handles {
+                canvas.draw_dot(cam.project(h.rest_mesh.vertices[r]), 3.2 * ss, HANDLE, bias);
+            }
+        },
+    );
+    let mut img = Image::new(w, ht + TITLE + 24, [255, 255, 255]);
+    img.blit(&panel, 0, (TITLE + 24) as i64);
+    img.draw_text(10, 12, "rest mesh, cage and handles", 2, INK);
+    img.draw_text(
+        10,
+        TITLE as i64,
+        &format!(
+            "{} vertices, cage {} vertices, {} handles",
+            h.rest_mesh.vertices.len(),
+            h.rest_cage.vertices.len(),
+            h.handles.len()
+        ),
+        2,
+        INK,
+    );
+    Ok(img)
+}
+
+/// `frame_NNNN.png`: input and reconstruction side by side with the error colour bar, or the
+/// reconstruction alone without input.
+///
+/// * `input`    (n by 3 input positions, n per-vertex errors in %, the frame's error) if known
+/// * `recon`    n by 3 reconstruction Φ C_k
+/// * `bar_max`  top of the colour bar, % of the diagonal (shared by every shown frame)
+fn render_frame(
+    file: &CagerFile,
+    k: usize,
+    input: Option<(&[Point], &[f64], &FrameError)>,
+    recon: &[Point],
+    bar_max: f64,
+    view: &View,
+    options: &ReportOptions,
+) -> Result<Image> {
+    let faces = &file.header.rest_mesh.faces;
+    let (pw, ph) = (options.panel_width, options.panel_height);
+    let scene: Vec<Point> = input
+        .map_or(&[][..], |i| i.0)
+        .iter()
+        .chain(recon)
+        .copied()
+        .collect();
+    // One camera for both panels, so that they compare pixel for pixel.
+    let camera = Camera::framing(&scene, view, pw, ph, 0.05)?;
+    let name = file.header.frame_names.get(k).map_or("", String::as_str);
+    let (mut img, title) = match input {
+        Some((x, e, fe)) => {
+            let neutral = vec![NEUTRAL; x.len()];
+            let left = render_panel(&camera, options, x, faces, &neutral, |_, _| {});
+            let colours = colour::map_values(e, bar_max);
+            let right = render_panel(&camera, options, recon, faces, &colours, |_, _| {});
+            let mut img = Image::new(2 * pw + BAR, ph + TITLE + 24, [255, 255, 255]);
+            img.blit(&left, 0, (TITLE + 24) as i64);
+            img.blit(&right, pw as i64, (TITLE + 24) as i64);
+            img.fill_rect(pw as i64, (TITLE + 24) as i64, 1, ph as i64, [200, 200, 200]);
+            img.draw_text(10, TITLE as i64, "input", 2, INK);
+            img.draw_text(pw as i64 + 10, TITLE as i64, "reconstruction", 2, INK);
+            let bar = colour::BarRect {
+                x: (2 * pw + 16) as i64,
+                y: (TITLE + 24 + 40) as i64,
+                width: 26,
+                height: (ph - 80) as i64,
+            };
+            colour::draw_colour_bar(&mut img, bar, bar_max, "%", "error");
+            let title = format!(
+                "frame {k} ({name}): RMS {:.3}%  max {:.3}% of the diagonal",
+                fe.rms, fe.max
+            );
+            (img, title)
+        }
+        None => {
+            let neutral = vec![NEUTRAL; recon.len()];
+            let panel = render_panel(&camera, options, recon, faces, &neutral, |_, _| {});
+            let mut img = Image::new(pw.max(560), ph + TITLE, [255, 255, 255]);
+            img.blit(&panel, 0, TITLE as i64);
+            (img, format!("frame {k} ({name}): reconstruction (no input)"))
+        }
+    };
+    img.draw_text(10, 12, &title, 2, INK);
+    Ok(img)
+}

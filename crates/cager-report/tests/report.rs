@@ -1,0 +1,405 @@
+//! The visual report: rasteriser properties, colour map and bar, SVG plots, and whole reports of
+//! the embedded MD2 character (with and without its frames, and with frames that do not match).
+
+use cager::cage::{generate_cage, CageOptions};
+use cager::container::CagerFile;
+use cager::io::FrameSource;
+use cager::metrics::FrameError;
+use cager::pipeline::{fit_to_file, SequenceOptions};
+use cager_report::colour::{draw_colour_bar, nice_ticks, to_rgb8, viridis, BarRect};
+use cager_report::plots::{error_plot, plot_svg, spectrum_plot};
+use cager_report::render::{Camera, Canvas, Image, View};
+use cager_report::{write_report, ReportOptions};
+use std::path::{Path, PathBuf};
+
+const RED: [f32; 3] = [1.0, 0.0, 0.0];
+const BLUE: [f32; 3] = [0.0, 0.0, 1.0];
+
+fn faerie() -> PathBuf {
+    PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../cager-cli/assets/faerie.md2"
+    ))
+}
+
+/// The faerie fitted with a generated 80-vertex cage, written to `dir/faerie.cager`.
+fn fitted_faerie(dir: &Path) -> (CagerFile, FrameSource) {
+    let source = FrameSource::open(&faerie()).expect("faerie opens");
+    let rest = source.read_frame(0).expect("frame 0");
+    let options = CageOptions {
+        vertices: 80,
+        offset: 0.04,
+        ..CageOptions::default()
+    };
+    let (cage, _) = generate_cage(&rest, &options).expect("cage");
+    let path = dir.join("faerie.cager");
+    fit_to_file(
+        &source,
+        cage,
+        "generated",
+        &SequenceOptions::default(),
+        &path,
+        &|_, _| {},
+    )
+    .expect("fit");
+    (CagerFile::read(&path).expect("reads back"), source)
+}
+
+fn small() -> ReportOptions {
+    ReportOptions {
+        panel_width: 160,
+        panel_height: 180,
+        supersample: 2,
+        ..ReportOptions::default()
+    }
+}
+
+#[test]
+fn a_triangle_covers_the_pixels_whose_centres_it_contains() {
+    let mut c = Canvas::new(20, 20, [1.0; 3]);
+    // Legs of 10 pixels: centres (x + ½, y + ½) with x + y <= 9 are inside: 10·11/2 = 55.
+    c.fill_triangle(
+        [[0.0, 0.0, 1.0], [10.0, 0.0, 1.0], [0.0, 10.0, 1.0]],
+        [RED; 3],
+    );
+    let covered = c.depth.iter().filter(|d| d.is_finite()).count();
+    assert_eq!(covered, 55);
+    assert_eq!(c.colour[2 * 20 + 2], RED);
+    assert_eq!(c.colour[8 * 20 + 8], [1.0; 3]);
+    // The other winding covers the same pixels.
+    let mut d = Canvas::new(20, 20, [1.0; 3]);
+    d.fill_triangle(
+        [[0.0, 0.0, 1.0], [0.0, 10.0, 1.0], [10.0, 0.0, 1.0]],
+        [RED; 3],
+    );
+    assert_eq!(c.depth, d.depth);
+}
+
+#[test]
+fn a_nearer_triangle_hides_a_farther_one_in_either_order() {
+    let far = [[0.0, 0.0, 5.0], [20.0, 0.0, 5.0], [0.0, 20.0, 5.0]];
+    let near = [[0.0, 0.0, 1.0], [20.0, 0.0, 1.0], [0.0, 20.0, 1.0]];
+    for near_first in [true, false] {
+        let mut c = Canvas::new(20, 20, [1.0; 3]);
+        if near_first {
+            c.fill_triangle(near, [BLUE; 3]);
+            c.fill_triangle(far, [RED; 3]);
+        } else {
+            c.fill_triangle(far, [RED; 3]);
+            c.fill_triangle(near, [BLUE; 3]);
+        }
+        assert_eq!(c.colour[3 * 20 + 3], BLUE, "near first: {near_first}");
+        assert_eq!(c.depth[3 * 20 + 3], 1.0);
+    }
+}
+
+#[test]
+fn gouraud_colours_interpolate_between_the_corners() {
+    let mut c = Canvas::new(40, 40, [1.0; 3]);
+    c.fill_triangle(
+        [[0.0, 0.0, 1.0], [40.0, 0.0, 1.0], [0.0, 40.0, 1.0]],
+        [RED, BLUE, [0.0, 1.0, 0.0]],
+    );
+    let corner = c.colour[0];
+    assert!(corner[0] > 0.95 && corner[1] < 0.05 && corner[2] < 0.05);
+    // Halfway along the first edge: half red, half blue.
+    let mid = c.colour[20];
+    assert!((mid[0] - 0.5).abs() < 0.05 && (mid[2] - 0.5).abs() < 0.05);
+}
+
+#[test]
+fn a_line_is_hidden_behind_a_surface_only_when_depth_tested() {
+    let mut c = Canvas::new(20, 20, [1.0; 3]);
+    c.fill_triangle(
+        [[-5.0, -5.0, 1.0], [40.0, -5.0, 1.0], [-5.0, 40.0, 1.0]],
+        [[1.0; 3]; 3],
+    );
+    c.draw_line([0.0, 5.5, 3.0], [20.0, 5.5, 3.0], 2.0, RED, 1.0, Some(0.1));
+    assert_eq!(c.colour[5 * 20 + 3], [1.0; 3], "behind the surface: hidden");
+    c.draw_line([0.0, 5.5, 0.5], [20.0, 5.5, 0.5], 2.0, RED, 1.0, Some(0.1));
+    assert_eq!(c.colour[5 * 20 + 3], RED, "in front: drawn");
+    c.draw_line([0.0, 12.5, 3.0], [20.0, 12.5, 3.0], 2.0, BLUE, 0.5, None);
+    assert_eq!(c.colour[12 * 20 + 3], [0.5, 0.5, 1.0], "x-ray: blended");
+}
+
+#[test]
+fn supersampling_averages_the_samples() {
+    let mut c = Canvas::new(4, 2, [1.0; 3]);
+    c.colour[0] = [0.0; 3];
+    let img = c.downsample(2);
+    assert_eq!((img.width, img.height), (2, 1));
+    // Three white samples and one black: 3/4 of 255.
+    assert_eq!(img.pixel(0, 0), [191, 191, 191]);
+    assert_eq!(img.pixel(1, 0), [255, 255, 255]);
+}
+
+#[test]
+fn the_camera_frames_every_point_inside_the_margin() {
+    let pts = vec![[0.0, 0.0, 0.0], [1.0, 2.0, 0.5], [-1.0, 3.0, 2.0], [0.3, -1.0, 1.0]];
+    for view in [
+        View::auto(&pts),
+        View {
+            up_axis: 2,
+            azimuth_deg: -70.0,
+            elevation_deg: 40.0,
+        },
+    ] {
+        let cam = Camera::framing(&pts, &view, 200, 100, 0.1).expect("frames");
+        let proj: Vec<[f64; 3]> = pts.iter().map(|&p| cam.project(p)).collect();
+        for p in &proj {
+            assert!(p[0] >= 20.0 - 1e-9 && p[0] <= 180.0 + 1e-9, "{p:?}");
+            assert!(p[1] >= 10.0 - 1e-9 && p[1] <= 90.0 + 1e-9, "{p:?}");
+        }
+        // The tighter direction touches its margins.
+        let xs = proj.iter().map(|p| p[0]);
+        let ys = proj.iter().map(|p| p[1]);
+        let span_x = xs.clone().fold(f64::MIN, f64::max) - xs.fold(f64::MAX, f64::min);
+        let span_y = ys.clone().fold(f64::MIN, f64::max) - ys.fold(f64::MAX, f64::min);
+        assert!((span_x - 160.0).abs() < 1e-6 || (span_y - 80.0).abs() < 1e-6);
+    }
+    // Up is up: a higher point is drawn higher (smaller row).
+    let view = View {
+        up_axis: 1,
+        azimuth_deg: 30.0,
+        elevation_deg: 15.0,
+    };
+    let cam = Camera::framing(&pts, &view, 100, 100, 0.1).unwrap();
+    assert!(cam.project([0.0, 2.0, 0.0])[1] < cam.project([0.0, 0.0, 0.0])[1]);
+    assert!(Camera::framing(&[], &view, 10, 10, 0.1).is_err());
+}
+
+#[test]
+fn viridis_runs_from_dark_purple_to_yellow_with_rising_lightness() {
+    assert_eq!(to_rgb8(viridis(0.0)), [68, 1, 84]);
+    assert_eq!(to_rgb8(viridis(1.0)), [253, 231, 37]);
+    assert_eq!(viridis(-3.0), viridis(0.0));
+    assert_eq!(viridis(7.0), viridis(1.0));
+    let luma = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    let mut prev = -1.0;
+    for i in 0..=100 {
+        let l = luma(viridis(i as f64 / 100.0));
+        assert!(l > prev, "lightness falls at {i}");
+        prev = l;
+    }
+}
+
+#[test]
+fn the_colour_bar_ends_are_the_maps_ends_and_it_is_labelled() {
+    let mut img = Image::new(200, 300, [255; 3]);
+    let rect = BarRect {
+        x: 20,
+        y: 40,
+        width: 20,
+        height: 200,
+    };
+    draw_colour_bar(&mut img, rect, 0.8, "%", "error");
+    assert_eq!(img.pixel(30, 40), to_rgb8(viridis(1.0)));
+    assert_eq!(img.pixel(30, 239), to_rgb8(viridis(0.0)));
+    assert_eq!(img.pixel(30, 140), to_rgb8(viridis(1.0 - 100.0 / 199.0)));
+    // Tick labels are drawn to the right of the bar.
+    let ink = (0..300)
+        .flat_map(|y| (50..200).map(move |x| (x, y)))
+        .filter(|&(x, y)| img.pixel(x, y) == [40, 40, 40])
+        .count();
+    assert!(ink > 200, "labels: {ink} dark pixels");
+    assert_eq!(nice_ticks(0.0, 0.8, 6), vec![0.0, 0.2, 0.4, 0.6, 0.8]);
+    assert_eq!(nice_ticks(0.0, 43.0, 6), vec![0.0, 10.0, 20.0, 30.0, 40.0]);
+}
+
+/// The `data-count` of every series and the `data-value` of every marker of an SVG plot.
+fn read_plot(svg: &str) -> (Vec<(String, usize, usize)>, Vec<f64>) {
+    let attr = |s: &str, name: &str| -> String {
+        let key = format!("{name}=\"");
+        let start = s.find(&key).expect(name) + key.len();
+        s[start..].split('"').next().unwrap().to_string()
+    };
+    let series = svg
+        .lines()
+        .filter(|l| l.contains("class=\"series\""))
+        .map(|l| {
+            let points = attr(l, "points").split_whitespace().count();
+            (attr(l, "data-name"), attr(l, "data-count").parse().unwrap(), points)
+        })
+        .collect();
+    let markers = svg
+        .lines()
+        .filter(|l| l.contains("class=\"marker\""))
+        .map(|l| attr(l, "data-value").parse().unwrap())
+        .collect();
+    (series, markers)
+}
+
+#[test]
+fn plots_hold_every_point_and_the_cut_off_at_tau_sigma_max() {
+    let errors: Vec<FrameError> = (0..7)
+        .map(|k| FrameError {
+            rms: 0.1 * k as f64,
+            max: 0.3 * k as f64,
+            kg: 1.0,
+        })
+        .collect();
+    let (series, markers) = read_plot(&plot_svg(&error_plot(&errors)));
+    assert_eq!(series.len(), 2);
+    for (name, count, points) in &series {
+        assert_eq!((*count, *points), (7, 7), "{name}");
+    }
+    assert!(markers.is_empty());
+
+    let phi = [8.0, 4.0, 2.0, 0.5, 0.01];
+    let handles = [3.0, 1.0, 0.2, 0.05, 0.001];
+    let (series, markers) = read_plot(&plot_svg(&spectrum_plot(&phi, &handles, Some(0.1))));
+    assert_eq!(series.iter().map(|s| s.1).collect::<Vec<_>>(), vec![5, 5]);
+    assert_eq!(markers.len(), 2);
+    assert!((markers[0] - 0.8).abs() < 1e-12, "{markers:?}");
+    assert!((markers[1] - 0.3).abs() < 1e-12, "{markers:?}");
+    // The marker is drawn where the axis puts 0.8: between the rows of 1 and 0.5.
+    let svg = plot_svg(&spectrum_plot(&phi, &handles, Some(0.1)));
+    assert!(!svg.contains("NaN"));
+    let (_, none) = read_plot(&plot_svg(&spectrum_plot(&phi, &handles, None)));
+    assert!(none.is_empty());
+}
+
+/// Every `src="..."` of the page.
+fn sources(html: &str) -> Vec<String> {
+    html.split("src=\"")
+        .skip(1)
+        .map(|s| s.split('"').next().unwrap().to_string())
+        .collect()
+}
+
+fn png_size(path: &Path) -> (u32, u32) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(path).expect("png exists"),
+    ));
+    let reader = decoder.read_info().expect("valid png");
+    let info = reader.info();
+    (info.width, info.height)
+}
+
+#[test]
+fn a_report_of_the_faerie_writes_every_file_and_a_self_contained_page() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, source) = fitted_faerie(dir.path());
+    // The fit stored where its frames came from.
+    let stored = file.header.source.clone().expect("source stored");
+    assert!(Path::new(&stored).is_absolute() && stored.ends_with("faerie.md2"));
+
+    let out = dir.path().join("report");
+    let summary = write_report(&file, Some(&source), &small(), &out).expect("report");
+    assert!(summary.with_input);
+    let worst = file.summary["error"]["worst_frame"].as_u64().unwrap() as usize;
+    let mut expected = vec![0, file.frame_count() / 2, worst];
+    expected.sort_unstable();
+    expected.dedup();
+    assert_eq!(summary.shown_frames, expected);
+    // The re-measured error is the fit's own (same frames, same cages up to f32 storage).
+    let rms = file.summary["error"]["rms"].as_f64().unwrap();
+    assert!((summary.rms.unwrap() - rms).abs() < 1e-3 * rms.max(1.0));
+    assert!(summary.colour_bar_max > 0.0);
+
+    for name in ["rest.png", "error.svg", "jitter.svg", "spectrum.svg", "index.html"] {
+        assert!(summary.files.iter().any(|f| f == name), "{name} listed");
+    }
+    for f in &summary.files {
+        assert!(out.join(f).is_file(), "{f} written");
+    }
+    assert_eq!(summary.files.last().map(String::as_str), Some("index.html"));
+    for &k in &expected {
+        let (w, h) = png_size(&out.join(format!("frame_{k:04}.png")));
+        assert_eq!(w as usize, 2 * 160 + 150, "two panels and the colour bar");
+        assert!(h as usize > 180);
+    }
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let srcs = sources(&html);
+    assert_eq!(srcs.len(), 1 + expected.len() + 3, "{srcs:?}");
+    for s in &srcs {
+        assert!(out.join(s).is_file(), "the page links {s}, which exists");
+    }
+    assert!(!html.contains("http:") && !html.contains("https:") && !html.contains("//"));
+    assert!(html.contains("cond(Φ)") && html.contains("jitter ratio"));
+    // No temporary files are left behind.
+    let names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), summary.files.len(), "{names:?}");
+
+    // The rest image shows red handle dots and orange cage lines.
+    let rest = std::fs::read(out.join("rest.png")).unwrap();
+    let mut reader = png::Decoder::new(std::io::Cursor::new(rest))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    reader.next_frame(&mut buf).unwrap();
+    let reddish = buf
+        .chunks_exact(3)
+        .filter(|p| p[0] > 180 && p[1] < 60 && p[2] > 30 && p[2] < 110)
+        .count();
+    assert!(reddish > 50, "handle dots: {reddish} pixels");
+
+    // Rendering is deterministic.
+    let again = dir.path().join("again");
+    write_report(&file, Some(&source), &small(), &again).unwrap();
+    for f in &summary.files {
+        assert_eq!(
+            std::fs::read(out.join(f)).unwrap(),
+            std::fs::read(again.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn without_frames_the_report_says_so_and_renders_the_reconstruction() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, _) = fitted_faerie(dir.path());
+    let out = dir.path().join("r");
+    let options = ReportOptions {
+        show_frames: Some(vec![5, 1]),
+        ..small()
+    };
+    let summary = write_report(&file, None, &options, &out).expect("report");
+    assert!(!summary.with_input);
+    assert_eq!(summary.shown_frames, vec![5, 1]);
+    assert!(summary.notes.iter().any(|n| n.contains("not available")));
+    assert!(out.join("frame_0005.png").is_file() && out.join("frame_0001.png").is_file());
+    // The stored per-frame errors still give the error plot.
+    assert!(out.join("error.svg").is_file());
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("not available"));
+    assert!(html.contains("reconstruction only"));
+
+    let bad = ReportOptions {
+        show_frames: Some(vec![100_000]),
+        ..small()
+    };
+    let err = write_report(&file, None, &bad, &dir.path().join("bad")).unwrap_err();
+    assert!(err.to_string().contains("frame 100000"), "{err}");
+}
+
+#[test]
+fn frames_that_do_not_match_the_file_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, _) = fitted_faerie(dir.path());
+    let mut md2 = cager::io::read_md2(&faerie()).unwrap();
+    for f in &mut md2.frames {
+        f.pop();
+    }
+    md2.faces.retain(|t| t.iter().all(|&i| i < md2.frames[0].len()));
+    let fewer = FrameSource::from_md2(md2, "fewer");
+    let out = dir.path().join("r");
+    let err = write_report(&file, Some(&fewer), &small(), &out).unwrap_err();
+    let msg = err.to_string();
+    assert!(
+        msg.contains("frame 0") && msg.contains("365 vertices") && msg.contains("366"),
+        "{msg}"
+    );
+    assert!(!out.join("index.html").exists());
+
+    let mut short = cager::io::read_md2(&faerie()).unwrap();
+    short.frames.truncate(3);
+    short.frame_names.truncate(3);
+    let err = write_report(&file, Some(&FrameSource::from_md2(short, "s")), &small(), &out)
+        .unwrap_err();
+    assert!(err.to_string().contains("3 frames"), "{err}");
+}
