@@ -5,6 +5,7 @@ use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
+use cager_report::render::View;
 use cager_report::{write_report_with_progress, ReportOptions, ReportSummary, STAGE_MEASURE};
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -25,15 +26,35 @@ pub struct ReportArgs {
     /// Samples per pixel along each axis (anti-aliasing).
     #[arg(long, default_value_t = ReportOptions::default().supersample)]
     pub supersample: usize,
+    /// The world axis drawn upward: x, y or z (default: the rest mesh's longest side).
+    #[arg(long, value_parser = ["x", "y", "z"])]
+    pub up: Option<String>,
+    /// Camera angle around the up axis, degrees.
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    pub azimuth: f64,
+    /// Camera angle above the horizontal, degrees.
+    #[arg(long, default_value_t = 15.0, allow_negative_numbers = true)]
+    pub elevation: f64,
 }
 
 impl ReportArgs {
-    fn options(&self) -> ReportOptions {
+    fn options(&self, file: &CagerFile) -> ReportOptions {
+        let auto = View::auto(&file.header.rest_mesh.vertices);
+        let up_axis = match self.up.as_deref() {
+            Some("x") => 0,
+            Some("y") => 1,
+            Some("z") => 2,
+            _ => auto.up_axis,
+        };
         ReportOptions {
             panel_width: self.panel_width,
             panel_height: self.panel_height,
             supersample: self.supersample,
-            view: None,
+            view: Some(View {
+                up_axis,
+                azimuth_deg: self.azimuth,
+                elevation_deg: self.elevation,
+            }),
             show_frames: self.show_frames.clone(),
         }
     }
@@ -115,7 +136,7 @@ pub fn make(
     let summary = write_report_with_progress(
         file,
         frames,
-        &args.options(),
+        &args.options(file),
         out_dir,
         &|stage, done, total| {
             // One bar: measuring every frame, then rendering the images.
