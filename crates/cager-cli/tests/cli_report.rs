@@ -78,7 +78,10 @@ fn fit_with_report_then_report_again_from_the_stored_source() {
         assert!(first.join(n).is_file(), "{n}");
     }
     let worst = fit["error"]["worst_frame"].as_u64().unwrap();
-    assert!(names.contains(&format!("frame_{worst:04}.png")), "{names:?}");
+    assert!(
+        names.contains(&format!("frame_{worst:04}.png")),
+        "{names:?}"
+    );
 
     // No --frames: the report finds them through the path stored in the file.
     let second = dir.path().join("second");
@@ -96,19 +99,31 @@ fn fit_with_report_then_report_again_from_the_stored_source() {
     assert_eq!(r["with_input"], true);
     assert_eq!(r["shown_frames"], serde_json::json!([3, 150]));
     let names = files(&r);
-    for n in ["rest.png", "frame_0003.png", "frame_0150.png", "spectrum.svg", "index.html"] {
+    for n in [
+        "rest.png",
+        "frame_0003.png",
+        "frame_0150.png",
+        "spectrum.svg",
+        "index.html",
+    ] {
         assert!(names.iter().any(|x| x == n), "{n} in {names:?}");
         assert!(second.join(n).is_file(), "{n}");
     }
     // The re-measured RMS is the fit's.
-    let (a, b) = (r["rms"].as_f64().unwrap(), fit["error"]["rms"].as_f64().unwrap());
+    let (a, b) = (
+        r["rms"].as_f64().unwrap(),
+        fit["error"]["rms"].as_f64().unwrap(),
+    );
     assert!((a - b).abs() < 1e-3 * b, "{a} vs {b}");
 
     // A frame beyond the file is a clear error.
     let out = cager(&["report", s(&file), "-o", s(&second), "--show-frames", "198"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && !err.contains("panicked"), "{err}");
-    assert!(err.contains("frame 198") && err.contains("198 frames"), "{err}");
+    assert!(
+        err.contains("frame 198") && err.contains("198 frames"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -119,9 +134,21 @@ fn report_without_reachable_frames_renders_the_reconstruction_and_says_so() {
     std::fs::copy(faerie(), &frames).unwrap();
     let file = dir.path().join("f.cager");
     let fit = cager(&[
-        "fit", "--frames", s(&frames), "--cage", "auto", "--cage-vertices", "80", "-o", s(&file),
+        "fit",
+        "--frames",
+        s(&frames),
+        "--cage",
+        "auto",
+        "--cage-vertices",
+        "80",
+        "-o",
+        s(&file),
     ]);
-    assert!(fit.status.success(), "{}", String::from_utf8_lossy(&fit.stderr));
+    assert!(
+        fit.status.success(),
+        "{}",
+        String::from_utf8_lossy(&fit.stderr)
+    );
     std::fs::remove_file(&frames).unwrap();
     let out_dir = dir.path().join("r");
     let mut args = vec!["report", s(&file), "-o", s(&out_dir), "--json"];

@@ -71,7 +71,7 @@ pub fn draw_colour_bar(image: &mut Image, rect: BarRect, max: f64, unit: &str, t
     image.fill_rect(rect.x + rect.width, rect.y - 1, 1, h + 2, ink);
     let title_x = rect.x + rect.width / 2 - Image::text_width(title, TEXT) / 2;
     image.draw_text(title_x.max(0), rect.y - 26, title, TEXT, ink);
-    if !(max > 0.0) || !max.is_finite() {
+    if max.is_nan() || max <= 0.0 || max.is_infinite() {
         image.draw_text(rect.x + rect.width + 9, rect.y + h - 8, "0", TEXT, ink);
         return;
     }
@@ -93,7 +93,7 @@ pub fn draw_colour_bar(image: &mut Image, rect: BarRect, max: f64, unit: &str, t
 /// assert_eq!(cager_report::colour::nice_ticks(0.0, 1.0, 5), vec![0.0, 0.2, 0.4, 0.6, 0.8, 1.0]);
 /// ```
 pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
-    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+    if !lo.is_finite() || !hi.is_finite() || hi <= lo {
         return vec![lo];
     }
     let (mantissa, exp) = nice_step((hi - lo) / target.max(1) as f64);

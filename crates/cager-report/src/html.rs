@@ -53,21 +53,34 @@ pub(crate) fn index_html(p: &Page) -> String {
         let _ = writeln!(o, "<p class=\"note\">{}</p>", esc(n));
     }
     if let Some(src) = &h.source {
-        let _ = writeln!(o, "<p>Fitted to the frames of <code>{}</code>.</p>", esc(src));
+        let _ = writeln!(
+            o,
+            "<p>Fitted to the frames of <code>{}</code>.</p>",
+            esc(src)
+        );
     }
 
     o.push_str("<h2>Summary</h2>\n<table>\n");
     let num = |path: &str| s.pointer(path).and_then(Value::as_f64);
     let rows: Vec<(&str, String)> = vec![
-        ("mesh vertices n", int(s, "/mesh_vertices", h.rest_mesh.vertices.len())),
+        (
+            "mesh vertices n",
+            int(s, "/mesh_vertices", h.rest_mesh.vertices.len()),
+        ),
         ("mesh triangles", h.rest_mesh.faces.len().to_string()),
-        ("cage vertices m", int(s, "/cage_vertices", h.rest_cage.vertices.len())),
+        (
+            "cage vertices m",
+            int(s, "/cage_vertices", h.rest_cage.vertices.len()),
+        ),
         ("handles", h.handles.len().to_string()),
         ("frames F", int(s, "/frames", p.file.frame_count())),
         ("cond(Φ)", sci(num("/cond_phi"))),
         ("cond(Φ□)", sci(num("/cond_handles"))),
         ("cond(fitted rows)", sci(num("/cond_fitted"))),
-        ("regularised directions", opt_int(s, "/regularised_directions")),
+        (
+            "regularised directions",
+            opt_int(s, "/regularised_directions"),
+        ),
         ("RMS error (% of diagonal)", fix(num("/error/rms"), 4)),
         ("KG error", fix(num("/error/kg"), 3)),
         ("max error (% of diagonal)", fix(num("/error/max"), 4)),
@@ -75,14 +88,22 @@ pub(crate) fn index_html(p: &Page) -> String {
         ("jitter ratio (cage / mesh)", fix(num("/jitter_ratio"), 3)),
         ("cage extent (over rest cage)", fix(num("/extent"), 3)),
         ("compression ratio", fix(num("/compression/ratio"), 4)),
-        ("bits / vertex / frame", fix(num("/compression/bits_per_vertex_per_frame"), 3)),
+        (
+            "bits / vertex / frame",
+            fix(num("/compression/bits_per_vertex_per_frame"), 3),
+        ),
         ("time: coordinates (s)", fix(num("/times/coordinates"), 3)),
         ("time: precompute (s)", fix(num("/times/precompute"), 3)),
         ("time: frames (s)", fix(num("/times/frames"), 3)),
         ("time: total fit (s)", fix(num("/times/total"), 3)),
     ];
     for (k, v) in rows {
-        let _ = writeln!(o, "<tr><th>{}</th><td class=\"n\">{}</td></tr>", esc(k), esc(&v));
+        let _ = writeln!(
+            o,
+            "<tr><th>{}</th><td class=\"n\">{}</td></tr>",
+            esc(k),
+            esc(&v)
+        );
     }
     if let Some(m) = &p.measured {
         let _ = writeln!(

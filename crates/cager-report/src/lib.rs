@@ -75,8 +75,23 @@ pub struct ReportSummary {
     pub max: Option<f64>,
     /// Things the reader should know (e.g. that the input frames were missing).
     pub notes: Vec<String>,
-    /// Seconds taken.
+    /// Seconds taken in all.
     pub seconds: f64,
+    /// Seconds per stage.
+    pub times: ReportTimes,
+}
+
+/// Seconds spent in each stage of a report.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ReportTimes {
+    /// Recomputing Φ from the rest mesh and cage.
+    pub coordinates: f64,
+    /// Reading every input frame and measuring its error.
+    pub measure: f64,
+    /// Rendering and encoding the PNGs.
+    pub render: f64,
+    /// Singular values of Φ and Φ□.
+    pub spectrum: f64,
 }
 
 /// Stage names passed to the progress callback.
@@ -116,7 +131,9 @@ pub fn write_report_with_progress(
     let f = file.frame_count();
     let n = h.rest_mesh.vertices.len();
     if f == 0 {
-        return Err(Error::Invalid("the .cager file has no frames to report".into()));
+        return Err(Error::Invalid(
+            "the .cager file has no frames to report".into(),
+        ));
     }
     if options.panel_width < 64 || options.panel_height < 64 || options.supersample == 0 {
         return Err(Error::Invalid(format!(
@@ -134,7 +151,14 @@ pub fn write_report_with_progress(
     }
     std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
     let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
+    let mut times = ReportTimes::default();
+    let mut clock = Instant::now();
+    let mut lap = |slot: &mut f64| {
+        *slot = clock.elapsed().as_secs_f64();
+        clock = Instant::now();
+    };
     let phi = h.rest_coordinates()?;
+    lap(&mut times.coordinates);
     let cages: Vec<Vec<Point>> = (0..f).map(|k| file.cage_f64(k)).collect();
 
     let mut notes = Vec::new();
@@ -154,15 +178,20 @@ pub fn write_report_with_progress(
         None => stored_per_frame(&file.summary, f),
     };
     if per_frame.is_none() {
-        notes.push("No per-frame errors: the file's summary has none and no input was given.".into());
+        notes.push(
+            "No per-frame errors: the file's summary has none and no input was given.".into(),
+        );
     }
+    lap(&mut times.measure);
     let mut cage_motion = MotionAccumulator::new();
     for c in &cages {
         cage_motion.push(c);
     }
 
     let shown = shown_frames(file, per_frame.as_deref(), options)?;
-    let view = options.view.unwrap_or_else(|| View::auto(&h.rest_mesh.vertices));
+    let view = options
+        .view
+        .unwrap_or_else(|| View::auto(&h.rest_mesh.vertices));
     let mut files = Vec::new();
     let write = |name: &str, bytes: &[u8], files: &mut Vec<String>| -> Result<()> {
         atomic_write_bytes(&out_dir.join(name), bytes)?;
@@ -210,6 +239,8 @@ pub fn write_report_with_progress(
         progress(STAGE_RENDER, i + 2, shown.len() + 1);
     }
 
+    lap(&mut times.render);
+
     // Plots.
     let mut plot_files = Vec::new();
     if let Some(pf) = &per_frame {
@@ -228,6 +259,7 @@ pub fn write_report_with_progress(
     let sigma_phi = singular_values(phi.as_ref())?;
     let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
     cager::simd::clear_upper_vector_state();
+    lap(&mut times.spectrum);
     let tau = h.params.pointer("/fit/tau").and_then(|t| t.as_f64());
     if tau.is_none() {
         notes.push("The file's parameters give no τ: the spectrum has no cut-off marked.".into());
@@ -257,6 +289,7 @@ pub fn write_report_with_progress(
         max: total.map(|t| t.max),
         notes,
         seconds: t0.elapsed().as_secs_f64(),
+        times,
     })
 }
 
@@ -440,7 +473,7 @@ fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result
         10,
         TITLE as i64,
         &format!(
-            "{} vertices, cage {} vertices, {} handles",
+            "{} vertices, cage {}, {} handles",
             h.rest_mesh.vertices.len(),
             h.rest_cage.vertices.len(),
             h.handles.len()
@@ -486,7 +519,13 @@ fn render_frame(
             let mut img = Image::new(2 * pw + BAR, ph + TITLE + 24, [255, 255, 255]);
             img.blit(&left, 0, (TITLE + 24) as i64);
             img.blit(&right, pw as i64, (TITLE + 24) as i64);
-            img.fill_rect(pw as i64, (TITLE + 24) as i64, 1, ph as i64, [200, 200, 200]);
+            img.fill_rect(
+                pw as i64,
+                (TITLE + 24) as i64,
+                1,
+                ph as i64,
+                [200, 200, 200],
+            );
             img.draw_text(10, TITLE as i64, "input", 2, INK);
             img.draw_text(pw as i64 + 10, TITLE as i64, "reconstruction", 2, INK);
             let bar = colour::BarRect {
@@ -507,7 +546,10 @@ fn render_frame(
             let panel = render_panel(&camera, options, recon, faces, &neutral, |_, _| {});
             let mut img = Image::new(pw.max(560), ph + TITLE, [255, 255, 255]);
             img.blit(&panel, 0, TITLE as i64);
-            (img, format!("frame {k} ({name}): reconstruction (no input)"))
+            (
+                img,
+                format!("frame {k} ({name}): reconstruction (no input)"),
+            )
         }
     };
     img.draw_text(10, 12, &title, 2, INK);

@@ -162,7 +162,10 @@ pub fn spectrum_plot(sigma_phi: &[f64], sigma_handles: &[f64], tau: Option<f64>)
 /// The plot as a standalone SVG document (720 × 360).
 pub fn plot_svg(plot: &Plot) -> String {
     let usable = |y: f64| !plot.log_y || y > 0.0;
-    let xs = plot.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
+    let xs = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0));
     let ys = plot
         .series
         .iter()

@@ -385,7 +385,11 @@ impl Image {
     /// at (x, y). Characters outside ASCII are drawn as '?'.
     pub fn draw_text(&mut self, x: i64, y: i64, text: &str, size: i64, c: [u8; 3]) {
         for (n, ch) in text.chars().enumerate() {
-            let code = if ch.is_ascii() { ch as usize } else { b'?' as usize };
+            let code = if ch.is_ascii() {
+                ch as usize
+            } else {
+                b'?' as usize
+            };
             let glyph = font8x8::legacy::BASIC_LEGACY[code];
             let gx = x + n as i64 * 8 * size;
             for (row, bits) in glyph.iter().enumerate() {
@@ -545,7 +549,7 @@ pub fn draw_wireframe(
 fn pixel_range(lo: f64, hi: f64, n: usize) -> (usize, usize) {
     let a = (lo - 0.5).ceil().max(0.0);
     let b = ((hi - 0.5).floor() + 1.0).min(n as f64);
-    if !(a < b) {
+    if a.is_nan() || b.is_nan() || a >= b {
         return (0, 0);
     }
     (a as usize, b as usize)

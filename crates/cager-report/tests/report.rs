@@ -135,7 +135,12 @@ fn supersampling_averages_the_samples() {
 
 #[test]
 fn the_camera_frames_every_point_inside_the_margin() {
-    let pts = vec![[0.0, 0.0, 0.0], [1.0, 2.0, 0.5], [-1.0, 3.0, 2.0], [0.3, -1.0, 1.0]];
+    let pts = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 2.0, 0.5],
+        [-1.0, 3.0, 2.0],
+        [0.3, -1.0, 1.0],
+    ];
     for view in [
         View::auto(&pts),
         View {
@@ -218,7 +223,11 @@ fn read_plot(svg: &str) -> (Vec<(String, usize, usize)>, Vec<f64>) {
         .filter(|l| l.contains("class=\"series\""))
         .map(|l| {
             let points = attr(l, "points").split_whitespace().count();
-            (attr(l, "data-name"), attr(l, "data-count").parse().unwrap(), points)
+            (
+                attr(l, "data-name"),
+                attr(l, "data-count").parse().unwrap(),
+                points,
+            )
         })
         .collect();
     let markers = svg
@@ -297,7 +306,13 @@ fn a_report_of_the_faerie_writes_every_file_and_a_self_contained_page() {
     assert!((summary.rms.unwrap() - rms).abs() < 1e-3 * rms.max(1.0));
     assert!(summary.colour_bar_max > 0.0);
 
-    for name in ["rest.png", "error.svg", "jitter.svg", "spectrum.svg", "index.html"] {
+    for name in [
+        "rest.png",
+        "error.svg",
+        "jitter.svg",
+        "spectrum.svg",
+        "index.html",
+    ] {
         assert!(summary.files.iter().any(|f| f == name), "{name} listed");
     }
     for f in &summary.files {
@@ -385,7 +400,8 @@ fn frames_that_do_not_match_the_file_are_refused() {
     for f in &mut md2.frames {
         f.pop();
     }
-    md2.faces.retain(|t| t.iter().all(|&i| i < md2.frames[0].len()));
+    md2.faces
+        .retain(|t| t.iter().all(|&i| i < md2.frames[0].len()));
     let fewer = FrameSource::from_md2(md2, "fewer");
     let out = dir.path().join("r");
     let err = write_report(&file, Some(&fewer), &small(), &out).unwrap_err();
@@ -399,7 +415,12 @@ fn frames_that_do_not_match_the_file_are_refused() {
     let mut short = cager::io::read_md2(&faerie()).unwrap();
     short.frames.truncate(3);
     short.frame_names.truncate(3);
-    let err = write_report(&file, Some(&FrameSource::from_md2(short, "s")), &small(), &out)
-        .unwrap_err();
+    let err = write_report(
+        &file,
+        Some(&FrameSource::from_md2(short, "s")),
+        &small(),
+        &out,
+    )
+    .unwrap_err();
     assert!(err.to_string().contains("3 frames"), "{err}");
 }

@@ -936,7 +936,11 @@ fn source_is_optional_and_round_trips() {
     // Without a source, META has no "source" key: files stay byte-identical to older writers.
     let plain = sample_bytes();
     let (_, secs) = split(&plain);
-    let meta = &secs.iter().find(|s| &s.tag == b"META").expect("META").payload;
+    let meta = &secs
+        .iter()
+        .find(|s| &s.tag == b"META")
+        .expect("META")
+        .payload;
     let meta: serde_json::Value = serde_json::from_slice(meta).expect("META is JSON");
     assert!(meta.get("source").is_none(), "{meta}");
     let back = CagerFile::from_bytes(&plain, Path::new("plain.cager")).expect("reads");
