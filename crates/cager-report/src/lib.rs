@@ -135,10 +135,15 @@ pub fn write_report_with_progress(
             "the .cager file has no frames to report".into(),
         ));
     }
-    if options.panel_width < 64 || options.panel_height < 64 || options.supersample == 0 {
+    // Bounded so that no option can ask for an unbounded canvas: at most 4096 samples along a
+    // panel side (`rest.png` is 1.5 times larger: under 1 GB of colour and depth).
+    let ss = options.supersample;
+    let size_ok = |p: usize| p >= 64 && p.saturating_mul(ss) <= 4096;
+    if ss == 0 || !size_ok(options.panel_width) || !size_ok(options.panel_height) {
         return Err(Error::Invalid(format!(
-            "report panels must be at least 64 × 64 pixels with supersampling >= 1, not {} × {} × {}",
-            options.panel_width, options.panel_height, options.supersample
+            "report panels of {} × {} pixels with supersampling {ss}: need at least 64 pixels, \
+             supersampling >= 1 and at most 4096 samples along a side",
+            options.panel_width, options.panel_height
         )));
     }
     if let Some(src) = frames {

@@ -390,6 +390,12 @@ fn without_frames_the_report_says_so_and_renders_the_reconstruction() {
     };
     let err = write_report(&file, None, &bad, &dir.path().join("bad")).unwrap_err();
     assert!(err.to_string().contains("frame 100000"), "{err}");
+    let huge = ReportOptions {
+        supersample: 1000,
+        ..small()
+    };
+    let err = write_report(&file, None, &huge, &dir.path().join("bad")).unwrap_err();
+    assert!(err.to_string().contains("at most 4096 samples"), "{err}");
 }
 
 #[test]
