@@ -210,57 +210,21 @@ pub fn write_report_with_progress(
     write("rest.png", &rest.encode_png()?, &mut files)?;
 
     // The shown frames: input and reconstruction, read again (a few frames) for the images.
-    let mut panels = Vec::new();
-    for &k in &shown {
-        let recon = apply_cage(phi.as_ref(), &cages[k]);
-        let input = match frames {
-            Some(src) => Some(read_checked(src, k, n)?),
-            None => None,
-        };
-        let errors = input.as_ref().map(|x| vertex_errors(x, &recon, diag));
-        let fe = input.as_ref().map(|x| frame_error(x, &recon, diag));
-        panels.push((k, input, recon, errors, fe));
-    }
-    let bar_max = panels
-        .iter()
-        .filter_map(|p| p.3.as_ref())
-        .flatten()
-        .fold(0.0f64, |a, &b| a.max(b));
+    let shown_images = render_shown_frames(file, frames, &phi, &shown, &view, options, &|i| {
+        progress(STAGE_RENDER, i + 2, shown.len() + 1)
+    })?;
+    let bar_max = shown_images.bar_max;
     let mut frame_files = Vec::new();
-    for (i, (k, input, recon, errors, fe)) in panels.iter().enumerate() {
-        let with_input = match (input, errors, fe) {
-            (Some(x), Some(e), Some(fe)) => Some((x.as_slice(), e.as_slice(), fe)),
-            _ => None,
-        };
-        let img = render_frame(file, *k, with_input, recon, bar_max, &view, options)?;
-        let name = format!("frame_{k:04}.png");
-        write(&name, &img.encode_png()?, &mut files)?;
-        frame_files.push(html::FrameImage {
-            frame: *k,
-            name: h.frame_names.get(*k).cloned().unwrap_or_default(),
-            file: name,
-            error: *fe,
-        });
-        progress(STAGE_RENDER, i + 2, shown.len() + 1);
+    for (image, png) in shown_images.images.into_iter().zip(&shown_images.png) {
+        write(&image.file, png, &mut files)?;
+        frame_files.push(image);
     }
 
     lap(&mut times.render);
 
     // Plots.
-    let mut plot_files = Vec::new();
-    if let Some(pf) = &per_frame {
-        let svg = plots::plot_svg(&plots::error_plot(pf));
-        write("error.svg", svg.as_bytes(), &mut files)?;
-        plot_files.push("error.svg".to_string());
-    }
     let mesh_jitter = measured.as_ref().map(|m| m.mesh_motion.per_frame());
-    let svg = plots::plot_svg(&plots::jitter_plot(
-        cage_motion.per_frame(),
-        mesh_jitter,
-        diag,
-    ));
-    write("jitter.svg", svg.as_bytes(), &mut files)?;
-    plot_files.push("jitter.svg".to_string());
+    let jitter = plots::jitter_plot(cage_motion.per_frame(), mesh_jitter, diag);
     let sigma_phi = singular_values(phi.as_ref())?;
     let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
     cager::simd::clear_upper_vector_state();
@@ -269,9 +233,20 @@ pub fn write_report_with_progress(
     if tau.is_none() {
         notes.push("The file's parameters give no τ: the spectrum has no cut-off marked.".into());
     }
-    let svg = plots::plot_svg(&plots::spectrum_plot(&sigma_phi, &sigma_handles, tau));
-    write("spectrum.svg", svg.as_bytes(), &mut files)?;
-    plot_files.push("spectrum.svg".to_string());
+    let mut plot_files = Vec::new();
+    for (name, plot) in [
+        ("error.svg", per_frame.as_deref().map(plots::error_plot)),
+        ("jitter.svg", Some(jitter)),
+        (
+            "spectrum.svg",
+            Some(plots::spectrum_plot(&sigma_phi, &sigma_handles, tau)),
+        ),
+    ] {
+        if let Some(plot) = plot {
+            write(name, plots::plot_svg(&plot).as_bytes(), &mut files)?;
+            plot_files.push(name.to_string());
+        }
+    }
 
     let page = html::index_html(&html::Page {
         file,
@@ -296,6 +271,72 @@ pub fn write_report_with_progress(
         seconds: t0.elapsed().as_secs_f64(),
         times,
     })
+}
+
+/// The encoded images of the shown frames and the colour-bar scale they share.
+struct ShownFrames {
+    images: Vec<html::FrameImage>,
+    png: Vec<Vec<u8>>,
+    /// Largest vertex error over the shown frames, % of the diagonal (0 without input).
+    bar_max: f64,
+}
+
+/// Renders `frame_NNNN.png` for each of `shown`: the reconstruction Φ C_k and, when `frames`
+/// is given, the input beside it with per-vertex errors on one colour scale.
+///
+/// * `phi`   n by m coordinates of the rest mesh
+/// * `done`  called with the index into `shown` of each finished image
+fn render_shown_frames(
+    file: &CagerFile,
+    frames: Option<&FrameSource>,
+    phi: &faer::Mat<f64>,
+    shown: &[usize],
+    view: &View,
+    options: &ReportOptions,
+    done: &dyn Fn(usize),
+) -> Result<ShownFrames> {
+    let h = &file.header;
+    let n = h.rest_mesh.vertices.len();
+    let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
+    let mut panels = Vec::new();
+    for &k in shown {
+        let recon = apply_cage(phi.as_ref(), &file.cage_f64(k));
+        let input = match frames {
+            Some(src) => {
+                let x = read_checked(src, k, n)?;
+                let e = vertex_errors(&x, &recon, diag);
+                let fe = frame_error(&x, &recon, diag);
+                Some((x, e, fe))
+            }
+            None => None,
+        };
+        panels.push((k, recon, input));
+    }
+    let bar_max = panels
+        .iter()
+        .filter_map(|p| p.2.as_ref())
+        .flat_map(|i| &i.1)
+        .fold(0.0f64, |a, &b| a.max(b));
+    let mut out = ShownFrames {
+        images: Vec::new(),
+        png: Vec::new(),
+        bar_max,
+    };
+    for (i, (k, recon, input)) in panels.iter().enumerate() {
+        let with_input = input
+            .as_ref()
+            .map(|(x, e, fe)| (x.as_slice(), e.as_slice(), fe));
+        let img = render_frame(file, *k, with_input, recon, bar_max, view, options)?;
+        out.png.push(img.encode_png()?);
+        out.images.push(html::FrameImage {
+            frame: *k,
+            name: h.frame_names.get(*k).cloned().unwrap_or_default(),
+            file: format!("frame_{k:04}.png"),
+            error: input.as_ref().map(|i| i.2),
+        });
+        done(i);
+    }
+    Ok(out)
 }
 
 /// Errors and mesh motion of the whole sequence against the input.
@@ -386,7 +427,8 @@ fn shown_frames(
                 f - 1
             )));
         }
-        return Ok(asked.clone());
+        let mut seen = std::collections::HashSet::new();
+        return Ok(asked.iter().copied().filter(|k| seen.insert(*k)).collect());
     }
     let rest = file
         .header

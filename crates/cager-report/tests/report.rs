@@ -370,7 +370,7 @@ fn without_frames_the_report_says_so_and_renders_the_reconstruction() {
     let (file, _) = fitted_faerie(dir.path());
     let out = dir.path().join("r");
     let options = ReportOptions {
-        show_frames: Some(vec![5, 1]),
+        show_frames: Some(vec![5, 1, 5]),
         ..small()
     };
     let summary = write_report(&file, None, &options, &out).expect("report");
