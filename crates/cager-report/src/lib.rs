@@ -591,12 +591,11 @@ fn render_frame(
         None => {
             let neutral = vec![NEUTRAL; recon.len()];
             let panel = render_panel(&camera, options, recon, faces, &neutral, |_, _| {});
-            let mut img = Image::new(pw.max(560), ph + TITLE, [255, 255, 255]);
-            img.blit(&panel, 0, TITLE as i64);
-            (
-                img,
-                format!("frame {k} ({name}): reconstruction (no input)"),
-            )
+            let title = format!("frame {k} ({name}): reconstruction, no input");
+            let w = pw.max(Image::text_width(&title, 2) as usize + 20);
+            let mut img = Image::new(w, ph + TITLE, [255, 255, 255]);
+            img.blit(&panel, ((w - pw) / 2) as i64, TITLE as i64);
+            (img, title)
         }
     };
     img.draw_text(10, 12, &title, 2, INK);
