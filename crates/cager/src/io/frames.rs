@@ -98,6 +98,8 @@ pub fn list_frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
 #[derive(Clone, Debug)]
 pub struct FrameSource {
     kind: Kind,
+    /// The absolute path [`FrameSource::open`] was given (`None` for lists and in-memory MD2).
+    origin: Option<PathBuf>,
 }
 
 #[derive(Clone, Debug)]
@@ -132,7 +134,8 @@ pub struct FrameOptions {
 }
 
 impl FrameSource {
-    /// A folder of mesh files (see [`list_frame_files`]) or one `.md2` file.
+    /// [`FrameSource::open_with`] with default options: a folder of mesh files (see
+    /// [`list_frame_files`]), an `.md2`, or a glTF sampled at its keyframes.
     pub fn open(path: &Path) -> Result<FrameSource> {
         Self::open_with(path, &FrameOptions::default())
     }
@@ -155,8 +158,13 @@ impl FrameSource {
             let times = anim.sample_times(options.fps)?;
             return Ok(Self::from_gltf(anim, times, &stem_of(path)));
         }
+        // Absolute, so that a `.cager` file can name its frames wherever it is read from (folders
+        // and MD2 only: point caches and glTF need options that a bare path does not carry).
+        let origin = std::path::absolute(path).ok();
         if path.is_dir() {
-            return Self::from_files(list_frame_files(path)?);
+            let mut source = Self::from_files(list_frame_files(path)?)?;
+            source.origin = origin;
+            return Ok(source);
         }
         let is_md2 = path
             .extension()
@@ -166,7 +174,9 @@ impl FrameSource {
             let name = path
                 .file_stem()
                 .map_or_else(|| "md2".to_string(), |s| s.to_string_lossy().into_owned());
-            return Ok(Self::from_md2(md2, &name));
+            let mut source = Self::from_md2(md2, &name);
+            source.origin = origin;
+            return Ok(source);
         }
         if !path.exists() {
             return Err(Error::file(path, "no such file or folder"));
@@ -193,6 +203,7 @@ impl FrameSource {
         }
         Ok(FrameSource {
             kind: Kind::Files(files),
+            origin: None,
         })
     }
 
@@ -221,6 +232,7 @@ impl FrameSource {
                 faces: rest.faces.clone(),
                 name,
             },
+            origin: None,
         })
     }
 
@@ -232,6 +244,7 @@ impl FrameSource {
                 times,
                 name: safe_name(name),
             },
+            origin: None,
         }
     }
 
@@ -244,7 +257,14 @@ impl FrameSource {
                 name: name.to_string(),
                 names,
             },
+            origin: None,
         }
+    }
+
+    /// The folder or `.md2` file the frames were opened from, as an absolute path; `None` for
+    /// an explicit file list or an MD2 animation given in memory.
+    pub fn origin(&self) -> Option<&Path> {
+        self.origin.as_deref()
     }
 
     /// Number of frames.
