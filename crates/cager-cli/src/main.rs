@@ -45,6 +45,8 @@ enum Command {
     Cage(commands::cage::CageArgs),
     /// Run the whole pipeline on the embedded example (an MD2 character) and print the summary.
     Demo(commands::demo::DemoArgs),
+    /// Serve a web page that plays a .cager fit and edits its cages (127.0.0.1 only).
+    View(commands::view::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Command::Interp(a) => commands::interp::run(a),
         Command::Cage(a) => commands::cage::run(a),
         Command::Demo(a) => commands::demo::run(a),
+        Command::View(a) => commands::view::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,6 +9,7 @@ pub mod info;
 pub mod interp;
 pub mod output;
 pub mod transfer;
+pub mod view;
 
 use anyhow::{Context, Result};
 use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};

@@ -1,0 +1,181 @@
+//! `cager view` end to end: a real browser (headless Chromium driven by playwright-core, see
+//! viewer/test/e2e.mjs) plays, drags a cage vertex, propagates the edit over a frame range and
+//! saves; the saved file must differ from the input exactly there. Also the command's refusals.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use cager::container::CagerFile;
+
+const FAERIE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faerie.md2");
+
+fn cager() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cager"))
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// The browser, or `None` (skip) when it is missing; on CI (`CI` set) a missing browser fails.
+fn chromium() -> Option<PathBuf> {
+    let p = PathBuf::from(std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into()));
+    if p.exists() {
+        return Some(p);
+    }
+    if std::env::var_os("CI").is_some() {
+        panic!("{} is missing: .ci/run installs it (apt-get install chromium)", p.display());
+    }
+    eprintln!("skipping the browser test: {} not found (apt-get install chromium)", p.display());
+    None
+}
+
+/// The demo's fit of the embedded MD2 (366 vertices, 80-vertex cage, 198 frames).
+fn demo_fit(dir: &Path) -> PathBuf {
+    let out = dir.join("faerie.cager");
+    let st = cager().args(["demo", "--json", "-o", s(&out)]).output().unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    out
+}
+
+/// Kills the server if the test ends early.
+struct Server(Child);
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Weight of the page's propagation (viewer/src/cage.js `falloff`): 1 at k, smoothstep to 0
+/// just outside a..b.
+fn falloff(t: usize, k: usize, a: usize, b: usize) -> f64 {
+    if t < a || t > b {
+        return 0.0;
+    }
+    if t == k {
+        return 1.0;
+    }
+    let s = if t < k {
+        (t - a + 1) as f64 / (k - a + 1) as f64
+    } else {
+        (b + 1 - t) as f64 / (b + 1 - k) as f64
+    };
+    s * s * (3.0 - 2.0 * s)
+}
+
+#[test]
+fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
+    let Some(browser) = chromium() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let input = demo_fit(dir.path());
+    let input_bytes = std::fs::read(&input).unwrap();
+
+    let mut child = cager()
+        .args(["view", s(&input), "--frames", FAERIE, "--port", "0", "--no-open", "--exit-after-save"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut server = Server(child);
+    let mut first = String::new();
+    stdout.read_line(&mut first).unwrap();
+    let url = first
+        .trim()
+        .strip_prefix("cager view: ")
+        .unwrap_or_else(|| panic!("first line is not the URL: {first:?}"))
+        .to_string();
+    assert!(url.starts_with("http://127.0.0.1:") && url.ends_with('/'), "{url}");
+
+    let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
+    let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer");
+    let e2e = Command::new("node")
+        .args(["test/e2e.mjs", &url, s(&artifacts)])
+        .env("CHROMIUM", &browser)
+        .current_dir(&viewer)
+        .output()
+        .expect("run node (the viewer's build needs it too)");
+    let out = String::from_utf8_lossy(&e2e.stdout);
+    assert!(e2e.status.success(), "e2e failed:\n{out}\n{}", String::from_utf8_lossy(&e2e.stderr));
+    let report: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    eprintln!("e2e: {report}");
+
+    // The server ends by itself after the save.
+    let t0 = Instant::now();
+    let status = loop {
+        if let Some(st) = server.0.try_wait().unwrap() {
+            break st;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(30), "the server did not stop after the save");
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(status.success());
+
+    let screenshot = artifacts.join("viewer.png");
+    let png = std::fs::read(&screenshot).unwrap();
+    assert!(png.starts_with(b"\x89PNG") && png.len() > 20_000, "screenshot {}", screenshot.display());
+    eprintln!("screenshot: {}", screenshot.display());
+
+    let saved_path = dir.path().join("faerie.edited.cager");
+    assert_eq!(report["saved"]["path"], s(&saved_path));
+    assert_eq!(std::fs::read(&input).unwrap(), input_bytes, "the input is untouched");
+    let (a, b) = (CagerFile::read(&input).unwrap(), CagerFile::read(&saved_path).unwrap());
+    assert_eq!(a.header, b.header, "rest mesh, rest cage, handles, names unchanged");
+
+    let idx = |key: &str| report[key].as_u64().unwrap() as usize;
+    let (k, j) = (idx("frame"), idx("vertex"));
+    let (lo, hi) = (report["range"][0].as_u64().unwrap() as usize, report["range"][1].as_u64().unwrap() as usize);
+    assert!(report["played"].as_u64().unwrap() >= 3, "frames played");
+    let after: Vec<f32> = report["after"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap() as f32).collect();
+    assert_eq!(b.cages[k][j].to_vec(), after, "the dragged position is saved");
+    let delta: Vec<f64> = (0..3).map(|d| (b.cages[k][j][d] - a.cages[k][j][d]) as f64).collect();
+    assert!(delta.iter().any(|&x| x != 0.0));
+
+    for t in 0..a.frame_count() {
+        for i in 0..a.cages[t].len() {
+            let same = a.cages[t][i].map(f32::to_bits) == b.cages[t][i].map(f32::to_bits);
+            if i != j || t < lo || t > hi {
+                assert!(same, "frame {t}, cage vertex {i} changed but was not edited");
+                continue;
+            }
+            assert!(!same, "frame {t} of the range {lo}..{hi}: vertex {j} did not move");
+            let w = falloff(t, k, lo, hi);
+            for d in 0..3 {
+                let moved = (b.cages[t][i][d] - a.cages[t][i][d]) as f64;
+                assert!((moved - w * delta[d]).abs() < 1e-5, "frame {t}: moved {moved}, expected {} (weight {w})", w * delta[d]);
+            }
+        }
+    }
+    let summary = &b.summary;
+    assert_eq!(summary["edited_cage_vertices"], 1);
+    assert_eq!(summary["edited_frames"].as_array().unwrap().len(), hi - lo + 1);
+}
+
+#[test]
+fn view_refuses_bad_input_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        let out = cager().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(!out.status.success(), "expected failure: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+        err
+    };
+    let missing = dir.path().join("missing.cager");
+    assert!(run(&["view", s(&missing), "--no-open"]).contains("missing.cager"));
+    let input = demo_fit(dir.path());
+    let err = run(&["view", s(&input), "--no-open", "--save-to", s(&input)]);
+    assert!(err.contains("is the input file"), "{err}");
+    // A folder of 1 frame for a 198-frame fit.
+    let frames = dir.path().join("frames");
+    std::fs::create_dir(&frames).unwrap();
+    let f = CagerFile::read(&input).unwrap();
+    cager::io::write_mesh(&frames.join("f0.obj"), &f.header.rest_mesh).unwrap();
+    let err = run(&["view", s(&input), "--no-open", "--frames", s(&frames)]);
+    assert!(err.contains("1 frames") && err.contains("198 cages"), "{err}");
+}

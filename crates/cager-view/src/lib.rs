@@ -1,0 +1,656 @@
+//! `cager view`: a local web page that plays a `.cager` fit (input beside or over the
+//! reconstruction Φ·C, the cage, error colouring) and edits its cages: drag cage vertices, see the
+//! mesh follow (the page computes Φ·C itself), propagate an edit over a frame range, save a new
+//! `.cager` file. The front-end (`viewer/`) is bundled at build time and embedded here, so nothing
+//! is fetched at run time.
+//!
+//! [`Viewer`] holds the data and answers requests ([`Viewer::handle`], no network involved, so
+//! it is tested without a browser); [`ViewServer`] puts it behind an HTTP server on 127.0.0.1.
+//! The HTTP API is documented in `docs/viewer.md`.
+
+mod api;
+
+pub use api::{decode_cages, default_save_path, edited_file, encode_f32, EditStats};
+
+use std::borrow::Cow;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use cager::container::CagerFile;
+use cager::io::FrameSource;
+use cager::mesh::bounding_box_diagonal;
+use cager::{Error, Result};
+
+/// The page.
+const INDEX_HTML: &str = include_str!("../../../viewer/index.html");
+/// The bundled front-end (viewer/src/*.js and three.js), built by build.rs.
+const VIEWER_JS: &str = include_str!(concat!(env!("OUT_DIR"), "/viewer.js"));
+
+/// What [`Viewer::new`] and [`serve`] need besides the data.
+#[derive(Clone, Debug)]
+pub struct ViewOptions {
+    /// The `.cager` file shown (names it on the page; the default save path is derived from it;
+    /// it is never overwritten).
+    pub input: PathBuf,
+    /// Where Save writes; `None`: `NAME.edited.cager` beside the input.
+    pub save_to: Option<PathBuf>,
+    /// Port on 127.0.0.1; 0 lets the operating system choose a free one.
+    pub port: u16,
+    /// Stop serving after the first successful save (for scripts and tests).
+    pub exit_after_save: bool,
+}
+
+/// One HTTP answer: status, content type and body (borrowed for the large constant payloads).
+#[derive(Debug)]
+pub struct Reply<'a> {
+    pub status: u16,
+    pub content_type: &'static str,
+    pub body: Cow<'a, [u8]>,
+    /// Set when the request saved a file: its path.
+    pub saved: Option<PathBuf>,
+}
+
+impl Reply<'_> {
+    fn json(status: u16, value: &serde_json::Value) -> Reply<'static> {
+        Reply {
+            status,
+            content_type: "application/json",
+            body: Cow::Owned(value.to_string().into_bytes()),
+            saved: None,
+        }
+    }
+
+    /// An error answer: `{"error": msg}`.
+    fn error(status: u16, msg: impl Into<String>) -> Reply<'static> {
+        Reply::json(status, &serde_json::json!({ "error": msg.into() }))
+    }
+
+    fn bytes<'a>(content_type: &'static str, body: &'a [u8]) -> Reply<'a> {
+        Reply {
+            status: 200,
+            content_type,
+            body: Cow::Borrowed(body),
+            saved: None,
+        }
+    }
+}
+
+/// The routes of [`Viewer::handle`].
+enum Page<'a> {
+    Index,
+    Script,
+    Meta,
+    Rest,
+    Phi,
+    Cages,
+    Save,
+    /// `/api/frame/K`, with K unparsed.
+    Frame(&'a str),
+}
+
+/// The viewer's data, encoded once for the page, and the request handler.
+pub struct Viewer {
+    file: CagerFile,
+    frames: Option<FrameSource>,
+    save_to: PathBuf,
+    input: PathBuf,
+    /// `/api/meta` JSON.
+    meta: Vec<u8>,
+    /// `/api/rest` JSON.
+    rest: Vec<u8>,
+    /// Φ, n × m row-major f32 little-endian.
+    phi: Vec<u8>,
+    /// The file's cages, F × m × 3 f32 little-endian.
+    cages: Vec<u8>,
+}
+
+impl Viewer {
+    /// Prepares everything the page asks for.
+    ///
+    /// * `file`    the fit (n rest-mesh vertices, m cage vertices, F frames)
+    /// * `frames`  the input sequence (F frames of n vertices), or `None` to show the
+    ///   reconstruction only (no error colouring)
+    ///
+    /// Computes Φ (n × m) with the file's coordinates. Errors if the frames do not match the
+    /// file (count, or vertex count of frame 0), or if the save path is the input file.
+    pub fn new(file: CagerFile, frames: Option<FrameSource>, options: &ViewOptions) -> Result<Viewer> {
+        let h = &file.header;
+        let (n, m, f) = (h.rest_mesh.vertices.len(), h.rest_cage.vertices.len(), file.frame_count());
+        if let Some(src) = &frames {
+            if src.len() != f {
+                return Err(Error::Invalid(format!(
+                    "the frames hold {} frames but {} has {f} cages",
+                    src.len(),
+                    options.input.display()
+                )));
+            }
+            let first = src.read_frame(0)?;
+            if first.vertices.len() != n {
+                return Err(Error::Invalid(format!(
+                    "frame 0 ({}) has {} vertices but the rest mesh of {} has {n}",
+                    src.frame_name(0),
+                    first.vertices.len(),
+                    options.input.display()
+                )));
+            }
+        }
+        let save_to = match &options.save_to {
+            Some(p) => p.clone(),
+            None => default_save_path(&options.input),
+        };
+        if same_file(&save_to, &options.input) {
+            return Err(Error::Invalid(format!(
+                "the save path {} is the input file: choose another (the input is never overwritten)",
+                save_to.display()
+            )));
+        }
+        let phi = h.rest_coordinates()?;
+        let phi = encode_f32((0..n).flat_map(|i| (0..m).map(move |j| (i, j))).map(|(i, j)| phi[(i, j)] as f32));
+        let cages = encode_f32(file.cages.iter().flatten().flatten().copied());
+        let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
+        let meta = serde_json::json!({
+            "file": options.input.display().to_string(),
+            "mesh_vertices": n,
+            "mesh_faces": h.rest_mesh.faces.len(),
+            "cage_vertices": m,
+            "cage_faces": h.rest_cage.faces.len(),
+            "frames": f,
+            "frame_names": h.frame_names,
+            "diagonal": diag,
+            "has_frames": frames.is_some(),
+            "save_to": save_to.display().to_string(),
+        });
+        let rest = serde_json::json!({
+            "mesh_vertices": h.rest_mesh.vertices,
+            "mesh_faces": h.rest_mesh.faces,
+            "cage_vertices": h.rest_cage.vertices,
+            "cage_faces": h.rest_cage.faces,
+            "handles": h.handles,
+        });
+        Ok(Viewer {
+            meta: meta.to_string().into_bytes(),
+            rest: rest.to_string().into_bytes(),
+            phi,
+            cages,
+            file,
+            frames,
+            save_to,
+            input: options.input.clone(),
+        })
+    }
+
+    /// Where Save writes.
+    pub fn save_path(&self) -> &Path {
+        &self.save_to
+    }
+
+    /// Answers one request. `path` may carry a query string (ignored). Never panics: unknown
+    /// routes are 404, wrong methods 405, bad bodies 400/413, failures to read or write 500.
+    pub fn handle(&self, method: &str, path: &str, body: &[u8]) -> Reply<'_> {
+        let route = path.split(['?', '#']).next().unwrap_or("");
+        let (page, post) = match route {
+            "/" | "/index.html" => (Page::Index, false),
+            "/viewer.js" => (Page::Script, false),
+            "/api/meta" => (Page::Meta, false),
+            "/api/rest" => (Page::Rest, false),
+            "/api/phi" => (Page::Phi, false),
+            "/api/cages" => (Page::Cages, false),
+            "/api/save" => (Page::Save, true),
+            _ => match route.strip_prefix("/api/frame/") {
+                Some(k) => (Page::Frame(k), false),
+                None => return Reply::error(404, format!("no such page: {route}")),
+            },
+        };
+        let allowed = if post {
+            method.eq_ignore_ascii_case("POST")
+        } else {
+            method.eq_ignore_ascii_case("GET") || method.eq_ignore_ascii_case("HEAD")
+        };
+        if !allowed {
+            return Reply::error(405, format!("{method} is not allowed on {route}"));
+        }
+        match page {
+            Page::Index => Reply::bytes("text/html; charset=utf-8", INDEX_HTML.as_bytes()),
+            Page::Script => Reply::bytes("text/javascript; charset=utf-8", VIEWER_JS.as_bytes()),
+            Page::Meta => Reply::bytes("application/json", &self.meta),
+            Page::Rest => Reply::bytes("application/json", &self.rest),
+            Page::Phi => Reply::bytes("application/octet-stream", &self.phi),
+            Page::Cages => Reply::bytes("application/octet-stream", &self.cages),
+            Page::Save => self.save(body),
+            Page::Frame(k) => self.frame(k),
+        }
+    }
+
+    /// The body length `/api/save` expects: F × m × 3 f32.
+    pub fn save_body_len(&self) -> usize {
+        self.cages.len()
+    }
+
+    /// `/api/frame/K`: input frame K's positions, n × 3 f32.
+    fn frame(&self, k: &str) -> Reply<'static> {
+        let Some(src) = &self.frames else {
+            return Reply::error(404, "no input frames: start the viewer with --frames to see them");
+        };
+        let Ok(k) = k.parse::<usize>() else {
+            return Reply::error(400, format!("frame index {k:?} is not a number"));
+        };
+        if k >= src.len() {
+            return Reply::error(404, format!("frame {k} does not exist: there are {} frames", src.len()));
+        }
+        let n = self.file.header.rest_mesh.vertices.len();
+        match src.read_frame(k) {
+            Ok(mesh) if mesh.vertices.len() == n => Reply {
+                status: 200,
+                content_type: "application/octet-stream",
+                body: Cow::Owned(encode_f32(mesh.vertices.iter().flatten().map(|&c| c as f32))),
+                saved: None,
+            },
+            Ok(mesh) => Reply::error(
+                500,
+                format!("frame {k} ({}) has {} vertices, the rest mesh {n}", src.frame_name(k), mesh.vertices.len()),
+            ),
+            Err(e) => Reply::error(500, e.to_string()),
+        }
+    }
+
+    /// `/api/save`: the edited cages (F × m × 3 f32) become a new `.cager` file.
+    fn save(&self, body: &[u8]) -> Reply<'static> {
+        let h = &self.file.header;
+        let cages = match decode_cages(body, self.file.frame_count(), h.rest_cage.vertices.len()) {
+            Ok(c) => c,
+            Err(e) => return Reply::error(if body.len() > self.save_body_len() { 413 } else { 400 }, e.to_string()),
+        };
+        if same_file(&self.save_to, &self.input) {
+            return Reply::error(409, format!("refusing to overwrite the input {}", self.input.display()));
+        }
+        let (edited, stats) = edited_file(&self.file, cages, &self.input);
+        match edited.write(&self.save_to) {
+            Ok(()) => {
+                let mut reply = Reply::json(
+                    200,
+                    &serde_json::json!({
+                        "path": self.save_to.display().to_string(),
+                        "changed_frames": stats.frames,
+                        "changed_cage_vertices": stats.vertices,
+                    }),
+                );
+                reply.saved = Some(self.save_to.clone());
+                reply
+            }
+            Err(e) => Reply::error(500, e.to_string()),
+        }
+    }
+}
+
+/// True if `a` and `b` name the same file (after resolving links; a missing `a` is compared by
+/// its canonical folder and name).
+fn same_file(a: &Path, b: &Path) -> bool {
+    let canon = |p: &Path| -> Option<PathBuf> {
+        std::fs::canonicalize(p).ok().or_else(|| {
+            let parent = match p.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => Path::new("."),
+            };
+            Some(std::fs::canonicalize(parent).ok()?.join(p.file_name()?))
+        })
+    };
+    match (canon(a), canon(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
+    }
+}
+
+/// True if a request's `Host` header names this server (`127.0.0.1:PORT` or `localhost:PORT`):
+/// a page from elsewhere that rebinds its DNS name to 127.0.0.1 cannot use the API.
+pub fn host_allowed(host: Option<&str>, port: u16) -> bool {
+    let Some(host) = host else { return false };
+    let host = host.trim().to_ascii_lowercase();
+    [format!("127.0.0.1:{port}"), format!("localhost:{port}")].contains(&host)
+}
+
+/// The HTTP server of a [`Viewer`], bound to 127.0.0.1.
+pub struct ViewServer {
+    server: tiny_http::Server,
+    viewer: Viewer,
+    port: u16,
+    exit_after_save: bool,
+}
+
+impl ViewServer {
+    /// Listens on 127.0.0.1:`options.port` (0: a free port the OS picks).
+    pub fn bind(viewer: Viewer, options: &ViewOptions) -> Result<ViewServer> {
+        let addr = format!("127.0.0.1:{}", options.port);
+        let server = tiny_http::Server::http(&addr)
+            .map_err(|e| Error::Invalid(format!("cannot listen on {addr}: {e}")))?;
+        let port = server
+            .server_addr()
+            .to_ip()
+            .map(|a| a.port())
+            .ok_or_else(|| Error::Invalid(format!("{addr} is not an IP address")))?;
+        Ok(ViewServer {
+            server,
+            viewer,
+            port,
+            exit_after_save: options.exit_after_save,
+        })
+    }
+
+    /// The page's address, `http://127.0.0.1:PORT/`.
+    pub fn url(&self) -> String {
+        format!("http://127.0.0.1:{}/", self.port)
+    }
+
+    /// Serves until the process ends, or until the first save when `exit_after_save` is set
+    /// (then returns the saved path).
+    pub fn run(self) -> Result<Option<PathBuf>> {
+        for mut req in self.server.incoming_requests() {
+            let host = req
+                .headers()
+                .iter()
+                .find(|h| h.field.equiv("Host"))
+                .map(|h| h.value.as_str().to_string());
+            let method = req.method().as_str().to_string();
+            let url = req.url().to_string();
+            let reply = if !host_allowed(host.as_deref(), self.port) {
+                Reply::error(403, format!("requests must be addressed to 127.0.0.1:{}", self.port))
+            } else {
+                match read_body(&mut req, self.viewer.save_body_len()) {
+                    Ok(body) => self.viewer.handle(&method, &url, &body),
+                    Err(reply) => reply,
+                }
+            };
+            let saved = reply.saved.clone();
+            let head = method.eq_ignore_ascii_case("HEAD");
+            respond(req, reply, head);
+            if saved.is_some() && self.exit_after_save {
+                return Ok(saved);
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// The request body, at most `limit` bytes (a longer one is refused before it is read).
+fn read_body(req: &mut tiny_http::Request, limit: usize) -> std::result::Result<Vec<u8>, Reply<'static>> {
+    if req.body_length().is_some_and(|len| len > limit) {
+        return Err(Reply::error(
+            413,
+            format!("request body of {} bytes; at most {limit} expected", req.body_length().unwrap_or(0)),
+        ));
+    }
+    let mut body = Vec::new();
+    req.as_reader()
+        .take(limit as u64 + 1)
+        .read_to_end(&mut body)
+        .map_err(|e| Reply::error(400, format!("cannot read the request body: {e}")))?;
+    if body.len() > limit {
+        return Err(Reply::error(413, format!("request body over {limit} bytes")));
+    }
+    Ok(body)
+}
+
+fn respond(req: tiny_http::Request, reply: Reply<'_>, head_only: bool) {
+    let header = |k: &str, v: &str| tiny_http::Header::from_bytes(k.as_bytes(), v.as_bytes()).ok();
+    let body: &[u8] = if head_only { &[] } else { &reply.body };
+    let headers = [
+        header("Content-Type", reply.content_type),
+        header("Cache-Control", "no-store"),
+        header("X-Content-Type-Options", "nosniff"),
+    ];
+    let response = tiny_http::Response::new(
+        tiny_http::StatusCode(reply.status),
+        headers.into_iter().flatten().collect(),
+        body,
+        Some(body.len()),
+        None,
+    );
+    // A client that went away is not the server's problem.
+    let _ = req.respond(response);
+}
+
+/// Prepares the viewer, listens, calls `on_ready` with the page's URL, and serves (see
+/// [`ViewServer::run`]).
+///
+/// * `file`     the fit to show and edit
+/// * `frames`   the input sequence, or `None` for the reconstruction only
+/// * `options`  input path, save path, port, exit after save
+pub fn serve(
+    file: CagerFile,
+    frames: Option<FrameSource>,
+    options: &ViewOptions,
+    on_ready: impl FnOnce(&str),
+) -> Result<Option<PathBuf>> {
+    let server = ViewServer::bind(Viewer::new(file, frames, options)?, options)?;
+    on_ready(&server.url());
+    server.run()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cager::container::CagerHeader;
+    use cager::TriMesh;
+
+    /// A cube cage (8 vertices, 12 triangles, outward) around a tetrahedron mesh, 3 frames.
+    fn fixture() -> CagerFile {
+        let v = |x: f64, y: f64, z: f64| [x, y, z];
+        let cube = TriMesh::new(
+            vec![
+                v(-1., -1., -1.), v(1., -1., -1.), v(1., 1., -1.), v(-1., 1., -1.),
+                v(-1., -1., 1.), v(1., -1., 1.), v(1., 1., 1.), v(-1., 1., 1.),
+            ],
+            vec![
+                [0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
+                [2, 3, 7], [2, 7, 6], [1, 2, 6], [1, 6, 5], [0, 4, 7], [0, 7, 3],
+            ],
+        );
+        let tet = TriMesh::new(
+            vec![v(0.1, 0.2, 0.3), v(0.5, -0.2, 0.1), v(-0.4, 0.3, -0.2), v(0.0, -0.5, 0.6)],
+            vec![[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]],
+        );
+        let cage: Vec<[f32; 3]> = cube.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
+        let cages = (0..3)
+            .map(|k| cage.iter().map(|p| [p[0] + 0.1 * k as f32, p[1], p[2]]).collect())
+            .collect();
+        CagerFile {
+            header: CagerHeader {
+                rest_mesh: tet,
+                rest_cage: cube,
+                handles: vec![0, 1, 2, 3],
+                coordinates: "mvc".into(),
+                params: serde_json::json!({}),
+                frame_names: vec!["a".into(), "b".into(), "c".into()],
+            },
+            cages,
+            summary: serde_json::json!({"rms": 0.1}),
+        }
+    }
+
+    fn viewer(dir: &Path) -> Viewer {
+        let input = dir.join("t.cager");
+        let file = fixture();
+        file.write(&input).unwrap();
+        let options = ViewOptions { input, save_to: None, port: 0, exit_after_save: false };
+        Viewer::new(file, None, &options).unwrap()
+    }
+
+    fn f32s(bytes: &[u8]) -> Vec<f32> {
+        bytes.chunks_exact(4).map(|b| f32::from_le_bytes(b.try_into().unwrap())).collect()
+    }
+
+    #[test]
+    fn routes_answer_with_the_data() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = viewer(dir.path());
+        assert_eq!(v.handle("GET", "/", b"").status, 200);
+        assert!(String::from_utf8_lossy(&v.handle("GET", "/?x=1", b"").body).contains("viewer.js"));
+        let js = v.handle("GET", "/viewer.js", b"");
+        assert_eq!((js.status, js.content_type), (200, "text/javascript; charset=utf-8"));
+        assert!(js.body.len() > 100_000, "the bundle holds three.js");
+        let meta: serde_json::Value = serde_json::from_slice(&v.handle("GET", "/api/meta", b"").body).unwrap();
+        assert_eq!((meta["mesh_vertices"].as_u64(), meta["cage_vertices"].as_u64(), meta["frames"].as_u64()), (Some(4), Some(8), Some(3)));
+        assert_eq!(meta["has_frames"], false);
+        assert!(meta["save_to"].as_str().unwrap().ends_with("t.edited.cager"));
+        // Φ: 4 × 8, rows sum to 1 and reproduce the rest mesh from the rest cage.
+        let phi = f32s(&v.handle("GET", "/api/phi", b"").body);
+        assert_eq!(phi.len(), 32);
+        let f = fixture();
+        for i in 0..4 {
+            let row = &phi[8 * i..8 * i + 8];
+            assert!((row.iter().sum::<f32>() - 1.0).abs() < 1e-5);
+            for d in 0..3 {
+                let x: f64 = (0..8).map(|j| row[j] as f64 * f.header.rest_cage.vertices[j][d]).sum();
+                assert!((x - f.header.rest_mesh.vertices[i][d]).abs() < 1e-5);
+            }
+        }
+        let cages = f32s(&v.handle("GET", "/api/cages", b"").body);
+        assert_eq!(cages.len(), 3 * 8 * 3);
+        assert_eq!(cages[3 * 8 * 2], f.cages[2][0][0]);
+        let rest: serde_json::Value = serde_json::from_slice(&v.handle("GET", "/api/rest", b"").body).unwrap();
+        assert_eq!(rest["cage_faces"].as_array().unwrap().len(), 12);
+        assert_eq!(rest["handles"], serde_json::json!([0, 1, 2, 3]));
+    }
+
+    #[test]
+    fn bad_requests_are_4xx() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = viewer(dir.path());
+        assert_eq!(v.handle("GET", "/nope", b"").status, 404);
+        assert_eq!(v.handle("GET", "/api/frame/0", b"").status, 404, "no frames given");
+        assert_eq!(v.handle("POST", "/api/meta", b"").status, 405);
+        assert_eq!(v.handle("GET", "/api/save", b"").status, 405);
+        assert_eq!(v.handle("DELETE", "/", b"").status, 405);
+        let good = v.handle("GET", "/api/cages", b"").body.into_owned();
+        assert_eq!(v.handle("POST", "/api/save", &good[..good.len() - 4]).status, 400);
+        assert_eq!(v.handle("POST", "/api/save", b"").status, 400);
+        let mut long = good.clone();
+        long.extend_from_slice(&[0; 12]);
+        assert_eq!(v.handle("POST", "/api/save", &long).status, 413);
+        let mut nan = good.clone();
+        nan[12 * 9 + 4..12 * 9 + 8].copy_from_slice(&f32::NAN.to_le_bytes());
+        let r = v.handle("POST", "/api/save", &nan);
+        assert_eq!(r.status, 400);
+        let msg = String::from_utf8_lossy(&r.body).into_owned();
+        assert!(msg.contains("frame 1, vertex 1"), "{msg}");
+        assert!(!dir.path().join("t.edited.cager").exists(), "nothing saved by a bad request");
+    }
+
+    #[test]
+    fn save_writes_a_new_file_that_differs_only_where_edited() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = viewer(dir.path());
+        let input_bytes = std::fs::read(dir.path().join("t.cager")).unwrap();
+        let mut body = v.handle("GET", "/api/cages", b"").body.into_owned();
+        let at = (8 + 5) * 12 + 8; // frame 1, vertex 5, z
+        body[at..at + 4].copy_from_slice(&2.5f32.to_le_bytes());
+        let r = v.handle("POST", "/api/save", &body);
+        assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+        let saved = dir.path().join("t.edited.cager");
+        assert_eq!(r.saved.as_deref(), Some(saved.as_path()));
+        let answer: serde_json::Value = serde_json::from_slice(&r.body).unwrap();
+        assert_eq!((answer["changed_frames"].as_u64(), answer["changed_cage_vertices"].as_u64()), (Some(1), Some(1)));
+        assert_eq!(std::fs::read(dir.path().join("t.cager")).unwrap(), input_bytes, "input untouched");
+        let (a, b) = (fixture(), CagerFile::read(&saved).unwrap());
+        assert_eq!(a.header, b.header);
+        for k in 0..3 {
+            for i in 0..8 {
+                let expect = if (k, i) == (1, 5) { [a.cages[k][i][0], a.cages[k][i][1], 2.5] } else { a.cages[k][i] };
+                assert_eq!(b.cages[k][i], expect, "frame {k} vertex {i}");
+            }
+        }
+        assert_eq!(b.summary["edited_frames"], serde_json::json!([1]));
+        assert_eq!(b.summary["fit_summary"], a.summary);
+    }
+
+    #[test]
+    fn the_input_is_never_the_save_path() {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("t.cager");
+        fixture().write(&input).unwrap();
+        let via_dot = dir.path().join(".").join("t.cager");
+        let options = ViewOptions { input: input.clone(), save_to: Some(via_dot), port: 0, exit_after_save: false };
+        let err = Viewer::new(fixture(), None, &options).err().expect("refused");
+        assert!(err.to_string().contains("is the input file"), "{err}");
+    }
+
+    #[test]
+    fn frames_must_match_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("t.cager");
+        let f = fixture();
+        f.write(&input).unwrap();
+        let mut files = Vec::new();
+        for k in 0..2 {
+            let p = dir.path().join(format!("f{k}.obj"));
+            cager::io::write_mesh(&p, &f.header.rest_mesh).unwrap();
+            files.push(p);
+        }
+        let options = ViewOptions { input, save_to: None, port: 0, exit_after_save: false };
+        let frames = FrameSource::from_files(files.clone()).unwrap();
+        let err = Viewer::new(f.clone(), Some(frames), &options).err().expect("2 frames for 3 cages");
+        assert!(err.to_string().contains("2 frames"), "{err}");
+        let p = dir.path().join("f2.obj");
+        cager::io::write_mesh(&p, &f.header.rest_mesh).unwrap();
+        files.push(p);
+        let v = Viewer::new(f.clone(), Some(FrameSource::from_files(files).unwrap()), &options).unwrap();
+        let frame = f32s(&v.handle("GET", "/api/frame/2", b"").body);
+        assert_eq!(frame.len(), 12);
+        assert_eq!(frame[3], f.header.rest_mesh.vertices[1][0] as f32);
+        assert_eq!(v.handle("GET", "/api/frame/3", b"").status, 404);
+        assert_eq!(v.handle("GET", "/api/frame/x", b"").status, 400);
+        assert_eq!(v.handle("GET", "/api/frame/-1", b"").status, 400);
+    }
+
+    #[test]
+    fn default_save_path_is_beside_the_input() {
+        assert_eq!(default_save_path(Path::new("a/crane.cager")), Path::new("a/crane.edited.cager"));
+        assert_eq!(default_save_path(Path::new("fit.bin")), Path::new("fit.bin.edited.cager"));
+    }
+
+    #[test]
+    fn only_this_host_may_call() {
+        assert!(host_allowed(Some("127.0.0.1:8080"), 8080));
+        assert!(host_allowed(Some("localhost:8080"), 8080));
+        assert!(!host_allowed(Some("evil.example:8080"), 8080));
+        assert!(!host_allowed(Some("127.0.0.1:8081"), 8080));
+        assert!(!host_allowed(None, 8080));
+    }
+
+    /// The server end to end over a socket: pages, a refused foreign Host, a too-long body
+    /// refused before reading, a good save that ends the server with exit_after_save.
+    #[test]
+    fn http_server_serves_and_stops_after_save() {
+        use std::io::Write;
+        use std::net::TcpStream;
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("t.cager");
+        fixture().write(&input).unwrap();
+        let options = ViewOptions { input, save_to: Some(dir.path().join("out.cager")), port: 0, exit_after_save: true };
+        let server = ViewServer::bind(Viewer::new(fixture(), None, &options).unwrap(), &options).unwrap();
+        let url = server.url();
+        let port: u16 = url.trim_end_matches('/').rsplit(':').next().unwrap().parse().unwrap();
+        let handle = std::thread::spawn(move || server.run());
+        let ask = |head: String, body: &[u8]| -> String {
+            let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+            s.write_all(head.as_bytes()).unwrap();
+            s.write_all(body).unwrap();
+            let mut out = String::new();
+            let _ = s.read_to_string(&mut out);
+            out
+        };
+        let get = |path: &str, host: &str| ask(format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n"), b"");
+        let host = format!("127.0.0.1:{port}");
+        assert!(get("/api/meta", &host).starts_with("HTTP/1.1 200"));
+        assert!(get("/api/meta", "evil.example").starts_with("HTTP/1.1 403"));
+        assert!(get("/missing", &host).starts_with("HTTP/1.1 404"));
+        let post = |body: &[u8]| {
+            ask(format!("POST /api/save HTTP/1.1\r\nHost: {host}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len()), body)
+        };
+        assert!(post(&vec![0u8; 3 * 8 * 12 + 1]).starts_with("HTTP/1.1 413"));
+        let good = encode_f32(fixture().cages.iter().flatten().flatten().copied());
+        assert!(post(&good).starts_with("HTTP/1.1 200"));
+        let saved = handle.join().unwrap().unwrap();
+        assert_eq!(saved, Some(dir.path().join("out.cager")));
+        assert_eq!(CagerFile::read(&dir.path().join("out.cager")).unwrap().cages, fixture().cages);
+    }
+}
