@@ -17,11 +17,20 @@ fn main() {
     let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("set by cargo"));
     let viewer = manifest.join("../../viewer");
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("set by cargo")).join("viewer.js");
-    for p in ["src", "index.html", "build.mjs", "package.json", "package-lock.json"] {
+    for p in [
+        "src",
+        "index.html",
+        "build.mjs",
+        "package.json",
+        "package-lock.json",
+    ] {
         println!("cargo:rerun-if-changed={}", viewer.join(p).display());
     }
     if let Err(msg) = build(&viewer, &out) {
-        eprintln!("\nerror: cannot build the cager viewer front-end ({}):\n{msg}\n", viewer.display());
+        eprintln!(
+            "\nerror: cannot build the cager viewer front-end ({}):\n{msg}\n",
+            viewer.display()
+        );
         std::process::exit(1);
     }
 }
@@ -33,16 +42,34 @@ fn build(viewer: &Path, out: &Path) -> Result<(), String> {
     }
     let stamp = viewer.join("node_modules").join(STAMP);
     if modified(&stamp) < modified(&lock) {
-        run(Command::new(npm()).arg("ci").arg("--no-audit").arg("--no-fund").current_dir(viewer), "npm ci")?;
-        std::fs::write(&stamp, b"npm ci done; cager-view/build.rs reruns it when package-lock.json is newer\n")
-            .map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
+        run(
+            Command::new(npm())
+                .arg("ci")
+                .arg("--no-audit")
+                .arg("--no-fund")
+                .current_dir(viewer),
+            "npm ci",
+        )?;
+        std::fs::write(
+            &stamp,
+            b"npm ci done; cager-view/build.rs reruns it when package-lock.json is newer\n",
+        )
+        .map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
     }
-    run(Command::new("node").arg("build.mjs").arg(out).current_dir(viewer), "node build.mjs")
+    run(
+        Command::new("node")
+            .arg("build.mjs")
+            .arg(out)
+            .current_dir(viewer),
+        "node build.mjs",
+    )
 }
 
 /// Modification time, or the epoch for a missing file (so a missing stamp is always older).
 fn modified(p: &Path) -> SystemTime {
-    std::fs::metadata(p).and_then(|m| m.modified()).unwrap_or(SystemTime::UNIX_EPOCH)
+    std::fs::metadata(p)
+        .and_then(|m| m.modified())
+        .unwrap_or(SystemTime::UNIX_EPOCH)
 }
 
 fn npm() -> &'static str {

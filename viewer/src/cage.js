@@ -25,6 +25,31 @@ export function applyCage(phi, n, m, cage, out) {
 }
 
 /**
+ * Φ·C after moving a few cage vertices: out = base + Σ_c Φ[:, cols[c]] · delta[c], exact up to
+ * rounding because Φ·C is linear in C. Costs n × cols.length instead of n × m (a drag moves few).
+ *   base   Float32Array n*3, Φ·C before the move
+ *   cols   cage vertex indices moved
+ *   delta  Float32Array cols.length*3, their displacements
+ *   out    Float32Array n*3, overwritten (may not alias base)
+ */
+export function applyCageDelta(phi, n, m, base, cols, delta, out) {
+  for (let i = 0; i < n; i++) {
+    const row = i * m;
+    let x = base[3 * i], y = base[3 * i + 1], z = base[3 * i + 2];
+    for (let c = 0; c < cols.length; c++) {
+      const w = phi[row + cols[c]];
+      x += w * delta[3 * c];
+      y += w * delta[3 * c + 1];
+      z += w * delta[3 * c + 2];
+    }
+    out[3 * i] = x;
+    out[3 * i + 1] = y;
+    out[3 * i + 2] = z;
+  }
+  return out;
+}
+
+/**
  * Weight of an edit made on frame k, at frame t, when propagated over frames a..b (a <= k <= b):
  * 1 at k, falling smoothly (smoothstep) to 0 just outside the range, 0 outside it.
  */

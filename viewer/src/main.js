@@ -4,7 +4,7 @@
 // without a round trip.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { applyCage, errorPercent, propagate, rampColour, rampGradient } from './cage.js';
+import { applyCage, applyCageDelta, errorPercent, propagate, rampColour, rampGradient } from './cage.js';
 
 const $ = (id) => document.getElementById(id);
 /** Pixels within which a click picks a cage vertex. */
@@ -37,6 +37,16 @@ function edgesOf(faces) {
     }
   }
   return out;
+}
+
+/** A white disc on transparent, so that cage vertices draw as dots rather than squares. */
+function discTexture() {
+  const c = document.createElement('canvas');
+  c.width = c.height = 64;
+  const g = c.getContext('2d');
+  g.fillStyle = '#fff';
+  g.beginPath(); g.arc(32, 32, 28, 0, 2 * Math.PI); g.fill();
+  return new THREE.CanvasTexture(c);
 }
 
 function meshGeometry(n, faces) {
@@ -79,6 +89,7 @@ async function main() {
   const box = new THREE.Box3().setFromBufferAttribute(new THREE.BufferAttribute(restPos, 3));
   const size = box.getSize(new THREE.Vector3());
   const centre = box.getCenter(new THREE.Vector3());
+  const cageBox = new THREE.Box3().setFromArray(rest.cage_vertices.flat());
 
   const recon = new THREE.Group(), input = new THREE.Group();
   scene.add(recon, input);
@@ -103,7 +114,7 @@ async function main() {
   pointGeom.setAttribute('position', cageGeom.getAttribute('position'));
   pointGeom.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * m), 3));
   const cagePoints = new THREE.Points(pointGeom, new THREE.PointsMaterial({
-    size: 7, sizeAttenuation: false, vertexColors: true, depthTest: false,
+    size: 8, sizeAttenuation: false, vertexColors: true, depthTest: false, map: discTexture(), alphaTest: 0.5,
   }));
   cagePoints.renderOrder = 2;
   recon.add(cageLines, cagePoints);
@@ -112,7 +123,10 @@ async function main() {
   const state = {
     frame: 0, playing: false, fps: 25, clock: 0,
     side: meta.has_frames, error: meta.has_frames, errorMax: 1,
-    selection: new Set(), up: 'y',
+    selection: new Set(),
+    // Characters stand: the taller of y and z is up (MD2 files are z-up, most captures y-up).
+    up: size.z > size.y ? 'z' : 'y',
+    errorScaleChosen: false,
   };
   const frameCache = new Map();
   const reconPos = reconGeom.getAttribute('position').array;
@@ -130,7 +144,7 @@ async function main() {
   }
 
   function frameView() {
-    const r = 0.5 * size.length() * (state.side ? 1.9 : 1.1);
+    const r = 0.5 * size.length() * (state.side && meta.has_frames ? 1.2 : 0.8);
     const dist = r / Math.tan((camera.fov * Math.PI) / 360);
     camera.up.set(0, state.up === 'y' ? 1 : 0, state.up === 'z' ? 1 : 0);
     if (state.up === 'y') camera.position.set(0, 0.15 * dist, dist);
@@ -148,11 +162,15 @@ async function main() {
     return cages[c] !== cagesOrig[c] || cages[c + 1] !== cagesOrig[c + 1] || cages[c + 2] !== cagesOrig[c + 2];
   }
 
-  /** Recomputes the reconstruction of the current frame (Φ·C) and its colours; returns ms spent. */
-  function updateRecon() {
+  /**
+   * Recomputes the reconstruction of the current frame and its colours; returns ms spent.
+   * `moved` (during a drag): {base, cols, delta} for the cheaper Φ·C of a few moved vertices.
+   */
+  function updateRecon(moved) {
     const t0 = performance.now();
     const k = state.frame;
-    applyCage(phi, n, m, cageOf(k), reconPos);
+    if (moved) applyCageDelta(phi, n, m, moved.base, moved.cols, moved.delta, reconPos);
+    else applyCage(phi, n, m, cageOf(k), reconPos);
     reconGeom.getAttribute('position').needsUpdate = true;
     reconGeom.computeVertexNormals();
     const cagePos = cageGeom.getAttribute('position');
@@ -185,7 +203,20 @@ async function main() {
         sum += errors[i] * errors[i];
         max = Math.max(max, errors[i]);
       }
-      $('frame-error').textContent = `RMS ${Math.sqrt(sum / n).toFixed(3)} % · max ${max.toFixed(3)} %`;
+      const rms = Math.sqrt(sum / n);
+      $('frame-error').textContent = `RMS ${rms.toFixed(3)} % · max ${max.toFixed(3)} %`;
+      // Once: the smallest scale above 3 × the fit's RMS error (from the file's summary, else
+      // from the first frame shown that is not fitted exactly, as the rest frame is).
+      const ref = meta.fit_rms ?? (rms > 1e-6 ? rms : null);
+      if (!state.errorScaleChosen && ref !== null) {
+        state.errorScaleChosen = true;
+        const opts = [...$('error-max').options].map((o) => +o.value);
+        const pick = opts.find((v) => v >= 3 * ref) ?? opts.at(-1);
+        if (pick !== state.errorMax) {
+          state.errorMax = pick; $('error-max').value = String(pick); colourBar();
+          return colourRecon();
+        }
+      }
     } else {
       for (let i = 0; i < n; i++) col.array.set(COLOUR_RECON, 3 * i);
       $('frame-error').textContent = meta.has_frames ? '' : 'no input frames (start with --frames)';
@@ -233,8 +264,9 @@ async function main() {
       for (let j = 0; j < m; j++) if (isEdited(k, j)) { any = true; verts.add(j); }
       if (any) frames++;
     }
+    const v = verts.size === 1 ? '1 cage vertex' : `${verts.size} cage vertices`;
     $('edit-info').textContent = frames
-      ? `${verts.size} cage vertices moved in ${frames} frame${frames > 1 ? 's' : ''}`
+      ? `${v} moved in ${frames} frame${frames === 1 ? '' : 's'}`
       : 'no edits yet';
     $('selection').textContent = state.selection.size
       ? `${state.selection.size} selected: ${[...state.selection].slice(0, 6).join(', ')}${state.selection.size > 6 ? '…' : ''}`
@@ -290,7 +322,7 @@ async function main() {
     if (!start) { controls.enabled = true; return; }
     const base = state.frame * m * 3;
     const from = new Map([...state.selection].map((s) => [s, [cages[base + 3 * s], cages[base + 3 * s + 1], cages[base + 3 * s + 2]]]));
-    drag = { plane, start, from, base };
+    drag = { plane, start, from, base, recon: reconPos.slice(), cols: [...from.keys()], delta: new Float32Array(3 * from.size) };
     canvas.setPointerCapture(e.pointerId);
   }, { capture: true });
   canvas.addEventListener('pointermove', (e) => {
@@ -298,16 +330,19 @@ async function main() {
     const hit = planeHit(e, drag.plane);
     if (!hit) return;
     const d = hit.sub(drag.start);
-    for (const [s, p] of drag.from) {
+    drag.cols.forEach((s, c) => {
+      const p = drag.from.get(s);
       cages[drag.base + 3 * s] = p[0] + d.x;
       cages[drag.base + 3 * s + 1] = p[1] + d.y;
       cages[drag.base + 3 * s + 2] = p[2] + d.z;
-    }
-    timings.drag_updates_ms.push(updateRecon());
+      drag.delta[3 * c] = d.x; drag.delta[3 * c + 1] = d.y; drag.delta[3 * c + 2] = d.z;
+    });
+    timings.drag_updates_ms.push(updateRecon({ base: drag.recon, cols: drag.cols, delta: drag.delta }));
     $('drag-time').textContent = `Φ·C ${timings.drag_updates_ms.at(-1).toFixed(1)} ms`;
   });
   canvas.addEventListener('pointerup', (e) => {
-    if (drag) { drag = null; controls.enabled = true; updateEditInfo(); return; }
+    // The drag's end recomputes the full Φ·C, so rounding never accumulates over drags.
+    if (drag) { drag = null; controls.enabled = true; updateRecon(); updateEditInfo(); return; }
     if (click && Math.hypot(e.clientX - click.x, e.clientY - click.y) < 3 && !click.shift) {
       state.selection.clear(); colourPoints(); updateEditInfo();
     }
@@ -335,6 +370,7 @@ async function main() {
   $('show-cage').addEventListener('change', () => {
     cageLines.visible = cagePoints.visible = $('show-cage').checked;
   });
+  $('up').textContent = `up: ${state.up}`;
   $('up').addEventListener('click', () => { state.up = state.up === 'y' ? 'z' : 'y'; $('up').textContent = `up: ${state.up}`; frameView(); });
   $('error').checked = state.error;
   $('error').disabled = !meta.has_frames;
@@ -369,12 +405,31 @@ async function main() {
       const r = await fetchOk('/api/save', { method: 'POST', body: cages, headers: { 'Content-Type': 'application/octet-stream' } });
       const j = await r.json();
       window.cagerTest.lastSave = j;
-      status(`saved ${j.path} (${j.changed_cage_vertices} cage vertices in ${j.changed_frames} frames)`, 'ok');
+      const v = j.changed_cage_vertices === 1 ? '1 cage vertex' : `${j.changed_cage_vertices} cage vertices`;
+      status(`saved ${j.path} (${v} in ${j.changed_frames} frame${j.changed_frames === 1 ? '' : 's'})`, 'ok');
     } catch (e) {
       window.cagerTest.lastSave = { error: String(e) };
       status(String(e), 'err');
     }
   });
+
+  /** Keeps the "input" / "reconstruction" captions above each mesh. */
+  function placeLabels() {
+    const r = renderer.domElement.getBoundingClientRect();
+    const top = new THREE.Vector3();
+    for (const [id, group, shown] of [['label-input', input, meta.has_frames && state.side], ['label-recon', recon, true]]) {
+      const el = $(id);
+      el.style.display = shown ? '' : 'none';
+      if (!shown) continue;
+      top.copy(centre);
+      // Above the rest cage, which encloses the mesh.
+      if (state.up === 'y') top.y = cageBox.max.y + 0.05 * size.y; else top.z = cageBox.max.z + 0.05 * size.z;
+      group.localToWorld(top).project(camera);
+      el.style.left = `${r.left + (top.x + 1) * 0.5 * r.width}px`;
+      el.style.top = `${r.top + (1 - top.y) * 0.5 * r.height}px`;
+    }
+    $('label-recon').textContent = state.side || !meta.has_frames ? 'reconstruction Φ·C' : 'reconstruction Φ·C, input as wireframe';
+  }
 
   function resize() {
     const el = $('view');
@@ -397,6 +452,7 @@ async function main() {
     }
     controls.update();
     renderer.render(scene, camera);
+    placeLabels();
   });
 
   $('range-a').value = '0';
@@ -422,6 +478,17 @@ async function main() {
       let t = 0;
       for (let r = 0; r < reps; r++) t += updateRecon();
       return t / reps;
+    },
+    /** Largest |full Φ·C − incremental Φ·C| over the mesh after moving cage vertex j by d (exactness check). */
+    deltaError: (j, d) => {
+      const c = cageOf(state.frame).slice(), before = new Float32Array(3 * n), full = new Float32Array(3 * n), inc = new Float32Array(3 * n);
+      applyCage(phi, n, m, c, before);
+      for (let e = 0; e < 3; e++) c[3 * j + e] += d[e];
+      applyCage(phi, n, m, c, full);
+      applyCageDelta(phi, n, m, before, [j], Float32Array.from(d), inc);
+      let worst = 0;
+      for (let i = 0; i < 3 * n; i++) worst = Math.max(worst, Math.abs(full[i] - inc[i]));
+      return worst / meta.diagonal;
     },
     /** Mean ms of `reps` bare Φ·C products (n × m times m × 3). */
     benchBare: (reps) => {

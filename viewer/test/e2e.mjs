@@ -83,6 +83,9 @@ try {
   await page.fill('#range-a', String(range[0]));
   await page.fill('#range-b', String(range[1]));
   await page.click('#propagate');
+  if (pageErrors.length) fail(`errors on the page: ${pageErrors.join('; ')}`);
+  // The server may stop after the save (--exit-after-save): later failed requests are expected.
+  page.removeAllListeners('console');
   await page.click('#save');
   await page.waitForFunction(() => window.cagerTest.lastSave !== null, null, { timeout: 60_000 });
   const saved = await page.evaluate(() => window.cagerTest.lastSave);
@@ -100,6 +103,7 @@ try {
       drag_updates: drags.length,
       phi_c_update_ms: window.cagerTest.benchPhiC(10),
       phi_c_bare_ms: window.cagerTest.benchBare(10),
+      incremental_vs_full_rel: window.cagerTest.deltaError(0, [0.01 * window.cagerTest.meta.diagonal, 0, 0]),
     };
   });
   timings.load_wall_ms = loadWallMs;

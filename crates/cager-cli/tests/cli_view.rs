@@ -26,17 +26,30 @@ fn chromium() -> Option<PathBuf> {
         return Some(p);
     }
     if std::env::var_os("CI").is_some() {
-        panic!("{} is missing: .ci/run installs it (apt-get install chromium)", p.display());
+        panic!(
+            "{} is missing: .ci/run installs it (apt-get install chromium)",
+            p.display()
+        );
     }
-    eprintln!("skipping the browser test: {} not found (apt-get install chromium)", p.display());
+    eprintln!(
+        "skipping the browser test: {} not found (apt-get install chromium)",
+        p.display()
+    );
     None
 }
 
 /// The demo's fit of the embedded MD2 (366 vertices, 80-vertex cage, 198 frames).
 fn demo_fit(dir: &Path) -> PathBuf {
     let out = dir.join("faerie.cager");
-    let st = cager().args(["demo", "--json", "-o", s(&out)]).output().unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let st = cager()
+        .args(["demo", "--json", "-o", s(&out)])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
     out
 }
 
@@ -74,7 +87,16 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
     let input_bytes = std::fs::read(&input).unwrap();
 
     let mut child = cager()
-        .args(["view", s(&input), "--frames", FAERIE, "--port", "0", "--no-open", "--exit-after-save"])
+        .args([
+            "view",
+            s(&input),
+            "--frames",
+            FAERIE,
+            "--port",
+            "0",
+            "--no-open",
+            "--exit-after-save",
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
         .spawn()
@@ -88,7 +110,10 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
         .strip_prefix("cager view: ")
         .unwrap_or_else(|| panic!("first line is not the URL: {first:?}"))
         .to_string();
-    assert!(url.starts_with("http://127.0.0.1:") && url.ends_with('/'), "{url}");
+    assert!(
+        url.starts_with("http://127.0.0.1:") && url.ends_with('/'),
+        "{url}"
+    );
 
     let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
         .map(PathBuf::from)
@@ -101,7 +126,11 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
         .output()
         .expect("run node (the viewer's build needs it too)");
     let out = String::from_utf8_lossy(&e2e.stdout);
-    assert!(e2e.status.success(), "e2e failed:\n{out}\n{}", String::from_utf8_lossy(&e2e.stderr));
+    assert!(
+        e2e.status.success(),
+        "e2e failed:\n{out}\n{}",
+        String::from_utf8_lossy(&e2e.stderr)
+    );
     let report: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
     eprintln!("e2e: {report}");
 
@@ -111,49 +140,93 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
         if let Some(st) = server.0.try_wait().unwrap() {
             break st;
         }
-        assert!(t0.elapsed() < Duration::from_secs(30), "the server did not stop after the save");
+        assert!(
+            t0.elapsed() < Duration::from_secs(30),
+            "the server did not stop after the save"
+        );
         std::thread::sleep(Duration::from_millis(50));
     };
     assert!(status.success());
 
     let screenshot = artifacts.join("viewer.png");
     let png = std::fs::read(&screenshot).unwrap();
-    assert!(png.starts_with(b"\x89PNG") && png.len() > 20_000, "screenshot {}", screenshot.display());
+    assert!(
+        png.starts_with(b"\x89PNG") && png.len() > 20_000,
+        "screenshot {}",
+        screenshot.display()
+    );
     eprintln!("screenshot: {}", screenshot.display());
 
     let saved_path = dir.path().join("faerie.edited.cager");
     assert_eq!(report["saved"]["path"], s(&saved_path));
-    assert_eq!(std::fs::read(&input).unwrap(), input_bytes, "the input is untouched");
-    let (a, b) = (CagerFile::read(&input).unwrap(), CagerFile::read(&saved_path).unwrap());
-    assert_eq!(a.header, b.header, "rest mesh, rest cage, handles, names unchanged");
+    assert_eq!(
+        std::fs::read(&input).unwrap(),
+        input_bytes,
+        "the input is untouched"
+    );
+    let (a, b) = (
+        CagerFile::read(&input).unwrap(),
+        CagerFile::read(&saved_path).unwrap(),
+    );
+    assert_eq!(
+        a.header, b.header,
+        "rest mesh, rest cage, handles, names unchanged"
+    );
 
     let idx = |key: &str| report[key].as_u64().unwrap() as usize;
     let (k, j) = (idx("frame"), idx("vertex"));
-    let (lo, hi) = (report["range"][0].as_u64().unwrap() as usize, report["range"][1].as_u64().unwrap() as usize);
+    let (lo, hi) = (
+        report["range"][0].as_u64().unwrap() as usize,
+        report["range"][1].as_u64().unwrap() as usize,
+    );
     assert!(report["played"].as_u64().unwrap() >= 3, "frames played");
-    let after: Vec<f32> = report["after"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap() as f32).collect();
-    assert_eq!(b.cages[k][j].to_vec(), after, "the dragged position is saved");
-    let delta: Vec<f64> = (0..3).map(|d| (b.cages[k][j][d] - a.cages[k][j][d]) as f64).collect();
+    let after: Vec<f32> = report["after"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap() as f32)
+        .collect();
+    assert_eq!(
+        b.cages[k][j].to_vec(),
+        after,
+        "the dragged position is saved"
+    );
+    let delta: Vec<f64> = (0..3)
+        .map(|d| (b.cages[k][j][d] - a.cages[k][j][d]) as f64)
+        .collect();
     assert!(delta.iter().any(|&x| x != 0.0));
 
     for t in 0..a.frame_count() {
         for i in 0..a.cages[t].len() {
             let same = a.cages[t][i].map(f32::to_bits) == b.cages[t][i].map(f32::to_bits);
             if i != j || t < lo || t > hi {
-                assert!(same, "frame {t}, cage vertex {i} changed but was not edited");
+                assert!(
+                    same,
+                    "frame {t}, cage vertex {i} changed but was not edited"
+                );
                 continue;
             }
-            assert!(!same, "frame {t} of the range {lo}..{hi}: vertex {j} did not move");
+            assert!(
+                !same,
+                "frame {t} of the range {lo}..{hi}: vertex {j} did not move"
+            );
             let w = falloff(t, k, lo, hi);
             for d in 0..3 {
                 let moved = (b.cages[t][i][d] - a.cages[t][i][d]) as f64;
-                assert!((moved - w * delta[d]).abs() < 1e-5, "frame {t}: moved {moved}, expected {} (weight {w})", w * delta[d]);
+                assert!(
+                    (moved - w * delta[d]).abs() < 1e-5,
+                    "frame {t}: moved {moved}, expected {} (weight {w})",
+                    w * delta[d]
+                );
             }
         }
     }
     let summary = &b.summary;
     assert_eq!(summary["edited_cage_vertices"], 1);
-    assert_eq!(summary["edited_frames"].as_array().unwrap().len(), hi - lo + 1);
+    assert_eq!(
+        summary["edited_frames"].as_array().unwrap().len(),
+        hi - lo + 1
+    );
 }
 
 #[test]
@@ -177,5 +250,8 @@ fn view_refuses_bad_input_cleanly() {
     let f = CagerFile::read(&input).unwrap();
     cager::io::write_mesh(&frames.join("f0.obj"), &f.header.rest_mesh).unwrap();
     let err = run(&["view", s(&input), "--no-open", "--frames", s(&frames)]);
-    assert!(err.contains("1 frames") && err.contains("198 cages"), "{err}");
+    assert!(
+        err.contains("1 frames") && err.contains("198 cages"),
+        "{err}"
+    );
 }

@@ -38,7 +38,8 @@ pub fn decode_cages(body: &[u8], frames: usize, m: usize) -> Result<Vec<Vec<[f32
     for (k, frame) in body.chunks_exact(m * 12).enumerate() {
         let mut cage = Vec::with_capacity(m);
         for (i, p) in frame.chunks_exact(12).enumerate() {
-            let c = |j: usize| f32::from_le_bytes([p[4 * j], p[4 * j + 1], p[4 * j + 2], p[4 * j + 3]]);
+            let c =
+                |j: usize| f32::from_le_bytes([p[4 * j], p[4 * j + 1], p[4 * j + 2], p[4 * j + 3]]);
             let point = [c(0), c(1), c(2)];
             if !point.iter().all(|v| v.is_finite()) {
                 return Err(Error::Invalid(format!(

@@ -113,9 +113,17 @@ impl Viewer {
     ///
     /// Computes Φ (n × m) with the file's coordinates. Errors if the frames do not match the
     /// file (count, or vertex count of frame 0), or if the save path is the input file.
-    pub fn new(file: CagerFile, frames: Option<FrameSource>, options: &ViewOptions) -> Result<Viewer> {
+    pub fn new(
+        file: CagerFile,
+        frames: Option<FrameSource>,
+        options: &ViewOptions,
+    ) -> Result<Viewer> {
         let h = &file.header;
-        let (n, m, f) = (h.rest_mesh.vertices.len(), h.rest_cage.vertices.len(), file.frame_count());
+        let (n, m, f) = (
+            h.rest_mesh.vertices.len(),
+            h.rest_cage.vertices.len(),
+            file.frame_count(),
+        );
         if let Some(src) = &frames {
             if src.len() != f {
                 return Err(Error::Invalid(format!(
@@ -145,7 +153,11 @@ impl Viewer {
             )));
         }
         let phi = h.rest_coordinates()?;
-        let phi = encode_f32((0..n).flat_map(|i| (0..m).map(move |j| (i, j))).map(|(i, j)| phi[(i, j)] as f32));
+        let phi = encode_f32(
+            (0..n)
+                .flat_map(|i| (0..m).map(move |j| (i, j)))
+                .map(|(i, j)| phi[(i, j)] as f32),
+        );
         let cages = encode_f32(file.cages.iter().flatten().flatten().copied());
         let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
         let meta = serde_json::json!({
@@ -159,6 +171,9 @@ impl Viewer {
             "diagonal": diag,
             "has_frames": frames.is_some(),
             "save_to": save_to.display().to_string(),
+            // The fit's RMS error (% of the diagonal) when the summary has it: the page's
+            // default error-colour scale.
+            "fit_rms": file.summary.pointer("/error/rms").and_then(|v| v.as_f64()),
         });
         let rest = serde_json::json!({
             "mesh_vertices": h.rest_mesh.vertices,
@@ -229,25 +244,37 @@ impl Viewer {
     /// `/api/frame/K`: input frame K's positions, n × 3 f32.
     fn frame(&self, k: &str) -> Reply<'static> {
         let Some(src) = &self.frames else {
-            return Reply::error(404, "no input frames: start the viewer with --frames to see them");
+            return Reply::error(
+                404,
+                "no input frames: start the viewer with --frames to see them",
+            );
         };
         let Ok(k) = k.parse::<usize>() else {
             return Reply::error(400, format!("frame index {k:?} is not a number"));
         };
         if k >= src.len() {
-            return Reply::error(404, format!("frame {k} does not exist: there are {} frames", src.len()));
+            return Reply::error(
+                404,
+                format!("frame {k} does not exist: there are {} frames", src.len()),
+            );
         }
         let n = self.file.header.rest_mesh.vertices.len();
         match src.read_frame(k) {
             Ok(mesh) if mesh.vertices.len() == n => Reply {
                 status: 200,
                 content_type: "application/octet-stream",
-                body: Cow::Owned(encode_f32(mesh.vertices.iter().flatten().map(|&c| c as f32))),
+                body: Cow::Owned(encode_f32(
+                    mesh.vertices.iter().flatten().map(|&c| c as f32),
+                )),
                 saved: None,
             },
             Ok(mesh) => Reply::error(
                 500,
-                format!("frame {k} ({}) has {} vertices, the rest mesh {n}", src.frame_name(k), mesh.vertices.len()),
+                format!(
+                    "frame {k} ({}) has {} vertices, the rest mesh {n}",
+                    src.frame_name(k),
+                    mesh.vertices.len()
+                ),
             ),
             Err(e) => Reply::error(500, e.to_string()),
         }
@@ -258,10 +285,22 @@ impl Viewer {
         let h = &self.file.header;
         let cages = match decode_cages(body, self.file.frame_count(), h.rest_cage.vertices.len()) {
             Ok(c) => c,
-            Err(e) => return Reply::error(if body.len() > self.save_body_len() { 413 } else { 400 }, e.to_string()),
+            Err(e) => {
+                return Reply::error(
+                    if body.len() > self.save_body_len() {
+                        413
+                    } else {
+                        400
+                    },
+                    e.to_string(),
+                )
+            }
         };
         if same_file(&self.save_to, &self.input) {
-            return Reply::error(409, format!("refusing to overwrite the input {}", self.input.display()));
+            return Reply::error(
+                409,
+                format!("refusing to overwrite the input {}", self.input.display()),
+            );
         }
         let (edited, stats) = edited_file(&self.file, cages, &self.input);
         match edited.write(&self.save_to) {
@@ -352,7 +391,10 @@ impl ViewServer {
             let method = req.method().as_str().to_string();
             let url = req.url().to_string();
             let reply = if !host_allowed(host.as_deref(), self.port) {
-                Reply::error(403, format!("requests must be addressed to 127.0.0.1:{}", self.port))
+                Reply::error(
+                    403,
+                    format!("requests must be addressed to 127.0.0.1:{}", self.port),
+                )
             } else {
                 match read_body(&mut req, self.viewer.save_body_len()) {
                     Ok(body) => self.viewer.handle(&method, &url, &body),
@@ -371,11 +413,17 @@ impl ViewServer {
 }
 
 /// The request body, at most `limit` bytes (a longer one is refused before it is read).
-fn read_body(req: &mut tiny_http::Request, limit: usize) -> std::result::Result<Vec<u8>, Reply<'static>> {
+fn read_body(
+    req: &mut tiny_http::Request,
+    limit: usize,
+) -> std::result::Result<Vec<u8>, Reply<'static>> {
     if req.body_length().is_some_and(|len| len > limit) {
         return Err(Reply::error(
             413,
-            format!("request body of {} bytes; at most {limit} expected", req.body_length().unwrap_or(0)),
+            format!(
+                "request body of {} bytes; at most {limit} expected",
+                req.body_length().unwrap_or(0)
+            ),
         ));
     }
     let mut body = Vec::new();
@@ -384,7 +432,10 @@ fn read_body(req: &mut tiny_http::Request, limit: usize) -> std::result::Result<
         .read_to_end(&mut body)
         .map_err(|e| Reply::error(400, format!("cannot read the request body: {e}")))?;
     if body.len() > limit {
-        return Err(Reply::error(413, format!("request body over {limit} bytes")));
+        return Err(Reply::error(
+            413,
+            format!("request body over {limit} bytes"),
+        ));
     }
     Ok(body)
 }
@@ -436,21 +487,46 @@ mod tests {
         let v = |x: f64, y: f64, z: f64| [x, y, z];
         let cube = TriMesh::new(
             vec![
-                v(-1., -1., -1.), v(1., -1., -1.), v(1., 1., -1.), v(-1., 1., -1.),
-                v(-1., -1., 1.), v(1., -1., 1.), v(1., 1., 1.), v(-1., 1., 1.),
+                v(-1., -1., -1.),
+                v(1., -1., -1.),
+                v(1., 1., -1.),
+                v(-1., 1., -1.),
+                v(-1., -1., 1.),
+                v(1., -1., 1.),
+                v(1., 1., 1.),
+                v(-1., 1., 1.),
             ],
             vec![
-                [0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
-                [2, 3, 7], [2, 7, 6], [1, 2, 6], [1, 6, 5], [0, 4, 7], [0, 7, 3],
+                [0, 2, 1],
+                [0, 3, 2],
+                [4, 5, 6],
+                [4, 6, 7],
+                [0, 1, 5],
+                [0, 5, 4],
+                [2, 3, 7],
+                [2, 7, 6],
+                [1, 2, 6],
+                [1, 6, 5],
+                [0, 4, 7],
+                [0, 7, 3],
             ],
         );
         let tet = TriMesh::new(
-            vec![v(0.1, 0.2, 0.3), v(0.5, -0.2, 0.1), v(-0.4, 0.3, -0.2), v(0.0, -0.5, 0.6)],
+            vec![
+                v(0.1, 0.2, 0.3),
+                v(0.5, -0.2, 0.1),
+                v(-0.4, 0.3, -0.2),
+                v(0.0, -0.5, 0.6),
+            ],
             vec![[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]],
         );
         let cage: Vec<[f32; 3]> = cube.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
         let cages = (0..3)
-            .map(|k| cage.iter().map(|p| [p[0] + 0.1 * k as f32, p[1], p[2]]).collect())
+            .map(|k| {
+                cage.iter()
+                    .map(|p| [p[0] + 0.1 * k as f32, p[1], p[2]])
+                    .collect()
+            })
             .collect();
         CagerFile {
             header: CagerHeader {
@@ -470,12 +546,20 @@ mod tests {
         let input = dir.join("t.cager");
         let file = fixture();
         file.write(&input).unwrap();
-        let options = ViewOptions { input, save_to: None, port: 0, exit_after_save: false };
+        let options = ViewOptions {
+            input,
+            save_to: None,
+            port: 0,
+            exit_after_save: false,
+        };
         Viewer::new(file, None, &options).unwrap()
     }
 
     fn f32s(bytes: &[u8]) -> Vec<f32> {
-        bytes.chunks_exact(4).map(|b| f32::from_le_bytes(b.try_into().unwrap())).collect()
+        bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes(b.try_into().unwrap()))
+            .collect()
     }
 
     #[test]
@@ -485,12 +569,26 @@ mod tests {
         assert_eq!(v.handle("GET", "/", b"").status, 200);
         assert!(String::from_utf8_lossy(&v.handle("GET", "/?x=1", b"").body).contains("viewer.js"));
         let js = v.handle("GET", "/viewer.js", b"");
-        assert_eq!((js.status, js.content_type), (200, "text/javascript; charset=utf-8"));
+        assert_eq!(
+            (js.status, js.content_type),
+            (200, "text/javascript; charset=utf-8")
+        );
         assert!(js.body.len() > 100_000, "the bundle holds three.js");
-        let meta: serde_json::Value = serde_json::from_slice(&v.handle("GET", "/api/meta", b"").body).unwrap();
-        assert_eq!((meta["mesh_vertices"].as_u64(), meta["cage_vertices"].as_u64(), meta["frames"].as_u64()), (Some(4), Some(8), Some(3)));
+        let meta: serde_json::Value =
+            serde_json::from_slice(&v.handle("GET", "/api/meta", b"").body).unwrap();
+        assert_eq!(
+            (
+                meta["mesh_vertices"].as_u64(),
+                meta["cage_vertices"].as_u64(),
+                meta["frames"].as_u64()
+            ),
+            (Some(4), Some(8), Some(3))
+        );
         assert_eq!(meta["has_frames"], false);
-        assert!(meta["save_to"].as_str().unwrap().ends_with("t.edited.cager"));
+        assert!(meta["save_to"]
+            .as_str()
+            .unwrap()
+            .ends_with("t.edited.cager"));
         // Φ: 4 × 8, rows sum to 1 and reproduce the rest mesh from the rest cage.
         let phi = f32s(&v.handle("GET", "/api/phi", b"").body);
         assert_eq!(phi.len(), 32);
@@ -499,14 +597,17 @@ mod tests {
             let row = &phi[8 * i..8 * i + 8];
             assert!((row.iter().sum::<f32>() - 1.0).abs() < 1e-5);
             for d in 0..3 {
-                let x: f64 = (0..8).map(|j| row[j] as f64 * f.header.rest_cage.vertices[j][d]).sum();
+                let x: f64 = (0..8)
+                    .map(|j| row[j] as f64 * f.header.rest_cage.vertices[j][d])
+                    .sum();
                 assert!((x - f.header.rest_mesh.vertices[i][d]).abs() < 1e-5);
             }
         }
         let cages = f32s(&v.handle("GET", "/api/cages", b"").body);
         assert_eq!(cages.len(), 3 * 8 * 3);
         assert_eq!(cages[3 * 8 * 2], f.cages[2][0][0]);
-        let rest: serde_json::Value = serde_json::from_slice(&v.handle("GET", "/api/rest", b"").body).unwrap();
+        let rest: serde_json::Value =
+            serde_json::from_slice(&v.handle("GET", "/api/rest", b"").body).unwrap();
         assert_eq!(rest["cage_faces"].as_array().unwrap().len(), 12);
         assert_eq!(rest["handles"], serde_json::json!([0, 1, 2, 3]));
     }
@@ -516,12 +617,20 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let v = viewer(dir.path());
         assert_eq!(v.handle("GET", "/nope", b"").status, 404);
-        assert_eq!(v.handle("GET", "/api/frame/0", b"").status, 404, "no frames given");
+        assert_eq!(
+            v.handle("GET", "/api/frame/0", b"").status,
+            404,
+            "no frames given"
+        );
         assert_eq!(v.handle("POST", "/api/meta", b"").status, 405);
         assert_eq!(v.handle("GET", "/api/save", b"").status, 405);
         assert_eq!(v.handle("DELETE", "/", b"").status, 405);
         let good = v.handle("GET", "/api/cages", b"").body.into_owned();
-        assert_eq!(v.handle("POST", "/api/save", &good[..good.len() - 4]).status, 400);
+        assert_eq!(
+            v.handle("POST", "/api/save", &good[..good.len() - 4])
+                .status,
+            400
+        );
         assert_eq!(v.handle("POST", "/api/save", b"").status, 400);
         let mut long = good.clone();
         long.extend_from_slice(&[0; 12]);
@@ -532,7 +641,10 @@ mod tests {
         assert_eq!(r.status, 400);
         let msg = String::from_utf8_lossy(&r.body).into_owned();
         assert!(msg.contains("frame 1, vertex 1"), "{msg}");
-        assert!(!dir.path().join("t.edited.cager").exists(), "nothing saved by a bad request");
+        assert!(
+            !dir.path().join("t.edited.cager").exists(),
+            "nothing saved by a bad request"
+        );
     }
 
     #[test]
@@ -548,13 +660,27 @@ mod tests {
         let saved = dir.path().join("t.edited.cager");
         assert_eq!(r.saved.as_deref(), Some(saved.as_path()));
         let answer: serde_json::Value = serde_json::from_slice(&r.body).unwrap();
-        assert_eq!((answer["changed_frames"].as_u64(), answer["changed_cage_vertices"].as_u64()), (Some(1), Some(1)));
-        assert_eq!(std::fs::read(dir.path().join("t.cager")).unwrap(), input_bytes, "input untouched");
+        assert_eq!(
+            (
+                answer["changed_frames"].as_u64(),
+                answer["changed_cage_vertices"].as_u64()
+            ),
+            (Some(1), Some(1))
+        );
+        assert_eq!(
+            std::fs::read(dir.path().join("t.cager")).unwrap(),
+            input_bytes,
+            "input untouched"
+        );
         let (a, b) = (fixture(), CagerFile::read(&saved).unwrap());
         assert_eq!(a.header, b.header);
         for k in 0..3 {
             for i in 0..8 {
-                let expect = if (k, i) == (1, 5) { [a.cages[k][i][0], a.cages[k][i][1], 2.5] } else { a.cages[k][i] };
+                let expect = if (k, i) == (1, 5) {
+                    [a.cages[k][i][0], a.cages[k][i][1], 2.5]
+                } else {
+                    a.cages[k][i]
+                };
                 assert_eq!(b.cages[k][i], expect, "frame {k} vertex {i}");
             }
         }
@@ -568,8 +694,15 @@ mod tests {
         let input = dir.path().join("t.cager");
         fixture().write(&input).unwrap();
         let via_dot = dir.path().join(".").join("t.cager");
-        let options = ViewOptions { input: input.clone(), save_to: Some(via_dot), port: 0, exit_after_save: false };
-        let err = Viewer::new(fixture(), None, &options).err().expect("refused");
+        let options = ViewOptions {
+            input: input.clone(),
+            save_to: Some(via_dot),
+            port: 0,
+            exit_after_save: false,
+        };
+        let err = Viewer::new(fixture(), None, &options)
+            .err()
+            .expect("refused");
         assert!(err.to_string().contains("is the input file"), "{err}");
     }
 
@@ -585,14 +718,26 @@ mod tests {
             cager::io::write_mesh(&p, &f.header.rest_mesh).unwrap();
             files.push(p);
         }
-        let options = ViewOptions { input, save_to: None, port: 0, exit_after_save: false };
+        let options = ViewOptions {
+            input,
+            save_to: None,
+            port: 0,
+            exit_after_save: false,
+        };
         let frames = FrameSource::from_files(files.clone()).unwrap();
-        let err = Viewer::new(f.clone(), Some(frames), &options).err().expect("2 frames for 3 cages");
+        let err = Viewer::new(f.clone(), Some(frames), &options)
+            .err()
+            .expect("2 frames for 3 cages");
         assert!(err.to_string().contains("2 frames"), "{err}");
         let p = dir.path().join("f2.obj");
         cager::io::write_mesh(&p, &f.header.rest_mesh).unwrap();
         files.push(p);
-        let v = Viewer::new(f.clone(), Some(FrameSource::from_files(files).unwrap()), &options).unwrap();
+        let v = Viewer::new(
+            f.clone(),
+            Some(FrameSource::from_files(files).unwrap()),
+            &options,
+        )
+        .unwrap();
         let frame = f32s(&v.handle("GET", "/api/frame/2", b"").body);
         assert_eq!(frame.len(), 12);
         assert_eq!(frame[3], f.header.rest_mesh.vertices[1][0] as f32);
@@ -603,8 +748,14 @@ mod tests {
 
     #[test]
     fn default_save_path_is_beside_the_input() {
-        assert_eq!(default_save_path(Path::new("a/crane.cager")), Path::new("a/crane.edited.cager"));
-        assert_eq!(default_save_path(Path::new("fit.bin")), Path::new("fit.bin.edited.cager"));
+        assert_eq!(
+            default_save_path(Path::new("a/crane.cager")),
+            Path::new("a/crane.edited.cager")
+        );
+        assert_eq!(
+            default_save_path(Path::new("fit.bin")),
+            Path::new("fit.bin.edited.cager")
+        );
     }
 
     #[test]
@@ -625,10 +776,22 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let input = dir.path().join("t.cager");
         fixture().write(&input).unwrap();
-        let options = ViewOptions { input, save_to: Some(dir.path().join("out.cager")), port: 0, exit_after_save: true };
-        let server = ViewServer::bind(Viewer::new(fixture(), None, &options).unwrap(), &options).unwrap();
+        let options = ViewOptions {
+            input,
+            save_to: Some(dir.path().join("out.cager")),
+            port: 0,
+            exit_after_save: true,
+        };
+        let server =
+            ViewServer::bind(Viewer::new(fixture(), None, &options).unwrap(), &options).unwrap();
         let url = server.url();
-        let port: u16 = url.trim_end_matches('/').rsplit(':').next().unwrap().parse().unwrap();
+        let port: u16 = url
+            .trim_end_matches('/')
+            .rsplit(':')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
         let handle = std::thread::spawn(move || server.run());
         let ask = |head: String, body: &[u8]| -> String {
             let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
@@ -638,7 +801,12 @@ mod tests {
             let _ = s.read_to_string(&mut out);
             out
         };
-        let get = |path: &str, host: &str| ask(format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n"), b"");
+        let get = |path: &str, host: &str| {
+            ask(
+                format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n"),
+                b"",
+            )
+        };
         let host = format!("127.0.0.1:{port}");
         assert!(get("/api/meta", &host).starts_with("HTTP/1.1 200"));
         assert!(get("/api/meta", "evil.example").starts_with("HTTP/1.1 403"));
@@ -651,6 +819,11 @@ mod tests {
         assert!(post(&good).starts_with("HTTP/1.1 200"));
         let saved = handle.join().unwrap().unwrap();
         assert_eq!(saved, Some(dir.path().join("out.cager")));
-        assert_eq!(CagerFile::read(&dir.path().join("out.cager")).unwrap().cages, fixture().cages);
+        assert_eq!(
+            CagerFile::read(&dir.path().join("out.cager"))
+                .unwrap()
+                .cages,
+            fixture().cages
+        );
     }
 }
