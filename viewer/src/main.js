@@ -144,7 +144,7 @@ async function main() {
   }
 
   function frameView() {
-    const r = 0.5 * size.length() * (state.side && meta.has_frames ? 1.2 : 0.8);
+    const r = 0.5 * size.length() * (state.side && meta.has_frames ? 1.35 : 1.1);
     const dist = r / Math.tan((camera.fov * Math.PI) / 360);
     camera.up.set(0, state.up === 'y' ? 1 : 0, state.up === 'z' ? 1 : 0);
     if (state.up === 'y') camera.position.set(0, 0.15 * dist, dist);

@@ -92,6 +92,11 @@ try {
   if (saved.error) fail(`save failed: ${saved.error}`);
   await page.waitForTimeout(200);
   await page.screenshot({ path: join(artifacts, 'viewer.png') });
+  // The other display: overlaid, error colours off (no server needed: frames are cached).
+  await page.click('#mode-overlay');
+  await page.click('#error');
+  await page.waitForTimeout(200);
+  await page.screenshot({ path: join(artifacts, 'viewer-overlay.png') });
 
   // Timings (after the edit; nothing above depends on them).
   const timings = await page.evaluate(() => {

@@ -211,12 +211,12 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
                 "frame {t} of the range {lo}..{hi}: vertex {j} did not move"
             );
             let w = falloff(t, k, lo, hi);
-            for d in 0..3 {
+            for (d, &full) in delta.iter().enumerate() {
                 let moved = (b.cages[t][i][d] - a.cages[t][i][d]) as f64;
                 assert!(
-                    (moved - w * delta[d]).abs() < 1e-5,
+                    (moved - w * full).abs() < 1e-5,
                     "frame {t}: moved {moved}, expected {} (weight {w})",
-                    w * delta[d]
+                    w * full
                 );
             }
         }
