@@ -2,7 +2,7 @@
 //
 // Headless Chromium (/usr/bin/chromium, or $CHROMIUM) loads the page, plays frames, selects one
 // cage vertex by clicking it and drags it with real mouse events, propagates the edit over a
-// frame range, saves, and keeps a screenshot (ARTIFACT_DIR/viewer.png). Prints one JSON line:
+// frame range, saves, and keeps screenshots (ARTIFACT_DIR/viewer.png, viewer-overlay.png). Prints one JSON line:
 // what was edited (frame, vertex, range, positions before and after), the save answer, and the
 // page's timings; the caller checks the saved file. Exits non-zero on any failure.
 import { chromium } from 'playwright-core';
