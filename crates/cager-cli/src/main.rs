@@ -48,6 +48,8 @@ enum Command {
     Demo(commands::demo::DemoArgs),
     /// Write a visual report of a .cager file: PNG renders, SVG plots and an offline index.html.
     Report(commands::report::ReportCmdArgs),
+    /// Serve a web page that plays a .cager fit and edits its cages (127.0.0.1 only).
+    View(commands::view::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -65,6 +67,7 @@ fn main() -> ExitCode {
         Command::Cage(a) => commands::cage::run(a),
         Command::Demo(a) => commands::demo::run(a),
         Command::Report(a) => commands::report::run(a),
+        Command::View(a) => commands::view::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

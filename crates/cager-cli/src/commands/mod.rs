@@ -10,6 +10,7 @@ pub mod interp;
 pub mod output;
 pub mod report;
 pub mod transfer;
+pub mod view;
 
 use anyhow::{Context, Result};
 use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
