@@ -631,3 +631,67 @@ fn non_finite_gltf_positions_are_named() {
         ],
     );
 }
+
+#[test]
+fn gltf_json_reads_data_uri_and_external_buffers() {
+    use base64::Engine;
+    let bytes = morph_glb("LINEAR");
+    let jlen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let doc: serde_json::Value = serde_json::from_slice(&bytes[20..20 + jlen]).unwrap();
+    let bin = &bytes[20 + jlen + 8..];
+    let want = GltfAnimation::parse(&bytes, Path::new("m.glb"), None)
+        .unwrap()
+        .evaluate(1.0)
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    // Buffer in a data: URI.
+    let mut d = doc.clone();
+    let b64 = base64::engine::general_purpose::STANDARD.encode(bin);
+    d["buffers"][0]["uri"] = json!(format!("data:application/octet-stream;base64,{b64}"));
+    let p = dir.path().join("inline.gltf");
+    std::fs::write(&p, serde_json::to_vec(&d).unwrap()).unwrap();
+    assert_eq!(
+        GltfAnimation::read(&p, None)
+            .unwrap()
+            .evaluate(1.0)
+            .unwrap(),
+        want
+    );
+    // Buffer in a file beside the .gltf.
+    let mut d = doc.clone();
+    d["buffers"][0]["uri"] = json!("m.bin");
+    let p = dir.path().join("external.gltf");
+    std::fs::write(&p, serde_json::to_vec(&d).unwrap()).unwrap();
+    std::fs::write(dir.path().join("m.bin"), bin).unwrap();
+    assert_eq!(
+        GltfAnimation::read(&p, None)
+            .unwrap()
+            .evaluate(1.0)
+            .unwrap(),
+        want
+    );
+    // The external file is shorter than the buffer says.
+    std::fs::write(dir.path().join("m.bin"), &bin[..bin.len() / 2]).unwrap();
+    assert_err(
+        GltfAnimation::read(&p, None),
+        &["buffer 0 declares", "truncated"],
+    );
+    // A GLB buffer without the BIN chunk.
+    assert_err(
+        GltfAnimation::parse(&glb_json_only(&doc), Path::new("x.glb"), None),
+        &["binary chunk that is missing"],
+    );
+}
+
+/// A GLB with only its JSON chunk.
+fn glb_json_only(doc: &serde_json::Value) -> Vec<u8> {
+    let mut j = serde_json::to_vec(doc).unwrap();
+    j.resize(j.len().next_multiple_of(4), b' ');
+    let mut out = b"glTF".to_vec();
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&((20 + j.len()) as u32).to_le_bytes());
+    out.extend_from_slice(&(j.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&j);
+    out
+}
