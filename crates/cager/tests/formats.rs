@@ -180,6 +180,33 @@ fn point_cache_bad_files_give_clear_errors() {
 }
 
 #[test]
+fn mdd_with_an_uncounted_rest_frame_skips_it() {
+    // Blender's pre-2.8 exporter: header F, then a rest frame, then F frames.
+    let (n, f) = (3usize, 2usize);
+    let mut m = (f as i32).to_be_bytes().to_vec();
+    m.extend_from_slice(&(n as i32).to_be_bytes());
+    for k in 0..f {
+        m.extend_from_slice(&(k as f32 / 25.0).to_be_bytes());
+    }
+    for frame in 0..=f {
+        for i in 0..n * 3 {
+            m.extend_from_slice(&((100 * frame + i) as f32).to_be_bytes());
+        }
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("legacy.mdd");
+    std::fs::write(&p, &m).unwrap();
+    let c = PointCache::open(&p).unwrap();
+    assert_eq!((c.frames, c.points), (2, 3));
+    assert_eq!(c.read_frame(0).unwrap()[0], [100.0, 101.0, 102.0]);
+    assert_eq!(c.read_frame(1).unwrap()[2], [206.0, 207.0, 208.0]);
+    // Two extra frames is a wrong count, not a legacy file.
+    m.extend_from_slice(&[0; 36]);
+    std::fs::write(&p, &m).unwrap();
+    assert_err(PointCache::open(&p), &["wrong counts"]);
+}
+
+#[test]
 fn point_cache_writer_refuses_bad_frames_and_leaves_no_partial_file() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("w.mdd");

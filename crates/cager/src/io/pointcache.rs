@@ -96,6 +96,8 @@ pub struct PointCache {
     pub points: usize,
     pub frames: usize,
     pub times: Vec<f64>,
+    /// Byte offset of frame 0's samples.
+    data_offset: u64,
     data: Data,
 }
 
@@ -129,6 +131,7 @@ impl PointCache {
             points: 0,
             frames: 0,
             times: Vec::new(),
+            data_offset: 0,
             data,
         };
         let head_len = match format {
@@ -186,7 +189,11 @@ impl PointCache {
         // Counts are below 2^31 each: the products fit u128.
         let expected =
             u128::from(format.header_len(frames as u64)) + frames as u128 * points as u128 * 12;
-        if u128::from(file_len) != expected {
+        // Blender's exporters before 2.8 wrote one rest frame before the F frames without
+        // counting it in the header: accept that layout and skip the rest frame.
+        let legacy_rest = format == PointCacheFormat::Mdd
+            && u128::from(file_len) == expected + points as u128 * 12;
+        if u128::from(file_len) != expected && !legacy_rest {
             return Err(cache.err(format!(
                 "{} the header's {frames} frames × {points} points need {expected} bytes, the file has {file_len}",
                 if u128::from(file_len) < expected { "truncated:" } else { "wrong counts:" }
@@ -194,6 +201,8 @@ impl PointCache {
         }
         cache.points = points;
         cache.frames = frames;
+        cache.data_offset =
+            format.header_len(frames as u64) + if legacy_rest { points as u64 * 12 } else { 0 };
         cache.times = match format {
             PointCacheFormat::Pc2 => (0..frames).map(|k| start + k as f64 * step).collect(),
             PointCacheFormat::Mdd => {
@@ -231,7 +240,7 @@ impl PointCache {
                 self.frames
             )));
         }
-        let offset = self.format.header_len(self.frames as u64) + (k * self.points * 12) as u64;
+        let offset = self.data_offset + (k * self.points * 12) as u64;
         let bytes = match &self.data {
             Data::File => {
                 let mut file = File::open(&self.path).map_err(|e| Error::io(&self.path, e))?;
