@@ -462,9 +462,10 @@ fn obj_and_pc2_writers_hold_the_decoded_frames() {
     assert_eq!(write_obj_frames(&dec, &objs, &|_, _| {}).unwrap(), 18);
     let m = cager::io::read_mesh(&objs.join("frame_017.obj")).unwrap();
     assert_eq!(m.faces, fx.mesh.faces);
-    // OBJ frames hold the decoded positions at f32 round-trip precision: the nearest f32 exactly.
+    // OBJ frames hold the decoded positions at f32 round-trip precision: read as f32, the text
+    // gives back the nearest f32 to each decoded value exactly.
     for (p, q) in m.vertices.iter().zip(&f17) {
-        assert!((0..3).all(|a| p[a] == f64::from(q[a] as f32)), "{p:?} {q:?}");
+        assert!((0..3).all(|a| p[a] as f32 == q[a] as f32), "{p:?} {q:?}");
     }
 }
 
