@@ -536,6 +536,7 @@ mod tests {
                 coordinates: "mvc".into(),
                 params: serde_json::json!({}),
                 frame_names: vec!["a".into(), "b".into(), "c".into()],
+                source: None,
             },
             cages,
             summary: serde_json::json!({"rms": 0.1}),
