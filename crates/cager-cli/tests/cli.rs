@@ -404,3 +404,87 @@ fn the_command_line_defaults_are_the_library_defaults() {
         prev = cages.last().cloned();
     }
 }
+
+#[test]
+fn compress_measures_against_the_frames_the_cager_file_names() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    // A copy of the embedded animation, so that it can be taken away afterwards.
+    let md2 = t.join("faerie.md2");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/faerie.md2"),
+        &md2,
+    )
+    .unwrap();
+    let rest = t.join("rest.obj");
+    let recon = t.join("recon");
+    let demo = t.join("demo.cager");
+    assert!(cager(&["demo", "-o", s(&demo)]).status.success());
+    assert!(cager(&["reconstruct", s(&demo), "-o", s(&recon)])
+        .status
+        .success());
+    std::fs::copy(recon.join("stand01.obj"), &rest).unwrap();
+    let cage = t.join("cage.obj");
+    let made = cager(&[
+        "cage",
+        s(&rest),
+        "-o",
+        s(&cage),
+        "--vertices",
+        "60",
+        "--offset",
+        "0.05",
+    ]);
+    assert!(made.status.success());
+    let file = t.join("f.cager");
+    let fit = cager(&[
+        "fit",
+        "--frames",
+        s(&md2),
+        "--cage",
+        s(&cage),
+        "-o",
+        s(&file),
+    ]);
+    assert!(
+        fit.status.success(),
+        "{}",
+        String::from_utf8_lossy(&fit.stderr)
+    );
+
+    // The fit's own error is a few % of the diagonal: a 0.5 % bound against the captured frames
+    // needs a residual layer, found through the path stored in the file.
+    let cgz = t.join("f.cgz");
+    let args = [
+        "compress",
+        s(&file),
+        "-o",
+        s(&cgz),
+        "--max-error",
+        "0.5%",
+        "--json",
+    ];
+    let out = cager(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("reference frames"));
+    assert!(json(&out)["residual_rank"].as_u64().unwrap() > 0);
+
+    // Without the frames, the reconstruction is the reference: no residual, and a note says so.
+    std::fs::remove_file(&md2).unwrap();
+    let out = cager(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cannot be read") && err.contains("no captured frames"),
+        "{err}"
+    );
+    assert_eq!(json(&out)["residual_rank"].as_u64(), Some(0));
+}

@@ -8,7 +8,7 @@ use cager::codec::{
     Decoder, ErrorKind, ResidualFrame,
 };
 use cager::container::CagerFile;
-use cager::io::read_mesh;
+use cager::io::{read_mesh, FrameSource};
 use cager::pipeline::{fit_sequence, reconstruct_block};
 use cager::{Point, TriMesh};
 use clap::Args;
@@ -22,7 +22,8 @@ pub struct CompressArgs {
     /// A .cager file; omit it to fit in one step from --frames and --cage.
     pub input: Option<PathBuf>,
     /// The captured frames (folder, MD2 or list of files): the reference the bound is measured
-    /// against. With a .cager input and no --frames, the reference is the .cager reconstruction.
+    /// against. With a .cager input and no --frames: the frames the .cager was fitted to, when
+    /// it names them and they are still there; otherwise the .cager reconstruction.
     #[arg(long, num_args = 1..)]
     pub frames: Vec<PathBuf>,
     /// The rest cage for the one-step form (a closed mesh file).
@@ -91,14 +92,22 @@ type Loaded = (
 );
 
 fn read_frames(a: &CompressArgs, n: usize, count: usize) -> Result<Vec<Vec<Point>>> {
-    let source = open_frames(&a.frames)?;
+    read_source(&open_frames(&a.frames)?, a.json, n, count)
+}
+
+fn read_source(
+    source: &FrameSource,
+    quiet: bool,
+    n: usize,
+    count: usize,
+) -> Result<Vec<Vec<Point>>> {
     if source.len() != count {
         bail!(
             "{} frames given, the cage sequence has {count}",
             source.len()
         );
     }
-    let bar = progress::bar(count, "reading", a.json);
+    let bar = progress::bar(count, "reading", quiet);
     let frames = (0..count)
         .into_par_iter()
         .map(|k| {
@@ -126,7 +135,31 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
         let f = CagerFile::read(input)?;
         let h = f.header.clone();
         let cages: Vec<Vec<Point>> = (0..f.frame_count()).map(|k| f.cage_f64(k)).collect();
-        let frames = if a.frames.is_empty() {
+        let stored = h.source.as_ref().filter(|_| a.frames.is_empty()).map(|s| {
+            let path = PathBuf::from(s);
+            (FrameSource::open(&path), path)
+        });
+        let frames = if let Some((Ok(source), path)) = &stored {
+            eprintln!(
+                "reference frames: {} (named by {}; --frames overrides)",
+                path.display(),
+                input.display()
+            );
+            read_source(source, a.json, h.rest_mesh.vertices.len(), cages.len()).with_context(
+                || format!("the frames {} named by {}", path.display(), input.display()),
+            )?
+        } else if a.frames.is_empty() {
+            if let Some((Err(e), path)) = &stored {
+                eprintln!(
+                    "note: the frames {} named by {} cannot be read ({e})",
+                    path.display(),
+                    input.display()
+                );
+            }
+            eprintln!(
+                "note: no captured frames (give --frames): the error bound is measured against \
+                 the .cager reconstruction, so no residual layer is needed"
+            );
             let phi = h.rest_coordinates()?;
             cages
                 .chunks(16)
