@@ -256,3 +256,58 @@ fn fit_reads_a_glb_sequence() {
     ]);
     fails_with(&out, &["bad.glb", "truncated"]);
 }
+
+/// The Khronos glTF-Validator (installed with the viewer's front-end tools by `npm ci` in
+/// `viewer/`), or `None` (skip) when it is missing; on CI (`CI` set) a missing one fails.
+fn gltf_validator() -> Option<PathBuf> {
+    let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer");
+    if viewer.join("node_modules/gltf-validator").is_dir() {
+        return Some(viewer);
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "viewer/node_modules/gltf-validator is missing: run `npm ci` in viewer/"
+    );
+    eprintln!("skipped: viewer/node_modules/gltf-validator is missing (npm ci in viewer/)");
+    None
+}
+
+#[test]
+fn written_glb_files_pass_the_khronos_validator() {
+    let Some(viewer) = gltf_validator() else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let file = demo(dir.path());
+    let recon = dir.path().join("recon.glb");
+    let cages = dir.path().join("cages.glb");
+    ok(&cager(&["reconstruct", s(&file), "-o", s(&recon)]));
+    ok(&cager(&["export-cages", s(&file), "-o", s(&cages)]));
+    // A truncated copy: the validator must see its error (the check can fail).
+    let truncated = dir.path().join("truncated.glb");
+    let bytes = std::fs::read(&cages).unwrap();
+    std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
+    let run = |files: &[&Path]| {
+        let out = Command::new("node")
+            .arg("test/validate-gltf.mjs")
+            .args(files)
+            .current_dir(&viewer)
+            .output()
+            .expect("run node");
+        let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        (out.status.code(), reports)
+    };
+    let (code, reports) = run(&[&recon, &cages]);
+    assert_eq!(reports.len(), 2, "{reports:?}");
+    for r in &reports {
+        assert_eq!(r["errors"], 0, "{r}");
+        assert_eq!(r["warnings"], 0, "{r}");
+    }
+    assert_eq!(code, Some(0));
+    let (code, reports) = run(&[&truncated]);
+    assert_eq!(code, Some(1), "{reports:?}");
+    assert!(reports[0]["errors"].as_u64().unwrap() > 0);
+}
