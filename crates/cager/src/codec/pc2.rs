@@ -24,12 +24,20 @@ pub fn write_obj_frames(
     let frames = decoder.frame_count();
     let obj = ObjFrameWriter::new(decoder.vertex_count(), decoder.faces(), CoordPrecision::F32)
         .map_err(|e| Error::io(dir, e))?;
+    // More writers than cores: each file ends in an fsync that waits on the disk, not the CPU,
+    // and concurrent fsyncs share journal commits.
+    let writers = rayon::ThreadPoolBuilder::new()
+        .num_threads(super::BLOCK)
+        .build()
+        .map_err(|e| Error::Invalid(format!("cannot start the OBJ writer threads: {e}")))?;
     for b in 0..decoder.block_count() {
         let block = decoder.decode_block(b);
-        block.par_iter().enumerate().try_for_each(|(i, x)| {
-            let k = b * super::BLOCK + i;
-            let path = dir.join(format!("{}.obj", decoder.frame_name(k)));
-            atomic_write(&path, |w| obj.write(w, x))
+        writers.install(|| {
+            block.par_iter().enumerate().try_for_each(|(i, x)| {
+                let k = b * super::BLOCK + i;
+                let path = dir.join(format!("{}.obj", decoder.frame_name(k)));
+                atomic_write(&path, |w| obj.write(w, x))
+            })
         })?;
         progress((b * super::BLOCK + block.len()).min(frames), frames);
     }
