@@ -24,7 +24,6 @@ use cager::mesh::bounding_box_diagonal;
 use cager::metrics::{frame_error, ErrorAccumulator, FrameError, MotionAccumulator};
 use cager::pipeline::reconstruct_block;
 use cager::{Error, Point, Result};
-use rayon::prelude::*;
 use render::{draw_mesh, draw_wireframe, Camera, Canvas, Image, Rgb, View};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -362,10 +361,8 @@ fn measure(
     let mut start = 0;
     while start < f {
         let end = (start + BLOCK).min(f);
-        let meshes: Vec<Vec<Point>> = (start..end)
-            .into_par_iter()
-            .map(|k| read_checked(src, k, n))
-            .collect::<Result<_>>()?;
+        let meshes: Vec<Vec<Point>> =
+            cager::par_map_in_order(start..end, |k| read_checked(src, k, n))?;
         let recon = reconstruct_block(phi, &cages[start..end]);
         for (x, r) in meshes.iter().zip(&recon) {
             errors.push(x, r);

@@ -21,5 +21,5 @@ pub mod rotation;
 pub mod simd;
 pub mod transfer;
 
-pub use error::{Error, Result};
+pub use error::{par_map_in_order, Error, Result};
 pub use mesh::{Point, TriMesh};

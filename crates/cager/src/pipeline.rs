@@ -13,7 +13,6 @@ use crate::metrics::{
 };
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
@@ -269,20 +268,17 @@ pub fn fit_frames(
     let mut start = 0;
     while start < frames {
         let end = (start + block).min(frames);
-        let meshes: Vec<Vec<Point>> = (start..end)
-            .into_par_iter()
-            .map(|k| {
-                let mesh = source.read_frame(k)?;
-                if mesh.vertices.len() != n {
-                    return Err(Error::Invalid(format!(
-                        "frame {k} ({}) has {} vertices, the rest frame has {n}",
-                        source.frame_name(k),
-                        mesh.vertices.len()
-                    )));
-                }
-                Ok(mesh.vertices)
-            })
-            .collect::<Result<_>>()?;
+        let meshes: Vec<Vec<Point>> = crate::par_map_in_order(start..end, |k| {
+            let mesh = source.read_frame(k)?;
+            if mesh.vertices.len() != n {
+                return Err(Error::Invalid(format!(
+                    "frame {k} ({}) has {} vertices, the rest frame has {n}",
+                    source.frame_name(k),
+                    mesh.vertices.len()
+                )));
+            }
+            Ok(mesh.vertices)
+        })?;
         let cages = track.step(&fitted.solver, &fitted.phi, &meshes);
         for (i, k) in (start..end).enumerate() {
             sink(k, &cages[i])?;

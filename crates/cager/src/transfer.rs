@@ -9,7 +9,6 @@ use std::path::Path;
 use std::time::Instant;
 
 use faer::Mat;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::cage::{vertices_outside, OutsideReport};
@@ -324,27 +323,24 @@ pub fn transfer_to_dir(
     let mut done = 0;
     for start in (0..frames).step_by(chunk) {
         let end = (start + chunk).min(frames);
-        let results = (start..end)
-            .into_par_iter()
-            .map(|k| {
-                let x = transfer.frame(&file.cage_f64(k))?;
-                let bad = x
-                    .iter()
-                    .filter(|p| !p.iter().all(|c| c.is_finite()))
-                    .count();
-                if bad > 0 {
-                    return Err(Error::Numerical(format!(
-                        "frame {k} ({}): {bad} transferred vertices are not finite: the cage \
+        let results = crate::par_map_in_order(start..end, |k| {
+            let x = transfer.frame(&file.cage_f64(k))?;
+            let bad = x
+                .iter()
+                .filter(|p| !p.iter().all(|c| c.is_finite()))
+                .count();
+            if bad > 0 {
+                return Err(Error::Numerical(format!(
+                    "frame {k} ({}): {bad} transferred vertices are not finite: the cage \
                          sequence is broken",
-                        h.frame_names[k]
-                    )));
-                }
-                let s = edge_stretch(rest, &x, faces);
-                let name = format!("{}.{ext}", h.frame_names[k]);
-                write_mesh(&out_dir.join(name), &TriMesh::new(x, faces.clone()))?;
-                Ok(s)
-            })
-            .collect::<Result<Vec<_>>>()?;
+                    h.frame_names[k]
+                )));
+            }
+            let s = edge_stretch(rest, &x, faces);
+            let name = format!("{}.{ext}", h.frame_names[k]);
+            write_mesh(&out_dir.join(name), &TriMesh::new(x, faces.clone()))?;
+            Ok(s)
+        })?;
         for s in results {
             stretch = match (stretch, s) {
                 (Some(a), Some(b)) => Some(a.merge(b)),

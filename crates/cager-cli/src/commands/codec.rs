@@ -12,7 +12,6 @@ use cager::io::{read_mesh, FrameSource};
 use cager::pipeline::{fit_sequence, reconstruct_block};
 use cager::{Point, TriMesh};
 use clap::Args;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -108,21 +107,18 @@ fn read_source(
         );
     }
     let bar = progress::bar(count, "reading", quiet);
-    let frames = (0..count)
-        .into_par_iter()
-        .map(|k| {
-            let x = source.read_frame(k)?.vertices;
-            bar.inc(1);
-            if x.len() != n {
-                bail!(
-                    "frame {k} ({}) has {} vertices, the rest mesh has {n}",
-                    source.frame_name(k),
-                    x.len()
-                );
-            }
-            Ok(x)
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let frames = cager::par_map_in_order(0..count, |k| {
+        let x = source.read_frame(k)?.vertices;
+        bar.inc(1);
+        if x.len() != n {
+            bail!(
+                "frame {k} ({}) has {} vertices, the rest mesh has {n}",
+                source.frame_name(k),
+                x.len()
+            );
+        }
+        Ok(x)
+    })?;
     bar.finish_and_clear();
     Ok(frames)
 }

@@ -9,7 +9,6 @@ use cager::io::{is_animation_file, write_animation, write_mesh};
 use cager::Point;
 use cager::TriMesh;
 use clap::Args;
-use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
@@ -63,8 +62,8 @@ fn write_frames(
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let names = &file.header.frame_names;
     let bar = progress::bar(names.len(), what, false);
-    names.par_iter().enumerate().try_for_each(|(k, name)| {
-        write_mesh(&dir.join(format!("{name}.{ext}")), &mesh_of(k))?;
+    cager::par_map_in_order(0..names.len(), |k| {
+        write_mesh(&dir.join(format!("{}.{ext}", names[k])), &mesh_of(k))?;
         bar.inc(1);
         Ok::<(), anyhow::Error>(())
     })?;

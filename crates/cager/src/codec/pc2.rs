@@ -3,7 +3,6 @@
 use super::decode::Decoder;
 use crate::io::{atomic_write, CoordPrecision, ObjFrameWriter, PointCacheFormat, PointCacheWriter};
 use crate::{Error, Result};
-use rayon::prelude::*;
 use std::path::Path;
 
 /// Writes every frame of `decoder` as `dir/<frame name>.obj` (created if missing), each file
@@ -33,10 +32,10 @@ pub fn write_obj_frames(
     for b in 0..decoder.block_count() {
         let block = decoder.decode_block(b);
         writers.install(|| {
-            block.par_iter().enumerate().try_for_each(|(i, x)| {
+            crate::par_map_in_order(0..block.len(), |i| {
                 let k = b * super::BLOCK + i;
                 let path = dir.join(format!("{}.obj", decoder.frame_name(k)));
-                atomic_write(&path, |w| obj.write(w, x))
+                atomic_write(&path, |w| obj.write(w, &block[i]))
             })
         })?;
         progress((b * super::BLOCK + block.len()).min(frames), frames);

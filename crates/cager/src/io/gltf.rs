@@ -14,7 +14,6 @@ use std::path::{Path, PathBuf};
 use gltf::accessor::{DataType, Dimensions};
 use gltf::animation::{Interpolation, Property};
 use gltf::mesh::{Mode, Semantic};
-use rayon::prelude::*;
 
 use super::atomic::OutFile;
 use crate::{Error, Point, Result, TriMesh};
@@ -1026,10 +1025,8 @@ pub fn write_glb_animation(
                 )
             })
     };
-    let target_bounds: Vec<([f32; 3], [f32; 3])> = (0..f)
-        .into_par_iter()
-        .map(|k| displacement(k).map(|d| bounds(&d)))
-        .collect::<Result<_>>()?;
+    let target_bounds: Vec<([f32; 3], [f32; 3])> =
+        crate::par_map_in_order(0..f, |k| displacement(k).map(|d| bounds(&d)))?;
 
     let pos_len = n * 12;
     let idx_len = rest.faces.len() * 12;

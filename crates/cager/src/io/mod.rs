@@ -189,7 +189,6 @@ pub fn write_animation(
     frame: &(dyn Fn(usize) -> Result<Vec<crate::Point>> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Option<std::path::PathBuf>> {
-    use rayon::prelude::*;
     if gltf::is_glb_output(path) {
         write_glb_animation(path, rest, names, fps, frame, progress)?;
         return Ok(None);
@@ -205,10 +204,8 @@ pub fn write_animation(
     // Frames are computed a block at a time in parallel, written in order.
     const BLOCK: usize = 32;
     for start in (0..f).step_by(BLOCK) {
-        let block: Vec<Vec<crate::Point>> = (start..(start + BLOCK).min(f))
-            .into_par_iter()
-            .map(frame)
-            .collect::<Result<_>>()?;
+        let block: Vec<Vec<crate::Point>> =
+            crate::par_map_in_order(start..(start + BLOCK).min(f), frame)?;
         for x in &block {
             w.push_frame(x)?;
         }
