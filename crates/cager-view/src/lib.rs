@@ -341,6 +341,15 @@ fn same_file(a: &Path, b: &Path) -> bool {
 
 /// True if a request's `Host` header names this server (`127.0.0.1:PORT` or `localhost:PORT`):
 /// a page from elsewhere that rebinds its DNS name to 127.0.0.1 cannot use the API.
+///
+/// ```
+/// use cager_view::host_allowed;
+/// assert!(host_allowed(Some("127.0.0.1:8080"), 8080));
+/// assert!(host_allowed(Some("LocalHost:8080"), 8080));
+/// assert!(!host_allowed(Some("127.0.0.1:8081"), 8080)); // another port
+/// assert!(!host_allowed(Some("evil.example:8080"), 8080)); // a rebound name
+/// assert!(!host_allowed(None, 8080));
+/// ```
 pub fn host_allowed(host: Option<&str>, port: u16) -> bool {
     let Some(host) = host else { return false };
     let host = host.trim().to_ascii_lowercase();
