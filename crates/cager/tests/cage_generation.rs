@@ -224,6 +224,17 @@ fn crane_250_cage_is_within_the_bar_of_nested_cages() {
 }
 
 #[test]
+fn a_closing_removes_the_handles_between_arms_and_body() {
+    // Samba frame 0 at offset 0.004: the plain voxel offset keeps the gaps between the arms and
+    // the dress as handles (genus 1, refused); the morphological closing fills them.
+    let Some(d) = data_dir() else { return };
+    let m = read(&d.join("sequences/samba/mesh_0000.obj.gz"));
+    let (_, q) = check_generated(&m, 250, 0.004, "samba 250");
+    assert!(q.method.contains("closed"), "{}", q.method);
+    assert_eq!(q.genus, 0);
+}
+
+#[test]
 fn eight_vertex_requests_on_spiky_shapes_get_a_box() {
     // The hand-made cages of these pairs have 8 vertices; decimation alone stops at 11-19.
     let Some(d) = data_dir() else { return };

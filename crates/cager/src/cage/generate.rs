@@ -185,21 +185,43 @@ impl CageQuality {
 /// of open meshes and holes becomes solid), manifold repair, then quadric edge collapses each
 /// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
 /// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
-/// under the same checks; see [`super::voxel_hull`]. For targets of about 8 vertices, a box
+/// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
+/// allow, the voxel offset is closed morphologically (dilated and eroded by 1, then 2 offsets),
+/// which fills the narrow gaps between parts. For targets of about 8 vertices, a box
 /// around the mesh ([`super::offset_box`]) when the decimation stops farther from the target.
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
-    let params = HullParams {
-        tighten: true,
-        fine: true,
+    let build = |closing: f64| -> Result<(TriMesh, CageQuality)> {
+        let params = HullParams {
+            tighten: true,
+            fine: true,
+            closing,
+        };
+        let cage = hull(mesh, options.vertices, options.offset, &params)?;
+        let mut quality = cage_quality(mesh, &cage)?;
+        quality.requested_vertices = options.vertices;
+        quality.offset = options.offset;
+        quality.method = if closing > 0.0 {
+            format!("voxel offset closed at {closing} × offset + checked decimation")
+        } else {
+            "voxel offset + checked decimation".into()
+        };
+        Ok((cage, quality))
     };
-    let cage = hull(mesh, options.vertices, options.offset, &params)?;
-    let mut quality = cage_quality(mesh, &cage)?;
-    quality.requested_vertices = options.vertices;
-    quality.offset = options.offset;
-    quality.method = "voxel offset + checked decimation".into();
-    let mut cage = cage;
+    let (mut cage, mut quality) = build(0.0)?;
+    // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
+    // as handles; a morphological closing fills them. Tried only when the genus is refused, since
+    // it also fills concavities and so moves the cage away from the mesh there.
+    for closing in [1.0, 2.0] {
+        if quality.genus <= options.max_genus {
+            break;
+        }
+        let (c, q) = build(closing)?;
+        if q.genus < quality.genus || q.failures(options).is_empty() {
+            (cage, quality) = (c, q);
+        }
+    }
     // Where a box is nearer the requested count than the decimation got (targets of
     // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();

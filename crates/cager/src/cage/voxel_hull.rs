@@ -62,6 +62,10 @@ pub(crate) struct HullParams {
     /// Voxels about half the offset (down to 1/80 of the extent at first, 1/192 when refining)
     /// instead of about the offset (down to 1/40): the shape's parts are resolved finer.
     pub fine: bool,
+    /// Morphological closing radius, in multiples of the offset (0: none): the solid is dilated
+    /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
+    /// arm and the body, say) that would otherwise become handles of the cage.
+    pub closing: f64,
 }
 
 /// [`voxel_hull`] with the refinements of `params` (same guarantees, clearance `offset · diag`).
@@ -117,7 +121,14 @@ pub(crate) fn hull(
 
     let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
         let h = longest / cells as f64;
-        let raw = voxel_surface(&prim_tree, bmin, bmax, h, clearance);
+        let raw = voxel_surface(
+            &prim_tree,
+            bmin,
+            bmax,
+            h,
+            clearance,
+            params.closing * clearance,
+        );
         let raw_count = raw.vertices.len();
         let clear = vec![clearance; guards.len()];
         let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
@@ -297,22 +308,31 @@ impl Grid {
 }
 
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
-/// centre is within `clearance` + h·√3/2 of the mesh, and what (b)–(d) of [`voxel_hull`] add.
+/// centre is within `clearance` + h·√3/2 of the mesh, closed by `closing` (a length; 0 for
+/// none), and what (b)–(d) of [`voxel_hull`] add.
 fn voxel_surface(
     prims: &TriangleTree,
     bmin: Point,
     bmax: Point,
     h: f64,
     clearance: f64,
+    closing: f64,
 ) -> TriMesh {
     let r = clearance + HALF_CELL_DIAGONAL * h;
-    let mut pad = PAD;
+    let close_cells = (closing / h).ceil() as usize;
+    let mut pad = PAD + close_cells;
     loop {
         let lo: Point = std::array::from_fn(|k| bmin[k] - r - pad as f64 * h);
         let n: [usize; 3] = std::array::from_fn(|k| {
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
-        let solid = near_cells(prims, n, lo, h, r);
+        let mut solid = near_cells(prims, n, lo, h, r);
+        if close_cells > 0 {
+            let dilated = near_cells(prims, n, lo, h, r + close_cells as f64 * h);
+            let closed = erode(&dilated, n, close_cells);
+            // Closing contains the set; the union only guards the discrete stencil.
+            solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
+        }
         let mut grid = Grid { n, lo, h, solid };
         loop {
             let mut changed = fill_outside(&mut grid);
@@ -348,6 +368,32 @@ fn near_cells(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) ->
             }
         });
     solid
+}
+
+/// Cells of `solid` whose every cell within `radius` cells (Euclidean ball) is solid; cells
+/// beyond the grid count as empty.
+fn erode(solid: &[bool], n: [usize; 3], radius: usize) -> Vec<bool> {
+    let r = radius as isize;
+    let ball: Vec<[isize; 3]> = (-r..=r)
+        .flat_map(|z| (-r..=r).flat_map(move |y| (-r..=r).map(move |x| [x, y, z])))
+        .filter(|d| d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r * r)
+        .collect();
+    let mut out = vec![false; solid.len()];
+    out.par_chunks_mut(n[0] * n[1])
+        .enumerate()
+        .for_each(|(z, slice)| {
+            for y in 0..n[1] {
+                for x in 0..n[0] {
+                    let c = [x as isize, y as isize, z as isize];
+                    slice[x + n[0] * y] = ball.iter().all(|d| {
+                        let q: [isize; 3] = std::array::from_fn(|k| c[k] + d[k]);
+                        (0..3).all(|k| q[k] >= 0 && q[k] < n[k] as isize)
+                            && solid[q[0] as usize + n[0] * (q[1] as usize + n[1] * q[2] as usize)]
+                    });
+                }
+            }
+        });
+    out
 }
 
 /// Makes solid every cell not 6-connected to the grid border through empty cells.
