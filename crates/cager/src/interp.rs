@@ -454,7 +454,7 @@ impl RigidInterpolator {
                 s[1][c] += w * sk[1][c];
             }
         }
-        let r = matrix_from_quat(quat_mul(self.q0[t], quat_exp(l)));
+        let r = crate::rotation::matrix_from_quat(quat_mul(self.q0[t], quat_exp(l)));
         [mat_vec(&r, s[0]), mat_vec(&r, s[1])]
     }
 }
@@ -641,27 +641,6 @@ fn quat_from_matrix(r: &M3) -> Quat {
     };
     let l = q.iter().map(|c| c * c).sum::<f64>().sqrt();
     [q[0] / l, q[1] / l, q[2] / l, q[3] / l]
-}
-
-fn matrix_from_quat(q: Quat) -> M3 {
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
 }
 
 fn quat_mul(a: Quat, b: Quat) -> Quat {

@@ -118,6 +118,28 @@ pub fn closest_rotation(s: Mat3) -> Mat3 {
     r
 }
 
+/// The rotation matrix of a unit quaternion `q` = (w, x, y, z).
+pub fn matrix_from_quat(q: [f64; 4]) -> Mat3 {
+    let [w, x, y, z] = q;
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -345,16 +345,7 @@ fn stem_of(path: &Path) -> String {
 
 /// `name` with every character outside `[A-Za-z0-9_-]` replaced by `_` (`frame` if empty).
 fn safe_name(name: &str) -> String {
-    let s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
+    let s = sanitize(name);
     if s.is_empty() {
         "frame".into()
     } else {
@@ -362,21 +353,25 @@ fn safe_name(name: &str) -> String {
     }
 }
 
+/// `name` with every character outside `[A-Za-z0-9_-]` replaced by `_`.
+fn sanitize(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
 /// Frame names safe in file names (`[A-Za-z0-9_-]`), unique: repeated names get `_<index>`.
 fn unique_frame_names(raw: &[String], source: &str) -> Vec<String> {
     let clean: Vec<String> = raw
         .iter()
         .map(|n| {
-            let s: String = n
-                .chars()
-                .map(|c| {
-                    if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
-                        c
-                    } else {
-                        '_'
-                    }
-                })
-                .collect();
+            let s = sanitize(n);
             if s.is_empty() {
                 let src: String = source
                     .chars()

@@ -903,24 +903,8 @@ fn transform(m: &Mat4, p: Point) -> Point {
 
 /// T · R · S for a translation, a unit quaternion (x, y, z, w) and a scale.
 fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Mat4 {
-    let [x, y, z, w] = q;
-    let r = [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-        ],
-        [
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-        ],
-        [
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ];
+    // glTF stores (x, y, z, w).
+    let r = crate::rotation::matrix_from_quat([q[3], q[0], q[1], q[2]]);
     let mut m = IDENTITY;
     for i in 0..3 {
         for j in 0..3 {
