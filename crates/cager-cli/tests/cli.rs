@@ -1,48 +1,11 @@
 //! The `cager` binary end to end: the commands on real data, and a clear error (non-zero exit,
 //! no panic) for every bad input.
 
+mod common;
+
+use common::{cager, data, faerie, fails_with, json, s};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn cager(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cager"))
-        .args(args)
-        .output()
-        .expect("run cager")
-}
-
-fn data() -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// Asserts a clean failure whose message contains every needle.
-fn fails_with(out: &Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "expected failure, stderr: {err}");
-    assert!(!err.contains("panicked"), "panic: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
 
 #[test]
 fn demo_runs_the_embedded_example() {
@@ -411,11 +374,7 @@ fn compress_measures_against_the_frames_the_cager_file_names() {
     let t = tmp.path();
     // A copy of the embedded animation, so that it can be taken away afterwards.
     let md2 = t.join("faerie.md2");
-    std::fs::copy(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/faerie.md2"),
-        &md2,
-    )
-    .unwrap();
+    std::fs::copy(faerie(), &md2).unwrap();
     let rest = t.join("rest.obj");
     let recon = t.join("recon");
     let demo = t.join("demo.cager");

@@ -1,45 +1,16 @@
 //! The `cager` binary with interchange formats: fitting from a PC2 point cache and a GLB,
 //! reconstructing and exporting cages as PC2 / MDD / GLB, and clear errors for bad input.
 
+mod common;
+
+use common::{cager, faerie, fails_with, ok, s};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use cager::container::CagerFile;
 use cager::io::{read_md2, read_mesh, write_mesh, write_point_cache, GltfAnimation, PointCache};
 use cager::{Point, TriMesh};
-
-fn cager(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cager"))
-        .args(args)
-        .output()
-        .expect("run cager")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn fails_with(out: &Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "expected failure, stderr: {err}");
-    assert!(!err.contains("panicked"), "panic: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn faerie() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faerie.md2"))
-}
 
 fn max_diff(a: &[Point], b: &[Point]) -> f64 {
     assert_eq!(a.len(), b.len());

@@ -1,31 +1,8 @@
 //! `cager fit --report` and `cager report` end to end on the embedded MD2 character.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn cager(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cager"))
-        .args(args)
-        .output()
-        .expect("run cager")
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
-
-fn faerie() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faerie.md2"))
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use common::{cager, faerie, json, s};
 
 const SMALL: [&str; 6] = [
     "--panel-width",
