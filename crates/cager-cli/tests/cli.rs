@@ -447,3 +447,57 @@ fn compress_measures_against_the_frames_the_cager_file_names() {
     );
     assert_eq!(json(&out)["residual_rank"].as_u64(), Some(0));
 }
+
+#[test]
+fn a_cage_for_a_sequence_is_built_for_its_motion_and_fit_auto_uses_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let md2 = faerie();
+    let opts = ["--vertices", "60", "--offset", "0.05", "--json"];
+    let anim = t.join("anim.obj");
+    let mut args = vec!["cage", s(&md2), "-o", s(&anim)];
+    args.extend(opts);
+    let v = json(&cager(&args));
+    let rms = v["trial_fit_rms"]
+        .as_f64()
+        .expect("a trial fit over the animation");
+    assert!(rms > 0.0 && rms < 20.0, "{v}");
+    assert!(v["failures"].as_array().unwrap().is_empty(), "{v}");
+
+    let still = t.join("still.obj");
+    let mut args = vec!["cage", s(&md2), "-o", s(&still), "--ignore-motion"];
+    args.extend(opts);
+    let w = json(&cager(&args));
+    assert!(w["trial_fit_rms"].is_null(), "{w}");
+    assert!(!w["method"].as_str().unwrap().contains("trial fit"), "{w}");
+
+    // `fit --cage auto` builds the same cage from the same animation.
+    let file = t.join("auto.cager");
+    json(&cager(&[
+        "fit",
+        "--frames",
+        s(&md2),
+        "--cage",
+        "auto",
+        "--cage-vertices",
+        "60",
+        "--cage-offset",
+        "0.05",
+        "-o",
+        s(&file),
+        "--json",
+    ]));
+    let stored = cager::container::CagerFile::read(&file)
+        .unwrap()
+        .header
+        .rest_cage;
+    let written = cager::io::read_mesh(&anim).unwrap();
+    assert_eq!(stored.faces, written.faces);
+    let worst = stored
+        .vertices
+        .iter()
+        .zip(&written.vertices)
+        .flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs()))
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "{worst:e}");
+}

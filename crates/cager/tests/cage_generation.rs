@@ -5,10 +5,11 @@
 mod common;
 
 use cager::cage::{
-    cage_quality, generate_cage, prepare_cage, winding_numbers, CageOptions, CageQuality,
+    cage_quality, generate_cage, generate_cage_for_animation, motion_frame_indices, prepare_cage,
+    winding_numbers, CageOptions, CageQuality, MOTION_FRAMES,
 };
 use cager::coords::mean_value_coordinates;
-use cager::fit::apply_cage;
+use cager::fit::{apply_cage, CageFit, FitOptions};
 use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Point, TriMesh};
@@ -73,12 +74,28 @@ fn check_generated(
     offset: f64,
     what: &str,
 ) -> (TriMesh, CageQuality) {
+    check_generated_for(mesh, &[], vertices, offset, what)
+}
+
+/// [`check_generated`] for a cage built for an animation (`frames` empty: for the mesh alone).
+fn check_generated_for(
+    mesh: &TriMesh,
+    frames: &[Vec<Point>],
+    vertices: usize,
+    offset: f64,
+    what: &str,
+) -> (TriMesh, CageQuality) {
     let options = CageOptions {
         vertices,
         offset,
         ..CageOptions::default()
     };
-    let (cage, q) = generate_cage(mesh, &options).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let (cage, q) = if frames.is_empty() {
+        generate_cage(mesh, &options)
+    } else {
+        generate_cage_for_animation(mesh, frames, &options)
+    }
+    .unwrap_or_else(|e| panic!("{what}: {e}"));
     eprintln!(
         "{what}: {} vertices (asked {vertices}), mean distance {:.4}, clearance {:.4}, min angle \
          {:.1}°, Φ column ratio {:.3}, {:.2} s + {:.2} s",
@@ -221,6 +238,119 @@ fn crane_250_cage_is_within_the_bar_of_nested_cages() {
     );
     // The issue's bar: within 1.5× of the Nested Cages cage of the same size (measured 1.35×).
     assert!(q.mean_distance <= 1.5 * reference.mean_distance);
+}
+
+/// RMS error (% of the diagonal) of the least-squares fit of `cage` to each frame, through the
+/// fit's SVD with every direction fixed by the data (the generator projects with a QR).
+fn trial_rms(mesh: &TriMesh, cage: &TriMesh, frames: &[Vec<Point>]) -> f64 {
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    let options = FitOptions {
+        tau: 0.0,
+        temporal: 0.0,
+        ..FitOptions::default()
+    };
+    let fit = CageFit::new(phi.as_ref(), cage, &options).unwrap();
+    let diag = bounding_box_diagonal(&mesh.vertices);
+    let mut sum = 0.0;
+    for f in frames {
+        let x = apply_cage(phi.as_ref(), &fit.solve(f, None));
+        sum += x
+            .iter()
+            .zip(f)
+            .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>())
+            .sum::<f64>();
+    }
+    100.0 * (sum / (frames.len() * mesh.vertices.len()) as f64).sqrt() / diag
+}
+
+#[test]
+fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
+    let Some(d) = data_dir() else { return };
+    let source = FrameSource::open(&d.join("sequences/crane")).unwrap();
+    let m = source.read_frame(0).unwrap();
+    let frames: Vec<Vec<Point>> = motion_frame_indices(source.len())
+        .into_iter()
+        .filter(|&k| k != 0)
+        .map(|k| source.read_frame(k).unwrap().vertices)
+        .collect();
+    assert_eq!(frames.len(), MOTION_FRAMES - 1);
+    let options = CageOptions {
+        vertices: 250,
+        offset: 0.004,
+        ..CageOptions::default()
+    };
+    let (rest_only, _) = generate_cage(&m, &options).unwrap();
+    let (cage, q) = check_generated_for(&m, &frames, 250, 0.004, "crane 250, animation");
+    let (before, after) = (
+        trial_rms(&m, &rest_only, &frames),
+        trial_rms(&m, &cage, &frames),
+    );
+    eprintln!("crane 250: trial fit RMS {after:.4} for the animation, {before:.4} for frame 0");
+    let reported = q.trial_fit_rms.expect("set for an animation");
+    assert!(
+        (reported - after).abs() <= 1e-6 * after,
+        "{reported} vs {after}"
+    );
+    assert!(q.method.contains("weighted by a trial fit"), "{}", q.method);
+    // Measured 0.240 against 0.306 (and 0.241 against 0.290 over all 175 frames).
+    assert!(after < 0.85 * before, "{after} vs {before}");
+}
+
+#[test]
+fn a_cage_for_no_animation_is_the_cage_for_the_mesh() {
+    let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
+    let options = CageOptions {
+        vertices: 40,
+        offset: 0.05,
+        ..CageOptions::default()
+    };
+    let (a, qa) = generate_cage(&m, &options).unwrap();
+    let (b, qb) = generate_cage_for_animation(&m, &[], &options).unwrap();
+    assert_eq!(a, b);
+    assert_eq!((qa.trial_fit_rms, qb.trial_fit_rms), (None, None));
+    // A static "animation" has nothing to fit badly: the trial fit is exact, the cage kept.
+    let (c, qc) =
+        generate_cage_for_animation(&m, std::slice::from_ref(&m.vertices), &options).unwrap();
+    assert_eq!(c, a);
+    assert!(qc.trial_fit_rms.unwrap() < 1e-9, "{:?}", qc.trial_fit_rms);
+}
+
+#[test]
+fn bad_animation_frames_are_clear_errors() {
+    let m = ellipsoid(2, [1.0, 0.8, 0.6], [0.0; 3]);
+    let options = CageOptions {
+        vertices: 20,
+        offset: 0.05,
+        ..CageOptions::default()
+    };
+    let msg = |frames: &[Vec<Point>]| match generate_cage_for_animation(&m, frames, &options) {
+        Err(Error::Invalid(s)) => s,
+        other => panic!("expected Error::Invalid, got {:?}", other.map(|r| r.1)),
+    };
+    let short = vec![m.vertices.clone(), m.vertices[1..].to_vec()];
+    let s = msg(&short);
+    assert!(
+        s.contains("frame 1") && s.contains(&format!("expected {}", m.vertices.len())),
+        "{s}"
+    );
+    let mut nan = m.vertices.clone();
+    nan[7][2] = f64::NAN;
+    let s = msg(&[nan]);
+    assert!(
+        s.contains("frame 0, vertex 7") && s.contains("non-finite"),
+        "{s}"
+    );
+}
+
+#[test]
+fn motion_frames_are_evenly_spaced_and_include_both_ends() {
+    assert_eq!(motion_frame_indices(0), Vec::<usize>::new());
+    assert_eq!(motion_frame_indices(5), vec![0, 1, 2, 3, 4]);
+    let k = motion_frame_indices(175);
+    assert_eq!(k.len(), MOTION_FRAMES);
+    assert_eq!((k[0], k[MOTION_FRAMES - 1]), (0, 174));
+    let gaps: Vec<usize> = k.windows(2).map(|w| w[1] - w[0]).collect();
+    assert!(gaps.iter().all(|&g| g == 15 || g == 16), "{gaps:?}");
 }
 
 #[test]

@@ -2,7 +2,10 @@
 
 use super::{open_frames, print_json};
 use anyhow::{Context, Result};
-use cager::cage::{cage_quality, generate_cage, CageOptions, CageQuality};
+use cager::cage::{
+    cage_quality, generate_cage_for_animation, motion_frame_indices, CageOptions, CageQuality,
+};
+use cager::io::FrameSource;
 use cager::io::{read_mesh, write_mesh};
 use clap::Args;
 use serde::Serialize;
@@ -28,6 +31,11 @@ pub struct CageArgs {
     /// Frame to enclose when MESH is a sequence.
     #[arg(long, default_value_t = 0)]
     pub frame: usize,
+    /// When MESH is a sequence: build the cage for --frame alone, not for the whole animation.
+    /// By default a few evenly spaced frames show where the parts move apart, and the cage keeps
+    /// vertices there (it still encloses --frame only).
+    #[arg(long)]
+    pub ignore_motion: bool,
     /// Measure this existing cage around MESH instead of generating one (nothing is written).
     #[arg(long, conflicts_with = "output")]
     pub measure: Option<PathBuf>,
@@ -70,7 +78,12 @@ pub fn run(a: CageArgs) -> Result<()> {
             (q, path.display().to_string(), f)
         }
         None => {
-            let (cage, q) = generate_cage(&mesh, &options)
+            let motion = if a.ignore_motion {
+                Vec::new()
+            } else {
+                read_motion(&source, a.frame)?
+            };
+            let (cage, q) = generate_cage_for_animation(&mesh, &motion, &options)
                 .with_context(|| format!("no cage written for {}", a.mesh.display()))?;
             let out = a
                 .output
@@ -101,6 +114,15 @@ pub fn run(a: CageArgs) -> Result<()> {
     Ok(())
 }
 
+/// The frames of a sequence that show its motion (none for a single mesh), without `rest`.
+pub fn read_motion(source: &FrameSource, rest: usize) -> Result<Vec<Vec<cager::Point>>> {
+    motion_frame_indices(source.len())
+        .into_iter()
+        .filter(|&k| k != rest)
+        .map(|k| Ok(source.read_frame(k)?.vertices))
+        .collect()
+}
+
 fn print_table(q: &CageQuality) {
     let yes = |b: bool| if b { "yes" } else { "NO" };
     println!(
@@ -129,6 +151,10 @@ fn print_table(q: &CageQuality) {
         "  Φ min column        {:.3} of the median (cage vertex {})",
         q.min_column_ratio, q.min_column_vertex
     );
+    if let Some(r) = q.trial_fit_rms {
+        println!("  trial fit RMS       {r:.4} % of the diagonal, over the animation's frames");
+    }
+    println!("  method              {}", q.method);
     println!(
         "  time                {:.2} s build, {:.2} s checks",
         q.seconds_build, q.seconds_check

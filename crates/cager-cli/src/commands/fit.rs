@@ -17,7 +17,8 @@ pub struct FitArgs {
     #[command(flatten)]
     pub input: FrameInputArgs,
     /// The rest cage: a closed triangle (or polygon) mesh enclosing the rest frame, or `auto`
-    /// to generate one (see --cage-vertices, --cage-offset).
+    /// to generate one around the rest frame with its vertices placed for the frames' motion
+    /// (see --cage-vertices, --cage-offset, and `cager cage`).
     #[arg(long)]
     pub cage: PathBuf,
     /// With --cage auto: cage vertices to aim for.
@@ -50,7 +51,8 @@ pub fn run(a: FitArgs) -> Result<()> {
             ..Default::default()
         };
         let rest = source.read_frame(a.solver.rest)?;
-        cager::cage::generate_cage(&rest, &options)
+        let motion = super::cage::read_motion(&source, a.solver.rest)?;
+        cager::cage::generate_cage_for_animation(&rest, &motion, &options)
             .context("--cage auto: cage generation failed")?
             .0
     } else {

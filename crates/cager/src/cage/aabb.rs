@@ -28,6 +28,8 @@ pub(crate) struct TriangleTree {
     nodes: Vec<Node>,
     /// Triangle corners, in leaf order.
     tris: Vec<[Point; 3]>,
+    /// The face index of each triangle in leaf order.
+    ids: Vec<usize>,
 }
 
 impl TriangleTree {
@@ -86,15 +88,27 @@ impl TriangleTree {
             }
         }
         let tris = order.iter().map(|&f| tris[f]).collect();
-        TriangleTree { nodes, tris }
+        TriangleTree {
+            nodes,
+            tris,
+            ids: order,
+        }
     }
 
     /// Distance from `p` to the nearest triangle (∞ for an empty tree).
     pub(crate) fn distance(&self, p: Point) -> f64 {
-        let Some(root) = self.nodes.first() else {
-            return f64::INFINITY;
-        };
+        self.nearest(p).map_or(f64::INFINITY, |(_, q)| {
+            let d = sub(p, q);
+            dot(d, d).sqrt()
+        })
+    }
+
+    /// The nearest triangle to `p` (its face index in the mesh the tree was built from) and the
+    /// closest point on it; `None` for an empty tree. Ties go to the triangle met first.
+    pub(crate) fn nearest(&self, p: Point) -> Option<(usize, Point)> {
+        let root = self.nodes.first()?;
         let mut best2 = f64::INFINITY;
+        let mut best = (0, p);
         let mut stack: Vec<(f64, usize)> = Vec::with_capacity(64);
         stack.push((box_distance2(p, root), 0));
         while let Some((d2, i)) = stack.pop() {
@@ -103,9 +117,16 @@ impl TriangleTree {
             }
             let node = &self.nodes[i];
             if node.count > 0 {
-                for t in &self.tris[node.first..node.first + node.count] {
-                    let q = sub(p, closest_point_on_triangle(p, t[0], t[1], t[2]));
-                    best2 = best2.min(dot(q, q));
+                for (t, &id) in self.tris[node.first..node.first + node.count]
+                    .iter()
+                    .zip(&self.ids[node.first..node.first + node.count])
+                {
+                    let c = closest_point_on_triangle(p, t[0], t[1], t[2]);
+                    let q = sub(p, c);
+                    if dot(q, q) < best2 {
+                        best2 = dot(q, q);
+                        best = (id, c);
+                    }
                 }
                 continue;
             }
@@ -123,7 +144,7 @@ impl TriangleTree {
                 stack.push((dr, r));
             }
         }
-        best2.sqrt()
+        Some(best)
     }
 }
 
@@ -235,6 +256,11 @@ mod tests {
             // The same closest-point routine on the same triangle: bit-identical minimum.
             let d = tree.distance(p);
             assert_eq!(d, brute, "at {p:?}");
+            // The nearest face is named by its index in the mesh, with the closest point on it.
+            let (f, c) = tree.nearest(p).unwrap();
+            let [a, b, cc] = mesh.faces[f].map(|i| mesh.vertices[i]);
+            assert_eq!(c, closest_point_on_triangle(p, a, b, cc), "at {p:?}");
+            assert_eq!(dot(sub(p, c), sub(p, c)).sqrt(), brute, "at {p:?}");
             assert!(tree.within(p, d * (1.0 + 1e-12) + 1e-300) && !tree.within(p, d * 0.999));
         }
     }
@@ -243,6 +269,7 @@ mod tests {
     fn empty_and_single_triangle() {
         let empty = TriangleTree::new(&TriMesh::new(vec![], vec![]));
         assert_eq!(empty.distance([0.0; 3]), f64::INFINITY);
+        assert!(empty.nearest([0.0; 3]).is_none());
         let one = TriMesh::new(
             vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             vec![[0, 1, 2]],

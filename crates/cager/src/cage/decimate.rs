@@ -5,7 +5,8 @@
 //! [`MIN_ANGLE_DEG`], folds no edge, makes no face intersect another, moves no guard point to
 //! the other side (the change of its winding number, computed from the old and new faces around
 //! the edge only, is 0: points inside stay inside, points outside stay outside) and brings no
-//! guard point closer than its clearance to a new face.
+//! guard point closer than its clearance to a new face. Per-vertex weights scale the cost, so
+//! that regions marked important (where a fit needs the cage's freedom) keep more vertices.
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
@@ -215,6 +216,8 @@ struct Decimator<'g> {
     /// Largest clearance of any guard point (the margin of the clearance search).
     clearance: f64,
     min_sin: f64,
+    /// Importance of each vertex (empty: all 1); a merged vertex keeps the larger weight.
+    weight: Vec<f64>,
 }
 
 /// A uniform hash grid of face boxes. Entries go stale when a face moves or dies (they are
@@ -408,8 +411,13 @@ impl Decimator<'_> {
     fn candidate(&self, a: usize, b: usize) -> Candidate {
         let (a, b) = (a.min(b), a.max(b));
         let l2 = dot(sub(self.pos[a], self.pos[b]), sub(self.pos[a], self.pos[b]));
+        let w = if self.weight.is_empty() {
+            1.0
+        } else {
+            self.weight[a].max(self.weight[b])
+        };
         Candidate {
-            cost: self.positions(a, b)[0].0 + LENGTH_WEIGHT * l2 * l2,
+            cost: w * (self.positions(a, b)[0].0 + LENGTH_WEIGHT * l2 * l2),
             a,
             b,
             stamp: (self.stamp[a], self.stamp[b]),
@@ -693,6 +701,9 @@ impl Decimator<'_> {
             self.face_hash = FaceHash::new(&self.face_box, &self.face_alive);
         }
         self.quadric[a] = self.quadric[a].add(&self.quadric[b]);
+        if !self.weight.is_empty() {
+            self.weight[a] = self.weight[a].max(self.weight[b]);
+        }
         self.stamp[a] += 1;
         self.stamp[b] += 1;
     }
@@ -720,6 +731,8 @@ pub(crate) struct Tighten<'a> {
 ///   guards     points to keep inside, each with its clearance
 ///   clearance  largest clearance of any guard
 ///   tighten    the distance function to the mesh and the goal distance, or `None`
+///   weight     #C importance of each vertex (>= 1), or empty for all 1: a collapse costs its
+///              quadric error times the larger weight of its two vertices
 /// Output: the cage, compacted (vertices in their original relative order).
 pub(crate) fn decimate_and_tighten(
     cage: TriMesh,
@@ -727,6 +740,7 @@ pub(crate) fn decimate_and_tighten(
     guards: &PointGrid,
     clearance: f64,
     tighten: Option<&Tighten>,
+    weight: Vec<f64>,
 ) -> TriMesh {
     let nv = cage.vertices.len();
     if nv <= target && tighten.is_none() {
@@ -769,6 +783,7 @@ pub(crate) fn decimate_and_tighten(
         guards,
         clearance,
         min_sin: MIN_ANGLE_DEG.to_radians().sin(),
+        weight,
     };
     let mut heap = BinaryHeap::new();
     for t in &d.faces {

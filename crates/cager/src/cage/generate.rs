@@ -11,11 +11,12 @@ use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
-use super::voxel_hull::{hull, HullParams};
+use super::voxel_hull::{hull, HullOutcome, HullParams};
 use super::winding::{point_mesh_distance, winding_numbers};
 use crate::coords::mean_value_coordinates;
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
+use faer::Mat;
 
 /// What [`generate_cage`] is asked for.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -97,6 +98,10 @@ pub struct CageQuality {
     /// `"measured"` for an existing cage.
     #[serde(default)]
     pub method: String,
+    /// For a cage built for an animation ([`generate_cage_for_animation`]): the RMS error of its
+    /// trial fit over the frames given, in % of the diagonal.
+    #[serde(default)]
+    pub trial_fit_rms: Option<f64>,
     /// Seconds spent building the cage (0 when measured only).
     pub seconds_build: f64,
     /// Seconds spent measuring it.
@@ -192,13 +197,149 @@ impl CageQuality {
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
-    let build = |closing: f64| -> Result<(TriMesh, CageQuality)> {
+    let (cage, mut quality, _) = build_cage(mesh, options, &[], 0.0)?;
+    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+    accept(cage, quality, options)
+}
+
+/// [`generate_cage`] for a mesh that moves: a cage around the rest frame, with every guarantee
+/// of [`generate_cage`], whose vertices sit where the animation needs them.
+///
+/// A first cage is built as by [`generate_cage`] and fitted to `frames` by least squares. Mesh
+/// vertices that this trial fit reconstructs badly (parts that touch at
+/// rest and move apart later, joints) then weigh more in a second decimation: a collapse costs
+/// its quadric error times 1 + (e / e_rms)², e the vertex's RMS error over the frames (capped at
+/// 1 + 16 if that cage fails a check, which happens when a vertex is crowded into a place the
+/// mesh barely sees). The cage whose trial fit has the smaller RMS error over `frames` is
+/// returned, so the result is never worse on the frames given than [`generate_cage`]'s. Least
+/// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
+/// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
+///
+/// Inputs:
+///   mesh     #V by 3 rest vertices, #F by 3 triangles
+///   frames   K frames, each #V by 3 positions of the same vertices, the rest frame not needed
+///            (a dozen evenly spaced ones are enough: [`motion_frame_indices`]); empty: the same
+///            as [`generate_cage`]
+///   options  as for [`generate_cage`]
+/// Outputs: as for [`generate_cage`], with [`CageQuality::trial_fit_rms`] set.
+/// Errors: as for [`generate_cage`], and [`Error::Invalid`] naming the frame whose vertex count
+///   differs from the mesh's or that has a non-finite coordinate.
+pub fn generate_cage_for_animation(
+    mesh: &TriMesh,
+    frames: &[Vec<Point>],
+    options: &CageOptions,
+) -> Result<(TriMesh, CageQuality)> {
+    validate_request(mesh, options)?;
+    for (k, f) in frames.iter().enumerate() {
+        if f.len() != mesh.vertices.len() {
+            return Err(Error::Invalid(format!(
+                "cage generation: animation frame {k} has {} vertices, expected {} (the rest \
+                 mesh's)",
+                f.len(),
+                mesh.vertices.len()
+            )));
+        }
+        if let Some(v) = f.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            return Err(Error::Invalid(format!(
+                "cage generation: animation frame {k}, vertex {v} has a non-finite coordinate"
+            )));
+        }
+    }
+    let t0 = Instant::now();
+    let (cage, mut quality, closing) = build_cage(mesh, options, &[], 0.0)?;
+    if frames.is_empty() || !quality.failures(options).is_empty() {
+        quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+        return accept(cage, quality, options);
+    }
+    let (first_rms, error) = trial_fit_error(mesh, &cage, frames)?;
+    quality.trial_fit_rms = Some(first_rms);
+    let mut best = (cage, quality);
+    // Weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
+    // mesh barely sees it), the same capped at 1 + 16.
+    for cap in [f64::INFINITY, WEIGHT_CAP] {
+        // A fit already exact to rounding (a static "animation") has nothing to weigh.
+        if first_rms.is_nan() || first_rms <= EXACT_RMS {
+            break;
+        }
+        let weight: Vec<f64> = error
+            .iter()
+            .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
+            .collect();
+        // The weights move vertices, not the handles: start at the closing the first cage needed.
+        let (cage, mut quality, _) = build_cage(mesh, options, &weight, closing)?;
+        if !quality.failures(options).is_empty() {
+            continue;
+        }
+        let (rms, _) = trial_fit_error(mesh, &cage, frames)?;
+        quality.trial_fit_rms = Some(rms);
+        if rms < first_rms {
+            quality.method = format!("{}, weighted by a trial fit", quality.method);
+            best = (cage, quality);
+        }
+        break;
+    }
+    let (cage, mut quality) = best;
+    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+    accept(cage, quality, options)
+}
+
+/// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
+const EXACT_RMS: f64 = 1e-6;
+
+/// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
+const WEIGHT_CAP: f64 = 16.0;
+
+/// RMS error of the least-squares fit of `cage` to `frames` (% of the rest mesh's diagonal), and
+/// each mesh vertex's RMS error over the frames (same unit): how well the cage's space of
+/// deformations Φ·C can hold the frames at all, whatever the regularisation of a real fit.
+fn trial_fit_error(
+    mesh: &TriMesh,
+    cage: &TriMesh,
+    frames: &[Vec<Point>],
+) -> Result<(f64, Vec<f64>)> {
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices)?;
+    let n = mesh.vertices.len();
+    // The residual of the projection onto the columns of Φ = Q R: M − Q Qᵀ M, all frames at once.
+    let q = phi.qr().compute_thin_Q();
+    let m = Mat::<f64>::from_fn(n, 3 * frames.len(), |i, c| frames[c / 3][i][c % 3]);
+    let projected = &q * (q.transpose() * &m);
+    crate::simd::clear_upper_vector_state();
+    let (lo, hi) = bounding_box(&mesh.vertices).expect("validated");
+    let scale = 100.0 / norm(sub(hi, lo));
+    let k = frames.len() as f64;
+    let per_vertex: Vec<f64> = (0..n)
+        .map(|i| {
+            let s: f64 = (0..m.ncols())
+                .map(|c| ((projected[(i, c)] - m[(i, c)]) * scale).powi(2))
+                .sum();
+            (s / k).sqrt()
+        })
+        .collect();
+    let rms = (per_vertex.iter().map(|e| e * e).sum::<f64>() / n as f64).sqrt();
+    Ok((rms, per_vertex))
+}
+
+/// The cage that [`generate_cage`] builds, with `weight` (#V, or empty) passed to the
+/// decimation, not yet held to the checks of `options`, and the closing radius it needed (in
+/// offsets). Closings below `first_closing` are not tried.
+fn build_cage(
+    mesh: &TriMesh,
+    options: &CageOptions,
+    weight: &[f64],
+    first_closing: f64,
+) -> Result<(TriMesh, CageQuality, f64)> {
+    // None: the voxel offset has more handles than allowed (nothing decimated).
+    let build = |closing: f64, limit: bool| -> Result<Option<(TriMesh, CageQuality)>> {
         let params = HullParams {
             tighten: true,
             fine: true,
             closing,
+            max_genus: limit.then_some(options.max_genus),
         };
-        let cage = hull(mesh, options.vertices, options.offset, &params)?;
+        let cage = match hull(mesh, options.vertices, options.offset, &params, weight)? {
+            HullOutcome::Cage(cage) => cage,
+            HullOutcome::Handles => return Ok(None),
+        };
         let mut quality = cage_quality(mesh, &cage)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
@@ -207,21 +348,40 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
         } else {
             "voxel offset + checked decimation".into()
         };
-        Ok((cage, quality))
+        Ok(Some((cage, quality)))
     };
-    let (mut cage, mut quality) = build(0.0)?;
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing fills them. Tried only when the genus is refused, since
-    // it also fills concavities and so moves the cage away from the mesh there.
-    for closing in [1.0, 2.0] {
-        if quality.genus <= options.max_genus {
+    // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
+    // with too many handles is seen before its decimation, which is then skipped.
+    let mut best: Option<(TriMesh, CageQuality, f64)> = None;
+    for closing in [0.0, 1.0, 2.0] {
+        if closing < first_closing {
+            continue;
+        }
+        if let Some((c, q)) = build(closing, true)? {
+            let better = best
+                .as_ref()
+                .is_none_or(|b| q.genus < b.1.genus || q.failures(options).is_empty());
+            if better {
+                best = Some((c, q, closing));
+            }
+        }
+        if best
+            .as_ref()
+            .is_some_and(|b| b.1.genus <= options.max_genus)
+        {
             break;
         }
-        let (c, q) = build(closing)?;
-        if q.genus < quality.genus || q.failures(options).is_empty() {
-            (cage, quality) = (c, q);
-        }
     }
+    // Handles at every closing: the cage of the largest one, to report what it fails.
+    let (mut cage, mut quality, used) = match best {
+        Some(b) => b,
+        None => {
+            let (c, q) = build(2.0_f64.max(first_closing), false)?.expect("no genus limit");
+            (c, q, 2.0_f64.max(first_closing))
+        }
+    };
     // Where a box is nearer the requested count than the decimation got (targets of
     // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
@@ -236,7 +396,15 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
             }
         }
     }
-    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+    Ok((cage, quality, used))
+}
+
+/// The cage, or an error naming every check of `options` it fails.
+fn accept(
+    cage: TriMesh,
+    quality: CageQuality,
+    options: &CageOptions,
+) -> Result<(TriMesh, CageQuality)> {
     let failures = quality.failures(options);
     if !failures.is_empty() {
         return Err(Error::Numerical(format!(
@@ -292,6 +460,21 @@ fn validate_request(mesh: &TriMesh, options: &CageOptions) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+/// How many frames of an animation [`motion_frame_indices`] picks: enough to show how the parts
+/// move, few enough for a quick trial fit.
+pub const MOTION_FRAMES: usize = 12;
+
+/// Evenly spaced frame indices, the first and the last included, for
+/// [`generate_cage_for_animation`]: all frames when there are at most [`MOTION_FRAMES`].
+pub fn motion_frame_indices(frame_count: usize) -> Vec<usize> {
+    if frame_count <= MOTION_FRAMES {
+        return (0..frame_count).collect();
+    }
+    (0..MOTION_FRAMES)
+        .map(|i| (i * (frame_count - 1) + (MOTION_FRAMES - 1) / 2) / (MOTION_FRAMES - 1))
+        .collect()
 }
 
 /// Measures a cage around a mesh: topology, orientation, self-intersections, angles, enclosure,
@@ -374,6 +557,7 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
         min_column_ratio,
         min_column_vertex,
         method: "measured".into(),
+        trial_fit_rms: None,
         seconds_build: 0.0,
         seconds_check: t0.elapsed().as_secs_f64(),
     })

@@ -13,7 +13,10 @@ mod voxel_hull;
 mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
-pub use generate::{cage_quality, generate_cage, CageOptions, CageQuality};
+pub use generate::{
+    cage_quality, generate_cage, generate_cage_for_animation, motion_frame_indices, CageOptions,
+    CageQuality, MOTION_FRAMES,
+};
 pub use offset_box::offset_box;
 pub use voxel_hull::voxel_hull;
 pub use winding::{

@@ -51,7 +51,10 @@ const MAX_CELLS: usize = 96;
 /// is nearest the target. Only solid voxels are ever added and every collapse is checked, so
 /// the result is correct whether or not the target is reached.
 pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result<TriMesh> {
-    hull(mesh, target_vertices, offset, &HullParams::default())
+    match hull(mesh, target_vertices, offset, &HullParams::default(), &[])? {
+        HullOutcome::Cage(cage) => Ok(cage),
+        HullOutcome::Handles => unreachable!("no genus limit was given"),
+    }
 }
 
 /// The refinements [`hull`] adds to the plain [`voxel_hull`].
@@ -66,15 +69,30 @@ pub(crate) struct HullParams {
     /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
     /// arm and the body, say) that would otherwise become handles of the cage.
     pub closing: f64,
+    /// Stop before decimating when the voxel offset has more handles than this (decimation
+    /// keeps the genus, so the cage would be refused anyway).
+    pub max_genus: Option<usize>,
+}
+
+/// What [`hull`] made.
+#[derive(Debug)]
+pub(crate) enum HullOutcome {
+    Cage(TriMesh),
+    /// The voxel offset's genus is above [`HullParams::max_genus`]: nothing was decimated.
+    Handles,
 }
 
 /// [`voxel_hull`] with the refinements of `params` (same guarantees, clearance `offset · diag`).
+/// `weight` gives each mesh vertex an importance (>= 1; empty: all 1): the decimation keeps
+/// more cage vertices near heavy mesh vertices (each voxel-surface vertex takes the largest
+/// weight of its nearest mesh face).
 pub(crate) fn hull(
     mesh: &TriMesh,
     target_vertices: usize,
     offset: f64,
     params: &HullParams,
-) -> Result<TriMesh> {
+    weight: &[f64],
+) -> Result<HullOutcome> {
     if !(offset.is_finite() && offset > 0.0) {
         return Err(Error::Invalid(format!(
             "voxel_hull: offset {offset} must be a positive fraction of the bounding-box diagonal"
@@ -86,6 +104,13 @@ pub(crate) fn hull(
         )));
     }
     mesh.validate_indices("voxel_hull input mesh")?;
+    if !weight.is_empty() && weight.len() != mesh.vertices.len() {
+        return Err(Error::Invalid(format!(
+            "voxel_hull: {} vertex weights for a mesh of {} vertices",
+            weight.len(),
+            mesh.vertices.len()
+        )));
+    }
     let (bmin, bmax) = bounding_box(&mesh.vertices)
         .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
     let diag = norm(sub(bmax, bmin));
@@ -116,36 +141,60 @@ pub(crate) fn hull(
     // One tree answers both "is a cell near the mesh" and the tightening's distances.
     let prim_tree = TriangleTree::new(&TriMesh {
         vertices: mesh.vertices.clone(),
-        faces: prims,
+        faces: prims.clone(),
     });
 
-    let attempt = |cells: usize| -> Result<(usize, TriMesh)> {
-        let h = longest / cells as f64;
-        let raw = voxel_surface(
-            &prim_tree,
-            bmin,
-            bmax,
-            h,
-            clearance,
-            params.closing * clearance,
-        );
-        let raw_count = raw.vertices.len();
-        let clear = vec![clearance; guards.len()];
-        let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
-        let distance = |p: Point| prim_tree.distance(p);
-        let tighten = Tighten {
-            distance: &distance,
-            goal: clearance,
-            rounds: 4,
+    // (voxel surface vertices, the cage unless stopped for its handles, the genus).
+    let attempt =
+        |cells: usize, stop_for_handles: bool| -> Result<(usize, Option<TriMesh>, usize)> {
+            let h = longest / cells as f64;
+            let raw = voxel_surface(
+                &prim_tree,
+                bmin,
+                bmax,
+                h,
+                clearance,
+                params.closing * clearance,
+            );
+            let raw_count = raw.vertices.len();
+            // One closed component (the voxel solid is connected and has no cavities): χ = V − F/2.
+            let genus = ((2 - (raw_count as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize;
+            if stop_for_handles && params.max_genus.is_some_and(|g| genus > g) {
+                return Ok((raw_count, None, genus));
+            }
+            let clear = vec![clearance; guards.len()];
+            let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
+            let distance = |p: Point| prim_tree.distance(p);
+            let tighten = Tighten {
+                distance: &distance,
+                goal: clearance,
+                rounds: 4,
+            };
+            let raw_weight: Vec<f64> = if weight.is_empty() {
+                Vec::new()
+            } else {
+                raw.vertices
+                    .par_iter()
+                    .map(|&p| {
+                        prim_tree.nearest(p).map_or(1.0, |(f, _)| {
+                            prims[f].iter().map(|&v| weight[v]).fold(1.0, f64::max)
+                        })
+                    })
+                    .collect()
+            };
+            let cage = decimate_and_tighten(
+                raw,
+                target_vertices,
+                &guard_grid,
+                clearance,
+                params.tighten.then_some(&tighten),
+                raw_weight,
+            );
+            Ok((raw_count, Some(cage), genus))
         };
-        let cage = decimate_and_tighten(
-            raw,
-            target_vertices,
-            &guard_grid,
-            clearance,
-            params.tighten.then_some(&tighten),
-        );
-        Ok((raw_count, cage))
+    let built = |cells: usize| -> Result<(usize, TriMesh)> {
+        let (raw_count, cage, _) = attempt(cells, false)?;
+        Ok((raw_count, cage.expect("not stopped")))
     };
 
     // Start where voxels are about as large as the offset (half of it if fine), within bounds.
@@ -167,14 +216,17 @@ pub(crate) fn hull(
             *best = Some(c);
         }
     };
-    let (raw_count, cage) = attempt(cells)?;
+    let (raw_count, cage, _) = attempt(cells, true)?;
+    let Some(cage) = cage else {
+        return Ok(HullOutcome::Handles);
+    };
     let reached = cage.vertices.len();
     keep(cage, &mut best);
     if raw_count < target_vertices {
         // Too coarse even before decimation: refine.
         while cells < max_cells {
             cells = (cells * 3 / 2).min(max_cells);
-            let (raw_count, cage) = attempt(cells)?;
+            let (raw_count, cage) = built(cells)?;
             keep(cage, &mut best);
             if raw_count >= target_vertices {
                 break;
@@ -187,7 +239,7 @@ pub(crate) fn hull(
             if cells < 3 {
                 break;
             }
-            let (_, cage) = attempt(cells)?;
+            let (_, cage) = built(cells)?;
             let n = cage.vertices.len();
             keep(cage, &mut best);
             if n as f64 <= 1.1 * target_vertices as f64 {
@@ -197,7 +249,7 @@ pub(crate) fn hull(
     }
     let cage = best.expect("at least one attempt");
     verify(mesh, &cage, clearance)?;
-    Ok(cage)
+    Ok(HullOutcome::Cage(cage))
 }
 
 /// The guarantees, checked on the result (cheap next to building it).
@@ -633,4 +685,84 @@ fn extract(grid: &Grid) -> TriMesh {
         }
     }
     TriMesh { vertices, faces }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A UV sphere of radius 1 (closed, outward).
+    fn sphere(rings: usize, segments: usize) -> TriMesh {
+        let mut v = vec![[0.0, 0.0, 1.0]];
+        for i in 1..rings {
+            let t = std::f64::consts::PI * i as f64 / rings as f64;
+            for j in 0..segments {
+                let p = std::f64::consts::TAU * j as f64 / segments as f64;
+                v.push([t.sin() * p.cos(), t.sin() * p.sin(), t.cos()]);
+            }
+        }
+        v.push([0.0, 0.0, -1.0]);
+        let id = |i: usize, j: usize| 1 + (i - 1) * segments + j % segments;
+        let south = v.len() - 1;
+        let mut f = Vec::new();
+        for j in 0..segments {
+            f.push([0, id(1, j), id(1, j + 1)]);
+            f.push([south, id(rings - 1, j + 1), id(rings - 1, j)]);
+        }
+        for i in 1..rings - 1 {
+            for j in 0..segments {
+                f.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                f.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        TriMesh::new(v, f)
+    }
+
+    #[test]
+    fn weights_keep_cage_vertices_where_they_are_heavy() {
+        let m = sphere(24, 48);
+        let params = HullParams {
+            tighten: true,
+            fine: true,
+            closing: 0.0,
+            max_genus: None,
+        };
+        let unwrap = |o: HullOutcome| match o {
+            HullOutcome::Cage(c) => c,
+            HullOutcome::Handles => panic!("no genus limit was given"),
+        };
+        let side = |c: &TriMesh| {
+            let east = c.vertices.iter().filter(|p| p[0] > 0.1).count();
+            let west = c.vertices.iter().filter(|p| p[0] < -0.1).count();
+            (east, west)
+        };
+        let plain = unwrap(hull(&m, 60, 0.05, &params, &[]).unwrap());
+        let weight: Vec<f64> = m
+            .vertices
+            .iter()
+            .map(|p| if p[0] > 0.0 { 50.0 } else { 1.0 })
+            .collect();
+        let heavy = unwrap(hull(&m, 60, 0.05, &params, &weight).unwrap());
+        let (pe, pw) = side(&plain);
+        let (he, hw) = side(&heavy);
+        assert!(
+            (pe as f64) < 1.1 * pw as f64 && (pw as f64) < 1.1 * pe as f64,
+            "unweighted: {pe} east, {pw} west"
+        );
+        eprintln!("unweighted: {pe} east, {pw} west; weighted: {he} east, {hw} west");
+        assert!(
+            he as f64 > 1.25 * hw as f64,
+            "weighted: {he} east, {hw} west"
+        );
+        // Same guarantees: every mesh vertex inside with the clearance.
+        let diag = 2.0 * 3f64.sqrt();
+        let w = winding_numbers(&heavy.vertices, &heavy.faces, &m.vertices);
+        assert!(w.iter().all(|&w| w > 0.99));
+        assert!(
+            m.vertices
+                .iter()
+                .all(|&p| point_mesh_distance(&heavy.vertices, &heavy.faces, p)
+                    >= 0.05 * diag * 0.999)
+        );
+    }
 }
