@@ -16,10 +16,12 @@ pub mod laplacian;
 pub mod maxvol;
 pub mod mesh;
 pub mod metrics;
+pub mod parallel;
 pub mod pipeline;
 pub mod rotation;
 pub mod simd;
 pub mod transfer;
 
-pub use error::{par_map_in_order, Error, Result};
+pub use error::{Error, Result};
 pub use mesh::{Point, TriMesh};
+pub use parallel::par_map_in_order;
