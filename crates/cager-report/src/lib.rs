@@ -21,7 +21,7 @@ use cager::container::CagerFile;
 use cager::fit::{apply_cage, gather_rows, singular_values};
 use cager::io::{atomic_write_bytes, FrameSource};
 use cager::mesh::bounding_box_diagonal;
-use cager::metrics::{frame_error, ErrorAccumulator, FrameError, MotionAccumulator};
+use cager::metrics::{frame_error, ErrorAccumulator, FrameError, MotionAccumulator, SequenceError};
 use cager::pipeline::reconstruct_block;
 use cager::{Error, Point, Result};
 use render::{draw_mesh, draw_wireframe, Camera, Canvas, Image, Rgb, View};
@@ -41,6 +41,11 @@ pub struct ReportOptions {
     pub view: Option<View>,
     /// Frames to render; `None`: the rest frame, the worst-RMS frame and the middle frame.
     pub show_frames: Option<Vec<usize>>,
+    /// Take the per-frame errors and the mesh's jitter from the file's stored summary instead of
+    /// reading and measuring every input frame (only the shown frames are read). Right only
+    /// when the file was just fitted to these frames (`cager fit --report`); an edited file's
+    /// summary is stale. Falls back to measuring when the summary lacks them.
+    pub use_stored_errors: bool,
 }
 
 impl Default for ReportOptions {
@@ -51,6 +56,7 @@ impl Default for ReportOptions {
             supersample: 3,
             view: None,
             show_frames: None,
+            use_stored_errors: false,
         }
     }
 }
@@ -166,7 +172,13 @@ pub fn write_report_with_progress(
     let cages: Vec<Vec<Point>> = (0..f).map(|k| file.cage_f64(k)).collect();
 
     let mut notes = Vec::new();
+    let stored = if options.use_stored_errors && frames.is_some() {
+        stored_measurements(&file.summary, f)
+    } else {
+        None
+    };
     let measured = match frames {
+        Some(_) if stored.is_some() => stored,
         Some(src) => Some(measure(src, &phi, &cages, n, diag, progress)?),
         None => {
             notes.push(
@@ -178,7 +190,7 @@ pub fn write_report_with_progress(
         }
     };
     let per_frame: Option<Vec<FrameError>> = match &measured {
-        Some(m) => Some(m.errors.frames().to_vec()),
+        Some(m) => Some(m.per_frame.clone()),
         None => stored_per_frame(&file.summary, f),
     };
     if per_frame.is_none() {
@@ -222,7 +234,7 @@ pub fn write_report_with_progress(
     lap(&mut times.render);
 
     // Plots.
-    let mesh_jitter = measured.as_ref().map(|m| m.mesh_motion.per_frame());
+    let mesh_jitter = measured.as_ref().map(|m| m.mesh_jitter.as_slice());
     let jitter = plots::jitter_plot(cage_motion.per_frame(), mesh_jitter, diag);
     let sigma_phi = singular_values(phi.as_ref())?;
     let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
@@ -249,7 +261,7 @@ pub fn write_report_with_progress(
 
     let page = html::index_html(&html::Page {
         file,
-        measured: measured.as_ref().map(|m| m.errors.total()),
+        measured: measured.as_ref().map(|m| m.total),
         frames: &frame_files,
         plots: &plot_files,
         notes: &notes,
@@ -257,7 +269,7 @@ pub fn write_report_with_progress(
         spectrum: (&sigma_phi, &sigma_handles, tau),
     });
     write("index.html", page.as_bytes(), &mut files)?;
-    let total = measured.as_ref().map(|m| m.errors.total());
+    let total = measured.as_ref().map(|m| m.total);
     Ok(ReportSummary {
         out_dir: out_dir.to_path_buf(),
         files,
@@ -340,8 +352,24 @@ fn render_shown_frames(
 
 /// Errors and mesh motion of the whole sequence against the input.
 struct Measured {
-    errors: ErrorAccumulator,
-    mesh_motion: MotionAccumulator,
+    per_frame: Vec<FrameError>,
+    total: SequenceError,
+    /// The input mesh's jitter per frame.
+    mesh_jitter: Vec<f64>,
+}
+
+/// [`Measured`] from a fit's stored summary (`per_frame`, `error`, `mesh_jitter_per_frame`),
+/// or `None` if any is missing or has the wrong length.
+fn stored_measurements(summary: &serde_json::Value, f: usize) -> Option<Measured> {
+    let per_frame = stored_per_frame(summary, f)?;
+    let total: SequenceError = serde_json::from_value(summary.get("error")?.clone()).ok()?;
+    let mesh_jitter: Vec<f64> =
+        serde_json::from_value(summary.get("mesh_jitter_per_frame")?.clone()).ok()?;
+    (mesh_jitter.len() == f.saturating_sub(2)).then_some(Measured {
+        per_frame,
+        total,
+        mesh_jitter,
+    })
 }
 
 /// Reads every frame (in parallel blocks, memory bounded by the block), reconstructs it from
@@ -372,8 +400,9 @@ fn measure(
         progress(STAGE_MEASURE, end, f);
     }
     Ok(Measured {
-        errors,
-        mesh_motion,
+        per_frame: errors.frames().to_vec(),
+        total: errors.total(),
+        mesh_jitter: mesh_motion.per_frame().to_vec(),
     })
 }
 

@@ -430,3 +430,55 @@ fn frames_that_do_not_match_the_file_are_refused() {
     .unwrap_err();
     assert!(err.to_string().contains("3 frames"), "{err}");
 }
+
+#[test]
+fn a_fresh_fit_is_reported_from_its_stored_errors_reading_only_the_shown_frames() {
+    // Twenty faerie frames as OBJ files, fitted; then a frame that is not shown is broken.
+    let dir = tempfile::tempdir().unwrap();
+    let frames_dir = dir.path().join("frames");
+    std::fs::create_dir(&frames_dir).unwrap();
+    let md2 = FrameSource::open(&faerie()).unwrap();
+    for k in 0..20 {
+        let mesh = md2.read_frame(k).unwrap();
+        cager::io::write_mesh(&frames_dir.join(format!("f_{k:03}.obj")), &mesh).unwrap();
+    }
+    let source = FrameSource::open(&frames_dir).unwrap();
+    let rest = source.read_frame(0).unwrap();
+    let options = CageOptions {
+        vertices: 60,
+        offset: 0.05,
+        ..CageOptions::default()
+    };
+    let (cage, _) = generate_cage(&rest, &options).unwrap();
+    let path = dir.path().join("f.cager");
+    let fit = fit_to_file(
+        &source,
+        cage,
+        "generated",
+        &SequenceOptions::default(),
+        &path,
+        &|_, _| {},
+    )
+    .unwrap();
+    let file = CagerFile::read(&path).unwrap();
+    std::fs::write(frames_dir.join("f_007.obj"), "v 1 2\n").unwrap();
+
+    let shown = ReportOptions {
+        show_frames: Some(vec![0, 3]),
+        ..small()
+    };
+    let stored = ReportOptions {
+        use_stored_errors: true,
+        ..shown.clone()
+    };
+    let summary = write_report(&file, Some(&source), &stored, &dir.path().join("a")).unwrap();
+    assert!(summary.with_input);
+    assert_eq!(summary.rms, Some(fit.error.rms));
+    assert_eq!(summary.max, Some(fit.error.max));
+    // The mesh's jitter comes from the summary too: the jitter plot has both series.
+    let jitter = std::fs::read_to_string(dir.path().join("a/jitter.svg")).unwrap();
+    assert!(jitter.contains("input mesh"), "{jitter}");
+    // Measuring every frame reads the broken one.
+    let err = write_report(&file, Some(&source), &shown, &dir.path().join("b")).unwrap_err();
+    assert!(err.to_string().contains("f_007.obj"), "{err}");
+}

@@ -69,6 +69,10 @@ pub struct FitReport {
     pub per_frame: Vec<FrameError>,
     pub cage_jitter: f64,
     pub mesh_jitter: f64,
+    /// The input mesh's jitter per frame (frames 1..F−1; see [`MotionAccumulator::per_frame`]),
+    /// so that a report can plot it without reading the frames again.
+    #[serde(default)]
+    pub mesh_jitter_per_frame: Vec<f64>,
     pub jitter_ratio: f64,
     /// Largest fitted-cage bounding-box diagonal over the rest cage's.
     pub extent: f64,
@@ -307,6 +311,7 @@ pub fn fit_frames(
         per_frame: track.errors.frames().to_vec(),
         cage_jitter: track.cage_motion.jitter(),
         mesh_jitter: track.mesh_motion.jitter(),
+        mesh_jitter_per_frame: track.mesh_motion.per_frame().to_vec(),
         jitter_ratio: jitter_ratio(track.cage_motion.jitter(), track.mesh_motion.jitter()),
         extent: track.cage_motion.max_diagonal() / rest_diag,
         compression: compression(n, m, frames),

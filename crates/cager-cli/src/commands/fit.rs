@@ -82,6 +82,7 @@ pub fn run(a: FitArgs) -> Result<()> {
                 &a.report_args,
                 dir,
                 a.json,
+                true,
             )?)
         }
         None => None,

@@ -56,6 +56,7 @@ impl ReportArgs {
                 elevation_deg: self.elevation,
             }),
             show_frames: self.show_frames.clone(),
+            use_stored_errors: false,
         }
     }
 }
@@ -85,7 +86,7 @@ pub fn run(a: ReportCmdArgs) -> Result<()> {
     } else {
         Some(open_frames(&a.frames)?)
     };
-    let summary = make(&file, source.as_ref(), &a.report, &a.output, a.json)?;
+    let summary = make(&file, source.as_ref(), &a.report, &a.output, a.json, false)?;
     if a.json {
         print_json(&summary)
     } else {
@@ -123,12 +124,15 @@ fn stored_source(file: &CagerFile) -> Option<FrameSource> {
 
 /// Writes the report of `file` into `out_dir`, with a progress bar unless `quiet`, and prints
 /// its notes on stderr.
+/// Writes the report; `fresh_fit`: the file was just fitted to `frames`, so its stored
+/// per-frame errors are used instead of measuring every frame again.
 pub fn make(
     file: &CagerFile,
     frames: Option<&FrameSource>,
     args: &ReportArgs,
     out_dir: &Path,
     quiet: bool,
+    fresh_fit: bool,
 ) -> Result<ReportSummary> {
     let f = file.frame_count();
     let renders = args.show_frames.as_ref().map_or(3, Vec::len) + 1;
@@ -136,7 +140,10 @@ pub fn make(
     let summary = write_report_with_progress(
         file,
         frames,
-        &args.options(file),
+        &ReportOptions {
+            use_stored_errors: fresh_fit,
+            ..args.options(file)
+        },
         out_dir,
         &|stage, done, total| {
             // One bar: measuring every frame, then rendering the images.
