@@ -5,7 +5,7 @@ use cager::cage::{generate_cage, CageOptions};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
 use cager::metrics::FrameError;
-use cager::pipeline::{fit_to_file, SequenceOptions};
+use cager::pipeline::{fit_to_file, FitReport, SequenceOptions};
 use cager_report::colour::{draw_colour_bar, nice_ticks, to_rgb8, viridis, BarRect};
 use cager_report::plots::{error_plot, plot_svg, spectrum_plot};
 use cager_report::render::{Camera, Canvas, Image, View};
@@ -22,26 +22,31 @@ fn faerie() -> PathBuf {
     ))
 }
 
-/// The faerie fitted with a generated 80-vertex cage, written to `dir/faerie.cager`.
-fn fitted_faerie(dir: &Path) -> (CagerFile, FrameSource) {
-    let source = FrameSource::open(&faerie()).expect("faerie opens");
+/// `source` fitted with a cage generated around its frame 0, written to `path`.
+fn fit_generated(source: &FrameSource, vertices: usize, offset: f64, path: &Path) -> FitReport {
     let rest = source.read_frame(0).expect("frame 0");
     let options = CageOptions {
-        vertices: 80,
-        offset: 0.04,
+        vertices,
+        offset,
         ..CageOptions::default()
     };
     let (cage, _) = generate_cage(&rest, &options).expect("cage");
-    let path = dir.join("faerie.cager");
     fit_to_file(
-        &source,
+        source,
         cage,
         "generated",
         &SequenceOptions::default(),
-        &path,
+        path,
         &|_, _| {},
     )
-    .expect("fit");
+    .expect("fit")
+}
+
+/// The faerie fitted with a generated 80-vertex cage, written to `dir/faerie.cager`.
+fn fitted_faerie(dir: &Path) -> (CagerFile, FrameSource) {
+    let source = FrameSource::open(&faerie()).expect("faerie opens");
+    let path = dir.join("faerie.cager");
+    fit_generated(&source, 80, 0.04, &path);
     (CagerFile::read(&path).expect("reads back"), source)
 }
 
@@ -443,23 +448,8 @@ fn a_fresh_fit_is_reported_from_its_stored_errors_reading_only_the_shown_frames(
         cager::io::write_mesh(&frames_dir.join(format!("f_{k:03}.obj")), &mesh).unwrap();
     }
     let source = FrameSource::open(&frames_dir).unwrap();
-    let rest = source.read_frame(0).unwrap();
-    let options = CageOptions {
-        vertices: 60,
-        offset: 0.05,
-        ..CageOptions::default()
-    };
-    let (cage, _) = generate_cage(&rest, &options).unwrap();
     let path = dir.path().join("f.cager");
-    let fit = fit_to_file(
-        &source,
-        cage,
-        "generated",
-        &SequenceOptions::default(),
-        &path,
-        &|_, _| {},
-    )
-    .unwrap();
+    let fit = fit_generated(&source, 60, 0.05, &path);
     let file = CagerFile::read(&path).unwrap();
     std::fs::write(frames_dir.join("f_007.obj"), "v 1 2\n").unwrap();
 
