@@ -191,13 +191,14 @@ impl CageQuality {
 /// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
 /// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
 /// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
-/// allow, the voxel offset is closed morphologically (dilated and eroded by 1, then 2 offsets),
+/// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
+/// offsets),
 /// which fills the narrow gaps between parts. For targets of about 8 vertices, a box
 /// around the mesh ([`super::offset_box`]) when the decimation stops farther from the target.
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
-    let (cage, mut quality, _) = build_cage(mesh, options, &[], 0.0)?;
+    let (cage, mut quality, _) = build_cage(mesh, options, &[], 0.0, None)?;
     quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
     accept(cage, quality, options)
 }
@@ -211,7 +212,9 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
 /// its quadric error times 1 + (e / e_rms)², e the vertex's RMS error over the frames (capped at
 /// 1 + 16 if that cage fails a check, which happens when a vertex is crowded into a place the
 /// mesh barely sees). The cage whose trial fit has the smaller RMS error over `frames` is
-/// returned, so the result is never worse on the frames given than [`generate_cage`]'s. Least
+/// returned, so the result is never worse on the frames given than [`generate_cage`]'s. The
+/// weighted decimation is tried from the default voxel grid and from a coarser one (80 cells
+/// along the longest side instead of 120), which wins on some shapes (crane, 250 vertices). Least
 /// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
 /// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
 ///
@@ -246,7 +249,7 @@ pub fn generate_cage_for_animation(
         }
     }
     let t0 = Instant::now();
-    let (cage, mut quality, closing) = build_cage(mesh, options, &[], 0.0)?;
+    let (cage, mut quality, closing) = build_cage(mesh, options, &[], 0.0, None)?;
     if frames.is_empty() || !quality.failures(options).is_empty() {
         quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
         return accept(cage, quality, options);
@@ -254,29 +257,37 @@ pub fn generate_cage_for_animation(
     let (first_rms, error) = trial_fit_error(mesh, &cage, frames)?;
     quality.trial_fit_rms = Some(first_rms);
     let mut best = (cage, quality);
-    // Weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
-    // mesh barely sees it), the same capped at 1 + 16.
-    for cap in [f64::INFINITY, WEIGHT_CAP] {
-        // A fit already exact to rounding (a static "animation") has nothing to weigh.
-        if first_rms.is_nan() || first_rms <= EXACT_RMS {
+    // A fit already exact to rounding (a static "animation") has nothing to weigh.
+    let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
+    // The weighted decimation from the default grid and from the coarser one (which wins on
+    // some shapes: crane at 250 vertices). On each grid: weights 1 + (e / e_rms)², then, if that
+    // cage fails a check (a vertex crowded where the mesh barely sees it), capped at 1 + 16.
+    for (cells, first_closing) in [(None, closing), (Some(COARSE_START_CELLS), 0.0)] {
+        for cap in [f64::INFINITY, WEIGHT_CAP] {
+            if !weigh {
+                break;
+            }
+            let weight: Vec<f64> = error
+                .iter()
+                .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
+                .collect();
+            // On the same grid the weights move vertices, not handles: start at the closing the
+            // first cage needed.
+            let (cage, mut quality, _) = build_cage(mesh, options, &weight, first_closing, cells)?;
+            if !quality.failures(options).is_empty() {
+                continue;
+            }
+            let (rms, _) = trial_fit_error(mesh, &cage, frames)?;
+            quality.trial_fit_rms = Some(rms);
+            if rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+                quality.method = format!("{}, weighted by a trial fit", quality.method);
+                if cells.is_some() {
+                    quality.method += " on the coarser grid";
+                }
+                best = (cage, quality);
+            }
             break;
         }
-        let weight: Vec<f64> = error
-            .iter()
-            .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
-            .collect();
-        // The weights move vertices, not the handles: start at the closing the first cage needed.
-        let (cage, mut quality, _) = build_cage(mesh, options, &weight, closing)?;
-        if !quality.failures(options).is_empty() {
-            continue;
-        }
-        let (rms, _) = trial_fit_error(mesh, &cage, frames)?;
-        quality.trial_fit_rms = Some(rms);
-        if rms < first_rms {
-            quality.method = format!("{}, weighted by a trial fit", quality.method);
-            best = (cage, quality);
-        }
-        break;
     }
     let (cage, mut quality) = best;
     quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
@@ -285,6 +296,10 @@ pub fn generate_cage_for_animation(
 
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
+
+/// The coarser starting grid that [`generate_cage_for_animation`] also tries (cells along the
+/// longest side; the default is [`super::voxel_hull`]'s 120).
+const COARSE_START_CELLS: usize = 80;
 
 /// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
 const WEIGHT_CAP: f64 = 16.0;
@@ -327,6 +342,7 @@ fn build_cage(
     options: &CageOptions,
     weight: &[f64],
     first_closing: f64,
+    start_cells: Option<usize>,
 ) -> Result<(TriMesh, CageQuality, f64)> {
     // None: the voxel offset has more handles than allowed (nothing decimated).
     let build = |closing: f64, limit: bool| -> Result<Option<(TriMesh, CageQuality)>> {
@@ -335,6 +351,7 @@ fn build_cage(
             fine: true,
             closing,
             max_genus: limit.then_some(options.max_genus),
+            start_cells,
         };
         let cage = match hull(mesh, options.vertices, options.offset, &params, weight)? {
             HullOutcome::Cage(cage) => cage,
@@ -355,7 +372,7 @@ fn build_cage(
     // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
     // with too many handles is seen before its decimation, which is then skipped.
     let mut best: Option<(TriMesh, CageQuality, f64)> = None;
-    for closing in [0.0, 1.0, 2.0] {
+    for closing in [0.0, 1.0, 2.0, 4.0, 8.0] {
         if closing < first_closing {
             continue;
         }

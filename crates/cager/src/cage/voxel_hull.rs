@@ -21,6 +21,12 @@ const PAD: usize = 2;
 /// Finest grid tried (cells along the longest axis of the bounding box dilated by the offset).
 const MAX_CELLS: usize = 96;
 
+/// Finest starting grid of a fine hull. 120 rather than 80: on the captures at tight offsets,
+/// the coarser grid merges parts (crane's arm and body at offset 0.002 became a handle that
+/// needed a closing) and the fits were worse (crane 500: RMS 0.231 against 0.139; samba 500:
+/// 0.574 against 0.533), for about 0.4 s more.
+pub(crate) const FINE_START_CELLS: usize = 120;
+
 /// A closed, outward, 2-manifold cage around `mesh` with about `target_vertices` vertices.
 ///
 /// Inputs:
@@ -62,9 +68,13 @@ pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result
 pub(crate) struct HullParams {
     /// Move the decimated cage's vertices towards the mesh, down to the offset.
     pub tighten: bool,
-    /// Voxels about half the offset (down to 1/80 of the extent at first, 1/192 when refining)
-    /// instead of about the offset (down to 1/40): the shape's parts are resolved finer.
+    /// Voxels about half the offset (down to 1/[`FINE_START_CELLS`] of the extent at first,
+    /// 1/192 when refining) instead of about the offset (down to 1/40): the shape's parts are
+    /// resolved finer.
     pub fine: bool,
+    /// With `fine`: the finest grid to start from, in cells along the longest side (`None`:
+    /// [`FINE_START_CELLS`]). Only tight offsets (under about 1.5 % of the diagonal) reach it.
+    pub start_cells: Option<usize>,
     /// Morphological closing radius, in multiples of the offset (0: none): the solid is dilated
     /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
     /// arm and the body, say) that would otherwise become handles of the cage.
@@ -198,7 +208,11 @@ pub(crate) fn hull(
     };
 
     // Start where voxels are about as large as the offset (half of it if fine), within bounds.
-    let (per_offset, max_start) = if params.fine { (2.0, 80) } else { (1.0, 40) };
+    let (per_offset, max_start) = if params.fine {
+        (2.0, params.start_cells.unwrap_or(FINE_START_CELLS))
+    } else {
+        (1.0, 40)
+    };
     let mut cells = ((per_offset * longest / clearance).round() as usize).clamp(8, max_start);
     let max_cells = if params.fine {
         2 * MAX_CELLS
@@ -726,6 +740,7 @@ mod tests {
             fine: true,
             closing: 0.0,
             max_genus: None,
+            start_cells: None,
         };
         let unwrap = |o: HullOutcome| match o {
             HullOutcome::Cage(c) => c,
