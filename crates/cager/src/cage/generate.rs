@@ -12,7 +12,7 @@ use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_are
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
 use super::voxel_hull::{hull, HullOutcome, HullParams};
-use super::winding::{point_mesh_distance, winding_numbers};
+use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
@@ -526,10 +526,12 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
     let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
     let min_winding_number = w.iter().copied().fold(f64::INFINITY, f64::min);
     let vertices_outside = w.iter().filter(|&&w| w < 0.5).count();
+    // The same closest-point arithmetic as a scan of every face, through a tree.
+    let cage_tree = TriangleTree::new(cage);
     let clearance = mesh
         .vertices
         .par_iter()
-        .map(|&p| point_mesh_distance(&cage.vertices, &cage.faces, p))
+        .map(|&p| cage_tree.distance(p))
         .reduce(|| f64::INFINITY, f64::min)
         / diag;
 

@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use super::aabb::TriangleTree;
 use super::check::prepare_cage;
 use super::decimate::{decimate_and_tighten, PointGrid, Tighten};
-use super::winding::{point_mesh_distance, winding_numbers};
+use super::winding::winding_numbers;
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
 
@@ -282,10 +282,12 @@ fn verify(mesh: &TriMesh, cage: &TriMesh, clearance: f64) -> Result<()> {
             w[i]
         )));
     }
+    // The same closest-point arithmetic as a scan of every face, through a tree.
+    let cage_tree = TriangleTree::new(cage);
     let worst = mesh
         .vertices
         .par_iter()
-        .map(|&p| point_mesh_distance(&cage.vertices, &cage.faces, p))
+        .map(|&p| cage_tree.distance(p))
         .reduce(|| f64::INFINITY, f64::min);
     if worst < 0.999 * clearance {
         return Err(Error::Numerical(format!(
@@ -704,6 +706,7 @@ fn extract(grid: &Grid) -> TriMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cage::winding::point_mesh_distance;
 
     /// A UV sphere of radius 1 (closed, outward).
     fn sphere(rings: usize, segments: usize) -> TriMesh {
