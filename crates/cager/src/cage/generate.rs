@@ -192,8 +192,7 @@ impl CageQuality {
 /// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
 /// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
 /// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
-/// offsets),
-/// which fills the narrow gaps between parts. For targets of about 8 vertices, a box
+/// offsets), which fills the narrow gaps between parts. For targets of about 8 vertices, a box
 /// around the mesh ([`super::offset_box`]) when the decimation stops farther from the target.
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
@@ -294,6 +293,9 @@ pub fn generate_cage_for_animation(
     accept(cage, quality, options)
 }
 
+/// Closing radii tried, in offsets, until the genus is accepted (0: the plain voxel offset).
+const CLOSINGS: [f64; 5] = [0.0, 1.0, 2.0, 4.0, 8.0];
+
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
 
@@ -372,7 +374,7 @@ fn build_cage(
     // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
     // with too many handles is seen before its decimation, which is then skipped.
     let mut best: Option<(TriMesh, CageQuality, f64)> = None;
-    for closing in [0.0, 1.0, 2.0, 4.0, 8.0] {
+    for closing in CLOSINGS {
         if closing < first_closing {
             continue;
         }
@@ -395,8 +397,9 @@ fn build_cage(
     let (mut cage, mut quality, used) = match best {
         Some(b) => b,
         None => {
-            let (c, q) = build(2.0_f64.max(first_closing), false)?.expect("no genus limit");
-            (c, q, 2.0_f64.max(first_closing))
+            let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
+            let (c, q) = build(largest, false)?.expect("no genus limit");
+            (c, q, largest)
         }
     };
     // Where a box is nearer the requested count than the decimation got (targets of
