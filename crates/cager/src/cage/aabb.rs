@@ -5,6 +5,7 @@
 //! (thousands of triangles per query at 50k vertices), where the tree prunes by box distance and
 //! visits a few dozen.
 
+use super::decimate::bbox_of;
 use super::winding::closest_point_on_triangle;
 use crate::mesh::{dot, sub};
 use crate::{Point, TriMesh};
@@ -56,7 +57,7 @@ impl TriangleTree {
             // (node, range start, range end) still to split.
             let mut todo = vec![(0usize, 0usize, tris.len())];
             while let Some((node, a, b)) = todo.pop() {
-                let (lo, hi) = bounds(order[a..b].iter().flat_map(|&f| tris[f]));
+                let (lo, hi) = bbox_of(order[a..b].iter().flat_map(|&f| tris[f]));
                 nodes[node].lo = lo;
                 nodes[node].hi = hi;
                 if b - a <= LEAF_SIZE {
@@ -64,7 +65,7 @@ impl TriangleTree {
                     nodes[node].count = b - a;
                     continue;
                 }
-                let (clo, chi) = bounds(order[a..b].iter().map(|&f| cents[f]));
+                let (clo, chi) = bbox_of(order[a..b].iter().map(|&f| cents[f]));
                 let axis = (0..3)
                     .max_by(|&i, &j| (chi[i] - clo[i]).total_cmp(&(chi[j] - clo[j])))
                     .unwrap_or(0);
@@ -178,19 +179,6 @@ impl TriangleTree {
         }
         false
     }
-}
-
-/// Bounding box of the points (zeros for none).
-fn bounds(points: impl Iterator<Item = Point>) -> (Point, Point) {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for q in points {
-        for d in 0..3 {
-            lo[d] = lo[d].min(q[d]);
-            hi[d] = hi[d].max(q[d]);
-        }
-    }
-    (lo, hi)
 }
 
 /// Squared distance from `p` to the node's box (0 inside).

@@ -308,7 +308,8 @@ fn tri_normal(p: &[Point; 3]) -> Point {
     cross(sub(p[1], p[0]), sub(p[2], p[0]))
 }
 
-fn bbox_of(points: impl IntoIterator<Item = Point>) -> (Point, Point) {
+/// Bounding box (lo, hi) of the points (lo = +∞, hi = −∞ for none).
+pub(crate) fn bbox_of(points: impl IntoIterator<Item = Point>) -> (Point, Point) {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     for p in points {
