@@ -197,7 +197,9 @@ impl CageQuality {
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
-    let (cage, mut quality, _) = build_cage(mesh, options, &[], 0.0, None)?;
+    let Built {
+        cage, mut quality, ..
+    } = build_cage(mesh, options, &[], 0.0, None)?;
     quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
     accept(cage, quality, options)
 }
@@ -248,12 +250,20 @@ pub fn generate_cage_for_animation(
         }
     }
     let t0 = Instant::now();
-    let (cage, mut quality, closing) = build_cage(mesh, options, &[], 0.0, None)?;
-    if frames.is_empty() || !quality.failures(options).is_empty() {
-        quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
-        return accept(cage, quality, options);
-    }
-    let (first_rms, error) = trial_fit_error(mesh, &cage, frames)?;
+    let Built {
+        cage,
+        mut quality,
+        phi,
+        closing,
+    } = build_cage(mesh, options, &[], 0.0, None)?;
+    let phi = match phi {
+        Some(phi) if !frames.is_empty() && quality.failures(options).is_empty() => phi,
+        _ => {
+            quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+            return accept(cage, quality, options);
+        }
+    };
+    let (first_rms, error) = trial_fit_error(mesh, &phi, frames);
     quality.trial_fit_rms = Some(first_rms);
     let mut best = (cage, quality);
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
@@ -272,11 +282,16 @@ pub fn generate_cage_for_animation(
                 .collect();
             // On the same grid the weights move vertices, not handles: start at the closing the
             // first cage needed.
-            let (cage, mut quality, _) = build_cage(mesh, options, &weight, first_closing, cells)?;
-            if !quality.failures(options).is_empty() {
+            let Built {
+                cage,
+                mut quality,
+                phi,
+                ..
+            } = build_cage(mesh, options, &weight, first_closing, cells)?;
+            let Some(phi) = phi.filter(|_| quality.failures(options).is_empty()) else {
                 continue;
-            }
-            let (rms, _) = trial_fit_error(mesh, &cage, frames)?;
+            };
+            let (rms, _) = trial_fit_error(mesh, &phi, frames);
             quality.trial_fit_rms = Some(rms);
             if rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
                 quality.method = format!("{}, weighted by a trial fit", quality.method);
@@ -309,12 +324,9 @@ const WEIGHT_CAP: f64 = 16.0;
 /// RMS error of the least-squares fit of `cage` to `frames` (% of the rest mesh's diagonal), and
 /// each mesh vertex's RMS error over the frames (same unit): how well the cage's space of
 /// deformations Φ·C can hold the frames at all, whatever the regularisation of a real fit.
-fn trial_fit_error(
-    mesh: &TriMesh,
-    cage: &TriMesh,
-    frames: &[Vec<Point>],
-) -> Result<(f64, Vec<f64>)> {
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices)?;
+///
+/// `phi` is the cage's #V by #C coordinates of the mesh's vertices.
+fn trial_fit_error(mesh: &TriMesh, phi: &Mat<f64>, frames: &[Vec<Point>]) -> (f64, Vec<f64>) {
     let n = mesh.vertices.len();
     // The residual of the projection onto the columns of Φ = Q R: M − Q Qᵀ M, all frames at once.
     let q = phi.qr().compute_thin_Q();
@@ -333,21 +345,21 @@ fn trial_fit_error(
         })
         .collect();
     let rms = (per_vertex.iter().map(|e| e * e).sum::<f64>() / n as f64).sqrt();
-    Ok((rms, per_vertex))
+    (rms, per_vertex)
 }
 
 /// The cage that [`generate_cage`] builds, with `weight` (#V, or empty) passed to the
-/// decimation, not yet held to the checks of `options`, and the closing radius it needed (in
-/// offsets). Closings below `first_closing` are not tried.
+/// decimation, not yet held to the checks of `options`. Closings below `first_closing` are not
+/// tried.
 fn build_cage(
     mesh: &TriMesh,
     options: &CageOptions,
     weight: &[f64],
     first_closing: f64,
     start_cells: Option<usize>,
-) -> Result<(TriMesh, CageQuality, f64)> {
+) -> Result<Built> {
     // None: the voxel offset has more handles than allowed (nothing decimated).
-    let build = |closing: f64, limit: bool| -> Result<Option<(TriMesh, CageQuality)>> {
+    let build = |closing: f64, limit: bool| -> Result<Option<Built>> {
         let params = HullParams {
             tighten: true,
             fine: true,
@@ -359,7 +371,7 @@ fn build_cage(
             HullOutcome::Cage(cage) => cage,
             HullOutcome::Handles => return Ok(None),
         };
-        let mut quality = cage_quality(mesh, &cage)?;
+        let (mut quality, phi) = measure_cage(mesh, &cage)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
         quality.method = if closing > 0.0 {
@@ -367,56 +379,74 @@ fn build_cage(
         } else {
             "voxel offset + checked decimation".into()
         };
-        Ok(Some((cage, quality)))
+        Ok(Some(Built {
+            cage,
+            quality,
+            phi,
+            closing,
+        }))
     };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing fills them. Tried only when the genus is refused, since
     // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
     // with too many handles is seen before its decimation, which is then skipped.
-    let mut best: Option<(TriMesh, CageQuality, f64)> = None;
+    let mut best: Option<Built> = None;
     for closing in CLOSINGS {
         if closing < first_closing {
             continue;
         }
-        if let Some((c, q)) = build(closing, true)? {
-            let better = best
-                .as_ref()
-                .is_none_or(|b| q.genus < b.1.genus || q.failures(options).is_empty());
+        if let Some(b) = build(closing, true)? {
+            let better = best.as_ref().is_none_or(|old| {
+                b.quality.genus < old.quality.genus || b.quality.failures(options).is_empty()
+            });
             if better {
-                best = Some((c, q, closing));
+                best = Some(b);
             }
         }
         if best
             .as_ref()
-            .is_some_and(|b| b.1.genus <= options.max_genus)
+            .is_some_and(|b| b.quality.genus <= options.max_genus)
         {
             break;
         }
     }
     // Handles at every closing: the cage of the largest one, to report what it fails.
-    let (mut cage, mut quality, used) = match best {
+    let mut built = match best {
         Some(b) => b,
         None => {
             let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
-            let (c, q) = build(largest, false)?.expect("no genus limit");
-            (c, q, largest)
+            build(largest, false)?.expect("no genus limit")
         }
     };
     // Where a box is nearer the requested count than the decimation got (targets of
     // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
-    if off(8) <= options.vertex_tolerance && off(8) < off(cage.vertices.len()) {
+    if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
         if let Some(b) = offset_box(mesh, options.offset) {
-            let mut q = cage_quality(mesh, &b)?;
+            let (mut q, phi) = measure_cage(mesh, &b)?;
             q.requested_vertices = options.vertices;
             q.offset = options.offset;
             q.method = "offset box".into();
             if q.failures(options).is_empty() {
-                (cage, quality) = (b, q);
+                built = Built {
+                    cage: b,
+                    quality: q,
+                    phi,
+                    closing: built.closing,
+                };
             }
         }
     }
-    Ok((cage, quality, used))
+    Ok(built)
+}
+
+/// A cage [`build_cage`] made: its measurements, its Φ of the mesh's vertices (`None` if it is
+/// not a closed manifold) and the closing radius it needed, in offsets.
+struct Built {
+    cage: TriMesh,
+    quality: CageQuality,
+    phi: Option<Mat<f64>>,
+    closing: f64,
 }
 
 /// The cage, or an error naming every check of `options` it fails.
@@ -508,6 +538,12 @@ pub fn motion_frame_indices(frame_count: usize) -> Vec<usize> {
 ///   A cage that is not a closed manifold is measured as far as that makes sense (its Φ column
 ///   ratio is then 0).
 pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
+    Ok(measure_cage(mesh, cage)?.0)
+}
+
+/// [`cage_quality`], and Φ of the mesh's vertices when the cage is a closed manifold (the
+/// column check computes it; the generator's trial fits use it again).
+fn measure_cage(mesh: &TriMesh, cage: &TriMesh) -> Result<(CageQuality, Option<Mat<f64>>)> {
     let t0 = Instant::now();
     mesh.validate_indices("mesh")?;
     cage.validate_indices("cage")?;
@@ -555,12 +591,17 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
     let volume_ratio =
         (is_closed(mesh) && mesh_volume > 1e-9 * diag.powi(3)).then(|| cage_volume / mesh_volume);
 
-    let (min_column_ratio, min_column_vertex) = if closed_manifold {
-        column_ratio(cage, &mesh.vertices)?
+    let phi = if closed_manifold {
+        Some(mean_value_coordinates(
+            &cage.vertices,
+            &cage.faces,
+            &mesh.vertices,
+        )?)
     } else {
-        (0.0, 0)
+        None
     };
-    Ok(CageQuality {
+    let (min_column_ratio, min_column_vertex) = phi.as_ref().map_or((0.0, 0), column_ratio);
+    let quality = CageQuality {
         vertices: cage.vertices.len(),
         requested_vertices: 0,
         faces: cage.faces.len(),
@@ -582,12 +623,12 @@ pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
         trial_fit_rms: None,
         seconds_build: 0.0,
         seconds_check: t0.elapsed().as_secs_f64(),
-    })
+    };
+    Ok((quality, phi))
 }
 
 /// Smallest column norm of Φ over the median one, and its column.
-fn column_ratio(cage: &TriMesh, points: &[Point]) -> Result<(f64, usize)> {
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, points)?;
+fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
     let m = phi.ncols();
     let norms: Vec<f64> = (0..m)
         .into_par_iter()
@@ -606,7 +647,7 @@ fn column_ratio(cage: &TriMesh, points: &[Point]) -> Result<(f64, usize)> {
         .enumerate()
         .min_by(|a, b| a.1.total_cmp(b.1))
         .expect("a cage has vertices");
-    Ok((if median > 0.0 { min / median } else { 0.0 }, j))
+    (if median > 0.0 { min / median } else { 0.0 }, j)
 }
 
 /// True if every edge of the mesh lies in exactly two faces.
