@@ -449,6 +449,44 @@ fn compress_measures_against_the_frames_the_cager_file_names() {
 }
 
 #[test]
+fn full_offset_keeps_the_offset_everywhere_and_separates_nothing() {
+    // The faerie's legs are nearer than twice a 4 % offset: by default its 160-vertex cage
+    // separates them, closer than the offset between them; --full-offset keeps one branch.
+    let tmp = tempfile::tempdir().unwrap();
+    let md2 = faerie();
+    let run = |extra: &[&str]| {
+        let out = tmp.path().join("cage.obj");
+        let mut args = vec!["cage", s(&md2), "-o", s(&out), "--ignore-motion"];
+        args.extend(["--vertices", "160", "--offset", "0.04", "--json"]);
+        args.extend(extra);
+        json(&cager(&args))
+    };
+    let separated = run(&[]);
+    assert!(
+        separated["method"]
+            .as_str()
+            .unwrap()
+            .contains("parts separated"),
+        "{separated}"
+    );
+    let clearance = separated["clearance"].as_f64().unwrap();
+    assert!(
+        (0.3 * 0.04 * 0.999..0.04).contains(&clearance),
+        "{separated}"
+    );
+    let full = run(&["--full-offset"]);
+    assert!(
+        !full["method"].as_str().unwrap().contains("separated"),
+        "{full}"
+    );
+    assert!(
+        full["clearance"].as_f64().unwrap() >= 0.04 * 0.999,
+        "{full}"
+    );
+    assert!(full["failures"].as_array().unwrap().is_empty(), "{full}");
+}
+
+#[test]
 fn a_cage_for_a_sequence_is_built_for_its_motion_and_fit_auto_uses_it() {
     let tmp = tempfile::tempdir().unwrap();
     let t = tmp.path();

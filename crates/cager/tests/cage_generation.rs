@@ -13,7 +13,9 @@ use cager::fit::{apply_cage, CageFit, FitOptions};
 use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Point, TriMesh};
-use common::{data_dir, dist_to_mesh, ellipsoid, merged, read, self_intersecting_pairs};
+use common::{
+    data_dir, dist_to_mesh, ellipsoid, merged, read, self_intersecting_pairs, slice_loops,
+};
 
 // ---------------------------------------------------------------- helpers
 
@@ -387,6 +389,80 @@ fn a_closing_removes_the_handles_between_arms_and_body() {
     let (_, q) = check_generated(&m, 250, 0.004, "samba 250");
     assert!(q.method.contains("closed"), "{}", q.method);
     assert_eq!(q.genus, 0);
+}
+
+/// Two legs (ellipsoids 0.5 wide, `gap` apart at their widest) joined by a hip.
+fn two_legs(gap: f64) -> TriMesh {
+    let x = 0.5 + gap / 2.0;
+    let legs = merged(
+        &ellipsoid(4, [0.5, 2.0, 0.5], [-x, 0.0, 0.0]),
+        &ellipsoid(4, [0.5, 2.0, 0.5], [x, 0.0, 0.0]),
+    );
+    merged(&legs, &ellipsoid(4, [x + 0.6, 0.5, 0.55], [0.0, 1.8, 0.0]))
+}
+
+#[test]
+fn legs_nearer_than_twice_the_offset_keep_their_own_branches() {
+    // At offset 0.05 (0.26 in the mesh's units, its diagonal being 5.2) the plain offset
+    // surfaces of legs 0.5 apart overlap: each reaches 0.26 out, plus the voxels' half
+    // diagonal. The generator separates them,
+    // keeping at least 0.3 × offset from the mesh between them, so the cage has two loops
+    // around the legs where the plain one has a single loop around both.
+    let m = two_legs(0.5);
+    let (cage, q) = check_generated(&m, 120, 0.05, "two legs");
+    assert!(q.method.contains("parts separated"), "{}", q.method);
+    for y in [-1.0, -0.4, 0.2, 0.8] {
+        assert_eq!(slice_loops(&cage, y), 2, "two legs, y = {y}");
+    }
+    let diag = bounding_box_diagonal(&m.vertices);
+    // The clearance gives way only between the legs: the outer sides keep the offset.
+    assert!(
+        q.clearance >= 0.3 * 0.05 * 0.999 && q.clearance < 0.05,
+        "{}",
+        q.clearance
+    );
+    let outer = m
+        .vertices
+        .iter()
+        .filter(|p| p[0].abs() > 0.5 + 0.25 + 0.4)
+        .map(|&p| dist_to_mesh(&cage, p))
+        .fold(f64::INFINITY, f64::min);
+    assert!(outer >= 0.05 * diag * 0.999, "outer side {outer} < offset");
+
+    // Asking for the full offset everywhere (min_clearance 1) keeps one branch.
+    let options = CageOptions {
+        vertices: 120,
+        offset: 0.05,
+        min_clearance: 1.0,
+        ..CageOptions::default()
+    };
+    let (plain, pq) = generate_cage(&m, &options).unwrap();
+    assert!(!pq.method.contains("separated"), "{}", pq.method);
+    assert!(pq.clearance >= 0.05 * 0.999);
+    assert_eq!(slice_loops(&plain, -0.4), 1);
+    // Separated, the cage follows the legs: it lies closer to the mesh.
+    assert!(q.mean_distance < pq.mean_distance);
+}
+
+#[test]
+fn crane_legs_get_their_own_branches_at_four_percent() {
+    // The crane's legs are 7.5-9.7 % of the diagonal apart below 0.15 of its height: a plain
+    // 4 % offset merges them. Its 250-vertex cage keeps them apart there.
+    let Some(d) = data_dir() else { return };
+    let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));
+    let (cage, q) = check_generated(&m, 250, 0.04, "crane 250 at 4 %");
+    assert!(q.method.contains("parts separated"), "{}", q.method);
+    let (lo, hi) = m
+        .vertices
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p[1]), hi.max(p[1]))
+        });
+    for t in [0.05, 0.1, 0.15] {
+        let y = lo + t * (hi - lo);
+        assert_eq!(slice_loops(&m, y), 2, "the crane's legs at height {t}");
+        assert_eq!(slice_loops(&cage, y), 2, "the cage's legs at height {t}");
+    }
 }
 
 #[test]

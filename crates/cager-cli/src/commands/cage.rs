@@ -28,6 +28,11 @@ pub struct CageArgs {
     /// Largest genus accepted (handles of the shape wider than the offset survive).
     #[arg(long, default_value_t = 0)]
     pub genus: usize,
+    /// Keep the full offset everywhere. By default, facing parts that the offset would merge
+    /// (legs) get their own branches where there is room, with at least 0.3 × offset of
+    /// clearance between them; with this flag every clearance below the offset is refused.
+    #[arg(long)]
+    pub full_offset: bool,
     /// Frame to enclose when MESH is a sequence.
     #[arg(long, default_value_t = 0)]
     pub frame: usize,
@@ -68,6 +73,11 @@ pub fn run(a: CageArgs) -> Result<()> {
         vertices: a.vertices,
         offset: a.offset,
         max_genus: a.genus,
+        min_clearance: if a.full_offset {
+            1.0
+        } else {
+            CageOptions::default().min_clearance
+        },
         ..CageOptions::default()
     };
     let (quality, cage_name, failures) = match &a.measure {

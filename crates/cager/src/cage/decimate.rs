@@ -747,45 +747,8 @@ pub(crate) fn decimate_and_tighten(
     if nv <= target && tighten.is_none() {
         return cage;
     }
-    let (lo, hi) = bbox_of(cage.vertices.iter().copied());
-    let origin: Point = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
-    let pos: Vec<Point> = cage.vertices.iter().map(|&p| sub(p, origin)).collect();
-    let mut vf = vec![Vec::new(); nv];
-    let mut quadric = vec![Quadric::default(); nv];
-    for (f, t) in cage.faces.iter().enumerate() {
-        let p = t.map(|v| pos[v]);
-        let n = tri_normal(&p);
-        let l = norm(n);
-        let un = n.map(|x| x / l);
-        let q = Quadric::plane(un, -dot(un, p[0]), 0.5 * l);
-        for &v in t {
-            vf[v].push(f);
-            quadric[v] = quadric[v].add(&q);
-        }
-    }
-    let nf = cage.faces.len();
-    let face_box: Vec<(Point, Point)> = cage
-        .faces
-        .iter()
-        .map(|t| bbox_of(t.map(|v| pos[v])))
-        .collect();
-    let face_alive = vec![true; nf];
-    let mut d = Decimator {
-        faces: cage.faces,
-        face_hash: FaceHash::new(&face_box, &face_alive),
-        live_faces: nf,
-        face_alive,
-        face_box,
-        pos,
-        vf,
-        stamp: vec![0; nv],
-        quadric,
-        origin,
-        guards,
-        clearance,
-        min_sin: MIN_ANGLE_DEG.to_radians().sin(),
-        weight,
-    };
+    let mut d = Decimator::new(cage, guards, clearance, weight);
+    let origin = d.origin;
     let mut heap = BinaryHeap::new();
     for t in &d.faces {
         for k in 0..3 {
@@ -835,21 +798,101 @@ pub(crate) fn decimate_and_tighten(
             }
         }
     }
-    // Compact.
-    let mut map = vec![usize::MAX; nv];
-    let mut vertices = Vec::with_capacity(alive);
-    for (v, m) in map.iter_mut().enumerate() {
-        if !d.vf[v].is_empty() {
-            *m = vertices.len();
-            vertices.push(std::array::from_fn(|k| d.pos[v][k] + origin[k]));
+    d.into_mesh()
+}
+
+impl<'g> Decimator<'g> {
+    /// The decimation state of a closed, outward cage (see [`decimate_and_tighten`]).
+    fn new(cage: TriMesh, guards: &'g PointGrid, clearance: f64, weight: Vec<f64>) -> Self {
+        let nv = cage.vertices.len();
+        let (lo, hi) = bbox_of(cage.vertices.iter().copied());
+        let origin: Point = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+        let pos: Vec<Point> = cage.vertices.iter().map(|&p| sub(p, origin)).collect();
+        let mut vf = vec![Vec::new(); nv];
+        let mut quadric = vec![Quadric::default(); nv];
+        for (f, t) in cage.faces.iter().enumerate() {
+            let p = t.map(|v| pos[v]);
+            let n = tri_normal(&p);
+            let l = norm(n);
+            let un = n.map(|x| x / l);
+            let q = Quadric::plane(un, -dot(un, p[0]), 0.5 * l);
+            for &v in t {
+                vf[v].push(f);
+                quadric[v] = quadric[v].add(&q);
+            }
+        }
+        let nf = cage.faces.len();
+        let face_box: Vec<(Point, Point)> = cage
+            .faces
+            .iter()
+            .map(|t| bbox_of(t.map(|v| pos[v])))
+            .collect();
+        let face_alive = vec![true; nf];
+        Decimator {
+            faces: cage.faces,
+            face_hash: FaceHash::new(&face_box, &face_alive),
+            live_faces: nf,
+            face_alive,
+            face_box,
+            pos,
+            vf,
+            stamp: vec![0; nv],
+            quadric,
+            origin,
+            guards,
+            clearance,
+            min_sin: MIN_ANGLE_DEG.to_radians().sin(),
+            weight,
         }
     }
-    let faces = d
-        .faces
-        .iter()
-        .zip(&d.face_alive)
-        .filter(|(_, &alive)| alive)
-        .map(|(t, _)| t.map(|v| map[v]))
-        .collect();
-    TriMesh { vertices, faces }
+
+    /// The cage as it now is, compacted (vertices in their original relative order).
+    fn into_mesh(self) -> TriMesh {
+        let mut map = vec![usize::MAX; self.pos.len()];
+        let mut vertices = Vec::new();
+        for (v, m) in map.iter_mut().enumerate() {
+            if !self.vf[v].is_empty() {
+                *m = vertices.len();
+                vertices.push(std::array::from_fn(|k| self.pos[v][k] + self.origin[k]));
+            }
+        }
+        let faces = self
+            .faces
+            .iter()
+            .zip(&self.face_alive)
+            .filter(|(_, &alive)| alive)
+            .map(|(t, _)| t.map(|v| map[v]))
+            .collect();
+        TriMesh { vertices, faces }
+    }
+}
+
+/// Removes the cage vertices `remove` (indices into `cage`), each by collapsing it into one of
+/// its neighbours under every check of [`decimate_and_tighten`] (enclosure and clearance of
+/// `guards`, flips, angles, folds, self-intersections). Returns the compacted cage and how
+/// many were removed (a vertex no collapse can remove stays).
+pub(crate) fn collapse_vertices(
+    cage: TriMesh,
+    remove: &[usize],
+    guards: &PointGrid,
+    clearance: f64,
+) -> (TriMesh, usize) {
+    let mut d = Decimator::new(cage, guards, clearance, Vec::new());
+    let mut removed = 0;
+    for &v in remove {
+        if d.vf[v].is_empty() {
+            continue;
+        }
+        // Cheapest collapse first.
+        let mut options: Vec<(f64, usize)> = d
+            .neighbours(v)
+            .into_iter()
+            .map(|w| (d.candidate(v, w).cost, w))
+            .collect();
+        options.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        if options.into_iter().any(|(_, w)| d.try_collapse(w, v)) {
+            removed += 1;
+        }
+    }
+    (d.into_mesh(), removed)
 }

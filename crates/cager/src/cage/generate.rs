@@ -11,7 +11,7 @@ use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
-use super::voxel_hull::{hull, HullOutcome, HullParams};
+use super::voxel_hull::{hull, separates, HullOutcome, HullParams};
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
 use crate::mesh::{bounding_box, norm, sub};
@@ -29,8 +29,9 @@ pub struct CageOptions {
     /// Largest genus accepted (0: the cage must be a topological sphere). The voxel offset keeps
     /// the handles of the shape that are wider than the offset.
     pub max_genus: usize,
-    /// Smallest clearance accepted, as a fraction of `offset` (the generator keeps the full
-    /// offset; this bounds what the measurement of any cage accepts).
+    /// Smallest clearance accepted, as a fraction of `offset`. The generator keeps the full
+    /// offset except between facing parts it separates, where it keeps 1.2 × this (1 or more:
+    /// the full offset everywhere, no separation).
     pub min_clearance: f64,
     /// Largest relative difference between the vertex count reached and the one asked for.
     pub vertex_tolerance: f64,
@@ -192,8 +193,13 @@ impl CageQuality {
 /// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
 /// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
 /// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
-/// offsets), which fills the narrow gaps between parts. For targets of about 8 vertices, a box
-/// around the mesh ([`super::offset_box`]) when the decimation stops farther from the target.
+/// offsets), which fills the narrow gaps between parts. Where the voxels are fine enough next to
+/// the offset (offsets of a few % of the diagonal), a second cage is built at the same time in
+/// which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
+/// `min_clearance` × offset from the mesh between them; it is returned instead if it passes
+/// every check, keeps Φ's smallest column at twice the accepted minimum and lies closer to the
+/// mesh. For targets of about 8 vertices, a box around the mesh ([`super::offset_box`]) when the
+/// decimation stops farther from the target.
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
@@ -255,6 +261,7 @@ pub fn generate_cage_for_animation(
         mut quality,
         phi,
         closing,
+        ..
     } = build_cage(mesh, options, &[], 0.0, None)?;
     let phi = match phi {
         Some(phi) if !frames.is_empty() && quality.failures(options).is_empty() => phi,
@@ -311,6 +318,11 @@ pub fn generate_cage_for_animation(
 /// Closing radii tried, in offsets, until the genus is accepted (0: the plain voxel offset).
 const CLOSINGS: [f64; 5] = [0.0, 1.0, 2.0, 4.0, 8.0];
 
+/// A cage with separated parts is kept only if Φ's smallest column ratio is at least this
+/// multiple of the accepted minimum: vertices crowded into the gaps between parts are the way
+/// such cages go wrong, and a plain cage is the safer choice near that edge.
+const SEPARATED_COLUMN_MARGIN: f64 = 2.0;
+
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
 
@@ -358,65 +370,111 @@ fn build_cage(
     first_closing: f64,
     start_cells: Option<usize>,
 ) -> Result<Built> {
-    // None: the voxel offset has more handles than allowed (nothing decimated).
-    let build = |closing: f64, limit: bool| -> Result<Option<Built>> {
-        let params = HullParams {
-            tighten: true,
-            fine: true,
-            closing,
-            max_genus: limit.then_some(options.max_genus),
-            start_cells,
-        };
-        let cage = match hull(mesh, options.vertices, options.offset, &params, weight)? {
-            HullOutcome::Cage(cage) => cage,
-            HullOutcome::Handles => return Ok(None),
-        };
+    let params = |closing: f64, limit: bool, separate: Option<f64>| HullParams {
+        tighten: true,
+        fine: true,
+        closing,
+        max_genus: limit.then_some(options.max_genus),
+        start_cells,
+        separate,
+        min_column_ratio: separate
+            .is_some()
+            .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
+    };
+    let build = |closing: f64, limit: bool, separate: Option<f64>| -> Result<Made> {
+        let hull_params = params(closing, limit, separate);
+        let (cage, separated) =
+            match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
+                HullOutcome::Cage { cage, separated } => (cage, separated),
+                HullOutcome::Handles => return Ok(Made::Handles),
+                HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
+            };
         let (mut quality, phi) = measure_cage(mesh, &cage)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
         quality.method = if closing > 0.0 {
-            format!("voxel offset closed at {closing} × offset + checked decimation")
+            format!("voxel offset closed at {closing} × offset")
         } else {
-            "voxel offset + checked decimation".into()
+            "voxel offset".into()
         };
-        Ok(Some(Built {
+        if separated {
+            quality.method += ", parts separated";
+        }
+        quality.method += " + checked decimation";
+        Ok(Made::Cage(Box::new(Built {
             cage,
             quality,
             phi,
             closing,
-        }))
+            separated,
+        })))
     };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing fills them. Tried only when the genus is refused, since
     // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
-    // with too many handles is seen before its decimation, which is then skipped.
-    let mut best: Option<Built> = None;
-    for closing in CLOSINGS {
-        if closing < first_closing {
-            continue;
-        }
-        if let Some(b) = build(closing, true)? {
-            let better = best.as_ref().is_none_or(|old| {
-                b.quality.genus < old.quality.genus || b.quality.failures(options).is_empty()
-            });
-            if better {
-                best = Some(b);
+    // with too many handles is seen before its decimation, which is then skipped. When
+    // separating parts, `None` if the branches need more vertices than asked for.
+    let closings = |separate: Option<f64>| -> Result<Option<Built>> {
+        let mut best: Option<Built> = None;
+        for closing in CLOSINGS {
+            if closing < first_closing {
+                continue;
+            }
+            let b = match build(closing, true, separate)? {
+                Made::Cage(b) => Some(*b),
+                Made::Handles => None,
+                Made::NotSeparated => return Ok(None),
+            };
+            if let Some(b) = b {
+                let better = best.as_ref().is_none_or(|old| {
+                    b.quality.genus < old.quality.genus || b.quality.failures(options).is_empty()
+                });
+                if better {
+                    best = Some(b);
+                }
+            }
+            if best
+                .as_ref()
+                .is_some_and(|b| b.quality.genus <= options.max_genus)
+            {
+                break;
             }
         }
-        if best
-            .as_ref()
-            .is_some_and(|b| b.quality.genus <= options.max_genus)
-        {
-            break;
+        // Handles at every closing: the cage of the largest one, to report what it fails.
+        match best {
+            Some(b) => Ok(Some(b)),
+            None => {
+                let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
+                match build(largest, false, separate)? {
+                    Made::Cage(b) => Ok(Some(*b)),
+                    _ => Ok(None),
+                }
+            }
         }
-    }
-    // Handles at every closing: the cage of the largest one, to report what it fails.
-    let mut built = match best {
-        Some(b) => b,
-        None => {
-            let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
-            build(largest, false)?.expect("no genus limit")
+    };
+    let floor = separation_floor(options);
+    let separating =
+        floor.is_some_and(|_| separates(mesh, options.offset, &params(0.0, true, floor)));
+    let mut built = if separating {
+        // Both cages at once (the decimations are sequential, so each gets a core): the one
+        // with separated parts if it passes every check with room to spare on Φ's columns and
+        // lies closer to the mesh, else the plain one.
+        let (plain, separated) = rayon::join(|| closings(None), || closings(floor));
+        let plain = plain?.expect("the plain offset always gives a cage");
+        match separated? {
+            Some(s)
+                if s.separated
+                    && s.quality.failures(options).is_empty()
+                    && s.quality.min_column_ratio
+                        >= SEPARATED_COLUMN_MARGIN * options.min_column_ratio
+                    && s.quality.mean_distance <= plain.quality.mean_distance =>
+            {
+                s
+            }
+            _ => plain,
         }
+    } else {
+        closings(None)?.expect("the plain offset always gives a cage")
     };
     // Where a box is nearer the requested count than the decimation got (targets of
     // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
@@ -433,11 +491,21 @@ fn build_cage(
                     quality: q,
                     phi,
                     closing: built.closing,
+                    separated: false,
                 };
             }
         }
     }
     Ok(built)
+}
+
+/// What one try of [`build_cage`] made.
+enum Made {
+    Cage(Box<Built>),
+    /// The voxel offset has more handles than allowed (nothing decimated).
+    Handles,
+    /// Asked to separate parts, none were ([`HullOutcome::NotSeparated`]).
+    NotSeparated,
 }
 
 /// A cage [`build_cage`] made: its measurements, its Φ of the mesh's vertices (`None` if it is
@@ -447,6 +515,16 @@ struct Built {
     quality: CageQuality,
     phi: Option<Mat<f64>>,
     closing: f64,
+    /// Facing parts were separated ([`HullParams::separate`]).
+    separated: bool,
+}
+
+/// How close to the mesh the separation of facing parts may bring the cage, as a fraction of
+/// the offset: a little above the smallest clearance that the checks accept (`None` when they
+/// accept nothing below the offset).
+fn separation_floor(options: &CageOptions) -> Option<f64> {
+    let floor = 1.2 * options.min_clearance;
+    (floor < 1.0).then_some(floor)
 }
 
 /// The cage, or an error naming every check of `options` it fails.
@@ -628,17 +706,9 @@ fn measure_cage(mesh: &TriMesh, cage: &TriMesh) -> Result<(CageQuality, Option<M
 }
 
 /// Smallest column norm of Φ over the median one, and its column.
-fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
+pub(crate) fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
     let m = phi.ncols();
-    let norms: Vec<f64> = (0..m)
-        .into_par_iter()
-        .map(|j| {
-            (0..phi.nrows())
-                .map(|i| phi[(i, j)] * phi[(i, j)])
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect();
+    let norms = column_norms(phi);
     let mut sorted = norms.clone();
     sorted.sort_by(f64::total_cmp);
     let median = sorted[m / 2];
@@ -648,6 +718,19 @@ fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
         .min_by(|a, b| a.1.total_cmp(b.1))
         .expect("a cage has vertices");
     (if median > 0.0 { min / median } else { 0.0 }, j)
+}
+
+/// The Euclidean norm of each column of Φ.
+fn column_norms(phi: &Mat<f64>) -> Vec<f64> {
+    (0..phi.ncols())
+        .into_par_iter()
+        .map(|j| {
+            (0..phi.nrows())
+                .map(|i| phi[(i, j)] * phi[(i, j)])
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect()
 }
 
 /// True if every edge of the mesh lies in exactly two faces.

@@ -8,9 +8,11 @@ use rayon::prelude::*;
 
 use super::aabb::TriangleTree;
 use super::check::prepare_cage;
-use super::decimate::{decimate_and_tighten, PointGrid, Tighten};
+use super::decimate::{collapse_vertices, decimate_and_tighten, PointGrid, Tighten};
+use super::generate::column_ratio;
 use super::winding::winding_numbers;
-use crate::mesh::{bounding_box, norm, sub};
+use crate::coords::mean_value_coordinates;
+use crate::mesh::{bounding_box, cross, dot, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
 
 const HALF_CELL_DIAGONAL: f64 = 0.866_025_403_784_438_6; // √3 / 2
@@ -58,8 +60,10 @@ pub(crate) const FINE_START_CELLS: usize = 120;
 /// the result is correct whether or not the target is reached.
 pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result<TriMesh> {
     match hull(mesh, target_vertices, offset, &HullParams::default(), &[])? {
-        HullOutcome::Cage(cage) => Ok(cage),
-        HullOutcome::Handles => unreachable!("no genus limit was given"),
+        HullOutcome::Cage { cage, .. } => Ok(cage),
+        HullOutcome::Handles | HullOutcome::NotSeparated => {
+            unreachable!("no genus limit was given, no separation asked for")
+        }
     }
 }
 
@@ -82,14 +86,29 @@ pub(crate) struct HullParams {
     /// Stop before decimating when the voxel offset has more handles than this (decimation
     /// keeps the genus, so the cage would be refused anyway).
     pub max_genus: Option<usize>,
+    /// Separate facing parts (legs) where the offset would merge them, keeping at least this
+    /// fraction of the offset from the mesh there (`None`: the full offset everywhere). Voxels
+    /// are then a third of the offset, and only that grid is tried: a cage with separated
+    /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
+    pub separate: Option<f64>,
+    /// With `separate`: cage vertices whose column of Φ (the mesh's mean value coordinates) has
+    /// less than this ratio of the median column norm are collapsed away, a few at most (the
+    /// narrow gaps between separated parts are where a vertex can end up barely seen).
+    pub min_column_ratio: Option<f64>,
 }
 
 /// What [`hull`] made.
 #[derive(Debug)]
 pub(crate) enum HullOutcome {
-    Cage(TriMesh),
+    /// The cage, and whether facing parts were separated in it ([`HullParams::separate`]).
+    Cage { cage: TriMesh, separated: bool },
     /// The voxel offset's genus is above [`HullParams::max_genus`]: nothing was decimated.
     Handles,
+    /// Asked to separate facing parts, none could be: the voxels are too coarse, nothing lies
+    /// between parts, the cut would need a handle, or the decimation of the branches stopped
+    /// short of the target (they need more vertices than asked for). The plain offset is the
+    /// cage then.
+    NotSeparated,
 }
 
 /// [`voxel_hull`] with the refinements of `params` (same guarantees, clearance `offset · diag`).
@@ -132,8 +151,7 @@ pub(crate) fn hull(
         ));
     }
     let clearance = offset * diag;
-    // Voxel sizes are fractions of the dilated extent (so that huge offsets stay cheap).
-    let longest = (0..3).map(|k| bmax[k] - bmin[k]).fold(0.0, f64::max) + 2.0 * clearance;
+    let longest = extent(bmin, bmax, clearance);
 
     // What the voxels are built from: the faces, and unused vertices as point "triangles".
     let mut prims = mesh.faces.clone();
@@ -154,66 +172,129 @@ pub(crate) fn hull(
         faces: prims.clone(),
     });
 
-    // (voxel surface vertices, the cage unless stopped for its handles, the genus).
-    let attempt =
-        |cells: usize, stop_for_handles: bool| -> Result<(usize, Option<TriMesh>, usize)> {
-            let h = longest / cells as f64;
-            let raw = voxel_surface(
-                &prim_tree,
-                bmin,
-                bmax,
-                h,
-                clearance,
-                params.closing * clearance,
-            );
-            let raw_count = raw.vertices.len();
-            // One closed component (the voxel solid is connected and has no cavities): χ = V − F/2.
-            let genus = ((2 - (raw_count as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize;
-            if stop_for_handles && params.max_genus.is_some_and(|g| genus > g) {
-                return Ok((raw_count, None, genus));
-            }
-            let clear = vec![clearance; guards.len()];
-            let guard_grid = PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
-            let distance = |p: Point| prim_tree.distance(p);
-            let tighten = Tighten {
-                distance: &distance,
-                goal: clearance,
-                rounds: 4,
-            };
-            let raw_weight: Vec<f64> = if weight.is_empty() {
-                Vec::new()
-            } else {
-                raw.vertices
-                    .par_iter()
-                    .map(|&p| {
-                        prim_tree.nearest(p).map_or(1.0, |(f, _)| {
-                            prims[f].iter().map(|&v| weight[v]).fold(1.0, f64::max)
-                        })
-                    })
-                    .collect()
-            };
-            let cage = decimate_and_tighten(
-                raw,
-                target_vertices,
-                &guard_grid,
-                clearance,
-                params.tighten.then_some(&tighten),
-                raw_weight,
-            );
-            Ok((raw_count, Some(cage), genus))
+    // Face normals of the primitives (0 for points), for telling the outside of a face.
+    let normals: Vec<Point> = prims
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|v| mesh.vertices[v]);
+            cross(sub(b, a), sub(c, a))
+        })
+        .collect();
+
+    let genus_of = |raw: &TriMesh| {
+        // One closed component (the voxel solid is connected, no cavities): χ = V − F/2.
+        ((2 - (raw.vertices.len() as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize
+    };
+    let refused = |genus: usize| params.max_genus.is_some_and(|g| genus > g);
+    let surface = |h: f64, separate: Option<f64>| {
+        voxel_surface(
+            &prim_tree,
+            &normals,
+            bmin,
+            bmax,
+            h,
+            clearance,
+            params.closing * clearance,
+            separate.map(|f| f * clearance),
+        )
+    };
+    let guard_grid =
+        |clear: Vec<f64>| PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
+    // The voxel surface decimated with each guard kept at its clearance.
+    let decimate = |raw: TriMesh, guard_grid: &PointGrid| -> TriMesh {
+        let distance = |p: Point| prim_tree.distance(p);
+        let tighten = Tighten {
+            distance: &distance,
+            goal: clearance,
+            rounds: 4,
         };
-    let built = |cells: usize| -> Result<(usize, TriMesh)> {
-        let (raw_count, cage, _) = attempt(cells, false)?;
-        Ok((raw_count, cage.expect("not stopped")))
+        let raw_weight: Vec<f64> = if weight.is_empty() {
+            Vec::new()
+        } else {
+            raw.vertices
+                .par_iter()
+                .map(|&p| {
+                    prim_tree.nearest(p).map_or(1.0, |(f, _)| {
+                        prims[f].iter().map(|&v| weight[v]).fold(1.0, f64::max)
+                    })
+                })
+                .collect()
+        };
+        decimate_and_tighten(
+            raw,
+            target_vertices,
+            guard_grid,
+            clearance,
+            params.tighten.then_some(&tighten),
+            raw_weight,
+        )
+    };
+    let stuck = |cage: &TriMesh| cage.vertices.len() as f64 > 1.1 * target_vertices as f64;
+
+    if let Some(floor) = params.separate {
+        // One grid, all or nothing: the plain offset is built beside this one.
+        let h = longest / starting_cells(longest, clearance, params) as f64;
+        if !room_to_separate(floor, clearance, h) {
+            return Ok(HullOutcome::NotSeparated);
+        }
+        let (raw, carved) = surface(h, Some(floor));
+        if carved.is_empty() {
+            return Ok(HullOutcome::NotSeparated);
+        }
+        if refused(genus_of(&raw)) {
+            // The manifold repair after the cut made a handle, or the plain offset has it too.
+            let plain_genus = genus_of(&surface(h, None).0);
+            return Ok(if refused(plain_genus) {
+                HullOutcome::Handles
+            } else {
+                HullOutcome::NotSeparated
+            });
+        }
+        if raw.vertices.len() < target_vertices {
+            return Ok(HullOutcome::NotSeparated);
+        }
+        // Each guard keeps the offset, or its distance to the cells emptied between parts.
+        let cut = TriangleTree::new(&TriMesh {
+            faces: (0..carved.len()).map(|i| [i, i, i]).collect(),
+            vertices: carved,
+        });
+        let clear: Vec<f64> = guards
+            .par_iter()
+            .map(|&p| clearance.min(cut.distance(p) - HALF_CELL_DIAGONAL * h))
+            .collect();
+        let vertex_clear = clear[..mesh.vertices.len()].to_vec();
+        let grid = guard_grid(clear);
+        let mut cage = decimate(raw, &grid);
+        if stuck(&cage) {
+            // The separate branches need more vertices than asked for.
+            return Ok(HullOutcome::NotSeparated);
+        }
+        if let Some(ratio) = params.min_column_ratio {
+            cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+        }
+        verify(mesh, &cage, &vertex_clear)?;
+        return Ok(HullOutcome::Cage {
+            cage,
+            separated: true,
+        });
+    }
+
+    // (voxel surface vertices, the cage unless stopped for its handles).
+    let attempt = |cells: usize, stop_for_handles: bool| -> (usize, Option<TriMesh>) {
+        let (raw, _) = surface(longest / cells as f64, None);
+        let raw_count = raw.vertices.len();
+        if stop_for_handles && refused(genus_of(&raw)) {
+            return (raw_count, None);
+        }
+        let grid = guard_grid(vec![clearance; guards.len()]);
+        (raw_count, Some(decimate(raw, &grid)))
+    };
+    let built = |cells: usize| -> (usize, TriMesh) {
+        let (raw_count, cage) = attempt(cells, false);
+        (raw_count, cage.expect("not stopped"))
     };
 
-    // Start where voxels are about as large as the offset (half of it if fine), within bounds.
-    let (per_offset, max_start) = if params.fine {
-        (2.0, params.start_cells.unwrap_or(FINE_START_CELLS))
-    } else {
-        (1.0, 40)
-    };
-    let mut cells = ((per_offset * longest / clearance).round() as usize).clamp(8, max_start);
+    let mut cells = starting_cells(longest, clearance, params);
     let max_cells = if params.fine {
         2 * MAX_CELLS
     } else {
@@ -230,30 +311,30 @@ pub(crate) fn hull(
             *best = Some(c);
         }
     };
-    let (raw_count, cage, _) = attempt(cells, true)?;
+    let (raw_count, cage) = attempt(cells, true);
     let Some(cage) = cage else {
         return Ok(HullOutcome::Handles);
     };
-    let reached = cage.vertices.len();
+    let was_stuck = stuck(&cage);
     keep(cage, &mut best);
     if raw_count < target_vertices {
         // Too coarse even before decimation: refine.
         while cells < max_cells {
             cells = (cells * 3 / 2).min(max_cells);
-            let (raw_count, cage) = built(cells)?;
+            let (raw_count, cage) = built(cells);
             keep(cage, &mut best);
             if raw_count >= target_vertices {
                 break;
             }
         }
-    } else if reached as f64 > 1.1 * target_vertices as f64 {
+    } else if was_stuck {
         // Decimation got stuck (constraints): coarser voxels leave it more room.
         for _ in 0..3 {
             cells = cells * 2 / 3;
             if cells < 3 {
                 break;
             }
-            let (_, cage) = built(cells)?;
+            let (_, cage) = built(cells);
             let n = cage.vertices.len();
             keep(cage, &mut best);
             if n as f64 <= 1.1 * target_vertices as f64 {
@@ -262,12 +343,97 @@ pub(crate) fn hull(
         }
     }
     let cage = best.expect("at least one attempt");
-    verify(mesh, &cage, clearance)?;
-    Ok(HullOutcome::Cage(cage))
+    verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
+    Ok(HullOutcome::Cage {
+        cage,
+        separated: false,
+    })
 }
 
-/// The guarantees, checked on the result (cheap next to building it).
-fn verify(mesh: &TriMesh, cage: &TriMesh, clearance: f64) -> Result<()> {
+/// Most cage vertices [`drop_unseen_vertices`] removes.
+const MAX_UNSEEN_DROPPED: usize = 4;
+
+/// Mesh vertices [`drop_unseen_vertices`] measures Φ on (evenly strided): enough to see a
+/// barely seen cage vertex, few enough to measure again after each removal.
+const UNSEEN_SAMPLES: usize = 2000;
+
+/// Collapses away, one at a time, the cage vertex whose column of Φ (mean value coordinates of
+/// the mesh's vertices) is smallest while it is below `ratio` × the median column norm, each
+/// under every check of the decimation; stops after [`MAX_UNSEEN_DROPPED`] or at a vertex no
+/// collapse can remove. Φ is measured on at most [`UNSEEN_SAMPLES`] mesh vertices (the caller
+/// measures the result on all of them).
+fn drop_unseen_vertices(
+    mesh: &TriMesh,
+    mut cage: TriMesh,
+    ratio: f64,
+    guards: &PointGrid,
+    clearance: f64,
+) -> Result<TriMesh> {
+    let stride = mesh.vertices.len().div_ceil(UNSEEN_SAMPLES);
+    let samples: Vec<Point> = mesh.vertices.iter().step_by(stride).copied().collect();
+    for _ in 0..MAX_UNSEEN_DROPPED {
+        let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &samples)?;
+        let (smallest, v) = column_ratio(&phi);
+        if smallest >= ratio {
+            break;
+        }
+        let (next, removed) = collapse_vertices(cage, &[v], guards, clearance);
+        cage = next;
+        if removed == 0 {
+            break;
+        }
+    }
+    Ok(cage)
+}
+
+/// Voxels per offset when separating parts: 3 rather than 4, which separates the crane's legs at
+/// 4 % offset up to 0.15 of its height instead of 0.25 (full-sequence fit RMS 0.653 against
+/// 0.579 %; the plain cage's is 0.983 %) in 1.1 s instead of 1.4-2.2 s, within the 2 s bar.
+const SEPARATING_CELLS_PER_OFFSET: f64 = 3.0;
+
+/// Cells along the longest side of the first grid [`hull`] tries: voxels about as large as the
+/// offset (half of it if fine, a third when separating parts), within bounds.
+fn starting_cells(longest: f64, clearance: f64, params: &HullParams) -> usize {
+    let (per_offset, max_start) = if params.fine {
+        let per_offset = if params.separate.is_some() {
+            SEPARATING_CELLS_PER_OFFSET
+        } else {
+            2.0
+        };
+        (per_offset, params.start_cells.unwrap_or(FINE_START_CELLS))
+    } else {
+        (1.0, 40)
+    };
+    ((per_offset * longest / clearance).round() as usize).clamp(8, max_start)
+}
+
+/// Whether [`hull`] with `params` would separate facing parts of `mesh` at `offset` on its
+/// first grid: only where that grid leaves a layer of voxels between the separation's floor and
+/// the offset (not at tight offsets, whose voxels are larger than the offset).
+pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> bool {
+    let (Some(floor), Some((bmin, bmax))) = (params.separate, bounding_box(&mesh.vertices)) else {
+        return false;
+    };
+    let clearance = offset * norm(sub(bmax, bmin));
+    let longest = extent(bmin, bmax, clearance);
+    let h = longest / starting_cells(longest, clearance, params) as f64;
+    room_to_separate(floor, clearance, h)
+}
+
+/// The longest side of the bounding box dilated by the clearance: voxel sizes are fractions of
+/// it (so that huge offsets stay cheap).
+fn extent(bmin: Point, bmax: Point, clearance: f64) -> f64 {
+    (0..3).map(|k| bmax[k] - bmin[k]).fold(0.0, f64::max) + 2.0 * clearance
+}
+
+/// Separating needs room for a layer of voxels of size `h` between the floor and the offset.
+fn room_to_separate(floor: f64, clearance: f64, h: f64) -> bool {
+    (1.0 - floor) * clearance >= h
+}
+
+/// The guarantees, checked on the result (cheap next to building it): `clear` is each mesh
+/// vertex's clearance.
+fn verify(mesh: &TriMesh, cage: &TriMesh, clear: &[f64]) -> Result<()> {
     let (checked, report) = prepare_cage(cage.clone(), "generated by voxel_hull")
         .map_err(|e| Error::Numerical(format!("voxel_hull produced an invalid cage: {e}")))?;
     if report.flipped || checked != *cage {
@@ -287,11 +453,15 @@ fn verify(mesh: &TriMesh, cage: &TriMesh, clearance: f64) -> Result<()> {
     let worst = mesh
         .vertices
         .par_iter()
-        .map(|&p| cage_tree.distance(p))
-        .reduce(|| f64::INFINITY, f64::min);
-    if worst < 0.999 * clearance {
+        .zip(clear)
+        .enumerate()
+        .map(|(i, (&p, &c))| (cage_tree.distance(p) / c, i))
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    if let Some((ratio, i)) = worst.filter(|w| w.0 < 0.999) {
         return Err(Error::Numerical(format!(
-            "voxel_hull left a mesh vertex {worst:.3e} from the cage, less than the offset {clearance:.3e}"
+            "voxel_hull left mesh vertex {i} {:.3e} from the cage, less than its clearance {:.3e}",
+            ratio * clear[i],
+            clear[i]
         )));
     }
     Ok(())
@@ -377,15 +547,20 @@ impl Grid {
 
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
 /// centre is within `clearance` + h·√3/2 of the mesh, closed by `closing` (a length; 0 for
-/// none), and what (b)–(d) of [`voxel_hull`] add.
+/// none), with the gaps between facing parts emptied down to `separate` from the mesh (a length;
+/// `None`: not), and what (b)–(d) of [`voxel_hull`] add. Also returns the centres of the cells
+/// emptied between parts (their cubes keep at least `separate` from the mesh).
+#[allow(clippy::too_many_arguments)]
 fn voxel_surface(
     prims: &TriangleTree,
+    normals: &[Point],
     bmin: Point,
     bmax: Point,
     h: f64,
     clearance: f64,
     closing: f64,
-) -> TriMesh {
+    separate: Option<f64>,
+) -> (TriMesh, Vec<Point>) {
     let r = clearance + HALF_CELL_DIAGONAL * h;
     let close_cells = (closing / h).ceil() as usize;
     let mut pad = PAD + close_cells;
@@ -402,6 +577,10 @@ fn voxel_surface(
             solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
         }
         let mut grid = Grid { n, lo, h, solid };
+        let carved = match separate {
+            Some(floor) => separate_parts(&mut grid, prims, normals, floor),
+            None => Vec::new(),
+        };
         loop {
             let mut changed = fill_outside(&mut grid);
             changed |= connect_components(&mut grid);
@@ -411,10 +590,205 @@ fn voxel_surface(
             }
         }
         if !grid.touches_border() {
-            return extract(&grid);
+            return (extract(&grid), carved);
         }
         pad *= 2; // the fixes grew to the border: rebuild with more room
     }
+}
+
+/// Cosine below which the directions from their nearest mesh points of two neighbouring cells
+/// count as facing each other (about 73°): the cells lie between two parts, or deep in a
+/// concave fold.
+const FACING_COS: f64 = 0.3;
+
+/// Empties solid cells that lie between two facing parts of the mesh, at least `floor` + h·√3/2
+/// from it (so each emptied cube keeps `floor`), without changing the solid's topology, and
+/// returns their centres.
+///
+/// Why: where two parts (legs, the legs and a dress) are nearer than twice the offset, the
+/// offset merges them and the cage bridges them. The gap's middle is where the nearest mesh
+/// points of neighbouring cells jump from one part to the other, so that the directions from
+/// those points face each other. Only cells in front of their nearest face count (its normal;
+/// not the middle of a thick part's inside). The cells are emptied from the outside inwards,
+/// deepest first, and only while each is a simple cell (emptying it changes no component,
+/// tunnel or cavity of the solid or of the empty space), so the separation never opens a handle
+/// (a cut between an arm and the body its hand touches stops short).
+fn separate_parts(
+    grid: &mut Grid,
+    prims: &TriangleTree,
+    normals: &[Point],
+    floor: f64,
+) -> Vec<Point> {
+    let (n, lo, h) = (grid.n, grid.lo, grid.h);
+    // The inside of closed parts is solid from here on (the flood fill would make it so).
+    fill_outside(grid);
+    let deep = near_cells(prims, n, lo, h, floor + HALF_CELL_DIAGONAL * h);
+    let centre = |i: usize| -> Point {
+        let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
+        std::array::from_fn(|k| lo[k] + (c[k] as f64 + 0.5) * h)
+    };
+    // Distance and unit direction from the nearest mesh point, for solid cells far enough out
+    // and in front of their nearest face.
+    let direction: Vec<Option<(f64, Point)>> = (0..grid.len())
+        .into_par_iter()
+        .map(|i| {
+            if !grid.solid[i] || deep[i] {
+                return None;
+            }
+            let p = centre(i);
+            let (f, q) = prims.nearest(p)?;
+            let d = sub(p, q);
+            let len = norm(d);
+            (len > 0.0 && dot(d, normals[f]) > 0.0).then(|| (len, d.map(|x| x / len)))
+        })
+        .collect();
+    let candidate: Vec<bool> = (0..grid.len())
+        .into_par_iter()
+        .map(|i| {
+            direction[i].is_some_and(|(_, u)| {
+                grid.neighbours(i)
+                    .any(|j| direction[j].is_some_and(|(_, v)| dot(u, v) < FACING_COS))
+            })
+        })
+        .collect();
+    // Deepest first (ties by index), each candidate next to empty space, while it is simple.
+    let key = |i: usize| (direction[i].map_or(0.0, |d| d.0), usize::MAX - i);
+    let touches_empty = |grid: &Grid, i: usize| grid.neighbours(i).any(|j| !grid.solid[j]);
+    let mut heap: std::collections::BinaryHeap<(OrderedDistance, usize)> = (0..grid.len())
+        .filter(|&i| candidate[i] && touches_empty(grid, i))
+        .map(|i| (OrderedDistance(key(i).0), key(i).1))
+        .collect();
+    let mut cut = Vec::new();
+    while let Some((_, rev)) = heap.pop() {
+        let i = usize::MAX - rev;
+        if !grid.solid[i] || !is_simple(grid, i) {
+            continue;
+        }
+        grid.solid[i] = false;
+        cut.push(i);
+        let c = grid.cell(i).map(|x| x as isize);
+        for d in 0..27 {
+            let q = [c[0] + d % 3 - 1, c[1] + (d / 3) % 3 - 1, c[2] + d / 9 - 1];
+            if (0..3).all(|a| q[a] >= 0 && q[a] < n[a] as isize) {
+                let j = grid.idx(q.map(|x| x as usize));
+                if candidate[j] && grid.solid[j] && touches_empty(grid, j) {
+                    heap.push((OrderedDistance(key(j).0), key(j).1));
+                }
+            }
+        }
+    }
+    cut.into_iter().map(centre).collect()
+}
+
+/// A distance ordered totally (no NaN reaches it), for the carving's heap.
+#[derive(Clone, Copy, PartialEq)]
+struct OrderedDistance(f64);
+impl Eq for OrderedDistance {}
+impl PartialOrd for OrderedDistance {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OrderedDistance {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// Neighbour masks of the 27 cells of a 3×3×3 block (bit dx + 3dy + 9dz, d ∈ {0, 1, 2}):
+/// 6-adjacent, 26-adjacent, and the masks of the 18-neighbourhood and the 6 face neighbours of
+/// the centre (bit 13).
+struct Block {
+    adj6: [u32; 27],
+    adj26: [u32; 27],
+    n18: u32,
+    n6: u32,
+}
+
+fn block() -> &'static Block {
+    static BLOCK: OnceLock<Block> = OnceLock::new();
+    BLOCK.get_or_init(|| {
+        let pos = |b: usize| [b % 3, (b / 3) % 3, b / 9].map(|x| x as i32);
+        let mut adj6 = [0u32; 27];
+        let mut adj26 = [0u32; 27];
+        let (mut n18, mut n6) = (0u32, 0u32);
+        for a in 0..27 {
+            let pa = pos(a);
+            for b in 0..27 {
+                let pb = pos(b);
+                let d: Vec<i32> = (0..3).map(|k| (pa[k] - pb[k]).abs()).collect();
+                if a == b || d.iter().any(|&x| x > 1) {
+                    continue;
+                }
+                adj26[a] |= 1 << b;
+                if d.iter().sum::<i32>() == 1 {
+                    adj6[a] |= 1 << b;
+                }
+            }
+            let off = (0..3).filter(|&k| pa[k] != 1).count();
+            if off == 1 {
+                n6 |= 1 << a;
+            }
+            if off == 1 || off == 2 {
+                n18 |= 1 << a;
+            }
+        }
+        Block {
+            adj6,
+            adj26,
+            n18,
+            n6,
+        }
+    })
+}
+
+/// Components of the cells `set` (a 27-bit mask) under `adj`, counting only those that meet
+/// `seeds`.
+fn components(set: u32, adj: &[u32; 27], seeds: u32) -> usize {
+    let mut left = set;
+    let mut count = 0;
+    while left != 0 {
+        let mut reached = 1u32 << left.trailing_zeros();
+        let mut frontier = reached;
+        while frontier != 0 {
+            let b = frontier.trailing_zeros() as usize;
+            frontier &= frontier - 1;
+            let new = adj[b] & set & !reached;
+            reached |= new;
+            frontier |= new;
+        }
+        left &= !reached;
+        if reached & seeds != 0 {
+            count += 1;
+        }
+    }
+    count
+}
+
+/// Whether emptying solid cell `i` keeps the topology of the solid and of the empty space, both
+/// for 26-connected solid with 6-connected space and for 6-connected solid with 26-connected
+/// space (the extracted surface is made manifold later, where the two agree).
+fn is_simple(grid: &Grid, i: usize) -> bool {
+    let b = block();
+    let c = grid.cell(i).map(|x| x as isize);
+    let mut solid = 0u32;
+    for d in 0..27 {
+        let q = [c[0] + d % 3 - 1, c[1] + (d / 3) % 3 - 1, c[2] + d / 9 - 1];
+        if grid.get(q) {
+            solid |= 1 << d;
+        }
+    }
+    let all = (1u32 << 27) - 1;
+    let ring = all & !(1 << 13);
+    let x = solid & ring;
+    let empty = !solid & ring;
+    // (26, 6): one 26-component of solid around; one 6-component of space in N18 touching x.
+    let simple_26_6 =
+        components(x, &b.adj26, ring) == 1 && components(empty & b.n18, &b.adj6, b.n6) == 1;
+    // (6, 26): one 6-component of solid in N18 touching x; one 26-component of space around.
+    let simple_6_26 =
+        components(x & b.n18, &b.adj6, b.n6) == 1 && components(empty, &b.adj26, ring) == 1;
+    simple_26_6 && simple_6_26
 }
 
 /// Whether each cell centre lies within r of a primitive; parallel over z-slices of cells.
@@ -735,6 +1109,79 @@ mod tests {
         TriMesh::new(v, f)
     }
 
+    /// A 7×7×7 grid with the cells `solid` says solid.
+    fn grid_of(solid: impl Fn([usize; 3]) -> bool) -> Grid {
+        let n = [7, 7, 7];
+        let mut g = Grid {
+            n,
+            lo: [0.0; 3],
+            h: 1.0,
+            solid: vec![false; 343],
+        };
+        for i in 0..g.len() {
+            g.solid[i] = solid(g.cell(i));
+        }
+        g
+    }
+
+    #[test]
+    fn simple_cells_are_those_whose_removal_keeps_the_topology() {
+        let inside = |c: [usize; 3], lo: usize, hi: usize| (0..3).all(|k| c[k] >= lo && c[k] <= hi);
+        // A solid 3×3×3 block: its centre is not simple (a cavity), a face centre and a corner
+        // are (a dent).
+        let block = grid_of(|c| inside(c, 2, 4));
+        assert!(!is_simple(&block, block.idx([3, 3, 3])));
+        assert!(is_simple(&block, block.idx([3, 3, 2])));
+        assert!(is_simple(&block, block.idx([2, 2, 2])));
+        // A bar: its middle cell would cut it in two, its end is simple.
+        let bar = grid_of(|c| c[1] == 3 && c[2] == 3 && (1..=5).contains(&c[0]));
+        assert!(!is_simple(&bar, bar.idx([3, 3, 3])));
+        assert!(is_simple(&bar, bar.idx([1, 3, 3])));
+        // A plate one cell thick: its centre would open a tunnel through it.
+        let plate = grid_of(|c| c[2] == 3 && (1..=5).contains(&c[0]) && (1..=5).contains(&c[1]));
+        assert!(!is_simple(&plate, plate.idx([3, 3, 3])));
+        assert!(is_simple(&plate, plate.idx([1, 1, 3])));
+        // A ring (a handle): removing any of its cells cuts the loop.
+        let ring =
+            grid_of(|c| c[2] == 3 && inside([c[0], c[1], 3], 2, 4) && !(c[0] == 3 && c[1] == 3));
+        assert!(!is_simple(&ring, ring.idx([2, 3, 3])));
+        assert!(!is_simple(&ring, ring.idx([2, 2, 3])));
+        // Two cubes touching only along an edge: which connectivity counts would change the
+        // answer, so a cell that joins them only in one reading is not simple.
+        let cells = [[2, 2, 3], [3, 3, 3], [3, 2, 3]];
+        let edge = grid_of(|c| cells.contains(&c));
+        assert!(!is_simple(&edge, edge.idx([3, 2, 3])));
+    }
+
+    #[test]
+    fn a_vertex_collapsed_away_leaves_a_cage_that_keeps_every_guarantee() {
+        // Untightened and fine, so that the cage has room to give up vertices.
+        let m = sphere(16, 32);
+        let params = HullParams {
+            fine: true,
+            ..HullParams::default()
+        };
+        let HullOutcome::Cage { cage, .. } = hull(&m, 150, 0.05, &params, &[]).unwrap() else {
+            panic!("no genus limit, no separation");
+        };
+        let clearance = 0.05 * 2.0 * 3f64.sqrt();
+        let guards = surface_samples(&m, clearance);
+        let grid = PointGrid::new(guards.clone(), vec![clearance; guards.len()], clearance);
+        let (out, removed) = collapse_vertices(cage.clone(), &[0, 7], &grid, clearance);
+        assert_eq!(removed, 2);
+        assert_eq!(out.vertices.len(), cage.vertices.len() - 2);
+        assert_eq!(out.faces.len(), cage.faces.len() - 4);
+        verify(&m, &out, &vec![clearance; m.vertices.len()]).unwrap();
+        // Nothing asked, nothing changed (but the rounding of the shift to the cage's centre).
+        let (same, none) = collapse_vertices(cage.clone(), &[], &grid, clearance);
+        assert_eq!(none, 0);
+        assert_eq!(same.faces, cage.faces);
+        let moved = (same.vertices.iter().zip(&cage.vertices))
+            .map(|(a, b)| norm(sub(*a, *b)))
+            .fold(0.0, f64::max);
+        assert!(moved < 1e-12, "{moved}");
+    }
+
     #[test]
     fn weights_keep_cage_vertices_where_they_are_heavy() {
         let m = sphere(24, 48);
@@ -744,10 +1191,12 @@ mod tests {
             closing: 0.0,
             max_genus: None,
             start_cells: None,
+            separate: None,
+            min_column_ratio: None,
         };
         let unwrap = |o: HullOutcome| match o {
-            HullOutcome::Cage(c) => c,
-            HullOutcome::Handles => panic!("no genus limit was given"),
+            HullOutcome::Cage { cage, .. } => cage,
+            _ => panic!("no genus limit was given, no separation asked for"),
         };
         let side = |c: &TriMesh| {
             let east = c.vertices.iter().filter(|p| p[0] > 0.1).count();

@@ -196,6 +196,45 @@ pub fn merged(a: &TriMesh, b: &TriMesh) -> TriMesh {
     m
 }
 
+/// Closed loops in which the plane y = `y` cuts the closed surface `m` (no vertex may lie on the
+/// plane): each cut face gives a segment between two cut edges, and the loops are the
+/// components of the graph of cut edges. Two legs give two loops, a cage that bridges them one.
+pub fn slice_loops(m: &TriMesh, y: f64) -> usize {
+    use std::collections::HashMap;
+    let above = |v: usize| m.vertices[v][1] > y;
+    let mut next: HashMap<(usize, usize), Vec<(usize, usize)>> = HashMap::new();
+    for t in &m.faces {
+        let cut: Vec<(usize, usize)> = (0..3)
+            .map(|k| (t[k], t[(k + 1) % 3]))
+            .filter(|&(a, b)| above(a) != above(b))
+            .map(|(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        if cut.len() == 2 {
+            next.entry(cut[0]).or_default().push(cut[1]);
+            next.entry(cut[1]).or_default().push(cut[0]);
+        }
+    }
+    let mut seen = std::collections::HashSet::new();
+    let mut loops = 0;
+    let mut keys: Vec<_> = next.keys().copied().collect();
+    keys.sort_unstable();
+    for start in keys {
+        if !seen.insert(start) {
+            continue;
+        }
+        loops += 1;
+        let mut stack = vec![start];
+        while let Some(e) = stack.pop() {
+            for &f in &next[&e] {
+                if seen.insert(f) {
+                    stack.push(f);
+                }
+            }
+        }
+    }
+    loops
+}
+
 // ---------------------------------------------------------------- vectors and point sets
 
 pub fn vsub(a: Point, b: Point) -> Point {
