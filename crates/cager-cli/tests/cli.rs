@@ -484,6 +484,32 @@ fn full_offset_keeps_the_offset_everywhere_and_separates_nothing() {
         "{full}"
     );
     assert!(full["failures"].as_array().unwrap().is_empty(), "{full}");
+
+    // `fit --cage auto` separates them too (on the rest frame alone, a one-frame sequence),
+    // and `--cage-full-offset` keeps the full offset.
+    let rest = cager::io::FrameSource::open(&md2)
+        .unwrap()
+        .read_frame(0)
+        .unwrap();
+    let rest_file = tmp.path().join("rest.obj");
+    cager::io::write_mesh(&rest_file, &rest).unwrap();
+    let auto_clearance = |extra: &[&str]| {
+        let file = tmp.path().join("auto.cager");
+        let mut args = vec!["fit", "--frames", s(&rest_file), "--cage", "auto"];
+        args.extend(["--cage-vertices", "160", "--cage-offset", "0.04"]);
+        args.extend(["-o", s(&file), "--json"]);
+        args.extend(extra);
+        json(&cager(&args));
+        let stored = cager::container::CagerFile::read(&file)
+            .unwrap()
+            .header
+            .rest_cage;
+        cager::cage::cage_quality(&rest, &stored).unwrap().clearance
+    };
+    let auto_separated = auto_clearance(&[]);
+    assert!(auto_separated < 0.04 * 0.999, "{auto_separated}");
+    let auto_full = auto_clearance(&["--cage-full-offset"]);
+    assert!(auto_full >= 0.04 * 0.999, "{auto_full}");
 }
 
 #[test]

@@ -59,6 +59,16 @@ struct Summary<'a> {
     failures: Vec<String>,
 }
 
+/// The `min_clearance` that `--full-offset` asks for (1: nothing below the offset, so no
+/// separated parts), or the default.
+pub fn min_clearance(full_offset: bool) -> f64 {
+    if full_offset {
+        1.0
+    } else {
+        CageOptions::default().min_clearance
+    }
+}
+
 pub fn run(a: CageArgs) -> Result<()> {
     let source = open_frames(std::slice::from_ref(&a.mesh))?;
     anyhow::ensure!(
@@ -73,11 +83,7 @@ pub fn run(a: CageArgs) -> Result<()> {
         vertices: a.vertices,
         offset: a.offset,
         max_genus: a.genus,
-        min_clearance: if a.full_offset {
-            1.0
-        } else {
-            CageOptions::default().min_clearance
-        },
+        min_clearance: min_clearance(a.full_offset),
         ..CageOptions::default()
     };
     let (quality, cage_name, failures) = match &a.measure {

@@ -27,6 +27,10 @@ pub struct FitArgs {
     /// With --cage auto: cage offset, as a fraction of the bounding-box diagonal.
     #[arg(long, default_value_t = cager::cage::CageOptions::default().offset)]
     pub cage_offset: f64,
+    /// With --cage auto: keep the full offset everywhere (no separated parts; see
+    /// `cager cage --full-offset`).
+    #[arg(long)]
+    pub cage_full_offset: bool,
     /// The .cager file to write.
     #[arg(short, long)]
     pub output: PathBuf,
@@ -48,6 +52,7 @@ pub fn run(a: FitArgs) -> Result<()> {
         let options = cager::cage::CageOptions {
             vertices: a.cage_vertices,
             offset: a.cage_offset,
+            min_clearance: super::cage::min_clearance(a.cage_full_offset),
             ..Default::default()
         };
         let rest = source.read_frame(a.solver.rest)?;
