@@ -466,6 +466,28 @@ fn crane_legs_get_their_own_branches_at_four_percent() {
 }
 
 #[test]
+fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
+    // Sydney frame 0, 300 vertices at offset 0.15: the decimated cage has a vertex whose column
+    // of Φ is 0.042 of the median (under the 0.05 check; the cage was refused before). The
+    // generator builds it again with such vertices collapsed away, under every check.
+    let Some(d) = data_dir() else { return };
+    let m = FrameSource::open(&d.join("md2/sydney.md2"))
+        .unwrap()
+        .read_frame(0)
+        .unwrap();
+    let (cage, q) = check_generated(&m, 300, 0.15, "sydney 300 at 0.15");
+    assert!(
+        q.method.contains("barely seen vertices collapsed away"),
+        "{}",
+        q.method
+    );
+    assert!(
+        q.min_column_ratio >= 0.05 && cage.vertices.len() < 300,
+        "{q:?}"
+    );
+}
+
+#[test]
 fn eight_vertex_requests_on_spiky_shapes_get_a_box() {
     // The hand-made cages of these pairs have 8 vertices; decimation alone stops at 11-19.
     let Some(d) = data_dir() else { return };

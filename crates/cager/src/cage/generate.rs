@@ -370,19 +370,19 @@ fn build_cage(
     first_closing: f64,
     start_cells: Option<usize>,
 ) -> Result<Built> {
-    let params = |closing: f64, limit: bool, separate: Option<f64>| HullParams {
+    // `repair`: collapse away the cage vertices the mesh barely sees (always when separating).
+    let params = |closing: f64, limit: bool, separate: Option<f64>, repair: bool| HullParams {
         tighten: true,
         fine: true,
         closing,
         max_genus: limit.then_some(options.max_genus),
         start_cells,
         separate,
-        min_column_ratio: separate
-            .is_some()
+        min_column_ratio: (repair || separate.is_some())
             .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
     };
-    let build = |closing: f64, limit: bool, separate: Option<f64>| -> Result<Made> {
-        let hull_params = params(closing, limit, separate);
+    let build = |closing: f64, limit: bool, separate: Option<f64>, repair: bool| -> Result<Made> {
+        let hull_params = params(closing, limit, separate, repair);
         let (cage, separated) =
             match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
                 HullOutcome::Cage { cage, separated } => (cage, separated),
@@ -420,7 +420,7 @@ fn build_cage(
             if closing < first_closing {
                 continue;
             }
-            let b = match build(closing, true, separate)? {
+            let b = match build(closing, true, separate, false)? {
                 Made::Cage(b) => Some(*b),
                 Made::Handles => None,
                 Made::NotSeparated => return Ok(None),
@@ -445,7 +445,7 @@ fn build_cage(
             Some(b) => Ok(Some(b)),
             None => {
                 let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
-                match build(largest, false, separate)? {
+                match build(largest, false, separate, false)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
                 }
@@ -454,7 +454,7 @@ fn build_cage(
     };
     let floor = separation_floor(options);
     let separating =
-        floor.is_some_and(|_| separates(mesh, options.offset, &params(0.0, true, floor)));
+        floor.is_some_and(|_| separates(mesh, options.offset, &params(0.0, true, floor, false)));
     let mut built = if separating {
         // Both cages at once (the decimations are sequential, so each gets a core): the one
         // with separated parts if it passes every check with room to spare on Φ's columns and
@@ -476,6 +476,21 @@ fn build_cage(
     } else {
         closings(None)?.expect("the plain offset always gives a cage")
     };
+    if built.quality.min_column_ratio < options.min_column_ratio && built.quality.closed_manifold {
+        // A cage vertex the mesh barely sees (it would be refused): the same cage again, with
+        // such vertices collapsed away.
+        if let Made::Cage(mut b) = build(built.closing, false, None, true)? {
+            if b.quality.failures(options).len() < built.quality.failures(options).len() {
+                let dropped = built
+                    .cage
+                    .vertices
+                    .len()
+                    .saturating_sub(b.cage.vertices.len());
+                b.quality.method += &format!(", {dropped} barely seen vertices collapsed away");
+                built = *b;
+            }
+        }
+    }
     // Where a box is nearer the requested count than the decimation got (targets of
     // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();

@@ -91,9 +91,9 @@ pub(crate) struct HullParams {
     /// are then a third of the offset, and only that grid is tried: a cage with separated
     /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
     pub separate: Option<f64>,
-    /// With `separate`: cage vertices whose column of Φ (the mesh's mean value coordinates) has
-    /// less than this ratio of the median column norm are collapsed away, a few at most (the
-    /// narrow gaps between separated parts are where a vertex can end up barely seen).
+    /// Cage vertices whose column of Φ (the mesh's mean value coordinates) has less than this
+    /// ratio of the median column norm are collapsed away after the decimation, a few at most
+    /// (the narrow gaps between separated parts are where a vertex can end up barely seen).
     pub min_column_ratio: Option<f64>,
 }
 
@@ -342,7 +342,11 @@ pub(crate) fn hull(
             }
         }
     }
-    let cage = best.expect("at least one attempt");
+    let mut cage = best.expect("at least one attempt");
+    if let Some(ratio) = params.min_column_ratio {
+        let grid = guard_grid(vec![clearance; guards.len()]);
+        cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+    }
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
     Ok(HullOutcome::Cage {
         cage,
