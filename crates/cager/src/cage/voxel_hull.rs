@@ -111,7 +111,9 @@ pub(crate) enum HullOutcome {
     NotSeparated,
 }
 
-/// [`voxel_hull`] with the refinements of `params` (same guarantees, clearance `offset · diag`).
+/// [`voxel_hull`] with the refinements of `params`: the same guarantees, with clearance
+/// `offset · diag` (with [`HullParams::separate`], at least that fraction of it between the
+/// parts it separates).
 /// `weight` gives each mesh vertex an importance (>= 1; empty: all 1): the decimation keeps
 /// more cage vertices near heavy mesh vertices (each voxel-surface vertex takes the largest
 /// weight of its nearest mesh face).
