@@ -383,12 +383,11 @@ fn build_cage(
     };
     let build = |closing: f64, limit: bool, separate: Option<f64>, repair: bool| -> Result<Made> {
         let hull_params = params(closing, limit, separate, repair);
-        let (cage, separated) =
-            match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
-                HullOutcome::Cage { cage, separated } => (cage, separated),
-                HullOutcome::Handles => return Ok(Made::Handles),
-                HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
-            };
+        let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
+            HullOutcome::Cage(cage) => cage,
+            HullOutcome::Handles => return Ok(Made::Handles),
+            HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
+        };
         let (mut quality, phi) = measure_cage(mesh, &cage)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
@@ -397,7 +396,7 @@ fn build_cage(
         } else {
             "voxel offset".into()
         };
-        if separated {
+        if separate.is_some() {
             quality.method += ", parts separated";
         }
         quality.method += " + checked decimation";
@@ -406,7 +405,6 @@ fn build_cage(
             quality,
             phi,
             closing,
-            separated,
         })))
     };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
@@ -463,8 +461,7 @@ fn build_cage(
         let plain = plain?.expect("the plain offset always gives a cage");
         match separated? {
             Some(s)
-                if s.separated
-                    && s.quality.failures(options).is_empty()
+                if s.quality.failures(options).is_empty()
                     && s.quality.min_column_ratio
                         >= SEPARATED_COLUMN_MARGIN * options.min_column_ratio
                     && s.quality.mean_distance <= plain.quality.mean_distance =>
@@ -506,7 +503,6 @@ fn build_cage(
                     quality: q,
                     phi,
                     closing: built.closing,
-                    separated: false,
                 };
             }
         }
@@ -530,8 +526,6 @@ struct Built {
     quality: CageQuality,
     phi: Option<Mat<f64>>,
     closing: f64,
-    /// Facing parts were separated ([`HullParams::separate`]).
-    separated: bool,
 }
 
 /// How close to the mesh the separation of facing parts may bring the cage, as a fraction of
@@ -723,7 +717,15 @@ fn measure_cage(mesh: &TriMesh, cage: &TriMesh) -> Result<(CageQuality, Option<M
 /// Smallest column norm of Φ over the median one, and its column.
 pub(crate) fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
     let m = phi.ncols();
-    let norms = column_norms(phi);
+    let norms: Vec<f64> = (0..m)
+        .into_par_iter()
+        .map(|j| {
+            (0..phi.nrows())
+                .map(|i| phi[(i, j)] * phi[(i, j)])
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
     let mut sorted = norms.clone();
     sorted.sort_by(f64::total_cmp);
     let median = sorted[m / 2];
@@ -733,19 +735,6 @@ pub(crate) fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
         .min_by(|a, b| a.1.total_cmp(b.1))
         .expect("a cage has vertices");
     (if median > 0.0 { min / median } else { 0.0 }, j)
-}
-
-/// The Euclidean norm of each column of Φ.
-fn column_norms(phi: &Mat<f64>) -> Vec<f64> {
-    (0..phi.ncols())
-        .into_par_iter()
-        .map(|j| {
-            (0..phi.nrows())
-                .map(|i| phi[(i, j)] * phi[(i, j)])
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect()
 }
 
 /// True if every edge of the mesh lies in exactly two faces.

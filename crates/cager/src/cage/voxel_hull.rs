@@ -60,7 +60,7 @@ pub(crate) const FINE_START_CELLS: usize = 120;
 /// the result is correct whether or not the target is reached.
 pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result<TriMesh> {
     match hull(mesh, target_vertices, offset, &HullParams::default(), &[])? {
-        HullOutcome::Cage { cage, .. } => Ok(cage),
+        HullOutcome::Cage(cage) => Ok(cage),
         HullOutcome::Handles | HullOutcome::NotSeparated => {
             unreachable!("no genus limit was given, no separation asked for")
         }
@@ -100,8 +100,8 @@ pub(crate) struct HullParams {
 /// What [`hull`] made.
 #[derive(Debug)]
 pub(crate) enum HullOutcome {
-    /// The cage, and whether facing parts were separated in it ([`HullParams::separate`]).
-    Cage { cage: TriMesh, separated: bool },
+    /// The cage (with separated parts when [`HullParams::separate`] was asked for).
+    Cage(TriMesh),
     /// The voxel offset's genus is above [`HullParams::max_genus`]: nothing was decimated.
     Handles,
     /// Asked to separate facing parts, none could be: the voxels are too coarse, nothing lies
@@ -275,10 +275,7 @@ pub(crate) fn hull(
             cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
         }
         verify(mesh, &cage, &vertex_clear)?;
-        return Ok(HullOutcome::Cage {
-            cage,
-            separated: true,
-        });
+        return Ok(HullOutcome::Cage(cage));
     }
 
     // (voxel surface vertices, the cage unless stopped for its handles).
@@ -350,10 +347,7 @@ pub(crate) fn hull(
         cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
     }
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
-    Ok(HullOutcome::Cage {
-        cage,
-        separated: false,
-    })
+    Ok(HullOutcome::Cage(cage))
 }
 
 /// Most cage vertices [`drop_unseen_vertices`] removes.
@@ -658,11 +652,12 @@ fn separate_parts(
         })
         .collect();
     // Deepest first (ties by index), each candidate next to empty space, while it is simple.
-    let key = |i: usize| (direction[i].map_or(0.0, |d| d.0), usize::MAX - i);
+    // The distances are positive, so their bit patterns order like them.
+    let key = |i: usize| (direction[i].map_or(0, |d| d.0.to_bits()), usize::MAX - i);
     let touches_empty = |grid: &Grid, i: usize| grid.neighbours(i).any(|j| !grid.solid[j]);
-    let mut heap: std::collections::BinaryHeap<(OrderedDistance, usize)> = (0..grid.len())
+    let mut heap: std::collections::BinaryHeap<(u64, usize)> = (0..grid.len())
         .filter(|&i| candidate[i] && touches_empty(grid, i))
-        .map(|i| (OrderedDistance(key(i).0), key(i).1))
+        .map(key)
         .collect();
     let mut cut = Vec::new();
     while let Some((_, rev)) = heap.pop() {
@@ -678,27 +673,12 @@ fn separate_parts(
             if (0..3).all(|a| q[a] >= 0 && q[a] < n[a] as isize) {
                 let j = grid.idx(q.map(|x| x as usize));
                 if candidate[j] && grid.solid[j] && touches_empty(grid, j) {
-                    heap.push((OrderedDistance(key(j).0), key(j).1));
+                    heap.push(key(j));
                 }
             }
         }
     }
     cut.into_iter().map(centre).collect()
-}
-
-/// A distance ordered totally (no NaN reaches it), for the carving's heap.
-#[derive(Clone, Copy, PartialEq)]
-struct OrderedDistance(f64);
-impl Eq for OrderedDistance {}
-impl PartialOrd for OrderedDistance {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for OrderedDistance {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
-    }
 }
 
 /// Neighbour masks of the 27 cells of a 3×3×3 block (bit dx + 3dy + 9dz, d ∈ {0, 1, 2}):
@@ -1167,7 +1147,7 @@ mod tests {
             fine: true,
             ..HullParams::default()
         };
-        let HullOutcome::Cage { cage, .. } = hull(&m, 150, 0.05, &params, &[]).unwrap() else {
+        let HullOutcome::Cage(cage) = hull(&m, 150, 0.05, &params, &[]).unwrap() else {
             panic!("no genus limit, no separation");
         };
         let clearance = 0.05 * 2.0 * 3f64.sqrt();
@@ -1201,7 +1181,7 @@ mod tests {
             min_column_ratio: None,
         };
         let unwrap = |o: HullOutcome| match o {
-            HullOutcome::Cage { cage, .. } => cage,
+            HullOutcome::Cage(cage) => cage,
             _ => panic!("no genus limit was given, no separation asked for"),
         };
         let side = |c: &TriMesh| {
