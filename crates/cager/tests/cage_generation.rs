@@ -391,6 +391,41 @@ fn a_closing_removes_the_handles_between_arms_and_body() {
     assert_eq!(q.genus, 0);
 }
 
+/// A body with a hand on its hip (the arm and the body close a window: a handle) and, on the
+/// other side, an arm hanging 0.2 from it (a gap, no handle).
+fn hand_on_hip() -> TriMesh {
+    let parts = [
+        ellipsoid(4, [0.5, 1.5, 0.5], [0.0, 0.0, 0.0]), // body
+        ellipsoid(3, [0.45, 0.12, 0.12], [0.75, 0.8, 0.0]), // upper arm
+        ellipsoid(3, [0.12, 0.55, 0.12], [1.05, 0.35, 0.0]), // forearm
+        ellipsoid(3, [0.4, 0.12, 0.12], [0.75, -0.15, 0.0]), // hand on the hip
+        ellipsoid(3, [0.3, 0.12, 0.12], [-0.6, 1.0, 0.0]), // other shoulder
+        ellipsoid(3, [0.12, 0.8, 0.12], [-0.82, 0.2, 0.0]), // hanging arm
+    ];
+    parts[1..]
+        .iter()
+        .fold(parts[0].clone(), |m, p| merged(&m, p))
+}
+
+#[test]
+fn a_closing_plugs_the_handle_and_leaves_the_other_gaps_open() {
+    // At offset 0.008 the window between the bent arm and the body survives the voxel offset
+    // (genus 1, refused) and takes a closing of 8 offsets, which would also fill the 0.2 gap
+    // beside the hanging arm. Only the window stays plugged, so the cage has its own branch for
+    // the hanging arm (a closed solid left as it is has one loop at these heights).
+    let m = hand_on_hip();
+    let (cage, q) = check_generated(&m, 300, 0.008, "hand on hip");
+    assert!(q.method.contains("closed"), "{}", q.method);
+    assert_eq!(q.genus, 0);
+    for y in [-0.3, 0.0, 0.4] {
+        assert_eq!(
+            slice_loops(&cage, y),
+            2,
+            "y = {y}: the body with the bent arm, the hanging arm"
+        );
+    }
+}
+
 /// Two legs (ellipsoids 0.5 wide, `gap` apart at their widest) joined by a hip.
 fn two_legs(gap: f64) -> TriMesh {
     let x = 0.5 + gap / 2.0;

@@ -408,8 +408,8 @@ fn build_cage(
         })))
     };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
-    // as handles; a morphological closing fills them. Tried only when the genus is refused, since
-    // it also fills concavities and so moves the cage away from the mesh there. A voxel offset
+    // as handles; a morphological closing plugs them (and gives every other gap it fills back).
+    // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel offset
     // with too many handles is seen before its decimation, which is then skipped. When
     // separating parts, `None` if the branches need more vertices than asked for.
     let closings = |separate: Option<f64>| -> Result<Option<Built>> {

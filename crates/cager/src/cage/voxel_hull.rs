@@ -81,7 +81,8 @@ pub(crate) struct HullParams {
     pub start_cells: Option<usize>,
     /// Morphological closing radius, in multiples of the offset (0: none): the solid is dilated
     /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
-    /// arm and the body, say) that would otherwise become handles of the cage.
+    /// arm and the body, say) that would otherwise become handles of the cage. Only the plugs of
+    /// the handles are kept; every other gap it filled is opened again ([`reopen_closing`]).
     pub closing: f64,
     /// Stop before decimating when the voxel offset has more handles than this (decimation
     /// keeps the genus, so the cage would be refused anyway).
@@ -547,7 +548,7 @@ impl Grid {
 
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
 /// centre is within `clearance` + h·√3/2 of the mesh, closed by `closing` (a length; 0 for
-/// none), with the gaps between facing parts emptied down to `separate` from the mesh (a length;
+/// none) where that plugs a handle ([`reopen_closing`]), with the gaps between facing parts emptied down to `separate` from the mesh (a length;
 /// `None`: not), and what (b)–(d) of [`voxel_hull`] add. Also returns the centres of the cells
 /// emptied between parts (their cubes keep at least `separate` from the mesh).
 #[allow(clippy::too_many_arguments)]
@@ -570,13 +571,20 @@ fn voxel_surface(
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
         let mut solid = near_cells(prims, n, lo, h, r);
+        let mut plain = None;
         if close_cells > 0 {
             let dilated = near_cells(prims, n, lo, h, r + close_cells as f64 * h);
             let closed = erode(&dilated, n, close_cells);
             // Closing contains the set; the union only guards the discrete stencil.
+            plain = Some(solid.clone());
             solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
         }
         let mut grid = Grid { n, lo, h, solid };
+        if let Some(plain) = plain {
+            // The inside of closed parts is solid from here on (the flood fill would make it so).
+            fill_outside(&mut grid);
+            reopen_closing(&mut grid, &plain, prims);
+        }
         let carved = match separate {
             Some(floor) => separate_parts(&mut grid, prims, normals, floor),
             None => Vec::new(),
@@ -651,13 +659,28 @@ fn separate_parts(
             })
         })
         .collect();
-    // Deepest first (ties by index), each candidate next to empty space, while it is simple.
-    // The distances are positive, so their bit patterns order like them.
-    let key = |i: usize| (direction[i].map_or(0, |d| d.0.to_bits()), usize::MAX - i);
+    let depth = |i: usize| direction[i].map_or(0.0, |d| d.0);
+    carve_simple(grid, |i| candidate[i], depth)
+        .into_iter()
+        .map(centre)
+        .collect()
+}
+
+/// Empties the solid `candidate` cells from the outside inwards, deepest (largest `depth`, a
+/// positive distance) first with ties by index, each only while it is next to empty space and
+/// simple ([`is_simple`]), so the solid keeps its topology. Returns the emptied cells in order.
+fn carve_simple(
+    grid: &mut Grid,
+    candidate: impl Fn(usize) -> bool,
+    mut depth: impl FnMut(usize) -> f64,
+) -> Vec<usize> {
+    let n = grid.n;
+    // The depths are positive, so their bit patterns order like them.
+    let mut key = |i: usize| (depth(i).to_bits(), usize::MAX - i);
     let touches_empty = |grid: &Grid, i: usize| grid.neighbours(i).any(|j| !grid.solid[j]);
     let mut heap: std::collections::BinaryHeap<(u64, usize)> = (0..grid.len())
-        .filter(|&i| candidate[i] && touches_empty(grid, i))
-        .map(key)
+        .filter(|&i| grid.solid[i] && candidate(i) && touches_empty(grid, i))
+        .map(&mut key)
         .collect();
     let mut cut = Vec::new();
     while let Some((_, rev)) = heap.pop() {
@@ -672,13 +695,41 @@ fn separate_parts(
             let q = [c[0] + d % 3 - 1, c[1] + (d / 3) % 3 - 1, c[2] + d / 9 - 1];
             if (0..3).all(|a| q[a] >= 0 && q[a] < n[a] as isize) {
                 let j = grid.idx(q.map(|x| x as usize));
-                if candidate[j] && grid.solid[j] && touches_empty(grid, j) {
+                if grid.solid[j] && candidate(j) && touches_empty(grid, j) {
                     heap.push(key(j));
                 }
             }
         }
     }
-    cut.into_iter().map(centre).collect()
+    cut
+}
+
+/// Empties again the cells that a closing added to `plain` (the solid before it), except those
+/// that keep a handle closed: the closing plugs each handle where its tunnel is narrowest and
+/// gives every other place back the plain offset.
+///
+/// Why: a closing wide enough for the handle between an arm and the body also fills every
+/// concavity and gap of that width (between the legs, under a dress), and the cage bridges them.
+/// The cells are emptied farthest from the mesh first, and only while simple, so the tunnel stays
+/// plugged by a layer of the cells nearest the mesh.
+fn reopen_closing(grid: &mut Grid, plain: &[bool], prims: &TriangleTree) {
+    let (n, lo, h) = (grid.n, grid.lo, grid.h);
+    let centre = |i: usize| -> Point {
+        let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
+        std::array::from_fn(|k| lo[k] + (c[k] as f64 + 0.5) * h)
+    };
+    // Each cell is queued again by each emptied neighbour: its distance is looked up once.
+    let mut distance = vec![f64::NAN; grid.len()];
+    carve_simple(
+        grid,
+        |i| !plain[i],
+        |i| {
+            if distance[i].is_nan() {
+                distance[i] = prims.distance(centre(i));
+            }
+            distance[i]
+        },
+    );
 }
 
 /// Neighbour masks of the 27 cells of a 3×3×3 block (bit dx + 3dy + 9dz, d ∈ {0, 1, 2}):
@@ -800,27 +851,84 @@ fn near_cells(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) ->
 
 /// Cells of `solid` whose every cell within `radius` cells (Euclidean ball) is solid; cells
 /// beyond the grid count as empty.
+///
+/// Through the exact squared distance transform of the empty cells (a cell survives when the
+/// nearest empty cell is farther than `radius`), so the cost does not grow with the radius: a
+/// scan of the ball took most of the time of wide closings.
 fn erode(solid: &[bool], n: [usize; 3], radius: usize) -> Vec<bool> {
-    let r = radius as isize;
-    let ball: Vec<[isize; 3]> = (-r..=r)
-        .flat_map(|z| (-r..=r).flat_map(move |y| (-r..=r).map(move |x| [x, y, z])))
-        .filter(|d| d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r * r)
-        .collect();
-    let mut out = vec![false; solid.len()];
-    out.par_chunks_mut(n[0] * n[1])
-        .enumerate()
-        .for_each(|(z, slice)| {
-            for y in 0..n[1] {
-                for x in 0..n[0] {
-                    let c = [x as isize, y as isize, z as isize];
-                    slice[x + n[0] * y] = ball.iter().all(|d| {
-                        let q: [isize; 3] = std::array::from_fn(|k| c[k] + d[k]);
-                        (0..3).all(|k| q[k] >= 0 && q[k] < n[k] as isize)
-                            && solid[q[0] as usize + n[0] * (q[1] as usize + n[1] * q[2] as usize)]
-                    });
-                }
+    let r2 = (radius * radius) as i64;
+    squared_distance_to_empty(solid, n)
+        .into_iter()
+        .map(|d| d > r2)
+        .collect()
+}
+
+/// For each cell, the squared Euclidean distance (in cells) to the nearest empty cell, the cells
+/// beyond the grid counting as empty: the separable transform of Felzenszwalb and Huttenlocher,
+/// one axis after the other, each line padded with an empty cell at both ends.
+fn squared_distance_to_empty(solid: &[bool], n: [usize; 3]) -> Vec<i64> {
+    // Larger than any squared distance in the grid, small enough not to overflow when added.
+    let far = 3 * (n.iter().max().copied().unwrap_or(0) as i64 + 2).pow(2);
+    let mut d: Vec<i64> = solid.iter().map(|&s| if s { far } else { 0 }).collect();
+    let stride = [1, n[0], n[0] * n[1]];
+    for axis in 0..3 {
+        let len = n[axis];
+        // The lines along `axis`: the index of their first cell.
+        let starts: Vec<usize> = (0..d.len())
+            .filter(|&i| (i / stride[axis]).is_multiple_of(len))
+            .collect();
+        let lines: Vec<Vec<i64>> = starts
+            .par_iter()
+            .map(|&s| {
+                let mut f = Vec::with_capacity(len + 2);
+                f.push(0);
+                f.extend((0..len).map(|k| d[s + k * stride[axis]]));
+                f.push(0);
+                lower_envelope(&f)[1..=len].to_vec()
+            })
+            .collect();
+        for (&s, line) in starts.iter().zip(&lines) {
+            for (k, &v) in line.iter().enumerate() {
+                d[s + k * stride[axis]] = v;
             }
-        });
+        }
+    }
+    d
+}
+
+/// min over j of f[j] + (i − j)² for every i (the lower envelope of parabolas rooted at the
+/// samples; `f` has a 0 somewhere, so every parabola that matters is finite).
+fn lower_envelope(f: &[i64]) -> Vec<i64> {
+    let n = f.len();
+    let mut v = vec![0usize; n]; // roots of the envelope's parabolas
+    let mut z = vec![0f64; n + 1]; // where each takes over
+    let mut k = 0;
+    z[0] = f64::NEG_INFINITY;
+    z[1] = f64::INFINITY;
+    let meet = |q: usize, p: usize| -> f64 {
+        let (q2, p2) = ((q * q) as i64, (p * p) as i64);
+        ((f[q] + q2) - (f[p] + p2)) as f64 / (2 * q as i64 - 2 * p as i64) as f64
+    };
+    for q in 1..n {
+        let mut s = meet(q, v[k]);
+        while s <= z[k] {
+            k -= 1;
+            s = meet(q, v[k]);
+        }
+        k += 1;
+        v[k] = q;
+        z[k] = s;
+        z[k + 1] = f64::INFINITY;
+    }
+    let mut out = vec![0i64; n];
+    k = 0;
+    for (q, o) in out.iter_mut().enumerate() {
+        while z[k + 1] < q as f64 {
+            k += 1;
+        }
+        let dq = q as i64 - v[k] as i64;
+        *o = dq * dq + f[v[k]];
+    }
     out
 }
 
@@ -1137,6 +1245,92 @@ mod tests {
         let cells = [[2, 2, 3], [3, 3, 3], [3, 2, 3]];
         let edge = grid_of(|c| cells.contains(&c));
         assert!(!is_simple(&edge, edge.idx([3, 2, 3])));
+    }
+
+    #[test]
+    fn erosion_through_the_distance_transform_is_the_ball_scan() {
+        // A deterministic pseudo-random grid, mostly solid, and the erosion by a scan of the
+        // Euclidean ball it replaced.
+        let n = [13, 9, 11];
+        let mut x = 12345u64;
+        let solid: Vec<bool> = (0..n[0] * n[1] * n[2])
+            .map(|_| {
+                x = x
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                !(x >> 33).is_multiple_of(10)
+            })
+            .collect();
+        let scan = |radius: usize| -> Vec<bool> {
+            let r = radius as isize;
+            (0..solid.len())
+                .map(|i| {
+                    let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])].map(|v| v as isize);
+                    (-r..=r).all(|dz| {
+                        (-r..=r).all(|dy| {
+                            (-r..=r).all(|dx| {
+                                let q = [c[0] + dx, c[1] + dy, c[2] + dz];
+                                dx * dx + dy * dy + dz * dz > r * r
+                                    || ((0..3).all(|k| q[k] >= 0 && q[k] < n[k] as isize)
+                                        && solid[q[0] as usize
+                                            + n[0] * (q[1] as usize + n[1] * q[2] as usize)])
+                            })
+                        })
+                    })
+                })
+                .collect()
+        };
+        for radius in 0..4 {
+            let fast = erode(&solid, n, radius);
+            assert_eq!(fast, scan(radius), "radius {radius}");
+            if radius == 1 {
+                assert!(fast.iter().any(|&s| s), "the test grid erodes to nothing");
+            }
+        }
+        // A solid block loses exactly its outer `radius` layers (the grid's outside is empty).
+        let block = vec![true; 7 * 7 * 7];
+        let eroded = erode(&block, [7, 7, 7], 2);
+        assert_eq!(eroded.iter().filter(|&&s| s).count(), 27);
+    }
+
+    #[test]
+    fn a_reopened_closing_plugs_the_handle_and_gives_back_the_rest() {
+        // A 9×9×5 grid: a square ring around a 3×3 hole through z (a handle), and a notch cut
+        // into the ring's outer side. A closing fills both; reopened, only a plug of the hole
+        // stays, one cell thick where the hole is narrowest.
+        let n = [9, 9, 5];
+        let ring = |c: [usize; 3]| {
+            (1..=7).contains(&c[0]) && (1..=7).contains(&c[1]) && (1..=3).contains(&c[2])
+        };
+        let hole = |c: [usize; 3]| (3..=5).contains(&c[0]) && (3..=5).contains(&c[1]);
+        let notch = |c: [usize; 3]| c[0] == 4 && c[1] == 1 && c[2] == 2;
+        let idx = |c: [usize; 3]| c[0] + n[0] * (c[1] + n[1] * c[2]);
+        let cell = |i: usize| [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
+        let len = n[0] * n[1] * n[2];
+        let plain: Vec<bool> = (0..len)
+            .map(|i| ring(cell(i)) && !hole(cell(i)) && !notch(cell(i)))
+            .collect();
+        let mut grid = Grid {
+            n,
+            lo: [0.0; 3],
+            h: 1.0,
+            solid: (0..len).map(|i| ring(cell(i))).collect(),
+        };
+        // The hole narrows in its middle layer: the depth is largest at the ends.
+        let depth = |i: usize| 1.0 + (cell(i)[2] as f64 - 2.0).abs();
+        let cut = carve_simple(&mut grid, |i| !plain[i], depth);
+        let left: Vec<[usize; 3]> = (0..len)
+            .filter(|&i| grid.solid[i] && !plain[i])
+            .map(cell)
+            .collect();
+        assert!(left.iter().all(|&c| hole(c) && c[2] == 2), "{left:?}");
+        assert_eq!(left.len(), 9, "{left:?}");
+        assert!(!grid.solid[idx([4, 1, 2])], "the notch is open again");
+        assert_eq!(cut.len(), 9 + 9 + 1);
+        // The closed solid had genus 0, and so has the reopened one.
+        let surface = extract(&grid);
+        let euler = surface.vertices.len() as i64 - surface.faces.len() as i64 / 2;
+        assert_eq!(euler, 2, "genus 0");
     }
 
     #[test]
