@@ -14,7 +14,7 @@ use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Point, TriMesh};
 use common::{
-    data_dir, dist_to_mesh, ellipsoid, merged, read, self_intersecting_pairs, slice_loops,
+    bbox, data_dir, dist_to_mesh, ellipsoid, merged, read, self_intersecting_pairs, slice_loops,
 };
 
 // ---------------------------------------------------------------- helpers
@@ -267,8 +267,13 @@ fn trial_rms(mesh: &TriMesh, cage: &TriMesh, frames: &[Vec<Point>]) -> f64 {
 
 /// The data folder, crane frame 0 and the generator's other 11 frames of the crane.
 fn crane_motion() -> Option<(std::path::PathBuf, TriMesh, Vec<Vec<Point>>)> {
+    capture_motion("crane")
+}
+
+/// A capture's rest frame and the generator's other motion frames.
+fn capture_motion(name: &str) -> Option<(std::path::PathBuf, TriMesh, Vec<Vec<Point>>)> {
     let d = data_dir()?;
-    let source = FrameSource::open(&d.join("sequences/crane")).unwrap();
+    let source = FrameSource::open(&d.join("sequences").join(name)).unwrap();
     let m = source.read_frame(0).unwrap();
     let frames = motion_frame_indices(source.len())
         .into_iter()
@@ -304,6 +309,32 @@ fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
     assert!(q.method.contains("weighted by a trial fit"), "{}", q.method);
     // Measured 0.249 against 0.286 on the 12 frames (0.246 against 0.282 over all 175).
     assert!(after < 0.9 * before, "{after} vs {before}");
+}
+
+#[test]
+fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
+    // Samba at 500 vertices and offset 0.0015 needs a closing for the handles between its legs
+    // and its dress; on the default grid its legs stay bridged. The finer grid keeps them apart
+    // above the feet, and its trial fit wins: 0.175 against 0.212 on the default grid (the
+    // full-sequence fit: 0.168 against 0.203; Nested Cages 0.148).
+    let Some((_, m, frames)) = capture_motion("samba") else {
+        return;
+    };
+    let (cage, q) = check_generated_for(&m, &frames, 500, 0.0015, "samba 500, animation");
+    assert!(q.method.contains("closed"), "{}", q.method);
+    assert!(q.method.contains("on the finer grid"), "{}", q.method);
+    let rms = trial_rms(&m, &cage, &frames);
+    assert!((q.trial_fit_rms.unwrap() - rms).abs() <= 1e-6 * rms);
+    assert!(rms < 0.19, "{rms}");
+    // Heights as fractions of the mesh's (the default grid's cage has one loop at both).
+    for y in [0.05, 0.10] {
+        let (lo, hi) = bbox(&m.vertices);
+        assert_eq!(
+            slice_loops(&cage, lo[1] + y * (hi[1] - lo[1])),
+            2,
+            "legs at t = {y}"
+        );
+    }
 }
 
 #[test]

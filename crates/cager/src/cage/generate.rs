@@ -11,7 +11,7 @@ use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
-use super::voxel_hull::{hull, separates, HullOutcome, HullParams};
+use super::voxel_hull::{hull, separates, starts_at_finest_grid, HullOutcome, HullParams};
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
 use crate::mesh::{bounding_box, norm, sub};
@@ -165,7 +165,9 @@ impl CageQuality {
         if self.min_column_ratio < options.min_column_ratio {
             f.push(format!(
                 "cage vertex {} is barely seen by the mesh: its column of Φ has {:.2e} of the \
-                 median norm (< {})",
+                 median norm (< {}), which makes Φ ill-conditioned (such a vertex sits in a \
+                 narrow gap between parts or a cluster: a larger offset or fewer cage vertices \
+                 usually avoids it)",
                 self.min_column_vertex, self.min_column_ratio, options.min_column_ratio
             ));
         }
@@ -221,7 +223,9 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
 /// mesh barely sees). The cage whose trial fit has the smaller RMS error over `frames` is
 /// returned, so the result is never worse on the frames given than [`generate_cage`]'s. The
 /// weighted decimation is tried from the default voxel grid and from a coarser one (80 cells
-/// along the longest side instead of 120), which wins on some shapes (crane, 250 vertices). Least
+/// along the longest side instead of 120), which wins on some shapes (crane, 250 vertices), and,
+/// when the first cage needed a closing at a tight offset, from a finer one (180 cells), which
+/// keeps apart parts that lie within a voxel or two of each other (samba, 500 vertices). Least
 /// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
 /// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
 ///
@@ -278,7 +282,13 @@ pub fn generate_cage_for_animation(
     // The weighted decimation from the default grid and from the coarser one (which wins on
     // some shapes: crane at 250 vertices). On each grid: weights 1 + (e / e_rms)², then, if that
     // cage fails a check (a vertex crowded where the mesh barely sees it), capped at 1 + 16.
-    for (cells, first_closing) in [(None, closing), (Some(COARSE_START_CELLS), 0.0)] {
+    let mut grids = vec![(None, closing), (Some(COARSE_START_CELLS), 0.0)];
+    if closing > 0.0 && starts_at_finest_grid(mesh, options.offset) {
+        // Handles at a tight offset: parts lie within a voxel or two of each other (samba's
+        // legs and dress), and a finer grid can keep them apart.
+        grids.push((Some(FINER_START_CELLS), 0.0));
+    }
+    for (cells, first_closing) in grids {
         for cap in [f64::INFINITY, WEIGHT_CAP] {
             if !weigh {
                 break;
@@ -302,8 +312,10 @@ pub fn generate_cage_for_animation(
             quality.trial_fit_rms = Some(rms);
             if rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
                 quality.method = format!("{}, weighted by a trial fit", quality.method);
-                if cells.is_some() {
-                    quality.method += " on the coarser grid";
+                match cells {
+                    Some(FINER_START_CELLS) => quality.method += " on the finer grid",
+                    Some(_) => quality.method += " on the coarser grid",
+                    None => {}
                 }
                 best = (cage, quality);
             }
@@ -329,6 +341,12 @@ const EXACT_RMS: f64 = 1e-6;
 /// The coarser starting grid that [`generate_cage_for_animation`] also tries (cells along the
 /// longest side; the default is [`super::voxel_hull`]'s 120).
 const COARSE_START_CELLS: usize = 80;
+
+/// The finer starting grid that [`generate_cage_for_animation`] also tries when the rest-frame
+/// cage needed a closing at an offset tight enough for the default grid to be the finest one.
+/// 1.5 × the default: on samba at 500 vertices and offset 0.0015 the trial RMS is 0.193 at 150
+/// cells, 0.175 at 180, 0.185 at 200 and 0.189 at 240, against 0.212 at 120.
+const FINER_START_CELLS: usize = 180;
 
 /// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
 const WEIGHT_CAP: f64 = 16.0;

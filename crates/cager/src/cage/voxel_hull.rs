@@ -421,6 +421,21 @@ pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> boo
     room_to_separate(floor, clearance, h)
 }
 
+/// Whether a fine [`hull`] of `mesh` at `offset` starts from [`FINE_START_CELLS`] rather than
+/// from voxels half the offset: the offset is tight, and a finer grid resolves parts that this
+/// one merges.
+pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
+    let Some((bmin, bmax)) = bounding_box(&mesh.vertices) else {
+        return false;
+    };
+    let clearance = offset * norm(sub(bmax, bmin));
+    let fine = HullParams {
+        fine: true,
+        ..HullParams::default()
+    };
+    starting_cells(extent(bmin, bmax, clearance), clearance, &fine) == FINE_START_CELLS
+}
+
 /// The longest side of the bounding box dilated by the clearance: voxel sizes are fractions of
 /// it (so that huge offsets stay cheap).
 fn extent(bmin: Point, bmax: Point, clearance: f64) -> f64 {
