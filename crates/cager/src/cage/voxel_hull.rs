@@ -1336,7 +1336,7 @@ mod tests {
             }
         }
         // Nothing dilates to nothing.
-        assert!(dilate(&vec![false; 27], [3, 3, 3], 2).iter().all(|&s| !s));
+        assert!(dilate(&[false; 27], [3, 3, 3], 2).iter().all(|&s| !s));
         // A solid block loses exactly its outer `radius` layers (the grid's outside is empty).
         let block = vec![true; 7 * 7 * 7];
         let eroded = erode(&block, [7, 7, 7], 2);
