@@ -1,15 +1,15 @@
 //! Handle selection by maxvol: pick the rows of Φ whose submatrix has quasi-maximal volume.
 //!
 //! CageR inverts the cage coordinates Φ (n mesh vertices × m cage vertices) through m or more
-//! "handle" rows. The handles are chosen so that the square submatrix Φ□ = Φ[I] is *dominant*:
+//! "handle" rows. The handles are chosen so that the square submatrix Φ□ = Φ\[I\] is *dominant*:
 //! every row of Φ is a combination of the handle rows with coefficients at most 1 + δ in
-//! magnitude, i.e. max |Φ Φ[I]⁻¹| ≤ 1 + δ. A dominant submatrix has a volume |det Φ[I]| within
+//! magnitude, i.e. max |Φ Φ\[I\]⁻¹| ≤ 1 + δ. A dominant submatrix has a volume |det Φ\[I\]| within
 //! a factor ((1 + δ)√m)^m of the maximum (Goreinov, Oseledets, Savostyanov, Tyrtyshnikov,
 //! Zamarashkin 2010, "How to find a good submatrix"), and keeps the inverse well conditioned.
 //! [`rect_maxvol`] then adds rows greedily for an over-determined fit (Mikhalev & Oseledets 2018,
 //! "Rectangular maximum-volume submatrices and their applications").
 //!
-//! Numerics: the row choice is invariant under A ↦ A G for any invertible G (B = A A[I]⁻¹ does not
+//! Numerics: the row choice is invariant under A ↦ A G for any invertible G (B = A A\[I\]⁻¹ does not
 //! change), so [`select_handles`] runs maxvol on an orthonormal basis Q of Φ's column space
 //! instead of the ill-conditioned Φ itself; Q keeps the coefficient matrix B accurate. The
 //! rank-1 updates of B are recomputed from scratch every [`MaxvolOptions::recompute_every`]
@@ -67,14 +67,14 @@ impl Default for MaxvolOptions {
 /// Result of a maxvol selection.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Selection {
-    /// Selected row indices, all distinct. Square: rows[j] is the row in position j of A[I]
-    /// (B = A A[I]⁻¹ has B[rows[j], :] = e_j). Rectangular: the r square rows, then the added
+    /// Selected row indices, all distinct. Square: rows\[j\] is the row in position j of A\[I\]
+    /// (B = A A\[I\]⁻¹ has B\[rows\[j\], :\] = e_j). Rectangular: the r square rows, then the added
     /// rows in the order they were added.
     pub rows: Vec<usize>,
     /// Swaps of the square phase, plus (rectangular) the number of added rows.
     pub iterations: usize,
-    /// Square: max |B_ij| of B = A A[I]⁻¹, freshly computed. Rectangular: the largest row
-    /// 2-norm of B = A A[I]⁺ (n × k), freshly computed; ≤ 1 for the selected rows.
+    /// Square: max |B_ij| of B = A A\[I\]⁻¹, freshly computed. Rectangular: the largest row
+    /// 2-norm of B = A A\[I\]⁺ (n × k), freshly computed; ≤ 1 for the selected rows.
     pub max_coefficient: f64,
     /// Whether the square phase reached max |B| ≤ 1 + delta within max_iters swaps.
     pub converged: bool,
@@ -249,7 +249,7 @@ fn locate_max(b: &Dense, col_max: &[f64]) -> (usize, usize, f64) {
     (i, c_best, v)
 }
 
-/// B = A A[rows]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
+/// B = A A\[rows\]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
 /// Returns the location and value of max |B| (see [`locate_max`]).
 fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, f64)> {
     let r = a.r;
@@ -325,16 +325,16 @@ fn lu_pivot_rows(a: MatRef<f64>, what: &str) -> Result<Vec<usize>> {
 /// Square maxvol: r rows of A whose r × r submatrix is dominant (quasi-maximal volume).
 ///
 /// Starts from the pivot rows of A's LU factorisation with partial pivoting (already a good
-/// submatrix), then swaps greedily: (i, j) = argmax |B_ij| of B = A A[I]⁻¹; while |B_ij| > 1 + δ,
-/// row i replaces position j (multiplying |det A[I]| by |B_ij|) and B gets the rank-1 update
-/// B ← B − B[:,j] (B[i,:] − e_jᵀ) / B_ij, O(n r) per swap.
+/// submatrix), then swaps greedily: (i, j) = argmax |B_ij| of B = A A\[I\]⁻¹; while |B_ij| > 1 + δ,
+/// row i replaces position j (multiplying |det A\[I\]| by |B_ij|) and B gets the rank-1 update
+/// B ← B − B\[:,j\] (B\[i,:\] − e_jᵀ) / B_ij, O(n r) per swap.
 ///
 /// Inputs:
 ///   a     n by r matrix, n >= r, finite, of full column rank
 ///   opts  options; opts.delta is the dominance tolerance
 /// Outputs:
-///   Selection with rows: r distinct indices in 0..n (rows[j] is position j), max_coefficient
-///   = max |A A[rows]⁻¹|, converged = (max_coefficient <= 1 + delta)
+///   Selection with rows: r distinct indices in 0..n (rows\[j\] is position j), max_coefficient
+///   = max |A A\[rows\]⁻¹|, converged = (max_coefficient <= 1 + delta)
 ///
 /// Errors: Invalid for a bad shape, a non-finite entry or a bad delta; Numerical when A is
 /// (numerically) rank deficient.
@@ -350,7 +350,7 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
 ///
 /// Inputs:
 ///   a      n by r matrix, n >= r, finite
-///   start  r distinct row indices in 0..n with A[start] nonsingular
+///   start  r distinct row indices in 0..n with A\[start\] nonsingular
 ///   opts   options
 /// Outputs:
 ///   Selection as for [`square_maxvol`]
@@ -458,15 +458,15 @@ fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<
 }
 
 /// Rectangular maxvol: k rows of A (r ≤ k ≤ n) whose k × r submatrix has a large volume
-/// √det(A[I]ᵀ A[I]) (Mikhalev & Oseledets 2018).
+/// √det(A\[I\]ᵀ A\[I\]) (Mikhalev & Oseledets 2018).
 ///
 /// Starts from [`square_maxvol`], then adds rows greedily: the next row is the unselected row
-/// with the largest row norm of B = A A[I]⁺, i.e. the largest ℓ_i = a_iᵀ (A[I]ᵀ A[I])⁻¹ a_i;
-/// adding it multiplies det(A[I]ᵀ A[I]) by 1 + ℓ_i, the largest factor available. The state is
-/// Z = A (A[I]ᵀ A[I])⁻¹ (n × r, row-major) with the rank-1 update Z ← Z − u z_pᵀ / (1 + ℓ_p),
-/// where u = Z a_p and z_p = Z[p, :]ᵀ, and ℓ ← ℓ − u² / (1 + ℓ_p): one O(n r) sweep over Z per
+/// with the largest row norm of B = A A\[I\]⁺, i.e. the largest ℓ_i = a_iᵀ (A\[I\]ᵀ A\[I\])⁻¹ a_i;
+/// adding it multiplies det(A\[I\]ᵀ A\[I\]) by 1 + ℓ_i, the largest factor available. The state is
+/// Z = A (A\[I\]ᵀ A\[I\])⁻¹ (n × r, row-major) with the rank-1 update Z ← Z − u z_pᵀ / (1 + ℓ_p),
+/// where u = Z a_p and z_p = Z\[p, :\]ᵀ, and ℓ ← ℓ − u² / (1 + ℓ_p): one O(n r) sweep over Z per
 /// row (each update is applied in the sweep that computes the next u). Z and ℓ are recomputed
-/// from a QR of A[I] every opts.recompute_every additions and at the end.
+/// from a QR of A\[I\] every opts.recompute_every additions and at the end.
 ///
 /// Inputs:
 ///   a     n by r matrix, n >= r, finite, of full column rank
@@ -474,7 +474,7 @@ fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<
 ///   opts  options (delta and max_iters apply to the square phase)
 /// Outputs:
 ///   Selection with rows: k distinct indices in 0..n in selection order (the r square rows
-///   first), max_coefficient = largest row 2-norm of A A[rows]⁺, converged = the square
+///   first), max_coefficient = largest row 2-norm of A A\[rows\]⁺, converged = the square
 ///   phase's
 pub fn rect_maxvol(a: MatRef<f64>, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
     check_options(opts)?;
@@ -522,8 +522,8 @@ impl RowMajor {
     }
 }
 
-/// ℓ_i = ‖a_iᵀ R⁻¹‖² into `l` and Z = A R⁻¹ R⁻ᵀ = A (A[I]ᵀ A[I])⁻¹ into `z`, where
-/// A[rows] = Q R (thin QR), without forming the squared-condition Gram matrix.
+/// ℓ_i = ‖a_iᵀ R⁻¹‖² into `l` and Z = A R⁻¹ R⁻ᵀ = A (A\[I\]ᵀ A\[I\])⁻¹ into `z`, where
+/// A\[rows\] = Q R (thin QR), without forming the squared-condition Gram matrix.
 fn compute_rect(a: &RowMajor, rows: &[usize], z: &mut RowMajor, l: &mut [f64]) -> Result<()> {
     let r = a.r;
     let sub = Mat::from_fn(rows.len(), r, |p, c| a.data[rows[p] * r + c]);
@@ -726,7 +726,7 @@ fn dependent_column_message(rf: MatRef<f64>, norms: &[f64], j: usize, rel: f64) 
 ///   opts  options
 /// Outputs:
 ///   Selection of k (or m) distinct mesh vertex indices; max_coefficient refers to Q, which
-///   equals max |Φ Φ[rows]⁻¹| (square) or the largest row norm of Φ Φ[rows]⁺ measured in the
+///   equals max |Φ Φ\[rows\]⁻¹| (square) or the largest row norm of Φ Φ\[rows\]⁺ measured in the
 ///   orthonormal basis (rectangular)
 ///
 /// Errors: Invalid for n < m, k out of range, a non-finite entry; Numerical naming the cage
@@ -774,8 +774,8 @@ pub fn select_handles(
     }
 }
 
-/// Log-volume of the submatrix A[rows]: log |det A[rows]| when square, and
-/// log √det(A[rows]ᵀ A[rows]) (the sum of the logs of its singular values) when taller.
+/// Log-volume of the submatrix A\[rows\]: log |det A\[rows\]| when square, and
+/// log √det(A\[rows\]ᵀ A\[rows\]) (the sum of the logs of its singular values) when taller.
 ///
 /// Inputs:
 ///   a     n by r matrix

@@ -16,7 +16,7 @@ pub struct ReconstructArgs {
     /// The .cager file.
     pub file: PathBuf,
     /// Output folder (created if missing), or one animation file chosen by its extension:
-    /// .pc2 / .mdd (point cache, the rest mesh written beside it as <name>.rest.obj) or .glb
+    /// .pc2 / .mdd (point cache, the rest mesh written beside it as `<name>.rest.obj`) or .glb
     /// (morph-target animation), each optionally .gz.
     #[arg(short, long)]
     pub output: PathBuf,
@@ -33,7 +33,7 @@ pub struct ExportCagesArgs {
     /// The .cager file.
     pub file: PathBuf,
     /// Output folder (created if missing), or one animation file chosen by its extension:
-    /// .pc2 / .mdd (point cache, the rest cage written beside it as <name>.rest.obj) or .glb
+    /// .pc2 / .mdd (point cache, the rest cage written beside it as `<name>.rest.obj`) or .glb
     /// (morph-target animation), each optionally .gz.
     #[arg(short, long)]
     pub output: PathBuf,
