@@ -197,9 +197,8 @@ impl CageQuality {
 /// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
 /// offsets), which fills the narrow gaps between parts, and opened again everywhere but at a
 /// plug across each handle's tunnel, so that the other gaps stay open. Where the voxels are fine
-/// enough next to
-/// the offset (offsets of a few % of the diagonal), a second cage is built at the same time in
-/// which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
+/// enough next to the offset (offsets of a few % of the diagonal), a second cage is built at the
+/// same time in which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
 /// `min_clearance` × offset from the mesh between them; it is returned instead if it passes
 /// every check, keeps Φ's smallest column at twice the accepted minimum and lies closer to the
 /// mesh. For targets of about 8 vertices, a box around the mesh ([`super::offset_box`]) when the
@@ -281,8 +280,8 @@ pub fn generate_cage_for_animation(
     let mut best = (cage, quality);
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
-    // The weighted decimation from the default grid and from the coarser one (which wins on
-    // some shapes: crane at 250 vertices). On each grid: weights 1 + (e / e_rms)², then, if that
+    // The weighted decimation from the default grid, from the coarser one (which wins on some
+    // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid: weights 1 + (e / e_rms)², then, if that
     // cage fails a check (a vertex crowded where the mesh barely sees it), capped at 1 + 16.
     let mut grids = vec![(None, closing), (Some(COARSE_START_CELLS), 0.0)];
     if closing > 0.0 && starts_at_finest_grid(mesh, options.offset) {
@@ -429,8 +428,8 @@ fn build_cage(
     };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing plugs them (and gives every other gap it fills back).
-    // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel offset
-    // with too many handles is seen before its decimation, which is then skipped. When
+    // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel
+    // offset with too many handles is seen before its decimation, which is then skipped. When
     // separating parts, `None` if the branches need more vertices than asked for.
     let closings = |separate: Option<f64>| -> Result<Option<Built>> {
         let mut best: Option<Built> = None;

@@ -563,9 +563,10 @@ impl Grid {
 
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
 /// centre is within `clearance` + h·√3/2 of the mesh, closed by `closing` (a length; 0 for
-/// none) where that plugs a handle ([`reopen_closing`]), with the gaps between facing parts emptied down to `separate` from the mesh (a length;
-/// `None`: not), and what (b)–(d) of [`voxel_hull`] add. Also returns the centres of the cells
-/// emptied between parts (their cubes keep at least `separate` from the mesh).
+/// none) where that plugs a handle ([`reopen_closing`]), with the gaps between facing parts
+/// emptied down to `separate` from the mesh (a length; `None`: not), and what (b)–(d) of
+/// [`voxel_hull`] add. Also returns the centres of the cells emptied between parts (their cubes
+/// keep at least `separate` from the mesh).
 #[allow(clippy::too_many_arguments)]
 fn voxel_surface(
     prims: &TriangleTree,
