@@ -422,6 +422,19 @@ fn a_closing_removes_the_handles_between_arms_and_body() {
     assert_eq!(q.genus, 0);
 }
 
+#[test]
+fn a_reopened_closing_that_stops_above_the_target_gives_way_to_the_whole_one() {
+    // Elephant at 200 vertices and offset 0.005 needs a closing of 2 offsets. Opened again, the
+    // gaps it gives back need more vertices than asked for (its decimation stopped at 216, mean
+    // distance 0.0172); the whole closing reaches 200 (0.0152), and is kept.
+    let Some(d) = data_dir() else { return };
+    let m = read(&d.join("meshes/elephant.off"));
+    let (_, q) = check_generated(&m, 200, 0.005, "elephant 200");
+    assert!(q.method.contains("closed at 2"), "{}", q.method);
+    assert!(q.method.contains("not opened again"), "{}", q.method);
+    assert_eq!(q.vertices, 200);
+}
+
 /// A body with a hand on its hip (the arm and the body close a window: a handle) and, on the
 /// other side, an arm hanging 0.2 from it (a gap, no handle).
 fn hand_on_hip() -> TriMesh {

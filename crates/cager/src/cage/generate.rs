@@ -281,10 +281,11 @@ pub fn generate_cage_for_animation(
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
     // The weighted decimation from the default grid, from the coarser one (which wins on some
-    // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid: weights 1 + (e / e_rms)², then, if that
-    // cage fails a check (a vertex crowded where the mesh barely sees it), capped at 1 + 16.
-    let mut grids = vec![(None, closing), (Some(COARSE_START_CELLS), 0.0)];
-    if closing > 0.0 && starts_at_finest_grid(mesh, options.offset) {
+    // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid:
+    // weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
+    // mesh barely sees it), capped at 1 + 16.
+    let mut grids = vec![(None, closing.radius), (Some(COARSE_START_CELLS), 0.0)];
+    if closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset) {
         // Handles at a tight offset: parts lie within a voxel or two of each other (samba's
         // legs and dress), and a finer grid can keep them apart.
         grids.push((Some(FINER_START_CELLS), 0.0));
@@ -390,58 +391,86 @@ fn build_cage(
     start_cells: Option<usize>,
 ) -> Result<Built> {
     // `repair`: collapse away the cage vertices the mesh barely sees (always when separating).
-    let params = |closing: f64, limit: bool, separate: Option<f64>, repair: bool| HullParams {
+    let params = |closing: Closing, limit: bool, separate: Option<f64>, repair: bool| HullParams {
         tighten: true,
         fine: true,
-        closing,
+        closing: closing.radius,
+        whole_closing: closing.whole,
         max_genus: limit.then_some(options.max_genus),
         start_cells,
         separate,
         min_column_ratio: (repair || separate.is_some())
             .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
     };
-    let build = |closing: f64, limit: bool, separate: Option<f64>, repair: bool| -> Result<Made> {
-        let hull_params = params(closing, limit, separate, repair);
-        let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
-            HullOutcome::Cage(cage) => cage,
-            HullOutcome::Handles => return Ok(Made::Handles),
-            HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
+    let build =
+        |closing: Closing, limit: bool, separate: Option<f64>, repair: bool| -> Result<Made> {
+            let hull_params = params(closing, limit, separate, repair);
+            let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
+                HullOutcome::Cage(cage) => cage,
+                HullOutcome::Handles => return Ok(Made::Handles),
+                HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
+            };
+            let (mut quality, phi) = measure_cage(mesh, &cage)?;
+            quality.requested_vertices = options.vertices;
+            quality.offset = options.offset;
+            quality.method = if closing.radius == 0.0 {
+                "voxel offset".into()
+            } else if closing.whole {
+                format!(
+                    "voxel offset closed at {} × offset (not opened again)",
+                    closing.radius
+                )
+            } else {
+                format!("voxel offset closed at {} × offset", closing.radius)
+            };
+            if separate.is_some() {
+                quality.method += ", parts separated";
+            }
+            quality.method += " + checked decimation";
+            Ok(Made::Cage(Box::new(Built {
+                cage,
+                quality,
+                phi,
+                closing,
+            })))
         };
-        let (mut quality, phi) = measure_cage(mesh, &cage)?;
-        quality.requested_vertices = options.vertices;
-        quality.offset = options.offset;
-        quality.method = if closing > 0.0 {
-            format!("voxel offset closed at {closing} × offset")
-        } else {
-            "voxel offset".into()
-        };
-        if separate.is_some() {
-            quality.method += ", parts separated";
-        }
-        quality.method += " + checked decimation";
-        Ok(Made::Cage(Box::new(Built {
-            cage,
-            quality,
-            phi,
-            closing,
-        })))
-    };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing plugs them (and gives every other gap it fills back).
     // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel
     // offset with too many handles is seen before its decimation, which is then skipped. When
     // separating parts, `None` if the branches need more vertices than asked for.
+    let stopped_above = |b: &Built| b.cage.vertices.len() > options.vertices;
     let closings = |separate: Option<f64>| -> Result<Option<Built>> {
         let mut best: Option<Built> = None;
-        for closing in CLOSINGS {
-            if closing < first_closing {
+        for radius in CLOSINGS {
+            if radius < first_closing {
                 continue;
             }
-            let b = match build(closing, true, separate, false)? {
-                Made::Cage(b) => Some(*b),
-                Made::Handles => None,
-                Made::NotSeparated => return Ok(None),
-            };
+            // Opened again first. The whole closing at the same radius if that keeps a handle
+            // (the manifold repair after the opening can make one), or if its decimation stopped
+            // above the target (the gaps given back can need more vertices than asked for:
+            // elephant at 200 vertices and offset 0.005 stopped at 216); then the cage nearer the
+            // target, or nearer the mesh.
+            let mut b: Option<Built> = None;
+            for whole in [false, true] {
+                if whole && (radius == 0.0 || b.as_ref().is_some_and(|b| !stopped_above(b))) {
+                    break;
+                }
+                match build(Closing { radius, whole }, true, separate, false)? {
+                    Made::Cage(made) => {
+                        let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
+                        let nearer = b.as_ref().is_none_or(|old| {
+                            (off(&made), made.quality.mean_distance)
+                                < (off(old), old.quality.mean_distance)
+                        });
+                        if nearer {
+                            b = Some(*made);
+                        }
+                    }
+                    Made::Handles => {}
+                    Made::NotSeparated => return Ok(None),
+                }
+            }
             if let Some(b) = b {
                 let better = best.as_ref().is_none_or(|old| {
                     b.quality.genus < old.quality.genus || b.quality.failures(options).is_empty()
@@ -461,7 +490,10 @@ fn build_cage(
         match best {
             Some(b) => Ok(Some(b)),
             None => {
-                let largest = CLOSINGS[CLOSINGS.len() - 1].max(first_closing);
+                let largest = Closing {
+                    radius: CLOSINGS[CLOSINGS.len() - 1].max(first_closing),
+                    whole: false,
+                };
                 match build(largest, false, separate, false)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
@@ -470,8 +502,13 @@ fn build_cage(
         }
     };
     let floor = separation_floor(options);
-    let separating =
-        floor.is_some_and(|_| separates(mesh, options.offset, &params(0.0, true, floor, false)));
+    let separating = floor.is_some_and(|_| {
+        separates(
+            mesh,
+            options.offset,
+            &params(Closing::NONE, true, floor, false),
+        )
+    });
     let mut built = if separating {
         // Both cages at once (the decimations are sequential, so each gets a core): the one
         // with separated parts if it passes every check with room to spare on Φ's columns and
@@ -539,12 +576,27 @@ enum Made {
 }
 
 /// A cage [`build_cage`] made: its measurements, its Φ of the mesh's vertices (`None` if it is
-/// not a closed manifold) and the closing radius it needed, in offsets.
+/// not a closed manifold) and the closing it needed.
 struct Built {
     cage: TriMesh,
     quality: CageQuality,
     phi: Option<Mat<f64>>,
-    closing: f64,
+    closing: Closing,
+}
+
+/// The morphological closing of a voxel offset: its radius in offsets (0: none), and whether
+/// it is kept whole instead of opened again but at the handles' plugs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Closing {
+    radius: f64,
+    whole: bool,
+}
+
+impl Closing {
+    const NONE: Closing = Closing {
+        radius: 0.0,
+        whole: false,
+    };
 }
 
 /// How close to the mesh the separation of facing parts may bring the cage, as a fraction of

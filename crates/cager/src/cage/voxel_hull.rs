@@ -84,6 +84,9 @@ pub(crate) struct HullParams {
     /// arm and the body, say) that would otherwise become handles of the cage. Only the plugs of
     /// the handles are kept; every other gap it filled is opened again ([`reopen_closing`]).
     pub closing: f64,
+    /// Keep the whole closing instead of opening it again (for when the opened closing keeps a
+    /// handle that the whole one fills).
+    pub whole_closing: bool,
     /// Stop before decimating when the voxel offset has more handles than this (decimation
     /// keeps the genus, so the cage would be refused anyway).
     pub max_genus: Option<usize>,
@@ -198,6 +201,7 @@ pub(crate) fn hull(
             h,
             clearance,
             params.closing * clearance,
+            !params.whole_closing,
             separate.map(|f| f * clearance),
         )
     };
@@ -563,7 +567,8 @@ impl Grid {
 
 /// The triangulated boundary of the solid voxels around `prims`, for voxel size `h`: cells whose
 /// centre is within `clearance` + h·√3/2 of the mesh, closed by `closing` (a length; 0 for
-/// none) where that plugs a handle ([`reopen_closing`]), with the gaps between facing parts
+/// none) where that plugs a handle ([`reopen_closing`]; everywhere unless `reopen`), with the
+/// gaps between facing parts
 /// emptied down to `separate` from the mesh (a length; `None`: not), and what (b)–(d) of
 /// [`voxel_hull`] add. Also returns the centres of the cells emptied between parts (their cubes
 /// keep at least `separate` from the mesh).
@@ -576,6 +581,7 @@ fn voxel_surface(
     h: f64,
     clearance: f64,
     closing: f64,
+    reopen: bool,
     separate: Option<f64>,
 ) -> (TriMesh, Vec<Point>) {
     let r = clearance + HALF_CELL_DIAGONAL * h;
@@ -589,12 +595,17 @@ fn voxel_surface(
         let mut solid = near_cells(prims, n, lo, h, r);
         let mut plain = None;
         if close_cells > 0 {
-            // A closing of the voxels themselves: it contains them, so the clearance holds.
-            let closed = erode(&dilate(&solid, n, close_cells), n, close_cells);
-            plain = Some(std::mem::replace(&mut solid, closed));
+            // The cells within the closing radius of the offset, eroded back. This contains the
+            // solid; the union only guards the discrete stencil. (A dilation of the voxels
+            // themselves is a little smaller and no longer plugged some handles: camel at
+            // offset 0.005 then needed 8 offsets instead of 4.)
+            let dilated = near_cells(prims, n, lo, h, r + close_cells as f64 * h);
+            let closed = erode(&dilated, n, close_cells);
+            plain = Some(solid.clone());
+            solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
         }
         let mut grid = Grid { n, lo, h, solid };
-        if let Some(plain) = plain {
+        if let Some(plain) = plain.filter(|_| reopen) {
             // The inside of closed parts is solid from here on (the flood fill would make it so).
             fill_outside(&mut grid);
             reopen_closing(&mut grid, &plain, prims);
@@ -871,32 +882,19 @@ fn near_cells(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) ->
 /// scan of the ball took most of the time of wide closings.
 fn erode(solid: &[bool], n: [usize; 3], radius: usize) -> Vec<bool> {
     let r2 = (radius * radius) as i64;
-    let empty: Vec<bool> = solid.iter().map(|&s| !s).collect();
-    squared_distance_to(&empty, n, true)
+    squared_distance_to_empty(solid, n)
         .into_iter()
         .map(|d| d > r2)
         .collect()
 }
 
-/// Cells within `radius` cells (Euclidean ball) of a cell of `solid`.
-fn dilate(solid: &[bool], n: [usize; 3], radius: usize) -> Vec<bool> {
-    let r2 = (radius * radius) as i64;
-    squared_distance_to(solid, n, false)
-        .into_iter()
-        .map(|d| d <= r2)
-        .collect()
-}
-
-/// For each cell, the squared Euclidean distance (in cells) to the nearest cell of `target`,
-/// the cells beyond the grid counting as target cells if `beyond`: the separable transform of
-/// Felzenszwalb and Huttenlocher, one axis after the other, each line padded with a cell at
-/// both ends (a target cell if `beyond`). Without any target cell the distances are larger
-/// than any in the grid.
-fn squared_distance_to(target: &[bool], n: [usize; 3], beyond: bool) -> Vec<i64> {
+/// For each cell, the squared Euclidean distance (in cells) to the nearest empty cell, the cells
+/// beyond the grid counting as empty: the separable transform of Felzenszwalb and Huttenlocher,
+/// one axis after the other, each line padded with an empty cell at both ends.
+fn squared_distance_to_empty(solid: &[bool], n: [usize; 3]) -> Vec<i64> {
     // Larger than any squared distance in the grid, small enough not to overflow when added.
     let far = 3 * (n.iter().max().copied().unwrap_or(0) as i64 + 2).pow(2);
-    let end = if beyond { 0 } else { far };
-    let mut d: Vec<i64> = target.iter().map(|&t| if t { 0 } else { far }).collect();
+    let mut d: Vec<i64> = solid.iter().map(|&s| if s { far } else { 0 }).collect();
     let stride = [1, n[0], n[0] * n[1]];
     for axis in 0..3 {
         let len = n[axis];
@@ -908,9 +906,9 @@ fn squared_distance_to(target: &[bool], n: [usize; 3], beyond: bool) -> Vec<i64>
             .par_iter()
             .map(|&s| {
                 let mut f = Vec::with_capacity(len + 2);
-                f.push(end);
+                f.push(0);
                 f.extend((0..len).map(|k| d[s + k * stride[axis]]));
-                f.push(end);
+                f.push(0);
                 lower_envelope(&f)[1..=len].to_vec()
             })
             .collect();
@@ -924,7 +922,7 @@ fn squared_distance_to(target: &[bool], n: [usize; 3], beyond: bool) -> Vec<i64>
 }
 
 /// min over j of f[j] + (i − j)² for every i (the lower envelope of parabolas rooted at the
-/// samples).
+/// samples; `f` has a 0 somewhere, so every parabola that matters is finite).
 fn lower_envelope(f: &[i64]) -> Vec<i64> {
     let n = f.len();
     let mut v = vec![0usize; n]; // roots of the envelope's parabolas
@@ -1275,9 +1273,9 @@ mod tests {
     }
 
     #[test]
-    fn erosion_and_dilation_through_the_distance_transform_are_the_ball_scans() {
-        // A deterministic pseudo-random grid, mostly solid, and the erosion and dilation by a
-        // scan of the Euclidean ball they replaced.
+    fn erosion_through_the_distance_transform_is_the_ball_scan() {
+        // A deterministic pseudo-random grid, mostly solid, and the erosion by a scan of the
+        // Euclidean ball it replaced.
         let n = [13, 9, 11];
         let mut x = 12345u64;
         let solid: Vec<bool> = (0..n[0] * n[1] * n[2])
@@ -1288,56 +1286,32 @@ mod tests {
                 !(x >> 33).is_multiple_of(10)
             })
             .collect();
-        // Whether every (erosion) or any (dilation) cell of the ball around each cell is solid,
-        // the cells beyond the grid empty.
-        let scan = |set: &[bool], radius: usize, every: bool| -> Vec<bool> {
+        let scan = |radius: usize| -> Vec<bool> {
             let r = radius as isize;
-            let solid_at = |q: [isize; 3]| {
-                (0..3).all(|k| q[k] >= 0 && q[k] < n[k] as isize)
-                    && set[q[0] as usize + n[0] * (q[1] as usize + n[1] * q[2] as usize)]
-            };
-            (0..set.len())
+            (0..solid.len())
                 .map(|i| {
                     let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])].map(|v| v as isize);
-                    let mut ball = (-r..=r)
-                        .flat_map(|dz| {
-                            (-r..=r).flat_map(move |dy| (-r..=r).map(move |dx| [dx, dy, dz]))
+                    (-r..=r).all(|dz| {
+                        (-r..=r).all(|dy| {
+                            (-r..=r).all(|dx| {
+                                let q = [c[0] + dx, c[1] + dy, c[2] + dz];
+                                dx * dx + dy * dy + dz * dz > r * r
+                                    || ((0..3).all(|k| q[k] >= 0 && q[k] < n[k] as isize)
+                                        && solid[q[0] as usize
+                                            + n[0] * (q[1] as usize + n[1] * q[2] as usize)])
+                            })
                         })
-                        .filter(|d| d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r * r)
-                        .map(|d| solid_at([c[0] + d[0], c[1] + d[1], c[2] + d[2]]));
-                    if every {
-                        ball.all(|s| s)
-                    } else {
-                        ball.any(|s| s)
-                    }
+                    })
                 })
                 .collect()
         };
-        // A sparse grid for the dilation (every tenth cell solid).
-        let sparse: Vec<bool> = solid.iter().map(|&s| !s).collect();
         for radius in 0..4 {
-            let eroded = erode(&solid, n, radius);
-            assert_eq!(
-                eroded,
-                scan(&solid, radius, true),
-                "erosion, radius {radius}"
-            );
-            let dilated = dilate(&sparse, n, radius);
-            assert_eq!(
-                dilated,
-                scan(&sparse, radius, false),
-                "dilation, radius {radius}"
-            );
+            let fast = erode(&solid, n, radius);
+            assert_eq!(fast, scan(radius), "radius {radius}");
             if radius == 1 {
-                assert!(eroded.iter().any(|&s| s), "the test grid erodes to nothing");
-                assert!(
-                    dilated.iter().any(|&s| !s),
-                    "the sparse grid dilates to everything"
-                );
+                assert!(fast.iter().any(|&s| s), "the test grid erodes to nothing");
             }
         }
-        // Nothing dilates to nothing.
-        assert!(dilate(&[false; 27], [3, 3, 3], 2).iter().all(|&s| !s));
         // A solid block loses exactly its outer `radius` layers (the grid's outside is empty).
         let block = vec![true; 7 * 7 * 7];
         let eroded = erode(&block, [7, 7, 7], 2);
@@ -1420,6 +1394,7 @@ mod tests {
             tighten: true,
             fine: true,
             closing: 0.0,
+            whole_closing: false,
             max_genus: None,
             start_cells: None,
             separate: None,
