@@ -468,6 +468,8 @@ fn build_cage(
                         }
                     }
                     Made::Handles => {}
+                    // The whole closing's branches need more vertices: keep the opened one.
+                    Made::NotSeparated if b.is_some() => {}
                     Made::NotSeparated => return Ok(None),
                 }
             }
