@@ -440,6 +440,7 @@ fn build_cage(
     // offset with too many handles is seen before its decimation, which is then skipped. When
     // separating parts, `None` if the branches need more vertices than asked for.
     let stopped_above = |b: &Built| b.cage.vertices.len() > options.vertices;
+    let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
     let closings = |separate: Option<f64>| -> Result<Option<Built>> {
         let mut best: Option<Built> = None;
         for radius in CLOSINGS {
@@ -458,7 +459,6 @@ fn build_cage(
                 }
                 match build(Closing { radius, whole }, true, separate, false)? {
                     Made::Cage(made) => {
-                        let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
                         let nearer = b.as_ref().is_none_or(|old| {
                             (off(&made), made.quality.mean_distance)
                                 < (off(old), old.quality.mean_distance)

@@ -508,6 +508,13 @@ fn surface_samples(mesh: &TriMesh, spacing: f64) -> Vec<Point> {
     pts
 }
 
+/// The centre of cell `i` of a grid of `n` cells of size `h` from corner `lo` (a free function,
+/// for closures that run while the grid is borrowed mutably).
+fn cell_centre(n: [usize; 3], lo: Point, h: f64, i: usize) -> Point {
+    let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
+    std::array::from_fn(|k| lo[k] + (c[k] as f64 + 0.5) * h)
+}
+
 /// A regular grid of cubic cells, solid or empty; cells outside the grid are empty.
 struct Grid {
     n: [usize; 3],
@@ -656,10 +663,7 @@ fn separate_parts(
     // The inside of closed parts is solid from here on (the flood fill would make it so).
     fill_outside(grid);
     let deep = near_cells(prims, n, lo, h, floor + HALF_CELL_DIAGONAL * h);
-    let centre = |i: usize| -> Point {
-        let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
-        std::array::from_fn(|k| lo[k] + (c[k] as f64 + 0.5) * h)
-    };
+    let centre = |i: usize| cell_centre(n, lo, h, i);
     // Distance and unit direction from the nearest mesh point, for solid cells far enough out
     // and in front of their nearest face.
     let direction: Vec<Option<(f64, Point)>> = (0..grid.len())
@@ -739,10 +743,7 @@ fn carve_simple(
 /// plugged by a layer of the cells nearest the mesh.
 fn reopen_closing(grid: &mut Grid, plain: &[bool], prims: &TriangleTree) {
     let (n, lo, h) = (grid.n, grid.lo, grid.h);
-    let centre = |i: usize| -> Point {
-        let c = [i % n[0], (i / n[0]) % n[1], i / (n[0] * n[1])];
-        std::array::from_fn(|k| lo[k] + (c[k] as f64 + 0.5) * h)
-    };
+    let centre = |i: usize| cell_centre(n, lo, h, i);
     // Each cell is queued again by each emptied neighbour: its distance is looked up once.
     let mut distance = vec![f64::NAN; grid.len()];
     carve_simple(
