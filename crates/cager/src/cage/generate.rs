@@ -11,7 +11,9 @@ use super::aabb::TriangleTree;
 use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
-use super::voxel_hull::{hull, separates, starts_at_finest_grid, HullOutcome, HullParams};
+use super::voxel_hull::{
+    first_grid_closing_cells, hull, separates, starts_at_finest_grid, HullOutcome, HullParams,
+};
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
 use crate::mesh::{bounding_box, norm, sub};
@@ -443,6 +445,9 @@ fn build_cage(
     let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
     let closings = |separate: Option<f64>| -> Result<Option<Built>> {
         let mut best: Option<Built> = None;
+        // Closings seen to keep handles on the first grid, as (voxels, whole): another radius
+        // that rounds to the same voxels would build the same solid again.
+        let mut kept_handles: Vec<(usize, bool)> = Vec::new();
         for radius in CLOSINGS {
             if radius < first_closing {
                 continue;
@@ -457,7 +462,19 @@ fn build_cage(
                 if whole && (radius == 0.0 || b.as_ref().is_some_and(|b| !stopped_above(b))) {
                     break;
                 }
-                match build(Closing { radius, whole }, true, separate, false)? {
+                let closing = Closing { radius, whole };
+                let key = (
+                    first_grid_closing_cells(
+                        mesh,
+                        options.offset,
+                        &params(closing, true, separate, false),
+                    ),
+                    whole,
+                );
+                if kept_handles.contains(&key) {
+                    continue;
+                }
+                match build(closing, true, separate, false)? {
                     Made::Cage(made) => {
                         let nearer = b.as_ref().is_none_or(|old| {
                             (off(&made), made.quality.mean_distance)
@@ -467,7 +484,7 @@ fn build_cage(
                             b = Some(*made);
                         }
                     }
-                    Made::Handles => {}
+                    Made::Handles => kept_handles.push(key),
                     // The whole closing's branches need more vertices: keep the opened one.
                     Made::NotSeparated if b.is_some() => {}
                     Made::NotSeparated => return Ok(None),

@@ -412,32 +412,50 @@ fn starting_cells(longest: f64, clearance: f64, params: &HullParams) -> usize {
     ((per_offset * longest / clearance).round() as usize).clamp(8, max_start)
 }
 
+/// The first grid that [`hull`] of `mesh` at `offset` with `params` tries: the clearance and
+/// the voxel size (absolute lengths) and the cells along the longest side; `None` for a mesh
+/// without vertices.
+fn first_grid(mesh: &TriMesh, offset: f64, params: &HullParams) -> Option<(f64, f64, usize)> {
+    let (bmin, bmax) = bounding_box(&mesh.vertices)?;
+    let clearance = offset * norm(sub(bmax, bmin));
+    let longest = extent(bmin, bmax, clearance);
+    let cells = starting_cells(longest, clearance, params);
+    Some((clearance, longest / cells as f64, cells))
+}
+
 /// Whether [`hull`] with `params` would separate facing parts of `mesh` at `offset` on its
 /// first grid: only where that grid leaves a layer of voxels between the separation's floor and
 /// the offset (not at tight offsets, whose voxels are larger than the offset).
 pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> bool {
-    let (Some(floor), Some((bmin, bmax))) = (params.separate, bounding_box(&mesh.vertices)) else {
-        return false;
-    };
-    let clearance = offset * norm(sub(bmax, bmin));
-    let longest = extent(bmin, bmax, clearance);
-    let h = longest / starting_cells(longest, clearance, params) as f64;
-    room_to_separate(floor, clearance, h)
+    match (params.separate, first_grid(mesh, offset, params)) {
+        (Some(floor), Some((clearance, h, _))) => room_to_separate(floor, clearance, h),
+        _ => false,
+    }
 }
 
 /// Whether a fine [`hull`] of `mesh` at `offset` starts from [`FINE_START_CELLS`] rather than
 /// from voxels half the offset: the offset is tight, and a finer grid resolves parts that this
 /// one merges.
 pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
-    let Some((bmin, bmax)) = bounding_box(&mesh.vertices) else {
-        return false;
-    };
-    let clearance = offset * norm(sub(bmax, bmin));
     let fine = HullParams {
         fine: true,
         ..HullParams::default()
     };
-    starting_cells(extent(bmin, bmax, clearance), clearance, &fine) == FINE_START_CELLS
+    first_grid(mesh, offset, &fine).is_some_and(|(_, _, cells)| cells == FINE_START_CELLS)
+}
+
+/// The closing of [`hull`] of `mesh` at `offset` with `params` on its first grid, in voxels:
+/// closings whose radii round to the same voxel count build the same solid there (on tight
+/// offsets, whose voxels are several offsets wide, 1, 2 and 4 offsets are all one voxel).
+pub(crate) fn first_grid_closing_cells(mesh: &TriMesh, offset: f64, params: &HullParams) -> usize {
+    first_grid(mesh, offset, params).map_or(0, |(clearance, h, _)| {
+        closing_cells(params.closing * clearance, h)
+    })
+}
+
+/// Voxels of size `h` that a closing of radius `closing` (a length) dilates and erodes by.
+fn closing_cells(closing: f64, h: f64) -> usize {
+    (closing / h).ceil() as usize
 }
 
 /// The longest side of the bounding box dilated by the clearance: voxel sizes are fractions of
@@ -592,7 +610,7 @@ fn voxel_surface(
     separate: Option<f64>,
 ) -> (TriMesh, Vec<Point>) {
     let r = clearance + HALF_CELL_DIAGONAL * h;
-    let close_cells = (closing / h).ceil() as usize;
+    let close_cells = closing_cells(closing, h);
     let mut pad = PAD + close_cells;
     loop {
         let lo: Point = std::array::from_fn(|k| bmin[k] - r - pad as f64 * h);
@@ -1386,6 +1404,48 @@ mod tests {
             .map(|(a, b)| norm(sub(*a, *b)))
             .fold(0.0, f64::max);
         assert!(moved < 1e-12, "{moved}");
+    }
+
+    #[test]
+    fn closings_that_round_to_the_same_voxels_build_the_same_cage() {
+        // Two spheres 0.5 apart at offset 0.004 on the coarse grid: the voxels (about 0.1) are
+        // five offsets (0.02) wide, so closings of 1, 2 and 4 offsets are all one voxel and
+        // leave the gap open, while 8 offsets are two voxels and fill it.
+        let one = sphere(12, 24);
+        let shift = |dx: f64| one.vertices.iter().map(move |p| [p[0] + dx, p[1], p[2]]);
+        let n = one.vertices.len();
+        let m = TriMesh::new(
+            shift(-1.25).chain(shift(1.25)).collect(),
+            one.faces
+                .iter()
+                .copied()
+                .chain(one.faces.iter().map(|t| t.map(|v| v + n)))
+                .collect(),
+        );
+        let params = |closing: f64| HullParams {
+            tighten: true,
+            closing,
+            max_genus: Some(0),
+            ..HullParams::default()
+        };
+        let offset = 0.004;
+        let built: Vec<(usize, TriMesh)> = [1.0, 2.0, 4.0, 8.0]
+            .iter()
+            .map(|&r| {
+                let cells = first_grid_closing_cells(&m, offset, &params(r));
+                match hull(&m, 100, offset, &params(r), &[]).unwrap() {
+                    HullOutcome::Cage(cage) => (cells, cage),
+                    other => panic!("closing {r}: {other:?}"),
+                }
+            })
+            .collect();
+        let cells: Vec<usize> = built.iter().map(|b| b.0).collect();
+        assert_eq!(cells, [1, 1, 1, 2]);
+        for b in &built[1..3] {
+            assert_eq!(b.1.vertices, built[0].1.vertices);
+            assert_eq!(b.1.faces, built[0].1.faces);
+        }
+        assert_ne!(built[3].1.vertices, built[0].1.vertices);
     }
 
     #[test]
