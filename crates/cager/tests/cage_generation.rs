@@ -548,7 +548,7 @@ fn crane_legs_get_their_own_branches_at_four_percent() {
 fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
     // Sydney frame 0, 300 vertices at offset 0.15: the decimated cage has a vertex whose column
     // of Φ is 0.042 of the median (under the 0.05 check; the cage was refused before). The
-    // generator builds it again with such vertices collapsed away, under every check.
+    // generator collapses such vertices away from that cage, under every check.
     let Some(d) = data_dir() else { return };
     let m = FrameSource::open(&d.join("md2/sydney.md2"))
         .unwrap()
@@ -564,6 +564,27 @@ fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
         q.min_column_ratio >= 0.05 && cage.vertices.len() < 300,
         "{q:?}"
     );
+}
+
+#[test]
+fn barely_seen_vertices_in_creases_are_collapsed_away_at_a_tight_offset() {
+    // Cactus (meshes/) at 200 vertices and offset 0.005: the decimated cage has vertices in
+    // creases between the arms and the trunk whose columns of Φ are 0.006-0.03 of the median.
+    // Their collapses need a thinner angle (8°) and a sharper fold than the decimation allows,
+    // and more than four of them go: the cage was refused before.
+    let Some(d) = data_dir() else { return };
+    let m = read(&d.join("meshes/cactus.off"));
+    let (cage, q) = check_generated(&m, 200, 0.005, "cactus 200 at 0.005");
+    let dropped: usize = q
+        .method
+        .split(", ")
+        .find_map(|part| part.strip_suffix(" barely seen vertices collapsed away"))
+        .unwrap_or_else(|| panic!("no vertex collapsed away: {}", q.method))
+        .parse()
+        .unwrap();
+    assert!(dropped > 4, "{dropped} collapsed away: {}", q.method);
+    assert_eq!(cage.vertices.len(), 200 - dropped);
+    assert!(q.min_column_ratio >= 0.05, "{q:?}");
 }
 
 #[test]

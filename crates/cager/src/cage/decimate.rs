@@ -18,6 +18,16 @@ use crate::{Point, TriMesh};
 
 /// Smallest interior angle a collapse may create.
 const MIN_ANGLE_DEG: f64 = 12.0;
+/// Smallest interior angle the removal of a barely seen vertex ([`collapse_vertices`]) may
+/// create: below [`MIN_ANGLE_DEG`], and still well above the 5° that the cage checks accept.
+/// Such a vertex sits in a crease, where 12° leaves no collapse (`meshes/hand` at 200 vertices
+/// and offset 0.005).
+const REMOVAL_MIN_ANGLE_DEG: f64 = 8.0;
+/// Largest angle between the normals of neighbouring faces that the removal of a barely seen
+/// vertex may create: the two faces keep 5° between them. Removing such a vertex folds its
+/// crease further (152-172° on `meshes/dino` and `cactus` at 200 vertices and offset 0.005,
+/// crane at 500 and 0.001), which [`MAX_DIHEDRAL_TURN_DEG`] would refuse.
+const REMOVAL_MAX_DIHEDRAL_TURN_DEG: f64 = 175.0;
 /// Largest rotation of a face's normal in one collapse.
 const MAX_NORMAL_TURN_DEG: f64 = 60.0;
 /// Largest angle between the normals of two faces sharing an edge (180° = folded flat).
@@ -218,6 +228,8 @@ struct Decimator<'g> {
     min_sin: f64,
     /// Importance of each vertex (empty: all 1); a merged vertex keeps the larger weight.
     weight: Vec<f64>,
+    /// Largest angle between the normals of two faces sharing an edge, in degrees.
+    max_fold_deg: f64,
 }
 
 /// A uniform hash grid of face boxes. Entries go stale when a face moves or dies (they are
@@ -468,7 +480,7 @@ impl Decimator<'_> {
 
     fn geometry_ok(&self, star: &[usize], new: &[NewFace]) -> bool {
         let cos_turn = MAX_NORMAL_TURN_DEG.to_radians().cos();
-        let cos_fold = MAX_DIHEDRAL_TURN_DEG.to_radians().cos();
+        let cos_fold = self.max_fold_deg.to_radians().cos();
         let normals: Vec<Point> = new.iter().map(|f| tri_normal(&f.p)).collect();
         for (f, n) in new.iter().zip(&normals) {
             let old = tri_normal(&self.tri(f.old));
@@ -496,7 +508,8 @@ impl Decimator<'_> {
                     },
                 };
                 let n = normals[i];
-                if dot(n, across) < cos_fold * norm(n) * norm(across) {
+                let turn = dot(n, across) / (norm(n) * norm(across));
+                if turn < cos_fold {
                     return false;
                 }
             }
@@ -843,6 +856,7 @@ impl<'g> Decimator<'g> {
             clearance,
             min_sin: MIN_ANGLE_DEG.to_radians().sin(),
             weight,
+            max_fold_deg: MAX_DIHEDRAL_TURN_DEG,
         }
     }
 
@@ -868,9 +882,11 @@ impl<'g> Decimator<'g> {
 }
 
 /// Removes the cage vertices `remove` (indices into `cage`), each by collapsing it into one of
-/// its neighbours under every check of [`decimate_and_tighten`] (enclosure and clearance of
-/// `guards`, flips, angles, folds, self-intersections). Returns the compacted cage and how
-/// many were removed (a vertex no collapse can remove stays).
+/// its neighbours under the checks of [`decimate_and_tighten`] (enclosure and clearance of
+/// `guards`, flips, angles, folds, self-intersections), two of them relaxed for a vertex in a
+/// crease: angles down to [`REMOVAL_MIN_ANGLE_DEG`], folds up to
+/// [`REMOVAL_MAX_DIHEDRAL_TURN_DEG`]. Returns the compacted cage and how many were removed (a vertex no collapse can
+/// remove stays).
 pub(crate) fn collapse_vertices(
     cage: TriMesh,
     remove: &[usize],
@@ -878,6 +894,8 @@ pub(crate) fn collapse_vertices(
     clearance: f64,
 ) -> (TriMesh, usize) {
     let mut d = Decimator::new(cage, guards, clearance, Vec::new());
+    d.min_sin = REMOVAL_MIN_ANGLE_DEG.to_radians().sin();
+    d.max_fold_deg = REMOVAL_MAX_DIHEDRAL_TURN_DEG;
     let mut removed = 0;
     for &v in remove {
         if d.vf[v].is_empty() {

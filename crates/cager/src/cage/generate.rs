@@ -12,7 +12,8 @@ use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_are
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
 use super::voxel_hull::{
-    first_grid_closing_cells, hull, separates, starts_at_finest_grid, HullOutcome, HullParams,
+    first_grid_closing_cells, hull, remove_unseen_vertices, separates, starts_at_finest_grid,
+    HullOutcome, HullParams,
 };
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
@@ -392,8 +393,8 @@ fn build_cage(
     first_closing: f64,
     start_cells: Option<usize>,
 ) -> Result<Built> {
-    // `repair`: collapse away the cage vertices the mesh barely sees (always when separating).
-    let params = |closing: Closing, limit: bool, separate: Option<f64>, repair: bool| HullParams {
+    // When separating, the cage vertices the mesh barely sees are collapsed away in `hull`.
+    let params = |closing: Closing, limit: bool, separate: Option<f64>| HullParams {
         tighten: true,
         fine: true,
         closing: closing.radius,
@@ -401,41 +402,41 @@ fn build_cage(
         max_genus: limit.then_some(options.max_genus),
         start_cells,
         separate,
-        min_column_ratio: (repair || separate.is_some())
+        min_column_ratio: separate
+            .is_some()
             .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
     };
-    let build =
-        |closing: Closing, limit: bool, separate: Option<f64>, repair: bool| -> Result<Made> {
-            let hull_params = params(closing, limit, separate, repair);
-            let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
-                HullOutcome::Cage(cage) => cage,
-                HullOutcome::Handles => return Ok(Made::Handles),
-                HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
-            };
-            let (mut quality, phi) = measure_cage(mesh, &cage)?;
-            quality.requested_vertices = options.vertices;
-            quality.offset = options.offset;
-            quality.method = if closing.radius == 0.0 {
-                "voxel offset".into()
-            } else if closing.whole {
-                format!(
-                    "voxel offset closed at {} × offset (not opened again)",
-                    closing.radius
-                )
-            } else {
-                format!("voxel offset closed at {} × offset", closing.radius)
-            };
-            if separate.is_some() {
-                quality.method += ", parts separated";
-            }
-            quality.method += " + checked decimation";
-            Ok(Made::Cage(Box::new(Built {
-                cage,
-                quality,
-                phi,
-                closing,
-            })))
+    let build = |closing: Closing, limit: bool, separate: Option<f64>| -> Result<Made> {
+        let hull_params = params(closing, limit, separate);
+        let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
+            HullOutcome::Cage(cage) => cage,
+            HullOutcome::Handles => return Ok(Made::Handles),
+            HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
         };
+        let (mut quality, phi) = measure_cage(mesh, &cage)?;
+        quality.requested_vertices = options.vertices;
+        quality.offset = options.offset;
+        quality.method = if closing.radius == 0.0 {
+            "voxel offset".into()
+        } else if closing.whole {
+            format!(
+                "voxel offset closed at {} × offset (not opened again)",
+                closing.radius
+            )
+        } else {
+            format!("voxel offset closed at {} × offset", closing.radius)
+        };
+        if separate.is_some() {
+            quality.method += ", parts separated";
+        }
+        quality.method += " + checked decimation";
+        Ok(Made::Cage(Box::new(Built {
+            cage,
+            quality,
+            phi,
+            closing,
+        })))
+    };
     // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
     // as handles; a morphological closing plugs them (and gives every other gap it fills back).
     // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel
@@ -467,14 +468,14 @@ fn build_cage(
                     first_grid_closing_cells(
                         mesh,
                         options.offset,
-                        &params(closing, true, separate, false),
+                        &params(closing, true, separate),
                     ),
                     whole,
                 );
                 if kept_handles.contains(&key) {
                     continue;
                 }
-                match build(closing, true, separate, false)? {
+                match build(closing, true, separate)? {
                     Made::Cage(made) => {
                         let nearer = b.as_ref().is_none_or(|old| {
                             (off(&made), made.quality.mean_distance)
@@ -513,7 +514,7 @@ fn build_cage(
                     radius: CLOSINGS[CLOSINGS.len() - 1].max(first_closing),
                     whole: false,
                 };
-                match build(largest, false, separate, false)? {
+                match build(largest, false, separate)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
                 }
@@ -521,13 +522,8 @@ fn build_cage(
         }
     };
     let floor = separation_floor(options);
-    let separating = floor.is_some_and(|_| {
-        separates(
-            mesh,
-            options.offset,
-            &params(Closing::NONE, true, floor, false),
-        )
-    });
+    let separating =
+        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::NONE, true, floor)));
     let mut built = if separating {
         // Both cages at once (the decimations are sequential, so each gets a core): the one
         // with separated parts if it passes every check with room to spare on Φ's columns and
@@ -549,17 +545,34 @@ fn build_cage(
         closings(None)?.expect("the plain offset always gives a cage")
     };
     if built.quality.min_column_ratio < options.min_column_ratio && built.quality.closed_manifold {
-        // A cage vertex the mesh barely sees (it would be refused): the same cage again, with
-        // such vertices collapsed away.
-        if let Made::Cage(mut b) = build(built.closing, false, None, true)? {
-            if b.quality.failures(options).len() < built.quality.failures(options).len() {
-                let dropped = built
-                    .cage
-                    .vertices
-                    .len()
-                    .saturating_sub(b.cage.vertices.len());
-                b.quality.method += &format!(", {dropped} barely seen vertices collapsed away");
-                built = *b;
+        // A cage vertex the mesh barely sees (it would be refused): such vertices collapsed
+        // away from this cage.
+        let cage = remove_unseen_vertices(
+            mesh,
+            built.cage.clone(),
+            options.offset,
+            SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+        )?;
+        let dropped = built
+            .cage
+            .vertices
+            .len()
+            .saturating_sub(cage.vertices.len());
+        if dropped > 0 {
+            let (mut quality, phi) = measure_cage(mesh, &cage)?;
+            if quality.failures(options).len() < built.quality.failures(options).len() {
+                quality.requested_vertices = options.vertices;
+                quality.offset = options.offset;
+                quality.method = format!(
+                    "{}, {dropped} barely seen vertices collapsed away",
+                    built.quality.method
+                );
+                built = Built {
+                    cage,
+                    quality,
+                    phi,
+                    closing: built.closing,
+                };
             }
         }
     }

@@ -355,8 +355,30 @@ pub(crate) fn hull(
     Ok(HullOutcome::Cage(cage))
 }
 
+/// The cage vertices of `cage` (built by [`hull`] around `mesh` at `offset`, full clearance)
+/// whose column of Φ has less than `ratio` × the median column norm, collapsed away as
+/// [`drop_unseen_vertices`] does, with the guards and clearance [`hull`] used. The cage is
+/// repaired where it is, not built again.
+pub(crate) fn remove_unseen_vertices(
+    mesh: &TriMesh,
+    cage: TriMesh,
+    offset: f64,
+    ratio: f64,
+) -> Result<TriMesh> {
+    let (bmin, bmax) = bounding_box(&mesh.vertices)
+        .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
+    let clearance = offset * norm(sub(bmax, bmin));
+    let longest = extent(bmin, bmax, clearance);
+    let guards = surface_samples(mesh, clearance.max(longest / 128.0));
+    let n = guards.len();
+    let grid = PointGrid::new(guards, vec![clearance; n], (longest / 24.0).max(clearance));
+    let cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+    verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
+    Ok(cage)
+}
+
 /// Most cage vertices [`drop_unseen_vertices`] removes.
-const MAX_UNSEEN_DROPPED: usize = 4;
+const MAX_UNSEEN_DROPPED: usize = 8;
 
 /// Mesh vertices [`drop_unseen_vertices`] measures Φ on (evenly strided): enough to see a
 /// barely seen cage vertex, few enough to measure again after each removal.
