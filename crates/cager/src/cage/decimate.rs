@@ -885,8 +885,8 @@ impl<'g> Decimator<'g> {
 /// its neighbours under the checks of [`decimate_and_tighten`] (enclosure and clearance of
 /// `guards`, flips, angles, folds, self-intersections), two of them relaxed for a vertex in a
 /// crease: angles down to [`REMOVAL_MIN_ANGLE_DEG`], folds up to
-/// [`REMOVAL_MAX_DIHEDRAL_TURN_DEG`]. Returns the compacted cage and how many were removed (a vertex no collapse can
-/// remove stays).
+/// [`REMOVAL_MAX_DIHEDRAL_TURN_DEG`]. Returns the compacted cage and how many were removed (a
+/// vertex no collapse can remove stays).
 pub(crate) fn collapse_vertices(
     cage: TriMesh,
     remove: &[usize],

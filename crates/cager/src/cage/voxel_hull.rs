@@ -169,9 +169,7 @@ pub(crate) fn hull(
             .map(|i| [i, i, i]),
     );
 
-    // What the decimation keeps inside: the vertices and samples of the faces (spacing about
-    // the offset, but not finer than 1/128 of the mesh's extent).
-    let guards = surface_samples(mesh, clearance.max(longest / 128.0));
+    let guards = guard_points(mesh, clearance, longest);
     // One tree answers both "is a cell near the mesh" and the tightening's distances.
     let prim_tree = TriangleTree::new(&TriMesh {
         vertices: mesh.vertices.clone(),
@@ -205,8 +203,7 @@ pub(crate) fn hull(
             separate.map(|f| f * clearance),
         )
     };
-    let guard_grid =
-        |clear: Vec<f64>| PointGrid::new(guards.clone(), clear, (longest / 24.0).max(clearance));
+    let guard_grid = |clear: Vec<f64>| guard_grid(guards.clone(), clear, clearance, longest);
     // The voxel surface decimated with each guard kept at its clearance.
     let decimate = |raw: TriMesh, guard_grid: &PointGrid| -> TriMesh {
         let distance = |p: Point| prim_tree.distance(p);
@@ -369,9 +366,9 @@ pub(crate) fn remove_unseen_vertices(
         .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
     let clearance = offset * norm(sub(bmax, bmin));
     let longest = extent(bmin, bmax, clearance);
-    let guards = surface_samples(mesh, clearance.max(longest / 128.0));
+    let guards = guard_points(mesh, clearance, longest);
     let n = guards.len();
-    let grid = PointGrid::new(guards, vec![clearance; n], (longest / 24.0).max(clearance));
+    let grid = guard_grid(guards, vec![clearance; n], clearance, longest);
     let cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
     Ok(cage)
@@ -525,6 +522,19 @@ fn verify(mesh: &TriMesh, cage: &TriMesh, clear: &[f64]) -> Result<()> {
         )));
     }
     Ok(())
+}
+
+/// What the decimation keeps inside the cage, at `clearance` from it: the mesh's vertices and
+/// samples of its faces, about the clearance apart but not closer than 1/128 of `longest` (the
+/// extent the voxels are fractions of).
+fn guard_points(mesh: &TriMesh, clearance: f64, longest: f64) -> Vec<Point> {
+    surface_samples(mesh, clearance.max(longest / 128.0))
+}
+
+/// `guards`, each with its clearance `clear`, sorted into cells for the decimation's box
+/// queries; `clearance` is the largest clearance and `longest` as for [`guard_points`].
+fn guard_grid(guards: Vec<Point>, clear: Vec<f64>, clearance: f64, longest: f64) -> PointGrid {
+    PointGrid::new(guards, clear, (longest / 24.0).max(clearance))
 }
 
 /// The mesh vertices plus points on each face at spacing <= `spacing` (barycentric grid).
