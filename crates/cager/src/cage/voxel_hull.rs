@@ -95,9 +95,11 @@ pub(crate) struct HullParams {
     /// are then a third of the offset, and only that grid is tried: a cage with separated
     /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
     pub separate: Option<f64>,
-    /// Cage vertices whose column of Φ (the mesh's mean value coordinates) has less than this
-    /// ratio of the median column norm are collapsed away after the decimation, a few at most
-    /// (the narrow gaps between separated parts are where a vertex can end up barely seen).
+    /// With `separate`: cage vertices whose column of Φ (the mesh's mean value coordinates)
+    /// has less than this ratio of the median column norm are collapsed away after the
+    /// decimation, a few at most (the narrow gaps between separated parts are where a vertex
+    /// can end up barely seen). A plain cage is repaired after it is measured, and only if it
+    /// needs it ([`remove_unseen_vertices`]).
     pub min_column_ratio: Option<f64>,
 }
 
@@ -343,11 +345,7 @@ pub(crate) fn hull(
             }
         }
     }
-    let mut cage = best.expect("at least one attempt");
-    if let Some(ratio) = params.min_column_ratio {
-        let grid = guard_grid(vec![clearance; guards.len()]);
-        cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
-    }
+    let cage = best.expect("at least one attempt");
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
     Ok(HullOutcome::Cage(cage))
 }
