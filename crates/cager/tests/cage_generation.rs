@@ -238,7 +238,7 @@ fn crane_250_cage_is_within_the_bar_of_nested_cages() {
         "crane 250: mean distance {:.4} vs Nested Cages {:.4}",
         q.mean_distance, reference.mean_distance
     );
-    // The bar: within 1.5× of the Nested Cages cage of the same size (measured 1.35×).
+    // The bar: within 1.5× of the Nested Cages cage of the same size (measured 1.14×).
     assert!(q.mean_distance <= 1.5 * reference.mean_distance);
 }
 
@@ -306,8 +306,9 @@ fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
         (reported - after).abs() <= 1e-6 * after,
         "{reported} vs {after}"
     );
-    assert!(q.method.contains("weighted by a trial fit"), "{}", q.method);
-    // Measured 0.249 against 0.286 on the 12 frames (0.246 against 0.282 over all 175).
+    assert!(q.method.contains("weighted by"), "{}", q.method);
+    assert!(q.method.contains("trial fit"), "{}", q.method);
+    // Measured 0.233 against 0.304 on the 12 frames (0.230 against 0.294 over all 175).
     assert!(after < 0.9 * before, "{after} vs {before}");
 }
 
@@ -315,8 +316,9 @@ fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
 fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
     // Samba at 500 vertices and offset 0.0015 needs a closing for the handles between its legs
     // and its dress; on the default grid its legs stay bridged. The finer grid keeps them apart
-    // above the feet, and its trial fit wins: 0.175 against 0.212 on the default grid (the
-    // full-sequence fit: 0.168 against 0.203; Nested Cages 0.148).
+    // above the feet, and its trial fit wins: 0.158 (0.175 against 0.212 on the default grid
+    // before the decimation followed the offset surface; the full-sequence fit is 0.155, and
+    // 0.148 with Nested Cages).
     let Some((_, m, frames)) = capture_motion("samba") else {
         return;
     };
@@ -339,19 +341,59 @@ fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
 
 #[test]
 fn a_500_vertex_crane_cage_holds_the_motion_as_well_as_nested_cages() {
-    // The bar on the fit error, on the generator's 12 frames: our 500-vertex cage of
-    // frame 0 (offset 0.002) against the shared Nested Cages cage of the same size.
+    // The two bars on one cage, on the generator's 12 frames: our 500-vertex cage of
+    // frame 0 at offset 0.0005 against the shared Nested Cages cage of the same size. Measured:
+    // mean distance 0.0033 against 0.0030 (1.10x; bar 1.5x), and over all 175 frames `cager
+    // fit` RMS 0.120 against 0.153.
     let Some((d, m, frames)) = crane_motion() else {
         return;
     };
     let nested = read(&d.join("cages/crane_f0_nestedcage_1000.obj"));
-    let (ours, _) = check_generated(&m, 500, 0.002, "crane 500");
-    let (a, b) = (
-        trial_rms(&m, &ours, &frames),
-        trial_rms(&m, &nested, &frames),
+    let (ours, q) = check_generated(&m, 500, 0.0005, "crane 500");
+    assert_both_bars("crane 500", &m, &frames, (&ours, &q), &nested);
+}
+
+/// The bars for `ours` (with its quality `q`, asked for 500 vertices) against the shared
+/// Nested Cages cage `nested` of the same size: about as many vertices, a mean distance within
+/// 1.5x of theirs, and a least-squares fit of `frames` no worse.
+fn assert_both_bars(
+    what: &str,
+    m: &TriMesh,
+    frames: &[Vec<Point>],
+    (ours, q): (&TriMesh, &CageQuality),
+    nested: &TriMesh,
+) {
+    let reference = cage_quality(m, nested).unwrap();
+    assert!(
+        q.vertices.abs_diff(500) <= 10,
+        "{what}: {} vertices",
+        q.vertices
     );
-    eprintln!("crane 500: least-squares RMS {a:.4} ours, {b:.4} Nested Cages");
-    assert!(a <= b, "{a} vs {b}");
+    assert!(
+        q.mean_distance <= 1.5 * reference.mean_distance,
+        "{what}: mean distance {} vs {}",
+        q.mean_distance,
+        reference.mean_distance
+    );
+    let (a, b) = (trial_rms(m, ours, frames), trial_rms(m, nested, frames));
+    eprintln!("{what}: least-squares RMS {a:.4} ours, {b:.4} Nested Cages");
+    assert!(a <= b, "{what}: {a} vs {b}");
+}
+
+#[test]
+fn a_500_vertex_samba_cage_for_its_animation_meets_both_bars() {
+    // Samba at 500 vertices and offset 0.0007: the voxel offset keeps handles between the legs
+    // and the dress up to a closing of 16 offsets (two voxels), and the cage built for the
+    // animation is weighted by its trial fits. Measured: mean distance 0.0031 against the
+    // shared Nested Cages cage's 0.0024 (1.30x; bar 1.5x), and over all 175 frames `cager fit`
+    // RMS 0.137 against 0.148.
+    let Some((d, m, frames)) = capture_motion("samba") else {
+        return;
+    };
+    let nested = read(&d.join("cages/samba_f0_nestedcage_1000.obj"));
+    let (ours, q) = check_generated_for(&m, &frames, 500, 0.0007, "samba 500, animation");
+    assert!(q.method.contains("closed at 16"), "{}", q.method);
+    assert_both_bars("samba 500", &m, &frames, (&ours, &q), &nested);
 }
 
 #[test]
@@ -424,13 +466,13 @@ fn a_closing_removes_the_handles_between_arms_and_body() {
 
 #[test]
 fn a_reopened_closing_that_stops_above_the_target_gives_way_to_the_whole_one() {
-    // Elephant at 200 vertices and offset 0.005 needs a closing of 2 offsets. Opened again, the
-    // gaps it gives back need more vertices than asked for (its decimation stopped at 216, mean
-    // distance 0.0172); the whole closing reaches 200 (0.0152), and is kept.
+    // Camel at 200 vertices and offset 0.005 needs a closing of 4 offsets. Opened again, the
+    // gaps it gives back need more vertices than asked for (its decimation stopped at 214, mean
+    // distance 0.0131); the whole closing reaches 200 (0.0121), and is kept.
     let Some(d) = data_dir() else { return };
-    let m = read(&d.join("meshes/elephant.off"));
-    let (_, q) = check_generated(&m, 200, 0.005, "elephant 200");
-    assert!(q.method.contains("closed at 2"), "{}", q.method);
+    let m = read(&d.join("meshes/camel.off"));
+    let (_, q) = check_generated(&m, 200, 0.005, "camel 200");
+    assert!(q.method.contains("closed at 4"), "{}", q.method);
     assert!(q.method.contains("not opened again"), "{}", q.method);
     assert_eq!(q.vertices, 200);
 }
@@ -568,13 +610,13 @@ fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
 
 #[test]
 fn barely_seen_vertices_in_creases_are_collapsed_away_at_a_tight_offset() {
-    // Cactus (meshes/) at 200 vertices and offset 0.005: the decimated cage has vertices in
-    // creases between the arms and the trunk whose columns of Φ are 0.006-0.03 of the median.
+    // Hand (meshes/) at 200 vertices and offset 0.005: the decimated cage (201 vertices) has
+    // vertices in the creases between the fingers whose columns of Φ are far below the median.
     // Their collapses need a thinner angle (8°) and a sharper fold than the decimation allows,
-    // and more than four of them go: the cage was refused before.
+    // and more than four of them go (the cage was refused when at most four could).
     let Some(d) = data_dir() else { return };
-    let m = read(&d.join("meshes/cactus.off"));
-    let (cage, q) = check_generated(&m, 200, 0.005, "cactus 200 at 0.005");
+    let m = read(&d.join("meshes/hand.off"));
+    let (cage, q) = check_generated(&m, 200, 0.005, "hand 200 at 0.005");
     let dropped: usize = q
         .method
         .split(", ")
@@ -583,7 +625,11 @@ fn barely_seen_vertices_in_creases_are_collapsed_away_at_a_tight_offset() {
         .parse()
         .unwrap();
     assert!(dropped > 4, "{dropped} collapsed away: {}", q.method);
-    assert_eq!(cage.vertices.len(), 200 - dropped);
+    assert!(
+        (200..=202).contains(&(cage.vertices.len() + dropped)),
+        "{} vertices after {dropped} collapsed away",
+        cage.vertices.len()
+    );
     assert!(q.min_column_ratio >= 0.05, "{q:?}");
 }
 

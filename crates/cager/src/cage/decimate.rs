@@ -747,6 +747,9 @@ pub(crate) struct Tighten<'a> {
 ///   tighten    the distance function to the mesh and the goal distance, or `None`
 ///   weight     #C importance of each vertex (>= 1), or empty for all 1: a collapse costs its
 ///              quadric error times the larger weight of its two vertices
+///   planes     #F planes (unit normal n, d: n·x + d = 0, absolute coordinates) whose quadrics
+///              stand for the faces' own, area-weighted: the surface the decimation should
+///              approximate, when it is not the input's (or `None`)
 /// Output: the cage, compacted (vertices in their original relative order).
 pub(crate) fn decimate_and_tighten(
     cage: TriMesh,
@@ -755,12 +758,16 @@ pub(crate) fn decimate_and_tighten(
     clearance: f64,
     tighten: Option<&Tighten>,
     weight: Vec<f64>,
+    planes: Option<&[(Point, f64)]>,
 ) -> TriMesh {
     let nv = cage.vertices.len();
     if nv <= target && tighten.is_none() {
         return cage;
     }
     let mut d = Decimator::new(cage, guards, clearance, weight);
+    if let Some(planes) = planes {
+        d.set_planes(planes);
+    }
     let origin = d.origin;
     let mut heap = BinaryHeap::new();
     for t in &d.faces {
@@ -857,6 +864,23 @@ impl<'g> Decimator<'g> {
             min_sin: MIN_ANGLE_DEG.to_radians().sin(),
             weight,
             max_fold_deg: MAX_DIHEDRAL_TURN_DEG,
+        }
+    }
+
+    /// Replaces the face quadrics: face f contributes plane n·x + d = 0 (absolute coordinates).
+    fn set_planes(&mut self, planes: &[(Point, f64)]) {
+        let o = self.origin;
+        self.quadric
+            .iter_mut()
+            .for_each(|q| *q = Quadric::default());
+        for (f, t) in self.faces.iter().enumerate() {
+            let p = t.map(|v| self.pos[v]);
+            let l = norm(tri_normal(&p));
+            let (n, d) = planes[f];
+            let q = Quadric::plane(n, d + dot(n, o), 0.5 * l);
+            for &v in t {
+                self.quadric[v] = self.quadric[v].add(&q);
+            }
         }
     }
 

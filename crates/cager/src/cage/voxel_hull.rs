@@ -72,6 +72,14 @@ pub fn voxel_hull(mesh: &TriMesh, target_vertices: usize, offset: f64) -> Result
 pub(crate) struct HullParams {
     /// Move the decimated cage's vertices towards the mesh, down to the offset.
     pub tighten: bool,
+    /// Where the voxel margin (half a cell diagonal) is above the offset, decimate towards the
+    /// offset surface (quadrics of its tangent planes, [`offset_surface_planes`]) instead of
+    /// the voxel staircase, which lies up to √3 voxels farther out.
+    pub follow_offset_surface: bool,
+    /// The caller measures the generalized winding number of every mesh vertex itself (the
+    /// generator's checks do): the final self-check then keeps to the topology, orientation and
+    /// clearance, and leaves out the winding numbers (a tenth of the build at 500 vertices).
+    pub measured_after: bool,
     /// Voxels about half the offset (down to 1/[`FINE_START_CELLS`] of the extent at first,
     /// 1/192 when refining) instead of about the offset (down to 1/40): the shape's parts are
     /// resolved finer.
@@ -207,7 +215,7 @@ pub(crate) fn hull(
     };
     let guard_grid = |clear: Vec<f64>| guard_grid(guards.clone(), clear, clearance, longest);
     // The voxel surface decimated with each guard kept at its clearance.
-    let decimate = |raw: TriMesh, guard_grid: &PointGrid| -> TriMesh {
+    let decimate = |raw: TriMesh, guard_grid: &PointGrid, h: f64| -> TriMesh {
         let distance = |p: Point| prim_tree.distance(p);
         let tighten = Tighten {
             distance: &distance,
@@ -226,6 +234,11 @@ pub(crate) fn hull(
                 })
                 .collect()
         };
+        // Where the voxel margin (half a cell diagonal) is above the offset, the staircase lies
+        // far outside the offset surface, and quadrics of its own faces would keep the cage there.
+        let follow = params.follow_offset_surface && HALF_CELL_DIAGONAL * h > clearance;
+        let planes = follow
+            .then(|| offset_surface_planes(&raw, &prim_tree, clearance + PLANE_LIFT_CELLS * h));
         decimate_and_tighten(
             raw,
             target_vertices,
@@ -233,6 +246,7 @@ pub(crate) fn hull(
             clearance,
             params.tighten.then_some(&tighten),
             raw_weight,
+            planes.as_deref(),
         )
     };
     let stuck = |cage: &TriMesh| cage.vertices.len() as f64 > 1.1 * target_vertices as f64;
@@ -270,7 +284,7 @@ pub(crate) fn hull(
             .collect();
         let vertex_clear = clear[..mesh.vertices.len()].to_vec();
         let grid = guard_grid(clear);
-        let mut cage = decimate(raw, &grid);
+        let mut cage = decimate(raw, &grid, h);
         if stuck(&cage) {
             // The separate branches need more vertices than asked for.
             return Ok(HullOutcome::NotSeparated);
@@ -278,19 +292,20 @@ pub(crate) fn hull(
         if let Some(ratio) = params.min_column_ratio {
             cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
         }
-        verify(mesh, &cage, &vertex_clear)?;
+        verify(mesh, &cage, &vertex_clear, !params.measured_after)?;
         return Ok(HullOutcome::Cage(cage));
     }
 
     // (voxel surface vertices, the cage unless stopped for its handles).
     let attempt = |cells: usize, stop_for_handles: bool| -> (usize, Option<TriMesh>) {
-        let (raw, _) = surface(longest / cells as f64, None);
+        let h = longest / cells as f64;
+        let (raw, _) = surface(h, None);
         let raw_count = raw.vertices.len();
         if stop_for_handles && refused(genus_of(&raw)) {
             return (raw_count, None);
         }
         let grid = guard_grid(vec![clearance; guards.len()]);
-        (raw_count, Some(decimate(raw, &grid)))
+        (raw_count, Some(decimate(raw, &grid, h)))
     };
     let built = |cells: usize| -> (usize, TriMesh) {
         let (raw_count, cage) = attempt(cells, false);
@@ -346,8 +361,52 @@ pub(crate) fn hull(
         }
     }
     let cage = best.expect("at least one attempt");
-    verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
+    verify(
+        mesh,
+        &cage,
+        &vec![clearance; mesh.vertices.len()],
+        !params.measured_after,
+    )?;
     Ok(HullOutcome::Cage(cage))
+}
+
+/// Where [`offset_surface_planes`] puts the planes when the voxel margin is above the offset: this
+/// many voxels beyond the offset. The voxel surface lies between the offset and about √3 voxels
+/// beyond it; planes at the offset itself place vertices where the chords between them come
+/// within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
+/// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
+/// one, and the trial fits were best at three quarters).
+const PLANE_LIFT_CELLS: f64 = 0.75;
+
+/// For each face of `surface`, the plane tangent to the mesh's level set at distance `level`
+/// nearest the face's centroid: its quadric asks the decimation to follow the offset surface,
+/// not the voxel staircase.
+///
+/// Inputs:
+///   surface  #S vertices, #F triangles, outward (the voxel surface)
+///   tree     the mesh's triangles (and points)
+///   level    distance from the mesh (absolute length)
+/// Output: #F planes (n, d): unit normal n and n·x + d = 0, n pointing away from the mesh (the
+///   face's own normal where the centroid lies on the mesh or behind its nearest point).
+fn offset_surface_planes(surface: &TriMesh, tree: &TriangleTree, level: f64) -> Vec<(Point, f64)> {
+    surface
+        .faces
+        .par_iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|v| surface.vertices[v]);
+            let centroid: Point = std::array::from_fn(|k| (a[k] + b[k] + c[k]) / 3.0);
+            let face_normal = cross(sub(b, a), sub(c, a));
+            let q = tree.nearest(centroid).map_or(centroid, |(_, q)| q);
+            let away = sub(centroid, q);
+            let u = if norm(away) > 0.0 && dot(away, face_normal) > 0.0 {
+                away
+            } else {
+                face_normal
+            };
+            let u = u.map(|x| x / norm(u));
+            (u, -(dot(u, q) + level))
+        })
+        .collect()
 }
 
 /// The cage vertices of `cage` (built by [`hull`] around `mesh` at `offset`, full clearance)
@@ -368,7 +427,8 @@ pub(crate) fn remove_unseen_vertices(
     let n = guards.len();
     let grid = guard_grid(guards, vec![clearance; n], clearance, longest);
     let cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
-    verify(mesh, &cage, &vec![clearance; mesh.vertices.len()])?;
+    // The caller measures the winding numbers.
+    verify(mesh, &cage, &vec![clearance; mesh.vertices.len()], false)?;
     Ok(cage)
 }
 
@@ -488,7 +548,7 @@ fn room_to_separate(floor: f64, clearance: f64, h: f64) -> bool {
 
 /// The guarantees, checked on the result (cheap next to building it): `clear` is each mesh
 /// vertex's clearance.
-fn verify(mesh: &TriMesh, cage: &TriMesh, clear: &[f64]) -> Result<()> {
+fn verify(mesh: &TriMesh, cage: &TriMesh, clear: &[f64], winding: bool) -> Result<()> {
     let (checked, report) = prepare_cage(cage.clone(), "generated by voxel_hull")
         .map_err(|e| Error::Numerical(format!("voxel_hull produced an invalid cage: {e}")))?;
     if report.flipped || checked != *cage {
@@ -496,12 +556,14 @@ fn verify(mesh: &TriMesh, cage: &TriMesh, clear: &[f64]) -> Result<()> {
             "voxel_hull produced an inward cage".into(),
         ));
     }
-    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
-    if let Some(i) = w.iter().position(|&w| w < 0.5) {
-        return Err(Error::Numerical(format!(
-            "voxel_hull left mesh vertex {i} outside (winding number {})",
-            w[i]
-        )));
+    if winding {
+        let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
+        if let Some(i) = w.iter().position(|&w| w < 0.5) {
+            return Err(Error::Numerical(format!(
+                "voxel_hull left mesh vertex {i} outside (winding number {})",
+                w[i]
+            )));
+        }
     }
     // The same closest-point arithmetic as a scan of every face, through a tree.
     let cage_tree = TriangleTree::new(cage);
@@ -1425,7 +1487,7 @@ mod tests {
         assert_eq!(removed, 2);
         assert_eq!(out.vertices.len(), cage.vertices.len() - 2);
         assert_eq!(out.faces.len(), cage.faces.len() - 4);
-        verify(&m, &out, &vec![clearance; m.vertices.len()]).unwrap();
+        verify(&m, &out, &vec![clearance; m.vertices.len()], true).unwrap();
         // Nothing asked, nothing changed (but the rounding of the shift to the cage's centre).
         let (same, none) = collapse_vertices(cage.clone(), &[], &grid, clearance);
         assert_eq!(none, 0);
@@ -1479,10 +1541,91 @@ mod tests {
     }
 
     #[test]
+    fn offset_surface_planes_are_tangent_to_the_level_set() {
+        let m = sphere(24, 48);
+        let tree = TriangleTree::new(&m);
+        let scaled = |s: f64| {
+            let c = sphere(6, 12);
+            TriMesh::new(
+                c.vertices.iter().map(|p| p.map(|x| s * x)).collect(),
+                c.faces,
+            )
+        };
+        // Outside the mesh: the normal is radial and the plane lies `level` beyond the sphere
+        // (whose facets are within 1 - cos(π/24) = 0.0086 of the unit sphere).
+        let outside = scaled(1.3);
+        let planes = offset_surface_planes(&outside, &tree, 0.05);
+        assert_eq!(planes.len(), outside.faces.len());
+        for (t, (n, d)) in outside.faces.iter().zip(&planes) {
+            let c: Point = std::array::from_fn(|k| {
+                t.iter().map(|&v| outside.vertices[v][k]).sum::<f64>() / 3.0
+            });
+            assert!((norm(*n) - 1.0).abs() < 1e-12);
+            assert!(dot(*n, c) / norm(c) > 0.995, "normal {n:?} at {c:?}");
+            assert!(-d > 1.05 - 0.01 && -d < 1.05 + 1e-9, "plane at {}", -d);
+        }
+        // Inside the mesh (nearest point ahead of the face): the face's own normal, `level`
+        // beyond the nearest point.
+        let inside = scaled(0.5);
+        for (t, (n, d)) in inside
+            .faces
+            .iter()
+            .zip(offset_surface_planes(&inside, &tree, 0.05))
+        {
+            let [a, b, c] = t.map(|v| inside.vertices[v]);
+            let f = cross(sub(b, a), sub(c, a));
+            assert!(dot(n, f) / norm(f) > 1.0 - 1e-12);
+            let centroid: Point = std::array::from_fn(|k| (a[k] + b[k] + c[k]) / 3.0);
+            let (_, q) = tree.nearest(centroid).unwrap();
+            assert!((-d - dot(n, q) - 0.05).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn following_the_offset_surface_brings_a_tight_cage_nearer_the_mesh() {
+        // Offset 0.002 of the diagonal (0.0069) on a 60-cell grid: voxels of 0.034, whose
+        // margin (0.029) is four offsets. The staircase's own quadrics keep the cage out there
+        // (measured: cage vertices 0.0214 from the mesh on average, against 0.0168).
+        let m = sphere(24, 48);
+        let params = |follow: bool| HullParams {
+            tighten: true,
+            follow_offset_surface: follow,
+            fine: true,
+            start_cells: Some(60),
+            ..HullParams::default()
+        };
+        let offset = 0.002;
+        let clearance = offset * 2.0 * 3f64.sqrt();
+        let (_, h, _) = first_grid(&m, offset, &params(true)).unwrap();
+        assert!(HALF_CELL_DIAGONAL * h > 3.0 * clearance, "h {h}");
+        let mean_distance = |c: &TriMesh| {
+            c.vertices
+                .iter()
+                .map(|&p| point_mesh_distance(&m.vertices, &m.faces, p))
+                .sum::<f64>()
+                / c.vertices.len() as f64
+        };
+        let [staircase, follows] = [false, true].map(|follow| {
+            match hull(&m, 400, offset, &params(follow), &[]).unwrap() {
+                HullOutcome::Cage(cage) => cage,
+                other => panic!("{other:?}"),
+            }
+        });
+        let (a, b) = (mean_distance(&staircase), mean_distance(&follows));
+        eprintln!("cage vertices from the mesh: {a:.4} on the staircase, {b:.4} following");
+        assert_eq!(follows.vertices.len(), 400);
+        assert!(b < 0.8 * a, "{b} vs {a}");
+        assert!(b >= clearance);
+        verify(&m, &follows, &vec![clearance; m.vertices.len()], true).unwrap();
+    }
+
+    #[test]
     fn weights_keep_cage_vertices_where_they_are_heavy() {
         let m = sphere(24, 48);
         let params = HullParams {
             tighten: true,
+            follow_offset_surface: false,
+            measured_after: false,
             fine: true,
             closing: 0.0,
             whole_closing: false,
