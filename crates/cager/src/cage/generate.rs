@@ -199,8 +199,8 @@ impl CageQuality {
 /// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
 /// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
 /// offsets, and where voxels are several offsets wide 16 and 32), which fills the narrow gaps
-/// between parts, and opened again everywhere but at a
-/// plug across each handle's tunnel, so that the other gaps stay open. Where the voxels are fine
+/// between parts, and opened again everywhere but at a plug across each handle's tunnel, so
+/// that the other gaps stay open. Where the voxels are fine
 /// enough next to the offset (offsets of a few % of the diagonal), a second cage is built at the
 /// same time in which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
 /// `min_clearance` × offset from the mesh between them; it is returned instead if it passes

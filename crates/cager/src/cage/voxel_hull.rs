@@ -78,7 +78,8 @@ pub(crate) struct HullParams {
     pub follow_offset_surface: bool,
     /// The caller measures the generalized winding number of every mesh vertex itself (the
     /// generator's checks do): the final self-check then keeps to the topology, orientation and
-    /// clearance, and leaves out the winding numbers (a tenth of the build at 500 vertices).
+    /// clearance, and leaves out the winding numbers (0.09-0.14 s of a 1.5 s build at 500 cage
+    /// vertices and 10k mesh vertices).
     pub measured_after: bool,
     /// Voxels about half the offset (down to 1/[`FINE_START_CELLS`] of the extent at first,
     /// 1/192 when refining) instead of about the offset (down to 1/40): the shape's parts are
@@ -375,7 +376,7 @@ pub(crate) fn hull(
 /// beyond it; planes at the offset itself place vertices where the chords between them come
 /// within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
 /// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
-/// one, and the trial fits were best at three quarters).
+/// one; the cages built for the animations of samba and crane fitted best at three quarters).
 const PLANE_LIFT_CELLS: f64 = 0.75;
 
 /// For each face of `surface`, the plane tangent to the mesh's level set at distance `level`
