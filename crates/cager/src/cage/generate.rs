@@ -392,8 +392,8 @@ const CLOSINGS: [f64; 7] = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
 /// [`WIDE_CLOSING_MAX_CELLS`] voxels on the first grid. A closing dilates by whole voxels, and at
 /// tight offsets a voxel is many offsets wide: on samba at offset 0.0007 (voxels of 10 offsets)
 /// 1 to 8 offsets all round to one voxel and keep the handles between the legs and the dress,
-/// and 16 offsets (two voxels) plug them. At the 4 voxels that 8 offsets already are at offset
-/// 0.004, they stop: wider closings would fill whole limbs.
+/// and 16 offsets (two voxels) plug them. They stop at 4 voxels, about what 8 offsets already
+/// are at offset 0.004 (4.3 voxels on crane): wider closings would fill whole limbs.
 const WIDE_CLOSINGS_FROM: f64 = 8.0;
 
 /// See [`WIDE_CLOSINGS_FROM`].
