@@ -764,10 +764,7 @@ pub(crate) fn decimate_and_tighten(
     if nv <= target && tighten.is_none() {
         return cage;
     }
-    let mut d = Decimator::new(cage, guards, clearance, weight);
-    if let Some(planes) = planes {
-        d.set_planes(planes);
-    }
+    let mut d = Decimator::new(cage, guards, clearance, weight, planes);
     let origin = d.origin;
     let mut heap = BinaryHeap::new();
     for t in &d.faces {
@@ -823,7 +820,14 @@ pub(crate) fn decimate_and_tighten(
 
 impl<'g> Decimator<'g> {
     /// The decimation state of a closed, outward cage (see [`decimate_and_tighten`]).
-    fn new(cage: TriMesh, guards: &'g PointGrid, clearance: f64, weight: Vec<f64>) -> Self {
+    /// `planes`: as in [`decimate_and_tighten`], the faces' own planes when `None`.
+    fn new(
+        cage: TriMesh,
+        guards: &'g PointGrid,
+        clearance: f64,
+        weight: Vec<f64>,
+        planes: Option<&[(Point, f64)]>,
+    ) -> Self {
         let nv = cage.vertices.len();
         let (lo, hi) = bbox_of(cage.vertices.iter().copied());
         let origin: Point = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
@@ -834,8 +838,15 @@ impl<'g> Decimator<'g> {
             let p = t.map(|v| pos[v]);
             let n = tri_normal(&p);
             let l = norm(n);
-            let un = n.map(|x| x / l);
-            let q = Quadric::plane(un, -dot(un, p[0]), 0.5 * l);
+            let (un, d) = match planes {
+                // n·(x + origin) + d = 0 in the shifted coordinates.
+                Some(planes) => (planes[f].0, planes[f].1 + dot(planes[f].0, origin)),
+                None => {
+                    let un = n.map(|x| x / l);
+                    (un, -dot(un, p[0]))
+                }
+            };
+            let q = Quadric::plane(un, d, 0.5 * l);
             for &v in t {
                 vf[v].push(f);
                 quadric[v] = quadric[v].add(&q);
@@ -864,23 +875,6 @@ impl<'g> Decimator<'g> {
             min_sin: MIN_ANGLE_DEG.to_radians().sin(),
             weight,
             max_fold_deg: MAX_DIHEDRAL_TURN_DEG,
-        }
-    }
-
-    /// Replaces the face quadrics: face f contributes plane n·x + d = 0 (absolute coordinates).
-    fn set_planes(&mut self, planes: &[(Point, f64)]) {
-        let o = self.origin;
-        self.quadric
-            .iter_mut()
-            .for_each(|q| *q = Quadric::default());
-        for (f, t) in self.faces.iter().enumerate() {
-            let p = t.map(|v| self.pos[v]);
-            let l = norm(tri_normal(&p));
-            let (n, d) = planes[f];
-            let q = Quadric::plane(n, d + dot(n, o), 0.5 * l);
-            for &v in t {
-                self.quadric[v] = self.quadric[v].add(&q);
-            }
         }
     }
 
@@ -917,7 +911,7 @@ pub(crate) fn collapse_vertices(
     guards: &PointGrid,
     clearance: f64,
 ) -> (TriMesh, usize) {
-    let mut d = Decimator::new(cage, guards, clearance, Vec::new());
+    let mut d = Decimator::new(cage, guards, clearance, Vec::new(), None);
     d.min_sin = REMOVAL_MIN_ANGLE_DEG.to_radians().sin();
     d.max_fold_deg = REMOVAL_MAX_DIHEDRAL_TURN_DEG;
     let mut removed = 0;
