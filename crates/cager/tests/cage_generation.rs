@@ -92,10 +92,21 @@ fn check_generated_for(
         offset,
         ..CageOptions::default()
     };
+    check_generated_with(mesh, frames, &options, what)
+}
+
+/// [`check_generated_for`] with the checks of `options`.
+fn check_generated_with(
+    mesh: &TriMesh,
+    frames: &[Vec<Point>],
+    options: &CageOptions,
+    what: &str,
+) -> (TriMesh, CageQuality) {
+    let (vertices, offset) = (options.vertices, options.offset);
     let (cage, q) = if frames.is_empty() {
-        generate_cage(mesh, &options)
+        generate_cage(mesh, options)
     } else {
-        generate_cage_for_animation(mesh, frames, &options)
+        generate_cage_for_animation(mesh, frames, options)
     }
     .unwrap_or_else(|e| panic!("{what}: {e}"));
     eprintln!(
@@ -110,9 +121,9 @@ fn check_generated_for(
         q.seconds_check
     );
     assert!(
-        q.failures(&options).is_empty(),
+        q.failures(options).is_empty(),
         "{what}: {:?}",
-        q.failures(&options)
+        q.failures(options)
     );
     // Closed, manifold, outward: prepare_cage leaves it as it is.
     let (checked, r) = prepare_cage(cage.clone(), what).unwrap_or_else(|e| panic!("{what}: {e}"));
@@ -210,6 +221,30 @@ fn ellipsoid_cage_passes_every_check() {
 }
 
 #[test]
+fn a_tight_cage_is_the_same_for_one_and_two_threads() {
+    // At offset 0.005 the voxel surface has 44k vertices, and its two halves are decimated at
+    // once, each by its own thread when there are two.
+    let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
+    let options = CageOptions {
+        vertices: 100,
+        offset: 0.005,
+        ..CageOptions::default()
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| generate_cage(&m, &options))
+            .unwrap()
+    };
+    let (one, q) = run(1);
+    let (two, _) = run(2);
+    assert_eq!(one, two);
+    assert!(q.failures(&options).is_empty(), "{q:?}");
+}
+
+#[test]
 fn open_meshes_with_holes_and_pieces() {
     let Some(d) = data_dir() else { return };
     for name in ["faerie", "sydney"] {
@@ -285,17 +320,21 @@ fn capture_motion(name: &str) -> Option<(std::path::PathBuf, TriMesh, Vec<Vec<Po
 
 #[test]
 fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
-    let Some((_, m, frames)) = crane_motion() else {
+    // Crane at 250 vertices and offset 0.0005, against the shared Nested Cages cage of that
+    // size (252 vertices). Measured over all 175 frames (`cager fit` RMS): 0.202 for the
+    // animation cage, 0.242 for the frame-0 cage, 0.207 for Nested Cages; mean distances
+    // 0.0051 against their 0.0073.
+    let Some((d, m, frames)) = crane_motion() else {
         return;
     };
     assert_eq!(frames.len(), MOTION_FRAMES - 1);
     let options = CageOptions {
         vertices: 250,
-        offset: 0.004,
+        offset: 0.0005,
         ..CageOptions::default()
     };
     let (rest_only, _) = generate_cage(&m, &options).unwrap();
-    let (cage, q) = check_generated_for(&m, &frames, 250, 0.004, "crane 250, animation");
+    let (cage, q) = check_generated_for(&m, &frames, 250, 0.0005, "crane 250, animation");
     let (before, after) = (
         trial_rms(&m, &rest_only, &frames),
         trial_rms(&m, &cage, &frames),
@@ -308,8 +347,9 @@ fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
     );
     assert!(q.method.contains("weighted by"), "{}", q.method);
     assert!(q.method.contains("trial fit"), "{}", q.method);
-    // Measured 0.233 against 0.304 on the 12 frames (0.230 against 0.294 over all 175).
     assert!(after < 0.9 * before, "{after} vs {before}");
+    let nested = read(&d.join("cages/crane_f0_nestedcage_500.obj"));
+    assert_both_bars("crane 250", &m, &frames, (&cage, &q), &nested);
 }
 
 #[test]
@@ -343,8 +383,8 @@ fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
 fn a_500_vertex_crane_cage_holds_the_motion_as_well_as_nested_cages() {
     // The two bars on one cage, on the generator's 12 frames: our 500-vertex cage of
     // frame 0 at offset 0.0005 against the shared Nested Cages cage of the same size. Measured:
-    // mean distance 0.0033 against 0.0030 (1.10x; bar 1.5x), and over all 175 frames `cager
-    // fit` RMS 0.120 against 0.153.
+    // mean distance 0.0034 against 0.0030 (1.12x; bar 1.5x), and over all 175 frames `cager
+    // fit` RMS 0.119 against 0.153.
     let Some((d, m, frames)) = crane_motion() else {
         return;
     };
@@ -353,9 +393,9 @@ fn a_500_vertex_crane_cage_holds_the_motion_as_well_as_nested_cages() {
     assert_both_bars("crane 500", &m, &frames, (&ours, &q), &nested);
 }
 
-/// The bars for `ours` (with its quality `q`, asked for 500 vertices) against the shared
-/// Nested Cages cage `nested` of the same size: about as many vertices, a mean distance within
-/// 1.5x of theirs, and a least-squares fit of `frames` no worse.
+/// The bars for `ours` (with its quality `q`) against the shared Nested Cages cage
+/// `nested` of the same size: about as many vertices, a mean distance within 1.5x of theirs,
+/// and a least-squares fit of `frames` no worse.
 fn assert_both_bars(
     what: &str,
     m: &TriMesh,
@@ -365,9 +405,10 @@ fn assert_both_bars(
 ) {
     let reference = cage_quality(m, nested).unwrap();
     assert!(
-        q.vertices.abs_diff(500) <= 10,
-        "{what}: {} vertices",
-        q.vertices
+        q.vertices.abs_diff(nested.vertices.len()) <= 10,
+        "{what}: {} vertices, {} in theirs",
+        q.vertices,
+        nested.vertices.len()
     );
     assert!(
         q.mean_distance <= 1.5 * reference.mean_distance,
@@ -384,9 +425,9 @@ fn assert_both_bars(
 fn a_500_vertex_samba_cage_for_its_animation_meets_both_bars() {
     // Samba at 500 vertices and offset 0.0007: the voxel offset keeps handles between the legs
     // and the dress up to a closing of 16 offsets (two voxels), and the cage built for the
-    // animation is weighted by its trial fits. Measured: mean distance 0.0031 against the
-    // shared Nested Cages cage's 0.0024 (1.30x; bar 1.5x), and over all 175 frames `cager fit`
-    // RMS 0.137 against 0.148.
+    // animation is weighted by its trial fits. Measured: mean distance 0.0033 against the
+    // shared Nested Cages cage's 0.0024 (1.37x; bar 1.5x), and over all 175 frames `cager fit`
+    // RMS 0.142 against 0.148.
     let Some((d, m, frames)) = capture_motion("samba") else {
         return;
     };
@@ -399,20 +440,25 @@ fn a_500_vertex_samba_cage_for_its_animation_meets_both_bars() {
 #[test]
 fn a_cage_for_no_animation_is_the_cage_for_the_mesh() {
     let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
-    let options = CageOptions {
-        vertices: 40,
-        offset: 0.05,
-        ..CageOptions::default()
-    };
-    let (a, qa) = generate_cage(&m, &options).unwrap();
-    let (b, qb) = generate_cage_for_animation(&m, &[], &options).unwrap();
-    assert_eq!(a, b);
-    assert_eq!((qa.trial_fit_rms, qb.trial_fit_rms), (None, None));
-    // A static "animation" has nothing to fit badly: the trial fit is exact, the cage kept.
-    let (c, qc) =
-        generate_cage_for_animation(&m, std::slice::from_ref(&m.vertices), &options).unwrap();
-    assert_eq!(c, a);
-    assert!(qc.trial_fit_rms.unwrap() < 1e-9, "{:?}", qc.trial_fit_rms);
+    // At offset 0.005 the voxels are wider than the offset allows and the decimation follows
+    // the offset surface, where the cages built for an animation sit a quarter voxel farther
+    // out: without motion that must not change the cage either.
+    for (vertices, offset) in [(40, 0.05), (60, 0.005)] {
+        let options = CageOptions {
+            vertices,
+            offset,
+            ..CageOptions::default()
+        };
+        let (a, qa) = generate_cage(&m, &options).unwrap();
+        let (b, qb) = generate_cage_for_animation(&m, &[], &options).unwrap();
+        assert_eq!(a, b, "offset {offset}");
+        assert_eq!((qa.trial_fit_rms, qb.trial_fit_rms), (None, None));
+        // A static "animation" has nothing to fit badly: the trial fit is exact, the cage kept.
+        let still = vec![m.vertices.clone(); 2];
+        let (c, qc) = generate_cage_for_animation(&m, &still, &options).unwrap();
+        assert_eq!(c, a, "offset {offset}");
+        assert!(qc.trial_fit_rms.unwrap() < 1e-9, "{:?}", qc.trial_fit_rms);
+    }
 }
 
 #[test]
@@ -609,14 +655,21 @@ fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
 }
 
 #[test]
-fn barely_seen_vertices_in_creases_are_collapsed_away_at_a_tight_offset() {
-    // Hand (meshes/) at 200 vertices and offset 0.005: the decimated cage (201 vertices) has
-    // vertices in the creases between the fingers whose columns of Φ are far below the median.
-    // Their collapses need a thinner angle (8°) and a sharper fold than the decimation allows,
-    // and more than four of them go (the cage was refused when at most four could).
+fn barely_seen_vertices_are_collapsed_away_instead_of_refusing_the_cage() {
+    // Armadillo (meshes/) at 300 vertices and offset 0.005, asked for a smallest column of Φ of
+    // 0.12 of the median: its decimated cage has a vertex in a crease at 0.099 (measured), so it
+    // would be refused, and the vertices under twice the asked ratio are collapsed away from it
+    // instead (at most 8). Their collapses may make thinner angles (8°) and sharper folds than
+    // the decimation allows; every check still holds.
     let Some(d) = data_dir() else { return };
-    let m = read(&d.join("meshes/hand.off"));
-    let (cage, q) = check_generated(&m, 200, 0.005, "hand 200 at 0.005");
+    let m = read(&d.join("meshes/armadillo.off"));
+    let options = CageOptions {
+        vertices: 300,
+        offset: 0.005,
+        min_column_ratio: 0.12,
+        ..CageOptions::default()
+    };
+    let (cage, q) = check_generated_with(&m, &[], &options, "armadillo 300 at 0.005");
     let dropped: usize = q
         .method
         .split(", ")
@@ -624,13 +677,13 @@ fn barely_seen_vertices_in_creases_are_collapsed_away_at_a_tight_offset() {
         .unwrap_or_else(|| panic!("no vertex collapsed away: {}", q.method))
         .parse()
         .unwrap();
-    assert!(dropped > 4, "{dropped} collapsed away: {}", q.method);
+    assert!((1..=8).contains(&dropped), "{dropped}: {}", q.method);
     assert!(
-        (200..=202).contains(&(cage.vertices.len() + dropped)),
+        (298..=300).contains(&(cage.vertices.len() + dropped)),
         "{} vertices after {dropped} collapsed away",
         cage.vertices.len()
     );
-    assert!(q.min_column_ratio >= 0.05, "{q:?}");
+    assert!(q.min_column_ratio >= options.min_column_ratio, "{q:?}");
 }
 
 #[test]

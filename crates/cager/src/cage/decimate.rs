@@ -230,7 +230,46 @@ struct Decimator<'g> {
     weight: Vec<f64>,
     /// Largest angle between the normals of two faces sharing an edge, in degrees.
     max_fold_deg: f64,
+    /// The open half-space every collapse must stay in (see [`Decimator::on_both_sides`]).
+    side: Option<Side>,
 }
+
+/// Whether p lies on the plane that bounds `side`.
+fn on_cut(side: Side, p: Point) -> bool {
+    p[side.axis] == side.cut
+}
+
+/// An open half-space {x : x[axis] < cut} (`below`) or {x : x[axis] > cut}.
+#[derive(Clone, Copy)]
+struct Side {
+    axis: usize,
+    cut: f64,
+    below: bool,
+}
+
+impl Side {
+    fn contains(&self, p: Point) -> bool {
+        if self.below {
+            p[self.axis] < self.cut
+        } else {
+            p[self.axis] > self.cut
+        }
+    }
+}
+
+/// [`decimate_and_tighten`] first decimates the two halves of a cage at once (one core each)
+/// when it has at least this many times the target's vertices and [`HALVES_MIN_VERTICES`]...
+const HALVES_FROM: usize = 8;
+/// ...at least this many vertices: the voxel surfaces of tight offsets (15-18k on crane and
+/// samba, 31k on `meshes/camel` at 0.005), where the decimation takes most of the time. Smaller
+/// ones decimate in well under a second, and there the faces that wait across the plane made 4
+/// of the 19 `pairs/` cages at their hand-made counts stop 3-5 vertices above the target (beast
+/// 59 for 54, cactus 39 for 36, hand 46 for 43, stool 40 for 37; all exact without).
+const HALVES_MIN_VERTICES: usize = 12_000;
+/// ...down to about this many times the target (over both halves); the sequential decimation
+/// of the whole cage takes it from there. On crane's voxel surface at offset 0.0005 (17,488
+/// vertices), the collapses down to 2,000 vertices take four fifths of the decimation's time.
+const HALVES_STOP: usize = 4;
 
 /// A uniform hash grid of face boxes. Entries go stale when a face moves or dies (they are
 /// filtered by the current box); the grid is rebuilt, with cells sized to the faces, whenever
@@ -619,7 +658,13 @@ impl Decimator<'_> {
         if !self.link_ok(a, b) {
             return false;
         }
+        if !self.star_is_mine(&[a, b]) {
+            return false;
+        }
         for (_, p) in self.positions(a, b) {
+            if self.side.is_some_and(|s| !s.contains(p)) {
+                continue;
+            }
             let (star, new) = self.star(a, b, p);
             if self.geometry_ok(&star, &new)
                 && self.guards_ok(&star, &new, p)
@@ -739,6 +784,10 @@ pub(crate) struct Tighten<'a> {
 /// from the mesh, each move accepted only under the same checks as a collapse (enclosure,
 /// clearance, flips, angles, folds, self-intersections).
 ///
+/// A large cage (at least [`HALVES_FROM`] times the target and [`HALVES_MIN_VERTICES`]: the
+/// voxel surfaces of tight offsets) is first decimated on both sides of a plane at once, one
+/// core each: the cage is the same whatever the number of threads.
+///
 /// Inputs:
 ///   cage       #C by 3 vertices, #F by 3 triangles, closed 2-manifold, outward
 ///   target     vertex count to stop at
@@ -765,55 +814,18 @@ pub(crate) fn decimate_and_tighten(
         return cage;
     }
     let mut d = Decimator::new(cage, guards, clearance, weight, planes);
-    let origin = d.origin;
-    let mut heap = BinaryHeap::new();
-    for t in &d.faces {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            if a < b {
-                heap.push(d.candidate(a, b));
-            }
-        }
+    if nv >= HALVES_FROM * target && nv >= HALVES_MIN_VERTICES {
+        let quota = HALVES_STOP * target;
+        d = d.on_both_sides(|side, total| {
+            let mine = (0..side.pos.len()).filter(|&v| side.is_mine(v)).count();
+            let share = (quota as f64 * mine as f64 / total as f64).ceil() as usize;
+            side.collapse_cheapest(mine, share);
+        });
     }
-    let mut alive = nv;
-    while alive > target {
-        let Some(c) = heap.pop() else { break };
-        if c.stamp != (d.stamp[c.a], d.stamp[c.b]) || d.vf[c.b].is_empty() || d.vf[c.a].is_empty() {
-            continue;
-        }
-        if d.try_collapse(c.a, c.b) {
-            alive -= 1;
-            for w in d.neighbours(c.a) {
-                heap.push(d.candidate(c.a, w));
-            }
-        }
-    }
+    let alive = d.vf.iter().filter(|f| !f.is_empty()).count();
+    d.collapse_cheapest(alive, target);
     if let Some(t) = tighten {
-        for _ in 0..t.rounds {
-            let mut moved = 0;
-            for v in 0..nv {
-                if d.vf[v].is_empty() {
-                    continue;
-                }
-                let p = d.pos[v];
-                let dist = (t.distance)(std::array::from_fn(|k| p[k] + origin[k]));
-                let excess = dist - t.goal;
-                if excess <= 0.02 * t.goal {
-                    continue;
-                }
-                let n = d.vertex_normal(v);
-                for frac in [0.8, 0.4, 0.15] {
-                    let q: Point = std::array::from_fn(|k| p[k] - frac * excess * n[k]);
-                    if d.try_move(v, q) {
-                        moved += 1;
-                        break;
-                    }
-                }
-            }
-            if moved == 0 {
-                break;
-            }
-        }
+        d.tighten(t);
     }
     d.into_mesh()
 }
@@ -875,7 +887,193 @@ impl<'g> Decimator<'g> {
             min_sin: MIN_ANGLE_DEG.to_radians().sin(),
             weight,
             max_fold_deg: MAX_DIHEDRAL_TURN_DEG,
+            side: None,
         }
+    }
+
+    /// Collapses edges, cheapest first, until `alive` (the vertices counted) is down to
+    /// `target` or no collapse is admissible; returns the count left. With a [`Side`], only
+    /// edges with both ends in it are queued.
+    fn collapse_cheapest(&mut self, mut alive: usize, target: usize) -> usize {
+        let mut heap = BinaryHeap::new();
+        for (t, &live) in self.faces.iter().zip(&self.face_alive) {
+            if !live {
+                continue;
+            }
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                if a < b
+                    && self
+                        .side
+                        .is_none_or(|s| s.contains(self.pos[a]) && s.contains(self.pos[b]))
+                {
+                    heap.push(self.candidate(a, b));
+                }
+            }
+        }
+        while alive > target {
+            let Some(c) = heap.pop() else { break };
+            if c.stamp != (self.stamp[c.a], self.stamp[c.b])
+                || self.vf[c.b].is_empty()
+                || self.vf[c.a].is_empty()
+            {
+                continue;
+            }
+            if self.try_collapse(c.a, c.b) {
+                alive -= 1;
+                for w in self.neighbours(c.a) {
+                    heap.push(self.candidate(c.a, w));
+                }
+            }
+        }
+        alive
+    }
+
+    /// `work` done on either side of the plane through the median vertex across the cage's
+    /// longest extent, both sides at once (one core each), then the two merged. `work` gets a
+    /// copy of the cage that admits only collapses whose faces, old and new, all lie strictly on
+    /// its side, and the vertex count of the whole cage. So the two sides never
+    /// touch the same face or come near each other's faces, and the faces crossing the plane
+    /// stay as they are: the result is what the two sides would give one after the other,
+    /// whatever the threads.
+    fn on_both_sides(self, work: impl Fn(&mut Decimator<'g>, usize) + Sync) -> Self {
+        let sides = self.halves();
+        let total = self.pos.len();
+        let run = |side: Side| {
+            let mut d = self.side_copy(side);
+            work(&mut d, total);
+            d.side = None;
+            d
+        };
+        let (below, above) = rayon::join(|| run(sides[0]), || run(sides[1]));
+        self.merge_sides(&sides, [below, above])
+    }
+
+    /// The two open half-spaces on either side of the plane through the median alive vertex
+    /// across the longest extent of the alive vertices.
+    fn halves(&self) -> [Side; 2] {
+        let alive: Vec<Point> = (0..self.pos.len())
+            .filter(|&v| !self.vf[v].is_empty())
+            .map(|v| self.pos[v])
+            .collect();
+        let (lo, hi) = bbox_of(alive.iter().copied());
+        let axis = (0..3)
+            .max_by(|&i, &j| (hi[i] - lo[i]).total_cmp(&(hi[j] - lo[j])))
+            .expect("three axes");
+        let mut along: Vec<f64> = alive.iter().map(|p| p[axis]).collect();
+        along.sort_by(f64::total_cmp);
+        let cut = along[along.len() / 2];
+        [true, false].map(|below| Side { axis, cut, below })
+    }
+
+    /// Whether vertex v is alive and lies strictly on this copy's side (every vertex if none).
+    fn is_mine(&self, v: usize) -> bool {
+        !self.vf[v].is_empty() && self.side.is_none_or(|s| s.contains(self.pos[v]))
+    }
+
+    /// Whether every face around the vertices `around` lies strictly on this copy's side.
+    fn star_is_mine(&self, around: &[usize]) -> bool {
+        self.side.is_none_or(|side| {
+            around.iter().all(|&v| {
+                self.vf[v]
+                    .iter()
+                    .all(|&f| self.faces[f].iter().all(|&w| side.contains(self.pos[w])))
+            })
+        })
+    }
+
+    /// A copy of the cage for `side`, without the faces wholly on the other side.
+    fn side_copy(&self, side: Side) -> Decimator<'g> {
+        let face_alive: Vec<bool> = (self.faces.iter().zip(&self.face_alive))
+            .map(|(t, &live)| {
+                live && t
+                    .iter()
+                    .any(|&v| side.contains(self.pos[v]) || on_cut(side, self.pos[v]))
+            })
+            .collect();
+        Decimator {
+            pos: self.pos.clone(),
+            faces: self.faces.clone(),
+            face_hash: FaceHash::new(&self.face_box, &face_alive),
+            live_faces: face_alive.iter().filter(|&&a| a).count(),
+            face_alive,
+            face_box: self.face_box.clone(),
+            vf: self.vf.clone(),
+            stamp: self.stamp.clone(),
+            quadric: self.quadric.clone(),
+            origin: self.origin,
+            guards: self.guards,
+            clearance: self.clearance,
+            min_sin: self.min_sin,
+            weight: self.weight.clone(),
+            max_fold_deg: self.max_fold_deg,
+            side: Some(side),
+        }
+    }
+
+    /// Passes over the alive vertices that move each towards `t.goal` from the mesh, inward
+    /// along its normal, under the checks of a collapse; stops after a pass that moved none.
+    /// (Not on both sides at once: the moves reach another fixed point, on the captures a few
+    /// per cent farther from the mesh, for 0.1 s.)
+    fn tighten(&mut self, t: &Tighten) {
+        let origin = self.origin;
+        for _ in 0..t.rounds {
+            let mut moved = 0;
+            for v in 0..self.pos.len() {
+                if self.vf[v].is_empty() {
+                    continue;
+                }
+                let p = self.pos[v];
+                let dist = (t.distance)(std::array::from_fn(|k| p[k] + origin[k]));
+                let excess = dist - t.goal;
+                if excess <= 0.02 * t.goal {
+                    continue;
+                }
+                let n = self.vertex_normal(v);
+                for frac in [0.8, 0.4, 0.15] {
+                    let q: Point = std::array::from_fn(|k| p[k] - frac * excess * n[k]);
+                    if self.try_move(v, q) {
+                        moved += 1;
+                        break;
+                    }
+                }
+            }
+            if moved == 0 {
+                break;
+            }
+        }
+    }
+
+    /// The cage with each side's vertices and faces from that side's decimation, and the faces
+    /// that cross the plane (which neither touched) as they were.
+    fn merge_sides(mut self, sides: &[Side; 2], mut done: [Decimator<'g>; 2]) -> Self {
+        let side_of = |p: Point| sides.iter().position(|s| s.contains(p));
+        let vertex_side: Vec<Option<usize>> = self.pos.iter().map(|&p| side_of(p)).collect();
+        for f in 0..self.faces.len() {
+            let t = self.faces[f];
+            let Some(s) = vertex_side[t[0]] else { continue };
+            if t.iter().all(|&v| vertex_side[v] == Some(s)) {
+                let d = &done[s];
+                self.faces[f] = d.faces[f];
+                self.face_alive[f] = d.face_alive[f];
+                self.face_box[f] = d.face_box[f];
+            }
+        }
+        for (v, s) in vertex_side.iter().enumerate() {
+            if let Some(s) = *s {
+                let d = &mut done[s];
+                self.pos[v] = d.pos[v];
+                self.vf[v] = std::mem::take(&mut d.vf[v]);
+                self.stamp[v] = d.stamp[v];
+                self.quadric[v] = d.quadric[v];
+                if !self.weight.is_empty() {
+                    self.weight[v] = d.weight[v];
+                }
+            }
+        }
+        self.live_faces = self.face_alive.iter().filter(|&&a| a).count();
+        self.face_hash = FaceHash::new(&self.face_box, &self.face_alive);
+        self
     }
 
     /// The cage as it now is, compacted (vertices in their original relative order).

@@ -12,8 +12,8 @@ use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_are
 use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
 use super::voxel_hull::{
-    first_grid_closing_cells, hull, remove_unseen_vertices, separates, starts_at_finest_grid,
-    HullOutcome, HullParams,
+    first_grid_closing_cells, follows_offset_surface, hull, remove_unseen_vertices, separates,
+    starts_at_finest_grid, HullOutcome, HullParams, PLANE_LIFT_CELLS,
 };
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
@@ -212,7 +212,7 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
     let t0 = Instant::now();
     let Built {
         cage, mut quality, ..
-    } = build_cage(mesh, options, &[], 0.0, None)?;
+    } = build_cage(mesh, options, &[], 0.0, None, PLANE_LIFT_CELLS)?;
     quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
     accept(cage, quality, options)
 }
@@ -220,17 +220,19 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
 /// [`generate_cage`] for a mesh that moves: a cage around the rest frame, with every guarantee
 /// of [`generate_cage`], whose vertices sit where the animation needs them.
 ///
-/// A first cage is built as by [`generate_cage`] and fitted to `frames` by least squares. Mesh
-/// vertices that this trial fit reconstructs badly (parts that touch at
-/// rest and move apart later, joints) then weigh more in a second decimation: a collapse costs
-/// its quadric error times 1 + (e / e_rms)², e the vertex's RMS error over the frames (capped at
-/// 1 + 16 if that cage fails a check, which happens when a vertex is crowded into a place the
-/// mesh barely sees). The cage whose trial fit has the smaller RMS error over `frames` is
-/// returned, so the result is never worse on the frames given than [`generate_cage`]'s. The
-/// weighted decimation is tried from the default voxel grid and from a coarser one (80 cells
-/// along the longest side instead of 120), which wins on some shapes (crane, 250 vertices), and,
-/// when the first cage needed a closing at a tight offset, from a finer one (180 cells), which
-/// keeps apart parts that lie within a voxel or two of each other (samba, 500 vertices). Least
+/// A first cage is built as by [`generate_cage`] and fitted to `frames` by least squares, and so
+/// is, at offsets where the decimation follows the offset surface, the same cage built a quarter
+/// voxel farther out ([`ANIMATION_PLANE_LIFT_CELLS`]). Mesh vertices that the second trial fit
+/// reconstructs badly (parts that touch at rest and move apart later, joints) then weigh more in
+/// further decimations: a collapse costs its quadric error times 1 + (e / e_rms)², e the
+/// vertex's RMS error over the frames (capped at 1 + 16 if that cage fails a check, which
+/// happens when a vertex is crowded into a place the mesh barely sees). The cage whose trial fit
+/// has the smallest RMS error over `frames` is returned, so the result is never worse on the
+/// frames given than [`generate_cage`]'s. The weighted decimation is tried from the default
+/// voxel grid and from coarser ones (80 and 100 cells along the longest side instead of 120),
+/// which win on some shapes (crane, 250 vertices), and, when the first cage needed a closing at
+/// a tight offset, from a finer one (180 cells), which keeps apart parts that lie within a voxel
+/// or two of each other (samba, 500 vertices). Least
 /// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
 /// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
 ///
@@ -265,13 +267,14 @@ pub fn generate_cage_for_animation(
         }
     }
     let t0 = Instant::now();
+    // The cage of `generate_cage`, the one to beat.
     let Built {
         cage,
         mut quality,
         phi,
         closing,
         ..
-    } = build_cage(mesh, options, &[], 0.0, None)?;
+    } = build_cage(mesh, options, &[], 0.0, None, PLANE_LIFT_CELLS)?;
     let phi = match phi {
         Some(phi) if !frames.is_empty() && quality.failures(options).is_empty() => phi,
         _ => {
@@ -279,16 +282,37 @@ pub fn generate_cage_for_animation(
             return accept(cage, quality, options);
         }
     };
-    let (first_rms, error) = trial_fit_error(mesh, &phi, frames);
+    let (mut first_rms, mut error) = trial_fit_error(mesh, &phi, frames);
     quality.trial_fit_rms = Some(first_rms);
     let mut best = (cage, quality);
+    let mut closing = closing;
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
-    // The weighted decimation from the default grid, from the coarser one (which wins on some
+    if weigh && follows_offset_surface(mesh, options.offset) {
+        // The weights come from the errors of the same cage a quarter voxel farther out, where
+        // the weighted cages are built (see ANIMATION_PLANE_LIFT_CELLS); it is kept itself if it
+        // fits better. (At looser offsets the lift changes nothing.)
+        let lifted = build_cage(mesh, options, &[], 0.0, None, ANIMATION_PLANE_LIFT_CELLS)?;
+        if let Some(phi) = lifted
+            .phi
+            .as_ref()
+            .filter(|_| lifted.quality.failures(options).is_empty())
+        {
+            (first_rms, error) = trial_fit_error(mesh, phi, frames);
+            closing = lifted.closing;
+            if first_rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+                let mut quality = lifted.quality;
+                quality.trial_fit_rms = Some(first_rms);
+                best = (lifted.cage, quality);
+            }
+        }
+    }
+    // The weighted decimation from the default grid, from the coarser ones (which win on some
     // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid:
     // weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
     // mesh barely sees it), capped at 1 + 16.
-    let mut grids = vec![(None, closing.radius), (Some(COARSE_START_CELLS), 0.0)];
+    let mut grids = vec![(None, closing.radius)];
+    grids.extend(COARSE_START_CELLS.map(|cells| (Some(cells), 0.0)));
     if closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset) {
         // Handles at a tight offset: parts lie within a voxel or two of each other (samba's
         // legs and dress), and a finer grid can keep them apart.
@@ -310,7 +334,14 @@ pub fn generate_cage_for_animation(
             mut quality,
             phi,
             ..
-        } = build_cage(mesh, options, &weight, first_closing, cells)?;
+        } = build_cage(
+            mesh,
+            options,
+            &weight,
+            first_closing,
+            cells,
+            ANIMATION_PLANE_LIFT_CELLS,
+        )?;
         let Some(phi) = phi.filter(|_| quality.failures(options).is_empty()) else {
             return Ok(Tried::Refused);
         };
@@ -330,7 +361,7 @@ pub fn generate_cage_for_animation(
         );
         match cells {
             Some(FINER_START_CELLS) => quality.method += " on the finer grid",
-            Some(_) => quality.method += " on the coarser grid",
+            Some(c) => quality.method += &format!(" on a coarser grid ({c} cells)"),
             None => {}
         }
         *best = (cage, quality);
@@ -407,15 +438,29 @@ const SEPARATED_COLUMN_MARGIN: f64 = 2.0;
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
 
-/// The coarser starting grid that [`generate_cage_for_animation`] also tries (cells along the
-/// longest side; the default is [`super::voxel_hull`]'s 120).
-const COARSE_START_CELLS: usize = 80;
+/// The coarser starting grids that [`generate_cage_for_animation`] also tries (cells along the
+/// longest side; the default is [`super::voxel_hull`]'s 120). Which grid fits best varies with
+/// the shape and the count, within a few per cent: on crane at 250 vertices and offset 0.0005
+/// (session 12's decimation) the first weighted cage's trial RMS is 0.229 at 120 cells, 0.223 at
+/// 80, 0.211 at 100 (and 0.212 at 90, 0.238 at 110, 0.213 at 70); on crane at 500 the 120-cell
+/// grid wins.
+const COARSE_START_CELLS: [usize; 2] = [80, 100];
 
 /// The finer starting grid that [`generate_cage_for_animation`] also tries when the rest-frame
 /// cage needed a closing at an offset tight enough for the default grid to be the finest one.
 /// 1.5 × the default: on samba at 500 vertices and offset 0.0015 the trial RMS is 0.193 at 150
 /// cells, 0.175 at 180, 0.185 at 200 and 0.189 at 240, against 0.212 at 120.
 const FINER_START_CELLS: usize = 180;
+
+/// How far beyond the offset, in voxels, the cages of [`generate_cage_for_animation`] follow the
+/// offset surface (see [`PLANE_LIFT_CELLS`], 0.75 for one mesh): a quarter voxel farther out,
+/// they fit the captures better. Full-sequence fit RMS of the animation cages at 0.75 / 1 /
+/// 1.25 voxels (measured while the tightening also ran on both sides of a plane, since
+/// dropped): crane at 250 vertices and offset 0.0005 0.215 / 0.202 / 0.206, crane at 500 and
+/// 0.0005 0.102 / 0.101 / 0.110, samba at 500 and 0.0007 0.141 / 0.134 / 0.182. The weights
+/// come from the errors of the unweighted cage at the same lift: from those of the cage at 0.75,
+/// samba gave 0.155.
+const ANIMATION_PLANE_LIFT_CELLS: f64 = 1.0;
 
 /// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
 const WEIGHT_CAP: f64 = 16.0;
@@ -486,11 +531,12 @@ fn build_cage(
     weight: &[f64],
     first_closing: f64,
     start_cells: Option<usize>,
+    plane_lift: f64,
 ) -> Result<Built> {
     // When separating, the cage vertices the mesh barely sees are collapsed away in `hull`.
     let params = |closing: Closing, limit: bool, separate: Option<f64>| HullParams {
         tighten: true,
-        follow_offset_surface: true,
+        follow_offset_surface: Some(plane_lift),
         measured_after: true,
         fine: true,
         closing: closing.radius,

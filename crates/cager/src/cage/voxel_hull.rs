@@ -74,8 +74,10 @@ pub(crate) struct HullParams {
     pub tighten: bool,
     /// Where the voxel margin (half a cell diagonal) is above the offset, decimate towards the
     /// offset surface (quadrics of its tangent planes, [`offset_surface_planes`]) instead of
-    /// the voxel staircase, which lies up to √3 voxels farther out.
-    pub follow_offset_surface: bool,
+    /// the voxel staircase, which lies up to √3 voxels farther out: the planes lie this many
+    /// voxels beyond the offset (`None`: the staircase's own faces; [`PLANE_LIFT_CELLS`] for a
+    /// cage near the mesh).
+    pub follow_offset_surface: Option<f64>,
     /// The caller measures the generalized winding number of every mesh vertex itself (the
     /// generator's checks do): the final self-check then keeps to the topology, orientation and
     /// clearance, and leaves out the winding numbers (0.09-0.14 s of a 1.5 s build at 500 cage
@@ -237,9 +239,10 @@ pub(crate) fn hull(
         };
         // Where the voxel margin (half a cell diagonal) is above the offset, the staircase lies
         // far outside the offset surface, and quadrics of its own faces would keep the cage there.
-        let follow = params.follow_offset_surface && HALF_CELL_DIAGONAL * h > clearance;
-        let planes = follow
-            .then(|| offset_surface_planes(&raw, &prim_tree, clearance + PLANE_LIFT_CELLS * h));
+        let planes = params
+            .follow_offset_surface
+            .filter(|_| HALF_CELL_DIAGONAL * h > clearance)
+            .map(|lift| offset_surface_planes(&raw, &prim_tree, clearance + lift * h));
         decimate_and_tighten(
             raw,
             target_vertices,
@@ -371,13 +374,14 @@ pub(crate) fn hull(
     Ok(HullOutcome::Cage(cage))
 }
 
-/// Where [`offset_surface_planes`] puts the planes when the voxel margin is above the offset: this
-/// many voxels beyond the offset. The voxel surface lies between the offset and about √3 voxels
+/// How far beyond the offset, in voxels, [`offset_surface_planes`] puts the planes of a cage for
+/// one mesh, when the voxel margin is above the offset. The voxel surface lies between the offset and about √3 voxels
 /// beyond it; planes at the offset itself place vertices where the chords between them come
 /// within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
 /// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
-/// one; the cages built for the animations of samba and crane fitted best at three quarters).
-const PLANE_LIFT_CELLS: f64 = 0.75;
+/// one). The cages built for an animation fit better a little farther out
+/// ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
+pub(crate) const PLANE_LIFT_CELLS: f64 = 0.75;
 
 /// For each face of `surface`, the plane tangent to the mesh's level set at distance `level`
 /// nearest the face's centroid: its quadric asks the decimation to follow the offset surface,
@@ -520,6 +524,18 @@ pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine).is_some_and(|(_, _, cells)| cells == FINE_START_CELLS)
+}
+
+/// Whether a fine [`hull`] of `mesh` at `offset` follows the offset surface on its first grid
+/// (its voxel margin, half a cell diagonal, is above the offset): where the planes' lift
+/// ([`HullParams::follow_offset_surface`]) changes the cage.
+pub(crate) fn follows_offset_surface(mesh: &TriMesh, offset: f64) -> bool {
+    let fine = HullParams {
+        fine: true,
+        ..HullParams::default()
+    };
+    first_grid(mesh, offset, &fine)
+        .is_some_and(|(clearance, h, _)| HALF_CELL_DIAGONAL * h > clearance)
 }
 
 /// The closing of [`hull`] of `mesh` at `offset` with `params` on its first grid, in voxels:
@@ -1590,7 +1606,7 @@ mod tests {
         let m = sphere(24, 48);
         let params = |follow: bool| HullParams {
             tighten: true,
-            follow_offset_surface: follow,
+            follow_offset_surface: follow.then_some(PLANE_LIFT_CELLS),
             fine: true,
             start_cells: Some(60),
             ..HullParams::default()
@@ -1625,7 +1641,7 @@ mod tests {
         let m = sphere(24, 48);
         let params = HullParams {
             tighten: true,
-            follow_offset_surface: false,
+            follow_offset_surface: None,
             measured_after: false,
             fine: true,
             closing: 0.0,
