@@ -892,9 +892,9 @@ impl<'g> Decimator<'g> {
     }
 
     /// Collapses edges, cheapest first, until `alive` (the vertices counted) is down to
-    /// `target` or no collapse is admissible; returns the count left. With a [`Side`], only
-    /// edges with both ends in it are queued.
-    fn collapse_cheapest(&mut self, mut alive: usize, target: usize) -> usize {
+    /// `target` or no collapse is admissible. With a [`Side`], only edges with both ends in it
+    /// are queued.
+    fn collapse_cheapest(&mut self, mut alive: usize, target: usize) {
         let mut heap = BinaryHeap::new();
         for (t, &live) in self.faces.iter().zip(&self.face_alive) {
             if !live {
@@ -926,7 +926,6 @@ impl<'g> Decimator<'g> {
                 }
             }
         }
-        alive
     }
 
     /// `work` done on either side of the plane through the median vertex across the cage's

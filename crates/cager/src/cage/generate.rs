@@ -272,7 +272,7 @@ pub fn generate_cage_for_animation(
         cage,
         mut quality,
         phi,
-        closing,
+        mut closing,
         ..
     } = build_cage(mesh, options, &[], 0.0, None, PLANE_LIFT_CELLS)?;
     let phi = match phi {
@@ -285,7 +285,6 @@ pub fn generate_cage_for_animation(
     let (mut first_rms, mut error) = trial_fit_error(mesh, &phi, frames);
     quality.trial_fit_rms = Some(first_rms);
     let mut best = (cage, quality);
-    let mut closing = closing;
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
     if weigh && follows_offset_surface(mesh, options.offset) {
