@@ -241,7 +241,7 @@ pub(crate) fn hull(
         // far outside the offset surface, and quadrics of its own faces would keep the cage there.
         let planes = params
             .follow_offset_surface
-            .filter(|_| HALF_CELL_DIAGONAL * h > clearance)
+            .filter(|_| margin_above_offset(h, clearance))
             .map(|lift| offset_surface_planes(&raw, &prim_tree, clearance + lift * h));
         decimate_and_tighten(
             raw,
@@ -375,9 +375,9 @@ pub(crate) fn hull(
 }
 
 /// How far beyond the offset, in voxels, [`offset_surface_planes`] puts the planes of a cage for
-/// one mesh, when the voxel margin is above the offset. The voxel surface lies between the offset and about √3 voxels
-/// beyond it; planes at the offset itself place vertices where the chords between them come
-/// within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
+/// one mesh, when the voxel margin is above the offset. The voxel surface lies between the
+/// offset and about √3 voxels beyond it; planes at the offset itself place vertices where the
+/// chords between them come within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
 /// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
 /// one). The cages built for an animation fit better a little farther out
 /// ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
@@ -535,7 +535,14 @@ pub(crate) fn follows_offset_surface(mesh: &TriMesh, offset: f64) -> bool {
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine)
-        .is_some_and(|(clearance, h, _)| HALF_CELL_DIAGONAL * h > clearance)
+        .is_some_and(|(clearance, h, _)| margin_above_offset(h, clearance))
+}
+
+/// Whether voxels of size `h` leave a margin (half a cell diagonal, what every empty voxel's
+/// centre keeps from the mesh) above `clearance`: then the voxel surface lies well outside the
+/// offset surface, and the decimation follows the offset surface instead.
+fn margin_above_offset(h: f64, clearance: f64) -> bool {
+    HALF_CELL_DIAGONAL * h > clearance
 }
 
 /// The closing of [`hull`] of `mesh` at `offset` with `params` on its first grid, in voxels:
