@@ -120,6 +120,22 @@ enum Kind {
         times: Vec<f64>,
         name: String,
     },
+    Baked(std::sync::Arc<BakedAnimation>),
+}
+
+/// An animation decoded whole into memory by a reader that cannot seek one frame cheaply
+/// (FBX, Alembic, USD): the faces shared by every frame, the positions of each frame, and
+/// the frames' times.
+#[derive(Clone, Debug)]
+pub struct BakedAnimation {
+    /// #F by 3 triangles, shared by every frame (indices into the file's vertex order).
+    pub faces: Vec<[usize; 3]>,
+    /// One entry per frame: #V by 3 positions, the same #V in every frame.
+    pub frames: Vec<Vec<crate::Point>>,
+    /// One time per frame, in seconds, strictly increasing.
+    pub times: Vec<f64>,
+    /// Names the frames (`<name>_0000`) and the source in errors; made safe for file names.
+    pub name: String,
 }
 
 /// How [`FrameSource::open_with`] reads files that need more than their own content.
@@ -248,6 +264,51 @@ impl FrameSource {
         }
     }
 
+    /// An animation held in memory (see [`BakedAnimation`]).
+    ///
+    /// Errors if it has no frame, if frames differ in vertex count, if a face indexes past the
+    /// vertices, or if `times` does not have one strictly increasing time per frame.
+    pub fn from_baked(mut anim: BakedAnimation) -> Result<FrameSource> {
+        let name = anim.name.clone();
+        let Some(n) = anim.frames.first().map(Vec::len) else {
+            return Err(Error::Invalid(format!(
+                "{name}: the animation has no frame"
+            )));
+        };
+        if let Some(k) = anim.frames.iter().position(|f| f.len() != n) {
+            return Err(Error::Invalid(format!(
+                "{name}: frame {k} has {} vertices but frame 0 has {n}: every frame must have the same vertices",
+                anim.frames[k].len()
+            )));
+        }
+        if let Some(i) = anim.faces.iter().position(|f| f.iter().any(|&v| v >= n)) {
+            return Err(Error::Invalid(format!(
+                "{name}: face {i} indexes a vertex past the {n} vertices of the mesh"
+            )));
+        }
+        if anim.times.len() != anim.frames.len() {
+            return Err(Error::Invalid(format!(
+                "{name}: {} frame times for {} frames",
+                anim.times.len(),
+                anim.frames.len()
+            )));
+        }
+        if let Some(k) = anim.times.windows(2).position(|w| !(w[1] > w[0])) {
+            return Err(Error::Invalid(format!(
+                "{name}: frame times must increase: frame {} is at {} s, frame {} at {} s",
+                k,
+                anim.times[k],
+                k + 1,
+                anim.times[k + 1]
+            )));
+        }
+        anim.name = safe_name(&name);
+        Ok(FrameSource {
+            kind: Kind::Baked(std::sync::Arc::new(anim)),
+            origin: None,
+        })
+    }
+
     /// An MD2 animation; `name` names the source in errors and unnamed frames.
     pub fn from_md2(md2: Md2, name: &str) -> FrameSource {
         let names = unique_frame_names(&md2.frame_names, name);
@@ -274,6 +335,7 @@ impl FrameSource {
             Kind::Md2 { md2, .. } => md2.frames.len(),
             Kind::PointCache { cache, .. } => cache.frames,
             Kind::Gltf { times, .. } => times.len(),
+            Kind::Baked(a) => a.frames.len(),
         }
     }
 
@@ -300,6 +362,7 @@ impl FrameSource {
             Kind::Files(f) => mesh_stem(&f[k]),
             Kind::Md2 { names, .. } => names[k].clone(),
             Kind::PointCache { name, .. } | Kind::Gltf { name, .. } => format!("{name}_{k:04}"),
+            Kind::Baked(a) => format!("{}_{k:04}", a.name),
         }
     }
 
@@ -330,6 +393,28 @@ impl FrameSource {
                     times.len()
                 ))),
             },
+            Kind::Baked(a) => match a.frames.get(k) {
+                Some(v) => Ok(TriMesh::new(v.clone(), a.faces.clone())),
+                None => Err(Error::Invalid(format!(
+                    "{}: frame {k} out of range: the animation has {} frames",
+                    a.name,
+                    a.frames.len()
+                ))),
+            },
+        }
+    }
+
+    /// The time of each frame in seconds where the source stores one (glTF key or sample times,
+    /// MDD times, in-memory animations); `None` for mesh folders, MD2 and PC2 (which stores frame
+    /// numbers, not a rate).
+    pub fn times(&self) -> Option<Vec<f64>> {
+        match &self.kind {
+            Kind::Gltf { times, .. } => Some(times.clone()),
+            Kind::Baked(a) => Some(a.times.clone()),
+            Kind::PointCache { cache, .. } => {
+                (cache.format() == PointCacheFormat::Mdd).then(|| cache.times.clone())
+            }
+            Kind::Files(_) | Kind::Md2 { .. } => None,
         }
     }
 }
@@ -426,5 +511,37 @@ mod tests {
         assert_eq!(set.len(), names.len(), "{names:?}");
         assert!(names.iter().all(|n| !n.contains('/') && !n.is_empty()));
         assert!(names.iter().any(|n| n.ends_with("stand01")));
+    }
+
+    fn baked(frames: Vec<Vec<crate::Point>>, times: Vec<f64>) -> BakedAnimation {
+        BakedAnimation {
+            faces: vec![[0, 1, 2]],
+            frames,
+            times,
+            name: "a b/c".into(),
+        }
+    }
+
+    #[test]
+    fn baked_animation_is_checked_and_read_back() {
+        let tri = |z: f64| vec![[0.0, 0.0, z], [1.0, 0.0, z], [0.0, 1.0, z]];
+        let s = FrameSource::from_baked(baked(vec![tri(0.0), tri(1.0)], vec![0.0, 0.5])).unwrap();
+        assert_eq!(s.len(), 2);
+        assert_eq!(s.frame_name(1), "a_b_c_0001");
+        assert_eq!(s.read_frame(1).unwrap().vertices[2], [0.0, 1.0, 1.0]);
+        assert_eq!(s.times(), Some(vec![0.0, 0.5]));
+        assert!(s.read_frame(2).is_err());
+        let bad = [
+            baked(vec![tri(0.0), tri(1.0)[..2].to_vec()], vec![0.0, 0.5]),
+            baked(vec![tri(0.0), tri(1.0)], vec![0.5, 0.5]),
+            baked(vec![tri(0.0), tri(1.0)], vec![0.0]),
+            baked(vec![], vec![]),
+        ];
+        for b in bad {
+            assert!(FrameSource::from_baked(b).is_err());
+        }
+        let mut f = baked(vec![tri(0.0)], vec![0.0]);
+        f.faces = vec![[0, 1, 3]];
+        assert!(FrameSource::from_baked(f).is_err());
     }
 }

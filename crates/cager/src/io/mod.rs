@@ -21,7 +21,7 @@ use std::io::{Read, Write};
 use std::path::Path;
 
 pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
-pub use frames::{list_frame_files, natural_cmp, FrameOptions, FrameSource};
+pub use frames::{list_frame_files, natural_cmp, BakedAnimation, FrameOptions, FrameSource};
 pub use gltf::{write_glb_animation, GltfAnimation};
 
 pub use md2::{parse_md2, read_md2, Md2};
