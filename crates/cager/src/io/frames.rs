@@ -293,7 +293,13 @@ impl FrameSource {
                 anim.frames.len()
             )));
         }
-        if let Some(k) = anim.times.windows(2).position(|w| !(w[1] > w[0])) {
+        if let Some(k) = anim.times.iter().position(|t| !t.is_finite()) {
+            return Err(Error::Invalid(format!(
+                "{name}: frame {k}'s time is {}: expected a finite number of seconds",
+                anim.times[k]
+            )));
+        }
+        if let Some(k) = anim.times.windows(2).position(|w| w[1] <= w[0]) {
             return Err(Error::Invalid(format!(
                 "{name}: frame times must increase: frame {} is at {} s, frame {} at {} s",
                 k,
