@@ -49,6 +49,7 @@ enum Command {
     /// Write a visual report of a .cager file: PNG renders, SVG plots and an offline index.html.
     Report(commands::report::ReportCmdArgs),
     /// Serve a web page that plays a .cager fit and edits its cages (127.0.0.1 only).
+    #[cfg(feature = "viewer")]
     View(commands::view::ViewArgs),
 }
 
@@ -67,6 +68,7 @@ fn main() -> ExitCode {
         Command::Cage(a) => commands::cage::run(a),
         Command::Demo(a) => commands::demo::run(a),
         Command::Report(a) => commands::report::run(a),
+        #[cfg(feature = "viewer")]
         Command::View(a) => commands::view::run(a),
     };
     match result {

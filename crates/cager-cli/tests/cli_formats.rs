@@ -228,19 +228,9 @@ fn fit_reads_a_glb_sequence() {
     fails_with(&out, &["bad.glb", "truncated"]);
 }
 
-/// The Khronos glTF-Validator (installed with the viewer's front-end tools by `npm ci` in
-/// `viewer/`), or `None` (skip) when it is missing; on CI (`CI` set) a missing one fails.
+/// The Khronos glTF-Validator (one of the viewer's npm packages, see [`common::viewer_npm`]).
 fn gltf_validator() -> Option<PathBuf> {
-    let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer");
-    if viewer.join("node_modules/gltf-validator").is_dir() {
-        return Some(viewer);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "viewer/node_modules/gltf-validator is missing: run `npm ci` in viewer/"
-    );
-    eprintln!("skipped: viewer/node_modules/gltf-validator is missing (npm ci in viewer/)");
-    None
+    common::viewer_npm()
 }
 
 #[test]

@@ -9,6 +9,8 @@ use std::time::{Duration, Instant};
 
 use cager::container::CagerFile;
 
+mod common;
+
 const FAERIE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faerie.md2");
 
 fn cager() -> Command {
@@ -19,8 +21,18 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-/// The browser, or `None` (skip) when it is missing; on CI (`CI` set) a missing browser fails.
+/// The browser, or `None` (skip) when it or the viewer's npm packages are missing; on CI (`CI`
+/// set) a missing browser or npm fails.
 fn chromium() -> Option<PathBuf> {
+    let driver =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer/node_modules/playwright-core");
+    if !driver.is_dir() {
+        if std::env::var_os("CI").is_some() {
+            panic!("viewer/node_modules is missing: .ci/run installs it (npm ci in viewer/)");
+        }
+        eprintln!("skipping the browser test: viewer/node_modules is missing (npm ci in viewer/)");
+        return None;
+    }
     let p = PathBuf::from(std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into()));
     if p.exists() {
         return Some(p);
@@ -124,7 +136,7 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
         .env("CHROMIUM", &browser)
         .current_dir(&viewer)
         .output()
-        .expect("run node (the viewer's build needs it too)");
+        .expect("run node (the browser test needs Node.js)");
     let out = String::from_utf8_lossy(&e2e.stdout);
     assert!(
         e2e.status.success(),

@@ -23,8 +23,9 @@ use cager::{Error, Result};
 
 /// The page.
 const INDEX_HTML: &str = include_str!("../../../viewer/index.html");
-/// The bundled front-end (viewer/src/*.js and three.js), built by build.rs.
-const VIEWER_JS: &str = include_str!(concat!(env!("OUT_DIR"), "/viewer.js"));
+/// The bundled front-end (viewer/src/*.js and three.js), committed so that building needs no
+/// Node: `npm --prefix viewer run build` remakes it, `viewer/check-bundle.sh` checks it.
+const VIEWER_JS: &str = include_str!("../assets/viewer.js");
 
 /// What [`Viewer::new`] and [`serve`] need besides the data.
 #[derive(Clone, Debug)]

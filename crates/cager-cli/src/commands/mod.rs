@@ -10,6 +10,7 @@ pub mod interp;
 pub mod output;
 pub mod report;
 pub mod transfer;
+#[cfg(feature = "viewer")]
 pub mod view;
 
 use anyhow::{Context, Result};

@@ -56,3 +56,41 @@ pub fn fails_with(out: &Output, needles: &[&str]) {
         assert!(err.contains(n), "stderr lacks {n:?}: {err}");
     }
 }
+
+/// `viewer/` with its npm packages (three, esbuild, playwright-core, gltf-validator) installed:
+/// runs `npm ci` there once per test binary when they are missing or older than the lock file.
+/// `None` (the test skips, with the reason) when npm is missing or fails; on CI (`CI` set) fails.
+pub fn viewer_npm() -> Option<PathBuf> {
+    static INSTALLED: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    let r = INSTALLED.get_or_init(|| {
+        let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer");
+        let stamp = viewer.join("node_modules/.package-lock.json");
+        let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+        if modified(&stamp) >= modified(&viewer.join("package-lock.json")) && stamp.exists() {
+            return Ok(viewer);
+        }
+        eprintln!("installing the viewer's npm packages (npm ci in viewer/)…");
+        match Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&viewer)
+            .output()
+        {
+            Ok(o) if o.status.success() => Ok(viewer),
+            Ok(o) => Err(format!(
+                "`npm ci` in viewer/ failed: {}",
+                String::from_utf8_lossy(&o.stderr)
+            )),
+            Err(e) => Err(format!(
+                "npm not found ({e}): install Node.js >= 18 with npm"
+            )),
+        }
+    });
+    match r {
+        Ok(v) => Some(v.clone()),
+        Err(why) if std::env::var_os("CI").is_some() => panic!("{why}"),
+        Err(why) => {
+            eprintln!("skipping: {why}");
+            None
+        }
+    }
+}
