@@ -30,6 +30,12 @@ enum Command {
     Reconstruct(commands::output::ReconstructArgs),
     /// Write the fitted cage of every frame (one OBJ per frame, or one .pc2 / .mdd / .glb animation).
     ExportCages(commands::output::ExportCagesArgs),
+    /// Bring a cage animation edited in another tool (exported by export-cages) back into a
+    /// new .cager file, and say what changed.
+    ImportCages(commands::import::ImportCagesArgs),
+    /// Convert an animation between the formats cager reads and writes (keeps vertex order
+    /// and frame times).
+    Convert(commands::convert::ConvertArgs),
     /// Print sizes, parameters and the error table of a .cager file.
     Info(commands::info::InfoArgs),
     /// Compute the cage coordinates Φ of points w.r.t. a cage, as a NumPy .npy (n × m, f64).
@@ -59,6 +65,8 @@ fn main() -> ExitCode {
         Command::Fit(a) => commands::fit::run(a),
         Command::Reconstruct(a) => commands::output::reconstruct(a),
         Command::ExportCages(a) => commands::output::export_cages(a),
+        Command::ImportCages(a) => commands::import::run(a),
+        Command::Convert(a) => commands::convert::run(a),
         Command::Info(a) => commands::info::run(a),
         Command::Coords(a) => commands::coords::run(a),
         Command::Compress(a) => commands::codec::compress(a),

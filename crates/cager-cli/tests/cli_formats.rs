@@ -272,3 +272,194 @@ fn written_glb_files_pass_the_khronos_validator() {
     assert_eq!(code, Some(1), "{reports:?}");
     assert!(reports[0]["errors"].as_u64().unwrap() > 0);
 }
+
+/// The faerie's first 40 frames as an MDD at 12 fps with its rest mesh, a generated cage, and
+/// a fit of the MDD.
+fn mdd_fit(dir: &Path) -> (PathBuf, PathBuf, PathBuf, PathBuf) {
+    let md2 = read_md2(&faerie()).unwrap();
+    let mdd = dir.join("walk.mdd");
+    cager::io::write_point_cache(&mdd, &md2.frames[..40], 12.0).unwrap();
+    let rest = dir.join("rest.obj");
+    write_mesh(
+        &rest,
+        &TriMesh::new(md2.frames[0].clone(), md2.faces.clone()),
+    )
+    .unwrap();
+    let cage = dir.join("cage.obj");
+    ok(&cager(&[
+        "cage",
+        s(&rest),
+        "-o",
+        s(&cage),
+        "--vertices",
+        "80",
+    ]));
+    let fit = dir.join("walk.cager");
+    ok(&cager(&[
+        "fit",
+        "--frames",
+        s(&mdd),
+        "--mesh",
+        s(&rest),
+        "--cage",
+        s(&cage),
+        "-o",
+        s(&fit),
+    ]));
+    (mdd, rest, cage, fit)
+}
+
+fn assert_times(got: &[f64], fps: f64, what: &str) {
+    assert_eq!(got.len(), 40, "{what}");
+    for (k, t) in got.iter().enumerate() {
+        assert!(
+            (t - k as f64 / fps).abs() < 1e-5,
+            "{what}: frame {k} at {t}, not {k}/{fps}"
+        );
+    }
+}
+
+#[test]
+fn outputs_keep_the_input_frame_times() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, _, _, fit) = mdd_fit(dir.path());
+    let f = CagerFile::read(&fit).unwrap();
+    assert_times(f.header.frame_times.as_deref().unwrap(), 12.0, ".cager");
+    let glb = dir.path().join("r.glb");
+    ok(&cager(&["reconstruct", s(&fit), "-o", s(&glb)]));
+    let anim = GltfAnimation::read(&glb, None).unwrap();
+    assert_times(&anim.sample_times(None).unwrap(), 12.0, "GLB");
+    let mdd = dir.path().join("c.mdd");
+    ok(&cager(&["export-cages", s(&fit), "-o", s(&mdd)]));
+    assert_times(&PointCache::open(&mdd).unwrap().times, 12.0, "MDD");
+    // An explicit rate wins.
+    ok(&cager(&[
+        "reconstruct",
+        s(&fit),
+        "-o",
+        s(&glb),
+        "--fps",
+        "24",
+    ]));
+    let anim = GltfAnimation::read(&glb, None).unwrap();
+    assert_times(&anim.sample_times(None).unwrap(), 24.0, "GLB at --fps 24");
+}
+
+#[test]
+fn convert_keeps_vertices_and_times_across_formats() {
+    let dir = tempfile::tempdir().unwrap();
+    let md2 = read_md2(&faerie()).unwrap();
+    let (mdd, rest, _, _) = mdd_fit(dir.path());
+    let glb = dir.path().join("walk.glb");
+    ok(&cager(&[
+        "convert",
+        s(&mdd),
+        "--mesh",
+        s(&rest),
+        "-o",
+        s(&glb),
+    ]));
+    let anim = GltfAnimation::read(&glb, None).unwrap();
+    let times = anim.sample_times(None).unwrap();
+    assert_times(&times, 12.0, "converted GLB");
+    assert_eq!(anim.faces, md2.faces);
+    for k in [0, 17, 39] {
+        let d = max_diff(&anim.evaluate(times[k]).unwrap().vertices, &md2.frames[k]);
+        assert!(d < 1e-4, "GLB frame {k}: {d}");
+    }
+    // GLB to a folder of OBJ files: one per frame, named by the frames, same positions.
+    let folder = dir.path().join("objs");
+    ok(&cager(&["convert", s(&glb), "-o", s(&folder)]));
+    let files = cager::io::list_frame_files(&folder).unwrap();
+    assert_eq!(files.len(), 40);
+    let m = read_mesh(&files[39]).unwrap();
+    assert_eq!(m.faces, md2.faces);
+    assert!(max_diff(&m.vertices, &md2.frames[39]) < 1e-4);
+    // A point cache needs its rest mesh: the error says which option.
+    fails_with(&cager(&["convert", s(&mdd), "-o", s(&folder)]), &["--mesh"]);
+}
+
+#[test]
+fn cages_edited_elsewhere_come_back_and_move_the_mesh_only_there() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, _, _, fit) = mdd_fit(dir.path());
+    let original = CagerFile::read(&fit).unwrap();
+    let phi = original.header.rest_coordinates().unwrap();
+    for ext in ["pc2", "glb", "mdd"] {
+        // Exported and imported untouched: nothing changed, whatever the format's arithmetic.
+        let out = dir.path().join(format!("cages.{ext}"));
+        ok(&cager(&["export-cages", s(&fit), "-o", s(&out)]));
+        let same = dir.path().join(format!("same_{ext}.cager"));
+        let j = common::json(&cager(&[
+            "import-cages",
+            s(&fit),
+            "--cages",
+            s(&out),
+            "-o",
+            s(&same),
+            "--json",
+        ]));
+        assert_eq!(j["changed_frames"], 0, "{ext}: {j}");
+        assert_eq!(
+            CagerFile::read(&same).unwrap().cages,
+            original.cages,
+            "{ext}"
+        );
+    }
+    // Cage vertex 5 moved by 2 % of the diagonal in frames 10..=14, as an artist would.
+    let cages_pc2 = dir.path().join("cages.pc2");
+    let cache = PointCache::open(&cages_pc2).unwrap();
+    let d = cager::mesh::bounding_box_diagonal(&original.header.rest_cage.vertices);
+    let mut frames: Vec<Vec<Point>> = (0..cache.frames)
+        .map(|k| cache.read_frame(k).unwrap())
+        .collect();
+    for f in &mut frames[10..=14] {
+        f[5][1] += 0.02 * d;
+    }
+    let edited_pc2 = dir.path().join("edited.pc2");
+    write_point_cache(&edited_pc2, &frames, 30.0).unwrap();
+    let edited = dir.path().join("edited.cager");
+    let j = common::json(&cager(&[
+        "import-cages",
+        s(&fit),
+        "--cages",
+        s(&edited_pc2),
+        "-o",
+        s(&edited),
+        "--json",
+    ]));
+    assert_eq!(j["changed_frames"], 5, "{j}");
+    assert_eq!(j["changed_cage_vertices"], 1, "{j}");
+    assert_eq!(j["edited_frames"], serde_json::json!([10, 11, 12, 13, 14]));
+    // The reconstruction is Φ·C′ on those frames and unchanged elsewhere.
+    let e = CagerFile::read(&edited).unwrap();
+    let recon = dir.path().join("recon");
+    ok(&cager(&["reconstruct", s(&edited), "-o", s(&recon)]));
+    let files = cager::io::list_frame_files(&recon).unwrap();
+    for k in [0, 9, 10, 12, 14, 15, 39] {
+        let got = read_mesh(&files[k]).unwrap().vertices;
+        let want = cager::fit::apply_cage(phi.as_ref(), &e.cage_f64(k));
+        assert!(max_diff(&got, &want) < 1e-12, "frame {k}");
+        let before = cager::fit::apply_cage(phi.as_ref(), &original.cage_f64(k));
+        let moved = max_diff(&got, &before);
+        if (10..=14).contains(&k) {
+            assert!(moved > 1e-3 * d, "frame {k} did not move: {moved}");
+        } else {
+            assert_eq!(moved, 0.0, "frame {k} moved");
+        }
+    }
+    // Another frame count or cage: refused, with the reason.
+    let short = dir.path().join("short.pc2");
+    write_point_cache(&short, &frames[..39], 30.0).unwrap();
+    fails_with(
+        &cager(&[
+            "import-cages",
+            s(&fit),
+            "--cages",
+            s(&short),
+            "-o",
+            s(&edited),
+        ]),
+        &["39 frames, but the fit has 40"],
+    );
+}

@@ -3,7 +3,6 @@
 
 use std::path::{Path, PathBuf};
 
-use cager::container::CagerFile;
 use cager::{Error, Result};
 
 /// Little-endian bytes of `values` (4 per value): the layout of every binary API answer.
@@ -64,54 +63,4 @@ pub fn default_save_path(input: &Path) -> PathBuf {
     input.with_file_name(format!("{stem}.edited.cager"))
 }
 
-/// How much an edit changed.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct EditStats {
-    /// Frames with at least one moved cage vertex.
-    pub frames: usize,
-    /// Distinct cage vertices moved in at least one frame.
-    pub vertices: usize,
-}
-
-/// `original` with its cages replaced by `cages` (same shape; see [`decode_cages`]).
-///
-/// Everything else is kept bit for bit (rest mesh, rest cage, handles, coordinates, parameters,
-/// frame names). The summary becomes `{"edited_from", "edited_frames", "edited_cage_vertices",
-/// "fit_summary"}`: the fit's error metrics describe the original cages, not the edited ones.
-pub fn edited_file(
-    original: &CagerFile,
-    cages: Vec<Vec<[f32; 3]>>,
-    input: &Path,
-) -> (CagerFile, EditStats) {
-    let m = original.header.rest_cage.vertices.len();
-    let mut moved = vec![false; m];
-    let mut frames = Vec::new();
-    for (k, (a, b)) in original.cages.iter().zip(&cages).enumerate() {
-        let mut any = false;
-        for (i, (p, q)) in a.iter().zip(b).enumerate() {
-            if p.map(f32::to_bits) != q.map(f32::to_bits) {
-                moved[i] = true;
-                any = true;
-            }
-        }
-        if any {
-            frames.push(k);
-        }
-    }
-    let stats = EditStats {
-        frames: frames.len(),
-        vertices: moved.iter().filter(|&&b| b).count(),
-    };
-    let summary = serde_json::json!({
-        "edited_from": input.display().to_string(),
-        "edited_frames": frames,
-        "edited_cage_vertices": stats.vertices,
-        "fit_summary": original.summary,
-    });
-    let file = CagerFile {
-        header: original.header.clone(),
-        cages,
-        summary,
-    };
-    (file, stats)
-}
+pub use cager::edit::{edited_file, EditStats};

@@ -547,6 +547,7 @@ mod tests {
                 params: serde_json::json!({}),
                 frame_names: vec!["a".into(), "b".into(), "c".into()],
                 source: None,
+                frame_times: None,
             },
             cages,
             summary: serde_json::json!({"rms": 0.1}),

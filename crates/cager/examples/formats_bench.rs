@@ -53,7 +53,7 @@ fn main() -> Result<()> {
             &path,
             &rest,
             &names,
-            30.0,
+            &cager::io::uniform_times(names.len(), 30.0),
             &|k| Ok(frames[k].clone()),
             &|_, _| {},
         )?;

@@ -70,6 +70,10 @@ pub struct CagerHeader {
     /// an `.md2` file), so that a later report can find them; `None` when unknown (older files,
     /// explicit file lists). Stored in META only when present.
     pub source: Option<String>,
+    /// The input's time of each frame in seconds (F, increasing) when it stored them (glTF,
+    /// MDD, FBX, Alembic, USD), so that animation outputs keep the input's timing; `None` for
+    /// inputs without times (mesh folders, MD2, PC2) and older files. Stored in META when present.
+    pub frame_times: Option<Vec<f64>>,
 }
 
 impl CagerHeader {
@@ -209,6 +213,7 @@ pub struct CagerWriter {
     params: serde_json::Value,
     frame_names: Vec<String>,
     source: Option<String>,
+    frame_times: Option<Vec<f64>>,
     /// Vertices per cage.
     m: usize,
     pushed: usize,
@@ -256,6 +261,7 @@ impl CagerWriter {
             params: header.params.clone(),
             frame_names: header.frame_names.clone(),
             source: header.source.clone(),
+            frame_times: header.frame_times.clone(),
             m,
             pushed: 0,
             frms_crc_at,
@@ -317,6 +323,7 @@ impl CagerWriter {
             params: &self.params,
             frame_names: &self.frame_names,
             source: self.source.as_deref(),
+            frame_times: self.frame_times.as_deref(),
             summary,
             created_by: CREATED_BY,
         };
@@ -392,6 +399,8 @@ struct MetaOut<'a> {
     frame_names: &'a [String],
     #[serde(skip_serializing_if = "Option::is_none")]
     source: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    frame_times: Option<&'a [f64]>,
     summary: &'a serde_json::Value,
     created_by: &'a str,
 }
@@ -405,6 +414,8 @@ struct MetaIn {
     #[serde(default)]
     source: Option<String>,
     #[serde(default)]
+    frame_times: Option<Vec<f64>>,
+    #[serde(default)]
     summary: serde_json::Value,
 }
 
@@ -414,6 +425,7 @@ fn meta_payload(h: &CagerHeader, summary: &serde_json::Value) -> Result<Vec<u8>>
         params: &h.params,
         frame_names: &h.frame_names,
         source: h.source.as_deref(),
+        frame_times: h.frame_times.as_deref(),
         summary,
         created_by: CREATED_BY,
     })
@@ -444,6 +456,16 @@ fn validate_header(h: &CagerHeader) -> std::result::Result<(), String> {
         if std::mem::replace(&mut seen[r], true) {
             return Err(format!("handle {j} repeats row {r}"));
         }
+    }
+    if let Some(t) = &h.frame_times {
+        if t.len() != h.frame_names.len() {
+            return Err(format!(
+                "{} frame times for {} frames",
+                t.len(),
+                h.frame_names.len()
+            ));
+        }
+        crate::io::check_times(t)?;
     }
     Ok(())
 }
@@ -759,6 +781,17 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
     let rest_cage = decode_mesh(cage_s, "rest cage")?;
     let handles = decode_handles(hndl_s, rest_mesh.vertices.len())?;
     let cages = decode_frames(frms_s, rest_cage.vertices.len(), meta.frame_names.len())?;
+    if let Some(t) = &meta.frame_times {
+        if t.len() != meta.frame_names.len() {
+            return Err(format!(
+                "{}: {} frame times for {} frames",
+                meta_s.name(),
+                t.len(),
+                meta.frame_names.len()
+            ));
+        }
+        crate::io::check_times(t).map_err(|e| format!("{}: {e}", meta_s.name()))?;
+    }
     Ok(CagerFile {
         header: CagerHeader {
             rest_mesh,
@@ -768,6 +801,7 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
             params: meta.params,
             frame_names: meta.frame_names,
             source: meta.source,
+            frame_times: meta.frame_times,
         },
         cages,
         summary: meta.summary,

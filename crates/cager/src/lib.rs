@@ -8,6 +8,7 @@ pub mod cage;
 pub mod codec;
 pub mod container;
 pub mod coords;
+pub mod edit;
 pub mod error;
 pub mod fit;
 pub mod interp;

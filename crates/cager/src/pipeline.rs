@@ -214,6 +214,7 @@ pub fn fit_to_file(
             .map_err(|e| Error::Invalid(format!("cannot encode the options: {e}")))?,
         frame_names: (0..source.len()).map(|k| source.frame_name(k)).collect(),
         source: source.origin().map(|p| p.display().to_string()),
+        frame_times: source.times(),
     };
     let mut writer = CagerWriter::create(output, &header)?;
     let mut report = fit_frames(&mut fitted, source, options, progress, &mut |_, c| {

@@ -55,6 +55,7 @@ fn sample() -> CagerFile {
             params: json!({"lambda": 0.25, "handles": 3, "solver": {"name": "tikhonov"}}),
             frame_names,
             source: None,
+            frame_times: None,
         },
         cages,
         summary: json!({"rms": 1.5e-4, "max": 0.003, "frames": 4}),

@@ -272,7 +272,7 @@ fn glb_writer_round_trips_through_the_reader() {
             &path,
             &rest,
             &names,
-            12.0,
+            &cager::io::uniform_times(7, 12.0),
             &|k| Ok(seq[k].clone()),
             &|_, _| {},
         )
@@ -303,7 +303,7 @@ fn glb_writer_round_trips_through_the_reader() {
         &bad,
         &rest,
         &names,
-        12.0,
+        &cager::io::uniform_times(7, 12.0),
         &|_| Ok(vec![[0.0; 3]; 3]),
         &|_, _| {},
     );

@@ -1,6 +1,6 @@
 //! `cager cage`: a checked cage around a mesh (or measure an existing one the same way).
 
-use super::{open_frames, print_json};
+use super::{open_frames_with, print_json, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::cage::{
     cage_quality, generate_cage_for_animation, motion_frame_indices, CageOptions, CageQuality,
@@ -15,6 +15,8 @@ use std::path::PathBuf;
 pub struct CageArgs {
     /// The mesh to enclose: a mesh file, or a folder of frames / an MD2 file (see --frame).
     pub mesh: PathBuf,
+    #[command(flatten)]
+    pub frame_input: FrameInputArgs,
     /// The cage to write (OBJ, OFF or PLY by extension; .gz allowed).
     #[arg(short, long, required_unless_present = "measure")]
     pub output: Option<PathBuf>,
@@ -70,7 +72,7 @@ pub fn min_clearance(full_offset: bool) -> f64 {
 }
 
 pub fn run(a: CageArgs) -> Result<()> {
-    let source = open_frames(std::slice::from_ref(&a.mesh))?;
+    let source = open_frames_with(std::slice::from_ref(&a.mesh), &a.frame_input.options())?;
     anyhow::ensure!(
         a.frame < source.len(),
         "{}: frame {} asked, {} frames",

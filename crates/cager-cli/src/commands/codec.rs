@@ -1,6 +1,6 @@
 //! `cager compress` and `cager decompress`: .cager (or frames + cage) → .cgz → frames.
 
-use super::{open_frames, print_json, SolverArgs};
+use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
 use crate::progress;
 use anyhow::{bail, Context, Result};
 use cager::codec::{
@@ -25,6 +25,8 @@ pub struct CompressArgs {
     /// it names them and they are still there; otherwise the .cager reconstruction.
     #[arg(long, num_args = 1..)]
     pub frames: Vec<PathBuf>,
+    #[command(flatten)]
+    pub frame_input: FrameInputArgs,
     /// The rest cage for the one-step form (a closed mesh file).
     #[arg(long)]
     pub cage: Option<String>,
@@ -91,7 +93,12 @@ type Loaded = (
 );
 
 fn read_frames(a: &CompressArgs, n: usize, count: usize) -> Result<Vec<Vec<Point>>> {
-    read_source(&open_frames(&a.frames)?, a.json, n, count)
+    read_source(
+        &open_frames_with(&a.frames, &a.frame_input.options())?,
+        a.json,
+        n,
+        count,
+    )
 }
 
 fn read_source(
@@ -175,7 +182,7 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
     if cage == "auto" {
         bail!("--cage auto is not available in this build: pass a cage file (e.g. made with a cage generator)");
     }
-    let source = open_frames(&a.frames)?;
+    let source = open_frames_with(&a.frames, &a.frame_input.options())?;
     let cage_path = PathBuf::from(cage);
     let cage_mesh = read_mesh(&cage_path)?;
     let bar = progress::bar(source.len(), "fitting", a.json);

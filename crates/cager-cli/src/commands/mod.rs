@@ -2,9 +2,11 @@
 
 pub mod cage;
 pub mod codec;
+pub mod convert;
 pub mod coords;
 pub mod demo;
 pub mod fit;
+pub mod import;
 pub mod info;
 pub mod interp;
 pub mod output;
@@ -80,17 +82,13 @@ impl SolverArgs {
     }
 }
 
-/// Frames from one folder, one MD2 file, or an explicit list of mesh files.
-pub fn open_frames(paths: &[PathBuf]) -> Result<FrameSource> {
-    open_frames_with(paths, &FrameOptions::default())
-}
-
-/// Options for frames from a point cache or a glTF file (`cager fit`).
+/// Options for frames from a point cache or an animation file, taken by every command that
+/// reads frames.
 #[derive(Args, Clone, Debug, Default)]
 pub struct FrameInputArgs {
-    /// Rest mesh giving the connectivity of a point cache (--frames anim.pc2 / anim.mdd): same
-    /// vertex count and order as the cache.
-    #[arg(long)]
+    /// Rest mesh giving the connectivity of a point cache (anim.pc2 / anim.mdd): same vertex
+    /// count and order as the cache.
+    #[arg(long = "mesh", id = "point_cache_mesh", value_name = "MESH")]
     pub mesh: Option<PathBuf>,
     /// glTF input: sample the animation at this rate (frames per second) instead of at its
     /// keyframe times.

@@ -5,7 +5,7 @@ use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager::fit::apply_cage;
-use cager::io::{is_animation_file, write_animation, write_mesh};
+use cager::io::{is_animation_file, output_times, write_animation, write_mesh};
 use cager::Point;
 use cager::TriMesh;
 use clap::Args;
@@ -23,9 +23,10 @@ pub struct ReconstructArgs {
     /// File format of each frame in a folder: obj, off or ply.
     #[arg(long, default_value = "obj")]
     pub format: String,
-    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per frame).
-    #[arg(long, default_value_t = 30.0)]
-    pub fps: f64,
+    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per
+    /// frame). Default: the input's own frame times when the file stores them, else 30.
+    #[arg(long)]
+    pub fps: Option<f64>,
 }
 
 #[derive(Args, Debug)]
@@ -40,30 +41,31 @@ pub struct ExportCagesArgs {
     /// File format of each cage in a folder: obj, off or ply.
     #[arg(long, default_value = "obj")]
     pub format: String,
-    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per frame).
-    #[arg(long, default_value_t = 30.0)]
-    pub fps: f64,
+    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per
+    /// frame). Default: the input's own frame times when the file stores them, else 30.
+    #[arg(long)]
+    pub fps: Option<f64>,
 }
 
-fn check_format(f: &str) -> Result<&str> {
+pub(crate) fn check_format(f: &str) -> Result<&str> {
     match f {
         "obj" | "off" | "ply" => Ok(f),
         _ => anyhow::bail!("unknown format '{f}': expected obj, off or ply"),
     }
 }
 
-fn write_frames(
-    file: &CagerFile,
+/// Writes the frames `mesh_of(k)` as one `NAME.ext` file each in `dir` (created if missing).
+pub(crate) fn write_frames(
+    names: &[String],
     dir: &Path,
     ext: &str,
     what: &str,
-    mesh_of: &(dyn Fn(usize) -> TriMesh + Sync),
+    mesh_of: &(dyn Fn(usize) -> Result<TriMesh> + Sync),
 ) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let names = &file.header.frame_names;
     let bar = progress::bar(names.len(), what, false);
     cager::par_map_in_order(0..names.len(), |k| {
-        write_mesh(&dir.join(format!("{}.{ext}", names[k])), &mesh_of(k))?;
+        write_mesh(&dir.join(format!("{}.{ext}", names[k])), &mesh_of(k)?)?;
         bar.inc(1);
         Ok::<(), anyhow::Error>(())
     })?;
@@ -72,18 +74,18 @@ fn write_frames(
     Ok(())
 }
 
-/// Writes the F frames `frame(k)` as one animation file on `rest` (see [`write_animation`]).
-fn write_animation_file(
-    file: &CagerFile,
+/// Writes the F frames `frame(k)` as one animation file on `rest` (see [`write_animation`]),
+/// at `times` (F seconds).
+pub(crate) fn write_animation_file(
+    names: &[String],
+    times: &[f64],
     path: &Path,
     rest: &TriMesh,
-    fps: f64,
     what: &str,
-    frame: &(dyn Fn(usize) -> Vec<Point> + Sync),
+    frame: &(dyn Fn(usize) -> cager::Result<Vec<Point>> + Sync),
 ) -> Result<()> {
-    let names = &file.header.frame_names;
     let bar = progress::bar(names.len(), what, false);
-    let rest_path = write_animation(path, rest, names, fps, &|k| Ok(frame(k)), &|done, _| {
+    let rest_path = write_animation(path, rest, names, times, frame, &|done, _| {
         bar.set_position(done as u64)
     })
     .with_context(|| format!("cannot write {}", path.display()))?;
@@ -102,33 +104,50 @@ fn write_animation_file(
     Ok(())
 }
 
+/// The output times of F frames: every 1 / `fps` if given (positive), else the input's own
+/// `stored` times, else 30 fps.
+pub(crate) fn frame_times(stored: Option<&[f64]>, fps: Option<f64>, f: usize) -> Result<Vec<f64>> {
+    if let Some(r) = fps {
+        anyhow::ensure!(r.is_finite() && r > 0.0, "frame rate {r} must be positive");
+    }
+    Ok(output_times(stored, fps, f))
+}
+
+fn times_of(f: &CagerFile, fps: Option<f64>) -> Result<Vec<f64>> {
+    frame_times(f.header.frame_times.as_deref(), fps, f.cages.len())
+}
+
 pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let f = CagerFile::read(&a.file)?;
     let h = &f.header;
     let phi = h.rest_coordinates()?;
+    let names = &h.frame_names;
     if is_animation_file(&a.output) {
-        return write_animation_file(&f, &a.output, &h.rest_mesh, a.fps, "mesh", &|k| {
-            apply_cage(phi.as_ref(), &f.cage_f64(k))
+        let times = times_of(&f, a.fps)?;
+        return write_animation_file(names, &times, &a.output, &h.rest_mesh, "mesh", &|k| {
+            Ok(apply_cage(phi.as_ref(), &f.cage_f64(k)))
         });
     }
     let ext = check_format(&a.format)?;
-    write_frames(&f, &a.output, ext, "mesh", &|k| {
-        TriMesh::new(
+    write_frames(names, &a.output, ext, "mesh", &|k| {
+        Ok(TriMesh::new(
             apply_cage(phi.as_ref(), &f.cage_f64(k)),
             h.rest_mesh.faces.clone(),
-        )
+        ))
     })
 }
 
 pub fn export_cages(a: ExportCagesArgs) -> Result<()> {
     let f = CagerFile::read(&a.file)?;
+    let (names, cage) = (&f.header.frame_names, &f.header.rest_cage);
     if is_animation_file(&a.output) {
-        return write_animation_file(&f, &a.output, &f.header.rest_cage, a.fps, "cage", &|k| {
-            f.cage_f64(k)
+        let times = times_of(&f, a.fps)?;
+        return write_animation_file(names, &times, &a.output, cage, "cage", &|k| {
+            Ok(f.cage_f64(k))
         });
     }
     let ext = check_format(&a.format)?;
-    write_frames(&f, &a.output, ext, "cage", &|k| {
-        TriMesh::new(f.cage_f64(k), f.header.rest_cage.faces.clone())
+    write_frames(names, &a.output, ext, "cage", &|k| {
+        Ok(TriMesh::new(f.cage_f64(k), cage.faces.clone()))
     })
 }

@@ -1,6 +1,6 @@
 //! `cager report`: the visual report of a .cager file (PNG renders, SVG plots, index.html).
 
-use super::{open_frames, print_json};
+use super::{open_frames_with, print_json, FrameInputArgs};
 use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
@@ -73,6 +73,8 @@ pub struct ReportCmdArgs {
     #[arg(long, num_args = 1..)]
     pub frames: Vec<PathBuf>,
     #[command(flatten)]
+    pub frame_input: FrameInputArgs,
+    #[command(flatten)]
     pub report: ReportArgs,
     /// Print the summary of the files written as JSON (no progress bar).
     #[arg(long)]
@@ -84,7 +86,7 @@ pub fn run(a: ReportCmdArgs) -> Result<()> {
     let source = if a.frames.is_empty() {
         stored_source(&file)
     } else {
-        Some(open_frames(&a.frames)?)
+        Some(open_frames_with(&a.frames, &a.frame_input.options())?)
     };
     let summary = make(&file, source.as_ref(), &a.report, &a.output, a.json, false)?;
     if a.json {

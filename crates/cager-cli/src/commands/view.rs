@@ -1,6 +1,6 @@
 //! `cager view`: serve the web viewer and cage editor of a .cager file on 127.0.0.1.
 
-use super::open_frames;
+use super::{open_frames_with, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager_view::{serve, ViewOptions};
@@ -16,6 +16,8 @@ pub struct ViewArgs {
     /// reconstruction and used for error colouring. Without them only the reconstruction shows.
     #[arg(long, num_args = 1..)]
     pub frames: Vec<PathBuf>,
+    #[command(flatten)]
+    pub frame_input: FrameInputArgs,
     /// Port on 127.0.0.1 (0: a free port chosen by the system).
     #[arg(long, default_value_t = 0)]
     pub port: u16,
@@ -35,7 +37,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
     let frames = if a.frames.is_empty() {
         None
     } else {
-        Some(open_frames(&a.frames)?)
+        Some(open_frames_with(&a.frames, &a.frame_input.options())?)
     };
     let options = ViewOptions {
         input: a.file.clone(),

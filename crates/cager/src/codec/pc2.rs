@@ -55,8 +55,7 @@ pub fn write_pc2(
         path,
         PointCacheFormat::Pc2,
         decoder.vertex_count(),
-        frames,
-        30.0,
+        &crate::io::uniform_times(frames, 30.0),
     )?;
     for b in 0..decoder.block_count() {
         let block = decoder.decode_block(b);

@@ -138,6 +138,11 @@ pub struct BakedAnimation {
     pub name: String,
 }
 
+/// What [`FrameSource::open_with`] says of a path it cannot read: every input it takes.
+const UNKNOWN_INPUT: &str =
+    "unknown animation input: expected a folder of mesh files (.obj, .off, .ply, optionally .gz), \
+     an .md2 file, a point cache (.pc2, .mdd, with --mesh) or a glTF file (.gltf, .glb)";
+
 /// How [`FrameSource::open_with`] reads files that need more than their own content.
 #[derive(Clone, Debug, Default)]
 pub struct FrameOptions {
@@ -197,10 +202,7 @@ impl FrameSource {
         if !path.exists() {
             return Err(Error::file(path, "no such file or folder"));
         }
-        Err(Error::file(
-            path,
-            "expected a folder of mesh files or an .md2 file",
-        ))
+        Err(Error::file(path, UNKNOWN_INPUT))
     }
 
     /// An explicit list of mesh files, one per frame, in the given order.
@@ -412,16 +414,18 @@ impl FrameSource {
 
     /// The time of each frame in seconds where the source stores one (glTF key or sample times,
     /// MDD times, in-memory animations); `None` for mesh folders, MD2 and PC2 (which stores frame
-    /// numbers, not a rate).
+    /// numbers, not a rate), and for stored times that do not increase (some MDD writers store
+    /// zeros), which outputs cannot keep.
     pub fn times(&self) -> Option<Vec<f64>> {
-        match &self.kind {
+        let t = match &self.kind {
             Kind::Gltf { times, .. } => Some(times.clone()),
             Kind::Baked(a) => Some(a.times.clone()),
             Kind::PointCache { cache, .. } => {
                 (cache.format() == PointCacheFormat::Mdd).then(|| cache.times.clone())
             }
             Kind::Files(_) | Kind::Md2 { .. } => None,
-        }
+        }?;
+        super::check_times(&t).is_ok().then_some(t)
     }
 }
 

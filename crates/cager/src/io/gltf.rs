@@ -946,12 +946,12 @@ fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
 
 /// Writes a sequence as a GLB that any glTF viewer plays: the rest mesh (positions + indices)
 /// with one morph target per frame (its displacement from rest) and a weights animation keyed
-/// per frame (LINEAR: frame k has weight 1 on target k at time k / fps).
+/// per frame (LINEAR: frame k has weight 1 on target k at time `times[k]`).
 ///
 /// * `path`    `.glb`, optionally `.glb.gz`; written atomically
 /// * `rest`    #V by 3 rest positions and #F by 3 faces
 /// * `names`   F frame names (stored as the mesh's `extras.targetNames`)
-/// * `fps`     frame rate of the animation
+/// * `times`   F frame times in seconds, increasing
 /// * `frame`   frame k → #V by 3 positions; called twice per frame (bounds, then data), so
 ///   memory stays at one frame's size whatever F is
 /// * `progress`  called with (frames written, F)
@@ -961,7 +961,7 @@ pub fn write_glb_animation(
     path: &Path,
     rest: &TriMesh,
     names: &[String],
-    fps: f64,
+    times: &[f64],
     frame: &(dyn Fn(usize) -> Result<Vec<Point>> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<()> {
@@ -972,9 +972,13 @@ pub fn write_glb_animation(
             "{n} vertices and {f} frames: both must be positive"
         )));
     }
-    if !(fps.is_finite() && fps > 0.0) {
-        return Err(invalid(format!("frame rate {fps} must be positive")));
+    if times.len() != f {
+        return Err(invalid(format!(
+            "{} frame times for {f} frames",
+            times.len()
+        )));
     }
+    super::check_times(times).map_err(invalid)?;
     rest.validate_indices(&path.display().to_string())?;
     let rest32: Vec<[f32; 3]> = rest.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
     let displacement = |k: usize| -> Result<Vec<[f32; 3]>> {
@@ -1036,10 +1040,9 @@ pub fn write_glb_animation(
             "count": n, "type": "VEC3", "min": lo, "max": hi}),
         );
     }
-    let t_last = (f - 1) as f64 / fps;
     accessors.push(
         serde_json::json!({"bufferView": 3, "componentType": 5126, "count": f, "type": "SCALAR",
-        "min": [0.0], "max": [t_last as f32]}),
+        "min": [times[0] as f32], "max": [times[f - 1] as f32]}),
     );
     accessors.push(serde_json::json!({"bufferView": 4, "componentType": 5126, "count": f * f, "type": "SCALAR"}));
     let name = path
@@ -1123,8 +1126,8 @@ pub fn write_glb_animation(
         progress(k + 1, f);
     }
     buf.clear();
-    for k in 0..f {
-        buf.extend_from_slice(&((k as f64 / fps) as f32).to_le_bytes());
+    for &t in times {
+        buf.extend_from_slice(&(t as f32).to_le_bytes());
     }
     out.write_all(&buf).map_err(io)?;
     for k in 0..f {

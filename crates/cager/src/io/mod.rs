@@ -169,6 +169,40 @@ pub fn is_animation_file(path: &Path) -> bool {
     PointCacheFormat::from_path(path).is_some() || gltf::is_glb_output(path)
 }
 
+/// `count` times k / `fps` (seconds), for outputs of inputs that store no time.
+pub fn uniform_times(count: usize, fps: f64) -> Vec<f64> {
+    (0..count).map(|k| k as f64 / fps).collect()
+}
+
+/// The frame times an output gets: every 1 / `fps` when a rate is asked for, else the input's
+/// own `stored` times (when it had one per frame), else 30 frames per second.
+pub fn output_times(stored: Option<&[f64]>, fps: Option<f64>, count: usize) -> Vec<f64> {
+    match (fps, stored) {
+        (Some(r), _) => uniform_times(count, r),
+        (None, Some(t)) if t.len() == count => t.to_vec(),
+        _ => uniform_times(count, 30.0),
+    }
+}
+
+/// Checks frame times for writing: at least one, finite, strictly increasing.
+pub(crate) fn check_times(times: &[f64]) -> std::result::Result<(), String> {
+    if times.is_empty() {
+        return Err("no frame times".into());
+    }
+    if let Some(k) = times.iter().position(|t| !t.is_finite()) {
+        return Err(format!("frame {k}'s time {} is not finite", times[k]));
+    }
+    match times.windows(2).position(|w| w[1] <= w[0]) {
+        Some(k) => Err(format!(
+            "frame times must increase: frame {k} at {} s, frame {} at {} s",
+            times[k],
+            k + 1,
+            times[k + 1]
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Writes a frame sequence as one animation file, chosen by the extension of `path`.
 ///
 /// * `path`    `.pc2` / `.mdd` (point cache; the rest mesh goes beside it as `<stem>.rest.obj`,
@@ -176,7 +210,8 @@ pub fn is_animation_file(path: &Path) -> bool {
 ///   optionally `.gz`; written atomically
 /// * `rest`    #V by 3 rest positions and #F by 3 faces
 /// * `names`   F frame names
-/// * `fps`     frame rate (MDD times, GLB keyframe times; PC2 stores one sample per frame)
+/// * `times`   F frame times in seconds, increasing (MDD times, GLB keyframe times; PC2 stores
+///   one sample per frame and no rate)
 /// * `frame`   frame k → #V by 3 positions (called from several threads)
 /// * `progress`  called with (frames written, F)
 ///
@@ -185,12 +220,22 @@ pub fn write_animation(
     path: &Path,
     rest: &TriMesh,
     names: &[String],
-    fps: f64,
+    times: &[f64],
     frame: &(dyn Fn(usize) -> Result<Vec<crate::Point>> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Option<std::path::PathBuf>> {
+    if times.len() != names.len() {
+        return Err(Error::file(
+            path,
+            format!(
+                "cannot write: {} frame times for {} frames",
+                times.len(),
+                names.len()
+            ),
+        ));
+    }
     if gltf::is_glb_output(path) {
-        write_glb_animation(path, rest, names, fps, frame, progress)?;
+        write_glb_animation(path, rest, names, times, frame, progress)?;
         return Ok(None);
     }
     if PointCacheFormat::from_path(path).is_none() {
@@ -200,7 +245,7 @@ pub fn write_animation(
         ));
     }
     let f = names.len();
-    let mut w = PointCacheWriter::create(path, rest.vertices.len(), f, fps)?;
+    let mut w = PointCacheWriter::create_timed(path, rest.vertices.len(), times)?;
     // Frames are computed a block at a time in parallel, written in order.
     const BLOCK: usize = 32;
     for start in (0..f).step_by(BLOCK) {

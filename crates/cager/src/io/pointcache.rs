@@ -326,23 +326,36 @@ impl PointCacheWriter {
     /// * `fps`     frame rate: MDD stores times k / fps; PC2 stores start frame 0 and sample
     ///   interval 1 (one sample per scene frame: the scene's frame rate sets the speed)
     pub fn create(path: &Path, points: usize, frames: usize, fps: f64) -> Result<PointCacheWriter> {
+        if !(fps.is_finite() && fps > 0.0) {
+            return Err(Error::file(
+                path,
+                format!("cannot write: frame rate {fps} must be positive"),
+            ));
+        }
+        Self::create_timed(path, points, &super::uniform_times(frames, fps))
+    }
+
+    /// As [`PointCacheWriter::create`] with one time per frame (seconds, increasing): MDD stores
+    /// them; PC2 stores start frame 0 and sample interval 1 as before.
+    pub fn create_timed(path: &Path, points: usize, times: &[f64]) -> Result<PointCacheWriter> {
         let format = PointCacheFormat::from_path(path).ok_or_else(|| {
             Error::file(
                 path,
                 "unknown point cache extension: expected .pc2 or .mdd, optionally followed by .gz",
             )
         })?;
-        Self::with_format(path, format, points, frames, fps)
+        Self::with_format(path, format, points, times)
     }
 
-    /// As [`PointCacheWriter::create`], in `format` whatever the extension (`.gz` still compresses).
+    /// As [`PointCacheWriter::create_timed`], in `format` whatever the extension (`.gz` still
+    /// compresses).
     pub fn with_format(
         path: &Path,
         format: PointCacheFormat,
         points: usize,
-        frames: usize,
-        fps: f64,
+        times: &[f64],
     ) -> Result<PointCacheWriter> {
+        let frames = times.len();
         let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
         let (n32, f32_) = match (i32::try_from(points), i32::try_from(frames)) {
             (Ok(a), Ok(b)) if a > 0 && b > 0 => (a, b),
@@ -352,9 +365,7 @@ impl PointCacheWriter {
                 )))
             }
         };
-        if !(fps.is_finite() && fps > 0.0) {
-            return Err(invalid(format!("frame rate {fps} must be positive")));
-        }
+        super::check_times(times).map_err(invalid)?;
         let gz = path.to_string_lossy().to_ascii_lowercase().ends_with(".gz");
         let mut out = OutFile::create(path, gz)?;
         let mut head = Vec::new();
@@ -370,8 +381,8 @@ impl PointCacheWriter {
             PointCacheFormat::Mdd => {
                 head.extend_from_slice(&f32_.to_be_bytes());
                 head.extend_from_slice(&n32.to_be_bytes());
-                for k in 0..frames {
-                    head.extend_from_slice(&((k as f64 / fps) as f32).to_be_bytes());
+                for &t in times {
+                    head.extend_from_slice(&(t as f32).to_be_bytes());
                 }
             }
         }
