@@ -43,12 +43,15 @@ pub fn table(r: &FitReport) -> String {
         ),
     );
     let t = &r.times;
-    row(
-        "time",
-        format!(
-            "read rest {:.3} s, checks {:.3} s, coordinates {:.3} s, precompute {:.3} s, frames {:.3} s, total {:.3} s",
-            t.read_rest, t.checks, t.coordinates, t.precompute, t.frames, t.total
-        ),
-    );
+    // A report read back from a .cager file has no times (they are not stored).
+    if t.total > 0.0 {
+        row(
+            "time",
+            format!(
+                "read rest {:.3} s, checks {:.3} s, coordinates {:.3} s, precompute {:.3} s, frames {:.3} s, total {:.3} s",
+                t.read_rest, t.checks, t.coordinates, t.precompute, t.frames, t.total
+            ),
+        );
+    }
     s
 }

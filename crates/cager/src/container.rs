@@ -77,6 +77,7 @@ impl CagerHeader {
     /// names: a file made with coordinates this build does not know is refused, not misread.
     pub fn rest_coordinates(&self) -> Result<faer::Mat<f64>> {
         use crate::coords::{CageCoordinates, MeanValue};
+        crate::parallel::fix_linear_algebra_parallelism();
         if self.coordinates != MeanValue.name() {
             return Err(Error::Invalid(format!(
                 "the file's cage coordinates are '{}'; this cager computes '{}' only",
@@ -431,6 +432,7 @@ fn frms_payload_len(frames: usize, m: usize) -> std::result::Result<u64, String>
 
 /// Everything a reader will check, so that no writer produces a file its reader refuses.
 fn validate_header(h: &CagerHeader) -> std::result::Result<(), String> {
+    crate::io::check_frame_names(&h.frame_names)?;
     validate_mesh(&h.rest_mesh, "rest mesh")?;
     validate_mesh(&h.rest_cage, "rest cage")?;
     let n = h.rest_mesh.vertices.len();
@@ -755,6 +757,8 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
     }
     let meta: MetaIn = serde_json::from_value(meta)
         .map_err(|e| format!("{}: invalid JSON metadata: {e}", meta_s.name()))?;
+    crate::io::check_frame_names(&meta.frame_names)
+        .map_err(|e| format!("{}: {e}", meta_s.name()))?;
     let rest_mesh = decode_mesh(mesh_s, "rest mesh")?;
     let rest_cage = decode_mesh(cage_s, "rest cage")?;
     let handles = decode_handles(hndl_s, rest_mesh.vertices.len())?;

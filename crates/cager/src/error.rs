@@ -6,11 +6,13 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// The operating system refused to read or write `path`.
-    #[error("{}: {source}", path.display())]
+    ///
+    /// The OS error is part of the message and deliberately not also a `source()`: reporters
+    /// that print the whole chain (anyhow's `{:#}`) would otherwise repeat it.
+    #[error("{}: {error}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// A text file has a bad line (1-based `line`).
     #[error("{}:{line}: {msg}", path.display())]
@@ -38,7 +40,7 @@ impl Error {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
-            source,
+            error: source,
         }
     }
     /// A parse error at 1-based `line` of `path`.
@@ -47,6 +49,15 @@ impl Error {
             path: path.into(),
             line,
             msg: msg.into(),
+        }
+    }
+    /// The error with `what` (e.g. the cage and points files) prefixed to a message that names
+    /// no file (`Invalid`, `Numerical`); errors that already name their file are returned as is.
+    pub fn context(self, what: impl std::fmt::Display) -> Self {
+        match self {
+            Error::Invalid(m) => Error::Invalid(format!("{what}: {m}")),
+            Error::Numerical(m) => Error::Numerical(format!("{what}: {m}")),
+            e => e,
         }
     }
     /// A whole-file error on `path`.

@@ -17,6 +17,19 @@ where
     all.into_iter().collect()
 }
 
+/// The number of parts faer's dense kernels (products, QR, SVD) split their work into, fixed so
+/// that their floating-point results do not depend on the number of threads: faer's default
+/// splits by rayon's current thread count, which made `.cgz` bytes differ between 1 and 3
+/// threads. The parts still run on every thread of the pool.
+pub const LINEAR_ALGEBRA_PARTS: usize = 16;
+
+/// Sets faer's global parallelism to [`LINEAR_ALGEBRA_PARTS`] (once per process). Every entry
+/// point whose output must be reproducible (fitting, compressing, decoding) calls it.
+pub fn fix_linear_algebra_parallelism() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| faer::set_global_parallelism(faer::Par::rayon(LINEAR_ALGEBRA_PARTS)));
+}
+
 #[cfg(test)]
 mod tests {
     use super::par_map_in_order;

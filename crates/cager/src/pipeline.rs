@@ -80,6 +80,8 @@ pub struct FitReport {
     pub cage: CageReport,
     pub outside: OutsideReport,
     pub warnings: Vec<String>,
+    /// Seconds per stage; not stored in `.cager` files (all zero when read from one).
+    #[serde(default)]
     pub times: StageTimes,
 }
 
@@ -107,6 +109,7 @@ pub fn prepare(
     cage_name: &str,
     options: &SequenceOptions,
 ) -> Result<Fitted> {
+    crate::parallel::fix_linear_algebra_parallelism();
     let t0 = Instant::now();
     rest_mesh.validate_indices("rest mesh")?;
     if rest_mesh.vertices.is_empty() {
@@ -141,7 +144,9 @@ pub fn prepare(
         warnings.push(msg);
     }
     let t1 = Instant::now();
-    let phi = MeanValue.compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)?;
+    let phi = MeanValue
+        .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
+        .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
     let t2 = Instant::now();
     let solver = CageFit::new(phi.as_ref(), &cage, &options.fit)?;
     // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
@@ -220,8 +225,13 @@ pub fn fit_to_file(
         writer.push_cage(c)
     })?;
     report.times.total = t0.elapsed().as_secs_f64();
-    let summary = serde_json::to_value(&report)
+    let mut summary = serde_json::to_value(&report)
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
+    // Wall-clock times stay out of the file (they are in the returned report): identical input
+    // gives identical bytes.
+    if let Some(map) = summary.as_object_mut() {
+        map.remove("times");
+    }
     writer.finish(&summary)?;
     Ok(report)
 }

@@ -29,7 +29,15 @@ pub fn run(a: CoordsArgs) -> Result<()> {
         );
     }
     let points = read_mesh(&a.points)?.vertices;
-    let phi = MeanValue.compute(&cage.vertices, &cage.faces, &points)?;
+    let phi = MeanValue
+        .compute(&cage.vertices, &cage.faces, &points)
+        .map_err(|e| {
+            e.context(format!(
+                "points {} in the cage {}",
+                a.points.display(),
+                a.cage.display()
+            ))
+        })?;
     let (n, m) = (phi.nrows(), phi.ncols());
     let mut data = Vec::with_capacity(n * m);
     for i in 0..n {

@@ -48,20 +48,6 @@ impl std::fmt::Debug for Decoder {
     }
 }
 
-/// A frame name usable as a file name inside the output folder.
-fn check_name(name: &str) -> std::result::Result<(), String> {
-    let bad = name.is_empty()
-        || name == "."
-        || name == ".."
-        || name.chars().any(|c| c == '/' || c == '\\' || c == '\0');
-    if bad {
-        return Err(format!(
-            "section META: frame name {name:?} is not a plain file name"
-        ));
-    }
-    Ok(())
-}
-
 /// Parses and validates all sections of `data` (see `docs/codec.md`).
 pub(crate) fn parse(data: &[u8]) -> std::result::Result<Parsed, String> {
     let count = parse_file_header(data)?;
@@ -107,9 +93,7 @@ pub(crate) fn parse(data: &[u8]) -> std::result::Result<Parsed, String> {
             cages.len()
         ));
     }
-    for name in &meta.frame_names {
-        check_name(name)?;
-    }
+    crate::io::check_frame_names(&meta.frame_names).map_err(|e| format!("section META: {e}"))?;
     if !(meta.diagonal.is_finite() && meta.diagonal > 0.0) {
         return Err(format!(
             "section META: diagonal {} is not a positive length",
@@ -147,6 +131,7 @@ impl Decoder {
 
     /// A decoder over parsed content and its (already computed) Φ.
     pub(crate) fn with_phi(parsed: Parsed, phi: Mat<f64>, name: &Path) -> Decoder {
+        crate::parallel::fix_linear_algebra_parallelism();
         let neighbours =
             local::tangent_neighbours(parsed.rest_mesh.vertices.len(), &parsed.rest_mesh.faces);
         Decoder {

@@ -53,6 +53,7 @@ impl CodecInput<'_> {
                 self.frame_names.len()
             ));
         }
+        crate::io::check_frame_names(self.frame_names).map_err(Error::Invalid)?;
         let finite = |p: &Point| p.iter().all(|c| c.is_finite());
         for (k, c) in self.cages.iter().enumerate() {
             if c.len() != m {
@@ -258,6 +259,7 @@ pub fn compress(
     options: &CompressOptions,
     progress: &(dyn Fn(&str, usize, usize) + Sync),
 ) -> Result<(Vec<u8>, CompressReport)> {
+    crate::parallel::fix_linear_algebra_parallelism();
     options.validate()?;
     input.validate()?;
     let t0 = Instant::now();

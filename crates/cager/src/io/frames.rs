@@ -2,7 +2,9 @@
 //! frame source that reads one frame at a time.
 
 use std::cmp::Ordering;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
+#[cfg(test)]
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use super::gltf::GltfAnimation;
@@ -104,7 +106,11 @@ pub struct FrameSource {
 
 #[derive(Clone, Debug)]
 enum Kind {
-    Files(Vec<PathBuf>),
+    Files {
+        files: Vec<PathBuf>,
+        /// One name per file, unique (see [`FrameSource::frame_name`]).
+        names: Vec<String>,
+    },
     Md2 {
         md2: Md2,
         name: String,
@@ -217,8 +223,10 @@ impl FrameSource {
                 "unknown mesh extension: expected .obj, .off or .ply, optionally followed by .gz",
             ));
         }
+        let stems: Vec<String> = files.iter().map(|f| mesh_stem(f)).collect();
+        let names = unique_names(stems);
         Ok(FrameSource {
-            kind: Kind::Files(files),
+            kind: Kind::Files { files, names },
             origin: None,
         })
     }
@@ -337,7 +345,7 @@ impl FrameSource {
     /// Number of frames.
     pub fn len(&self) -> usize {
         match &self.kind {
-            Kind::Files(f) => f.len(),
+            Kind::Files { files, .. } => files.len(),
             Kind::Md2 { md2, .. } => md2.frames.len(),
             Kind::PointCache { cache, .. } => cache.frames,
             Kind::Gltf { times, .. } => times.len(),
@@ -353,19 +361,21 @@ impl FrameSource {
     /// The mesh files, one per frame (`None` for the other kinds).
     pub fn files(&self) -> Option<&[PathBuf]> {
         match &self.kind {
-            Kind::Files(f) => Some(f),
+            Kind::Files { files, .. } => Some(files),
             _ => None,
         }
     }
 
-    /// Name of frame `k`, unique within the source and safe in a file name: the file name without
-    /// its mesh extension(s) (`mesh_0003` for `mesh_0003.obj.gz`), or the MD2 frame's name (with
-    /// the index appended when names repeat), or `<file stem>_<k>` for point caches and glTF.
+    /// Name of frame `k`, unique within the source (ignoring ASCII case) and a plain file name
+    /// (see [`check_frame_names`]): the file name without its mesh extension(s) (`mesh_0003` for
+    /// `mesh_0003.obj.gz`), or the MD2 frame's name, either with `_<k>` appended when names
+    /// repeat (`a/mesh.obj`, `b/mesh.obj`) and made safe when unusable; or `<file stem>_<k>` for
+    /// point caches and glTF.
     ///
     /// Panics if `k >= self.len()`.
     pub fn frame_name(&self, k: usize) -> String {
         match &self.kind {
-            Kind::Files(f) => mesh_stem(&f[k]),
+            Kind::Files { names, .. } => names[k].clone(),
             Kind::Md2 { names, .. } => names[k].clone(),
             Kind::PointCache { name, .. } | Kind::Gltf { name, .. } => format!("{name}_{k:04}"),
             Kind::Baked(a) => format!("{}_{k:04}", a.name),
@@ -375,11 +385,11 @@ impl FrameSource {
     /// Frame `k` as a triangle mesh (reads only that frame's file).
     pub fn read_frame(&self, k: usize) -> Result<TriMesh> {
         match &self.kind {
-            Kind::Files(f) => match f.get(k) {
+            Kind::Files { files, .. } => match files.get(k) {
                 Some(p) => read_mesh(p),
                 None => Err(Error::Invalid(format!(
                     "frame {k} out of range: the sequence has {} frames",
-                    f.len()
+                    files.len()
                 ))),
             },
             Kind::Md2 { md2, name, .. } => match md2.frames.get(k) {
@@ -420,7 +430,7 @@ impl FrameSource {
             Kind::PointCache { cache, .. } => {
                 (cache.format() == PointCacheFormat::Mdd).then(|| cache.times.clone())
             }
-            Kind::Files(_) | Kind::Md2 { .. } => None,
+            Kind::Files { .. } | Kind::Md2 { .. } => None,
         }
     }
 }
@@ -474,30 +484,113 @@ fn unique_frame_names(raw: &[String], source: &str) -> Vec<String> {
             }
         })
         .collect();
-    let mut count: HashMap<&str, usize> = HashMap::new();
+    unique_names(clean)
+}
+
+/// Longest frame name in bytes: a name plus the longest output extension (`.rest.obj.gz`) must
+/// fit the 255-byte file-name limit of common file systems.
+pub const MAX_FRAME_NAME_BYTES: usize = 200;
+
+/// Why `name` cannot name a frame's file inside an output folder, or `None` if it can: it must
+/// be non-empty, not `.` or `..`, at most [`MAX_FRAME_NAME_BYTES`], with no `/`, `\`, `:` (a
+/// drive or stream separator on Windows) or control character (NUL included).
+pub fn frame_name_problem(name: &str) -> Option<&'static str> {
+    if name.is_empty() {
+        Some("is empty")
+    } else if name == "." || name == ".." {
+        Some("names a folder")
+    } else if name.len() > MAX_FRAME_NAME_BYTES {
+        Some("is longer than 200 bytes")
+    } else if name.contains(['/', '\\']) {
+        Some("contains a path separator")
+    } else if name.contains(':') {
+        Some("contains ':'")
+    } else if name.chars().any(char::is_control) {
+        Some("contains a control character")
+    } else {
+        None
+    }
+}
+
+/// The rule every frame name of a `.cager` or `.cgz` file obeys, checked on read and write:
+/// each a plain file name ([`frame_name_problem`]) and all distinct ignoring ASCII case (so that
+/// no two frames write the same file, even on a case-insensitive file system).
+///
+/// Errors with a message naming the first offending frame.
+pub fn check_frame_names(names: &[String]) -> std::result::Result<(), String> {
+    let shown = |n: &str| {
+        let cut: String = n.chars().take(60).collect();
+        if cut.len() < n.len() {
+            format!("{cut:?}…")
+        } else {
+            format!("{n:?}")
+        }
+    };
+    let mut seen: HashMap<String, usize> = HashMap::with_capacity(names.len());
+    for (k, n) in names.iter().enumerate() {
+        if let Some(p) = frame_name_problem(n) {
+            return Err(format!(
+                "frame {k}: name {} {p}: frame names must be plain file names",
+                shown(n)
+            ));
+        }
+        if let Some(j) = seen.insert(n.to_ascii_lowercase(), k) {
+            return Err(format!(
+                "frame {k}: name {} repeats the name of frame {j} (names must differ, ignoring case)",
+                shown(n)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// `names` made to pass [`check_frame_names`]: an unusable name is replaced by its safe form
+/// (`[A-Za-z0-9_-]`, cut to the length limit), names that repeat (ignoring ASCII case) get
+/// `_<index>` appended; should that collide too, every name gets its index in front.
+fn unique_names(names: Vec<String>) -> Vec<String> {
+    let clean: Vec<String> = names
+        .into_iter()
+        .map(|n| {
+            if frame_name_problem(&n).is_none() {
+                n
+            } else {
+                let mut s = safe_name(&n);
+                s.truncate(MAX_FRAME_NAME_BYTES - 16); // ASCII: any byte is a boundary
+                s
+            }
+        })
+        .collect();
+    let key = |n: &str| n.to_ascii_lowercase();
+    let mut count: HashMap<String, usize> = HashMap::new();
     for n in &clean {
-        *count.entry(n).or_default() += 1;
+        *count.entry(key(n)).or_default() += 1;
     }
     let names: Vec<String> = clean
         .iter()
         .enumerate()
         .map(|(k, n)| {
-            if count.get(n.as_str()).copied().unwrap_or(0) > 1 {
+            if count.get(&key(n)).copied().unwrap_or(0) > 1 {
                 format!("{n}_{k:03}")
             } else {
                 n.clone()
             }
         })
         .collect();
-    let distinct: HashSet<&String> = names.iter().collect();
-    if distinct.len() == names.len() {
+    if check_frame_names(&names).is_ok() {
         names
     } else {
-        // A renamed duplicate collides with another name: number every frame.
+        // A renamed duplicate collides with another name (or grew past the limit).
         clean
             .iter()
             .enumerate()
-            .map(|(k, n)| format!("{k:03}_{n}"))
+            .map(|(k, n)| {
+                let s = format!("{k:03}_{n}");
+                let mut end = s.len().min(MAX_FRAME_NAME_BYTES);
+                while !s.is_char_boundary(end) {
+                    end -= 1;
+                }
+                s[..end].to_string()
+            })
             .collect()
     }
 }

@@ -8,14 +8,12 @@
 //! buffers, accessors and the GLB container are read here with every offset and count checked
 //! against the data, so malformed files give an error, never a panic or a huge allocation.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use gltf::accessor::{DataType, Dimensions};
 use gltf::animation::{Interpolation, Property};
 use gltf::mesh::{Mode, Semantic};
 
-use super::atomic::OutFile;
 use crate::{Error, Point, Result, TriMesh};
 
 /// 4 × 4 matrix, row-major (`m[row][col]`), acting on column vectors.
@@ -140,7 +138,8 @@ impl GltfAnimation {
             (data, None)
         };
         let doc = &parse_document(json).map_err(err)?;
-        let buffers = load_buffers(doc, blob, path)?;
+        let (storage, sources) = load_buffers(doc, blob, path)?;
+        let buffers = buffer_slices(&storage, &sources, blob);
         let acc = Accessors {
             buffers: &buffers,
             path,
@@ -415,15 +414,29 @@ impl GltfAnimation {
         let (Some(&lo), Some(&hi)) = (keys.first(), keys.last()) else {
             return Ok(vec![0.0]);
         };
+        let max = super::max_frames()?;
+        let too_many = |what: String| {
+            Error::file(
+                &self.path,
+                format!(
+                    "{what}, more than the limit of {max} frames (raise it with the environment \
+                     variable CAGER_MAX_FRAMES)"
+                ),
+            )
+        };
         match fps {
+            None if keys.len() as u64 > max => {
+                Err(too_many(format!("{} distinct keyframe times", keys.len())))
+            }
             None => Ok(keys),
             Some(f) if f.is_finite() && f > 0.0 => {
+                // Counted before anything is allocated for the frames.
                 let n = ((hi - lo) * f + 1e-9).floor();
-                if n > 1e7 {
-                    return Err(Error::file(
-                        &self.path,
-                        format!("{:.3} s at {f} fps is more than 10 million frames", hi - lo),
-                    ));
+                if n.is_nan() || n >= max as f64 {
+                    return Err(too_many(format!(
+                        "{:.3} s at {f} fps is {n} frames",
+                        hi - lo
+                    )));
                 }
                 Ok((0..=n as usize).map(|k| lo + k as f64 / f).collect())
             }
@@ -636,21 +649,38 @@ fn split_glb(data: &[u8]) -> std::result::Result<(&[u8], Option<&[u8]>), String>
     }
 }
 
-/// The bytes of every buffer: the GLB's BIN chunk, a base64 data: URI, or a file beside `path`.
-fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Result<Vec<Vec<u8>>> {
+/// Where one buffer's bytes are: the GLB's BIN chunk, or an entry of the owned storage.
+enum BufferSource {
+    Bin,
+    Owned(usize),
+}
+
+/// The bytes of every buffer: the GLB's BIN chunk, a base64 data: URI, or a file beside `path`
+/// (see [`external_buffer`]). Each distinct source is held once, however many buffers share it.
+///
+/// Returns the owned storage (data: URIs and files) and, per buffer, where its bytes are; see
+/// [`buffer_slices`].
+fn load_buffers(
+    doc: &gltf::Document,
+    blob: Option<&[u8]>,
+    path: &Path,
+) -> Result<(Vec<Vec<u8>>, Vec<BufferSource>)> {
     use base64::Engine;
     let err = |m: String| Error::file(path, m);
-    let mut out = Vec::new();
+    let mut storage: Vec<Vec<u8>> = Vec::new();
+    let mut files: std::collections::HashMap<PathBuf, usize> = Default::default();
+    let mut sources = Vec::new();
     for b in doc.buffers() {
-        let data = match b.source() {
-            gltf::buffer::Source::Bin => blob
-                .ok_or_else(|| {
-                    err(format!(
+        let source = match b.source() {
+            gltf::buffer::Source::Bin => {
+                if blob.is_none() {
+                    return Err(err(format!(
                         "buffer {} refers to a GLB binary chunk that is missing",
                         b.index()
-                    ))
-                })?
-                .to_vec(),
+                    )));
+                }
+                BufferSource::Bin
+            }
             gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
                 let payload = uri.split_once(";base64,").map(|(_, p)| p).ok_or_else(|| {
                     err(format!(
@@ -658,37 +688,124 @@ fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Resul
                         b.index()
                     ))
                 })?;
-                base64::engine::general_purpose::STANDARD
-                    .decode(payload)
-                    .map_err(|e| err(format!("buffer {}: bad base64 data: {e}", b.index())))?
+                storage.push(
+                    base64::engine::general_purpose::STANDARD
+                        .decode(payload)
+                        .map_err(|e| err(format!("buffer {}: bad base64 data: {e}", b.index())))?,
+                );
+                BufferSource::Owned(storage.len() - 1)
             }
             gltf::buffer::Source::Uri(uri) => {
-                if uri.contains("://") {
-                    return Err(err(format!(
-                        "buffer {}: remote URI {uri:?} is not supported",
-                        b.index()
-                    )));
+                let file = external_buffer(path, b.index(), uri, b.length())?;
+                match files.get(&file) {
+                    Some(&i) => BufferSource::Owned(i),
+                    None => {
+                        let data = std::fs::read(&file).map_err(|e| Error::io(&file, e))?;
+                        storage.push(data);
+                        files.insert(file, storage.len() - 1);
+                        BufferSource::Owned(storage.len() - 1)
+                    }
                 }
-                let file = path.parent().unwrap_or(Path::new(".")).join(uri);
-                std::fs::read(&file).map_err(|e| Error::io(&file, e))?
             }
         };
-        if data.len() < b.length() {
+        let len = match source {
+            BufferSource::Bin => blob.map_or(0, <[u8]>::len),
+            BufferSource::Owned(i) => storage[i].len(),
+        };
+        if len < b.length() {
             return Err(err(format!(
-                "buffer {} declares {} bytes but has {} (truncated?)",
+                "buffer {} declares {} bytes but has {len} (truncated?)",
                 b.index(),
                 b.length(),
-                data.len()
             )));
         }
-        out.push(data);
+        sources.push(source);
     }
-    Ok(out)
+    Ok((storage, sources))
+}
+
+/// The bytes of each buffer, borrowed from the BIN chunk or the storage of [`load_buffers`].
+fn buffer_slices<'a>(
+    storage: &'a [Vec<u8>],
+    sources: &[BufferSource],
+    blob: Option<&'a [u8]>,
+) -> Vec<&'a [u8]> {
+    sources
+        .iter()
+        .map(|s| match s {
+            BufferSource::Bin => blob.unwrap_or_default(),
+            BufferSource::Owned(i) => storage[*i].as_slice(),
+        })
+        .collect()
+}
+
+/// The file that buffer `index`'s `uri` names, checked before anything is read: a relative
+/// path (percent-encoded or not) to a regular file in the glTF's folder or below it (after
+/// resolving symbolic links), at least `length` bytes long. Absolute paths, `..`, URI schemes,
+/// devices and pipes are refused: a downloaded glTF must not make the reader open other files.
+fn external_buffer(gltf: &Path, index: usize, uri: &str, length: usize) -> Result<PathBuf> {
+    let err = |m: String| Error::file(gltf, format!("buffer {index}: URI {uri:?} {m}"));
+    let rel = percent_decode(uri).ok_or_else(|| err("has a bad percent escape".into()))?;
+    if rel.contains(':') {
+        return Err(err(
+            "has a scheme or drive: only data: URIs and relative file paths are supported".into(),
+        ));
+    }
+    if rel.starts_with(['/', '\\']) || rel.contains('\0') {
+        return Err(err(
+            "is absolute: buffer files must lie beside the glTF".into()
+        ));
+    }
+    if rel.split(['/', '\\']).any(|c| c == "..") {
+        return Err(err("leaves the glTF's folder ('..')".into()));
+    }
+    let dir = match gltf.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let file = dir.join(&rel);
+    let canon = std::fs::canonicalize(&file).map_err(|e| Error::io(&file, e))?;
+    let canon_dir = std::fs::canonicalize(dir).map_err(|e| Error::io(dir, e))?;
+    if !canon.starts_with(&canon_dir) {
+        return Err(err(format!(
+            "resolves to {}, outside the glTF's folder",
+            canon.display()
+        )));
+    }
+    let meta = std::fs::metadata(&canon).map_err(|e| Error::io(&canon, e))?;
+    if !meta.is_file() {
+        return Err(err("is not a regular file".into()));
+    }
+    if meta.len() < length as u64 {
+        return Err(err(format!(
+            "is a {}-byte file, the buffer declares {length} bytes (truncated?)",
+            meta.len()
+        )));
+    }
+    Ok(canon)
+}
+
+/// `%XX` escapes of a URI decoded (RFC 3986); `None` for a bad escape or non-UTF-8 result.
+fn percent_decode(uri: &str) -> Option<String> {
+    let b = uri.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = std::str::from_utf8(b.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
 }
 
 /// Reads accessors out of the loaded buffers, checking bounds and values.
 struct Accessors<'a> {
-    buffers: &'a [Vec<u8>],
+    buffers: &'a [&'a [u8]],
     path: &'a Path,
 }
 
@@ -942,197 +1059,4 @@ fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
         (s * theta).sin() / theta.sin(),
     );
     std::array::from_fn(|i| wa * a[i] + wb * b[i])
-}
-
-/// Writes a sequence as a GLB that any glTF viewer plays: the rest mesh (positions + indices)
-/// with one morph target per frame (its displacement from rest) and a weights animation keyed
-/// per frame (LINEAR: frame k has weight 1 on target k at time k / fps).
-///
-/// * `path`    `.glb`, optionally `.glb.gz`; written atomically
-/// * `rest`    #V by 3 rest positions and #F by 3 faces
-/// * `names`   F frame names (stored as the mesh's `extras.targetNames`)
-/// * `fps`     frame rate of the animation
-/// * `frame`   frame k → #V by 3 positions; called twice per frame (bounds, then data), so
-///   memory stays at one frame's size whatever F is
-/// * `progress`  called with (frames written, F)
-///
-/// Positions are stored as f32. The weights animation holds F × F floats.
-pub fn write_glb_animation(
-    path: &Path,
-    rest: &TriMesh,
-    names: &[String],
-    fps: f64,
-    frame: &(dyn Fn(usize) -> Result<Vec<Point>> + Sync),
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<()> {
-    let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
-    let (n, f) = (rest.vertices.len(), names.len());
-    if n == 0 || f == 0 {
-        return Err(invalid(format!(
-            "{n} vertices and {f} frames: both must be positive"
-        )));
-    }
-    if !(fps.is_finite() && fps > 0.0) {
-        return Err(invalid(format!("frame rate {fps} must be positive")));
-    }
-    rest.validate_indices(&path.display().to_string())?;
-    let rest32: Vec<[f32; 3]> = rest.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
-    let displacement = |k: usize| -> Result<Vec<[f32; 3]>> {
-        let x = frame(k)?;
-        if x.len() != n {
-            return Err(invalid(format!(
-                "frame {k} has {} vertices, the rest mesh has {n}",
-                x.len()
-            )));
-        }
-        x.iter()
-            .zip(&rest32)
-            .enumerate()
-            .map(|(i, (p, r))| {
-                let d = [0, 1, 2].map(|c| p[c] as f32 - r[c]);
-                if d.iter().all(|v| v.is_finite()) {
-                    Ok(d)
-                } else {
-                    Err(invalid(format!(
-                        "frame {k}, vertex {i}: non-finite position {p:?}"
-                    )))
-                }
-            })
-            .collect()
-    };
-    let bounds = |v: &[[f32; 3]]| -> ([f32; 3], [f32; 3]) {
-        v.iter()
-            .fold(([f32::MAX; 3], [f32::MIN; 3]), |(lo, hi), p| {
-                (
-                    std::array::from_fn(|c| lo[c].min(p[c])),
-                    std::array::from_fn(|c| hi[c].max(p[c])),
-                )
-            })
-    };
-    let target_bounds: Vec<([f32; 3], [f32; 3])> =
-        crate::par_map_in_order(0..f, |k| displacement(k).map(|d| bounds(&d)))?;
-
-    let pos_len = n * 12;
-    let idx_len = rest.faces.len() * 12;
-    let tgt_len = f * n * 12;
-    let times_len = f * 4;
-    let weights_len = f * f * 4;
-    let offsets = [
-        0,
-        pos_len,
-        pos_len + idx_len,
-        pos_len + idx_len + tgt_len,
-        pos_len + idx_len + tgt_len + times_len,
-    ];
-    let bin_len = offsets[4] + weights_len;
-    let (lo, hi) = bounds(&rest32);
-    let mut accessors = vec![
-        serde_json::json!({"bufferView": 0, "componentType": 5126, "count": n, "type": "VEC3", "min": lo, "max": hi}),
-        serde_json::json!({"bufferView": 1, "componentType": 5125, "count": rest.faces.len() * 3, "type": "SCALAR"}),
-    ];
-    for (k, (lo, hi)) in target_bounds.iter().enumerate() {
-        accessors.push(
-            serde_json::json!({"bufferView": 2, "byteOffset": k * n * 12, "componentType": 5126,
-            "count": n, "type": "VEC3", "min": lo, "max": hi}),
-        );
-    }
-    let t_last = (f - 1) as f64 / fps;
-    accessors.push(
-        serde_json::json!({"bufferView": 3, "componentType": 5126, "count": f, "type": "SCALAR",
-        "min": [0.0], "max": [t_last as f32]}),
-    );
-    accessors.push(serde_json::json!({"bufferView": 4, "componentType": 5126, "count": f * f, "type": "SCALAR"}));
-    let name = path
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let json = serde_json::json!({
-        "asset": {"version": "2.0", "generator": concat!("cager ", env!("CARGO_PKG_VERSION"))},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0, "name": name}],
-        "meshes": [{
-            "primitives": [{
-                "attributes": {"POSITION": 0},
-                "indices": 1,
-                "mode": 4,
-                "targets": (0..f).map(|k| serde_json::json!({"POSITION": 2 + k})).collect::<Vec<_>>(),
-            }],
-            "weights": vec![0.0; f],
-            "extras": {"targetNames": names},
-        }],
-        "buffers": [{"byteLength": bin_len}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": offsets[0], "byteLength": pos_len, "target": 34962},
-            {"buffer": 0, "byteOffset": offsets[1], "byteLength": idx_len, "target": 34963},
-            {"buffer": 0, "byteOffset": offsets[2], "byteLength": tgt_len, "byteStride": 12, "target": 34962},
-            {"buffer": 0, "byteOffset": offsets[3], "byteLength": times_len},
-            {"buffer": 0, "byteOffset": offsets[4], "byteLength": weights_len},
-        ],
-        "accessors": accessors,
-        "animations": [{
-            "name": "cager",
-            "samplers": [{"input": 2 + f, "output": 3 + f, "interpolation": "LINEAR"}],
-            "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}],
-        }],
-    });
-    let mut json =
-        serde_json::to_vec(&json).map_err(|e| invalid(format!("cannot encode JSON: {e}")))?;
-    json.resize(json.len().next_multiple_of(4), b' ');
-    let total = 12 + 8 + json.len() + 8 + bin_len;
-    let total32 = u32::try_from(total).map_err(|_| {
-        invalid(format!(
-            "{total} bytes exceed the 4 GiB limit of a GLB file"
-        ))
-    })?;
-
-    let gz = path.to_string_lossy().to_ascii_lowercase().ends_with(".gz");
-    let mut out = OutFile::create(path, gz)?;
-    let io = |e| Error::io(path, e);
-    let mut head = Vec::with_capacity(28 + json.len());
-    head.extend_from_slice(b"glTF");
-    head.extend_from_slice(&2u32.to_le_bytes());
-    head.extend_from_slice(&total32.to_le_bytes());
-    head.extend_from_slice(&(json.len() as u32).to_le_bytes());
-    head.extend_from_slice(b"JSON");
-    head.extend_from_slice(&json);
-    head.extend_from_slice(&(bin_len as u32).to_le_bytes());
-    head.extend_from_slice(b"BIN\0");
-    out.write_all(&head).map_err(io)?;
-    let f32s = |v: &mut Vec<u8>, x: &[[f32; 3]]| {
-        v.clear();
-        for p in x {
-            for c in p {
-                v.extend_from_slice(&c.to_le_bytes());
-            }
-        }
-    };
-    let mut buf = Vec::with_capacity(n * 12);
-    f32s(&mut buf, &rest32);
-    out.write_all(&buf).map_err(io)?;
-    buf.clear();
-    for t in &rest.faces {
-        for &i in t {
-            buf.extend_from_slice(&(i as u32).to_le_bytes());
-        }
-    }
-    out.write_all(&buf).map_err(io)?;
-    for k in 0..f {
-        f32s(&mut buf, &displacement(k)?);
-        out.write_all(&buf).map_err(io)?;
-        progress(k + 1, f);
-    }
-    buf.clear();
-    for k in 0..f {
-        buf.extend_from_slice(&((k as f64 / fps) as f32).to_le_bytes());
-    }
-    out.write_all(&buf).map_err(io)?;
-    for k in 0..f {
-        buf.clear();
-        for j in 0..f {
-            buf.extend_from_slice(&(if j == k { 1f32 } else { 0f32 }).to_le_bytes());
-        }
-        out.write_all(&buf).map_err(io)?;
-    }
-    out.commit()
 }

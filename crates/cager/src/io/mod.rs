@@ -8,6 +8,7 @@
 
 mod atomic;
 mod frames;
+mod glb;
 mod gltf;
 mod md2;
 mod npy;
@@ -21,8 +22,12 @@ use std::io::{Read, Write};
 use std::path::Path;
 
 pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
-pub use frames::{list_frame_files, natural_cmp, BakedAnimation, FrameOptions, FrameSource};
-pub use gltf::{write_glb_animation, GltfAnimation};
+pub use frames::{
+    check_frame_names, frame_name_problem, list_frame_files, natural_cmp, BakedAnimation,
+    FrameOptions, FrameSource, MAX_FRAME_NAME_BYTES,
+};
+pub use glb::{write_glb_animation, GLB_FRAMES_PER_MESH};
+pub use gltf::GltfAnimation;
 
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
@@ -104,6 +109,8 @@ pub fn read_mesh(path: &Path) -> Result<TriMesh> {
 /// Parses the (uncompressed) bytes of a mesh file; `name_for_errors` names it in errors.
 pub fn parse_mesh(data: &[u8], format: MeshFormat, name_for_errors: &Path) -> Result<TriMesh> {
     let path = name_for_errors;
+    // A UTF-8 byte order mark (some Windows editors write one) is not part of the first line.
+    let data = data.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(data);
     let mesh = match format {
         MeshFormat::Obj => obj::parse_obj(data, path)?,
         MeshFormat::Off => off::parse_off(data, path)?,
@@ -115,19 +122,82 @@ pub fn parse_mesh(data: &[u8], format: MeshFormat, name_for_errors: &Path) -> Re
     Ok(mesh)
 }
 
+/// Default cap on the bytes one gzip file may expand to (override: `CAGER_MAX_GUNZIP_BYTES`).
+pub const DEFAULT_MAX_GUNZIP_BYTES: u64 = 4 << 30;
+/// Default cap on expanded / compressed size (override: `CAGER_MAX_GUNZIP_RATIO`); files that
+/// expand to at most [`GUNZIP_RATIO_FLOOR`] bytes are not held to it.
+pub const DEFAULT_MAX_GUNZIP_RATIO: u64 = 100;
+/// Expanded size below which the ratio limit does not apply (small, very regular files).
+pub const GUNZIP_RATIO_FLOOR: u64 = 16 << 20;
+
+/// Default cap on the frames one animation may be sampled to (override: `CAGER_MAX_FRAMES`).
+pub const DEFAULT_MAX_FRAMES: u64 = 1_000_000;
+
+/// The frame-count limit: `CAGER_MAX_FRAMES` or [`DEFAULT_MAX_FRAMES`]. A few bytes of glTF can
+/// ask for millions of sampled frames; this refuses them before any work.
+pub fn max_frames() -> Result<u64> {
+    env_limit("CAGER_MAX_FRAMES", DEFAULT_MAX_FRAMES)
+}
+
+/// A positive integer from environment variable `var`, or `default` when it is unset.
+pub(crate) fn env_limit(var: &str, default: u64) -> Result<u64> {
+    match std::env::var(var) {
+        Err(std::env::VarError::NotPresent) => Ok(default),
+        Ok(v) => v
+            .trim()
+            .parse::<u64>()
+            .ok()
+            .filter(|&x| x > 0)
+            .ok_or_else(|| {
+                Error::Invalid(format!(
+                    "environment variable {var}={v:?}: expected a positive whole number"
+                ))
+            }),
+        Err(e) => Err(Error::Invalid(format!("environment variable {var}: {e}"))),
+    }
+}
+
+/// The decompressed bytes of a gzip file (every member), refusing a "gzip bomb": the output may
+/// not exceed `CAGER_MAX_GUNZIP_BYTES` (default 4 GiB) nor, above 16 MiB, `CAGER_MAX_GUNZIP_RATIO`
+/// (default 100) times the compressed size. Decoding stops at the limit: memory stays bounded.
+/// The one gzip reader of every format (meshes, point caches, glTF).
 fn gunzip(raw: &[u8], path: &Path) -> Result<Vec<u8>> {
+    let max_bytes = env_limit("CAGER_MAX_GUNZIP_BYTES", DEFAULT_MAX_GUNZIP_BYTES)?;
+    let ratio = env_limit("CAGER_MAX_GUNZIP_RATIO", DEFAULT_MAX_GUNZIP_RATIO)?;
+    let by_ratio = (raw.len() as u64)
+        .saturating_mul(ratio)
+        .max(GUNZIP_RATIO_FLOOR);
+    let limit = max_bytes.min(by_ratio);
     // The gzip trailer holds the uncompressed size mod 2^32: a capacity hint, capped.
     let hint = raw
         .len()
         .checked_sub(4)
         .and_then(|i| raw.get(i..))
         .and_then(|t| t.try_into().ok())
-        .map_or(0, |t: [u8; 4]| u32::from_le_bytes(t) as usize)
-        .min(raw.len().saturating_mul(64));
-    let mut out = Vec::with_capacity(hint);
+        .map_or(0, |t: [u8; 4]| u32::from_le_bytes(t) as u64)
+        .min(limit);
+    let mut out = Vec::with_capacity(usize::try_from(hint).unwrap_or(0));
     flate2::bufread::MultiGzDecoder::new(raw)
+        .take(limit.saturating_add(1))
         .read_to_end(&mut out)
         .map_err(|e| Error::file(path, format!("bad gzip data: {e}")))?;
+    if out.len() as u64 > limit {
+        let why = if by_ratio < max_bytes {
+            format!(
+                "more than {ratio} times its {} compressed bytes (limit CAGER_MAX_GUNZIP_RATIO={ratio})",
+                raw.len()
+            )
+        } else {
+            format!("more than {max_bytes} bytes (limit CAGER_MAX_GUNZIP_BYTES={max_bytes})")
+        };
+        return Err(Error::file(
+            path,
+            format!(
+                "refused: the gzip data expands to {why}; if the file is trusted, raise the limit \
+                 by setting that environment variable"
+            ),
+        ));
+    }
     Ok(out)
 }
 

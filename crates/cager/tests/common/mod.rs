@@ -88,6 +88,40 @@ pub fn crane_every_8th() -> Option<(tempfile::TempDir, CagerFile, FrameSource)> 
     Some((dir, file, source))
 }
 
+// ---------------------------------------------------------------- synthetic files
+
+/// A `.cager` in memory: the octahedron as cage, 3 mesh points inside, `f` frames whose cage
+/// is the rest cage translated by k / f along x.
+pub fn translated_cager(f: usize) -> CagerFile {
+    let cage = octahedron();
+    let mesh = TriMesh::new(
+        vec![[0.1, 0.0, 0.0], [0.0, 0.2, 0.0], [0.0, 0.0, -0.1]],
+        vec![[0, 1, 2]],
+    );
+    let cages = (0..f)
+        .map(|k| {
+            let dx = k as f32 / f as f32;
+            cage.vertices
+                .iter()
+                .map(|p| [p[0] as f32 + dx, p[1] as f32, p[2] as f32])
+                .collect()
+        })
+        .collect();
+    CagerFile {
+        header: cager::container::CagerHeader {
+            rest_mesh: mesh,
+            rest_cage: cage,
+            handles: vec![0, 1, 2],
+            coordinates: "mvc".into(),
+            params: serde_json::json!({}),
+            frame_names: (0..f).map(|k| format!("f{k:06}")).collect(),
+            source: None,
+        },
+        cages,
+        summary: serde_json::json!({}),
+    }
+}
+
 // ---------------------------------------------------------------- shapes
 
 /// Axis-aligned L-shaped prism with exact coordinates (several exactly coplanar faces; the plane
