@@ -98,6 +98,9 @@ pub struct FrameInputArgs {
     /// glTF input: index of the animation to play (default: the first).
     #[arg(long)]
     pub animation: Option<usize>,
+    /// Alembic input: the mesh to read, by path (/rig/body) or name (default: the first animated).
+    #[arg(long)]
+    pub object: Option<String>,
 }
 
 impl FrameInputArgs {
@@ -106,6 +109,7 @@ impl FrameInputArgs {
             mesh: self.mesh.clone(),
             fps: self.fps,
             animation: self.animation,
+            object: self.object.clone(),
         }
     }
 }

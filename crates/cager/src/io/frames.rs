@@ -147,6 +147,9 @@ pub struct FrameOptions {
     pub fps: Option<f64>,
     /// glTF: the animation to play (index into the file's animations; default 0).
     pub animation: Option<usize>,
+    /// Alembic: the PolyMesh to read, by full path (`/rig/body`) or name (`body`); default the
+    /// first animated one.
+    pub object: Option<String>,
 }
 
 impl FrameSource {
@@ -173,6 +176,9 @@ impl FrameSource {
             let anim = GltfAnimation::read(path, options.animation)?;
             let times = anim.sample_times(options.fps)?;
             return Ok(Self::from_gltf(anim, times, &stem_of(path)));
+        }
+        if super::alembic::is_alembic_path(path) && !path.is_dir() {
+            return FrameSource::from_baked(super::read_alembic(path, options.object.as_deref())?);
         }
         // Absolute, so that a `.cager` file can name its frames wherever it is read from (folders
         // and MD2 only: point caches and glTF need options that a bare path does not carry).

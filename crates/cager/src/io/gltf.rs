@@ -19,9 +19,9 @@ use super::atomic::OutFile;
 use crate::{Error, Point, Result, TriMesh};
 
 /// 4 × 4 matrix, row-major (`m[row][col]`), acting on column vectors.
-type Mat4 = [[f64; 4]; 4];
+pub(crate) type Mat4 = [[f64; 4]; 4];
 
-const IDENTITY: Mat4 = [
+pub(crate) const IDENTITY: Mat4 = [
     [1.0, 0.0, 0.0, 0.0],
     [0.0, 1.0, 0.0, 0.0],
     [0.0, 0.0, 1.0, 0.0],
@@ -886,7 +886,7 @@ fn from_column_slice(v: &[f64]) -> Mat4 {
     out
 }
 
-fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+pub(crate) fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     let mut out = [[0.0; 4]; 4];
     for (r, row) in out.iter_mut().enumerate() {
         for (c, x) in row.iter_mut().enumerate() {

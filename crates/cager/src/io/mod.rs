@@ -1,11 +1,13 @@
 //! File input/output: triangle meshes (OBJ, OFF, PLY, each optionally gzip-compressed), Quake II
 //! MD2 animations, PC2 / MDD point caches, glTF 2.0 animations (skinning, morph targets), frame
-//! sequences read one frame at a time, NumPy arrays, atomic writes.
+//! Alembic (Ogawa) animated meshes, sequences read one frame at a time, NumPy arrays, atomic
+//! writes.
 //!
 //! Vertex order is always the file's order (no renumbering, no dropping of unused vertices):
 //! correspondence across the frames of an animation relies on it. Malformed input gives an
 //! [`Error`] naming the file and the line or element, never a panic or an unbounded allocation.
 
+mod alembic;
 mod atomic;
 mod frames;
 mod gltf;
@@ -20,6 +22,7 @@ mod text;
 use std::io::{Read, Write};
 use std::path::Path;
 
+pub use alembic::{read_alembic, write_alembic};
 pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
 pub use frames::{list_frame_files, natural_cmp, BakedAnimation, FrameOptions, FrameSource};
 pub use gltf::{write_glb_animation, GltfAnimation};
@@ -164,23 +167,25 @@ pub fn write_mesh(path: &Path, mesh: &TriMesh) -> Result<()> {
 }
 
 /// True if `path` names a sequence file that [`write_animation`] writes (`.pc2`, `.mdd`, `.glb`,
-/// each optionally `.gz`) rather than a folder of mesh files.
+/// each optionally `.gz`, or `.abc`) rather than a folder of mesh files.
 pub fn is_animation_file(path: &Path) -> bool {
-    PointCacheFormat::from_path(path).is_some() || gltf::is_glb_output(path)
+    PointCacheFormat::from_path(path).is_some()
+        || gltf::is_glb_output(path)
+        || alembic::is_alembic_path(path)
 }
 
 /// Writes a frame sequence as one animation file, chosen by the extension of `path`.
 ///
 /// * `path`    `.pc2` / `.mdd` (point cache; the rest mesh goes beside it as `<stem>.rest.obj`,
-///   the mesh to load the cache on) or `.glb` (rest mesh + morph-target animation); each
-///   optionally `.gz`; written atomically
+///   the mesh to load the cache on), `.glb` (rest mesh + morph-target animation), each
+///   optionally `.gz`, or `.abc` (Alembic PolyMesh, frame k at k / fps s); written atomically
 /// * `rest`    #V by 3 rest positions and #F by 3 faces
 /// * `names`   F frame names
 /// * `fps`     frame rate (MDD times, GLB keyframe times; PC2 stores one sample per frame)
 /// * `frame`   frame k → #V by 3 positions (called from several threads)
 /// * `progress`  called with (frames written, F)
 ///
-/// Returns the rest mesh file written beside a point cache (`None` for GLB).
+/// Returns the rest mesh file written beside a point cache (`None` for GLB and Alembic).
 pub fn write_animation(
     path: &Path,
     rest: &TriMesh,
@@ -193,10 +198,15 @@ pub fn write_animation(
         write_glb_animation(path, rest, names, fps, frame, progress)?;
         return Ok(None);
     }
+    if alembic::is_alembic_path(path) {
+        let times: Vec<f64> = (0..names.len()).map(|k| k as f64 / fps).collect();
+        write_alembic(path, rest, names, &times, frame, progress)?;
+        return Ok(None);
+    }
     if PointCacheFormat::from_path(path).is_none() {
         return Err(Error::file(
             path,
-            "unknown animation extension: expected .pc2, .mdd or .glb, optionally followed by .gz",
+            "unknown animation extension: expected .pc2, .mdd or .glb (optionally followed by .gz) or .abc",
         ));
     }
     let f = names.len();
