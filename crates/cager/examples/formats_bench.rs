@@ -1,5 +1,6 @@
 //! Read / write speed of the interchange formats on a real capture, in frames per second, next to
-//! reading the gzipped OBJ folder in the same run (the baseline).
+//! reading the gzipped OBJ folder in the same run (the baseline). Alembic (`.abc`) is read whole
+//! when opened, so its read time includes the decoding of every frame.
 //!
 //! `cargo run --release -p cager --example formats_bench [-- <frames folder>]`
 //! (default: `../shared/data/sequences/crane`, 175 frames × 10 002 vertices).
@@ -46,7 +47,13 @@ fn main() -> Result<()> {
         f as f64 / obj_s,
         folder_size(&dir)? as f64 / 1e6
     );
-    for name in ["anim.pc2", "anim.mdd", "anim.glb", "anim.pc2.gz"] {
+    for name in [
+        "anim.pc2",
+        "anim.mdd",
+        "anim.glb",
+        "anim.pc2.gz",
+        "anim.abc",
+    ] {
         let path = out.join(name);
         let t = Instant::now();
         write_animation(

@@ -298,54 +298,71 @@ fn written_files_read_back_to_f32_precision() {
     assert!(!bad.exists());
 }
 
-/// Whether PyAlembic imports; `None` (noted) when it does not and CI is unset.
-fn pyalembic() -> Option<()> {
+/// Whether python3 imports `module`; otherwise notes the skip. `required`: under CI a missing
+/// module fails instead (.ci/run installs it).
+fn python_module(module: &str, required: bool) -> bool {
     let ok = Command::new("python3")
-        .args(["-c", "import alembic3d"])
+        .args(["-c", &format!("import {module}")])
         .output()
         .is_ok_and(|o| o.status.success());
-    if ok {
-        return Some(());
-    }
     assert!(
-        std::env::var_os("CI").is_none(),
-        "PyAlembic is missing (python3 -m pip install --user alembic3d; .ci/run installs it)"
+        ok || !required || std::env::var_os("CI").is_none(),
+        "python3 module {module} is missing (python3 -m pip install --user alembic3d; .ci/run installs it)"
     );
-    eprintln!("skipping: PyAlembic (python3 module alembic3d) is not installed");
-    None
+    if !ok {
+        eprintln!("skipping: python3 module {module} is not installed");
+    }
+    ok
+}
+
+/// Writes the test animation (frame k at `times[k]`) to `dir/name` and runs the Python `script`
+/// on it with the frames cager wrote; fails with its message if the script does.
+fn check_in_python(script: &str, dir: &Path, name: &str, times: &[f64]) {
+    let (rest, seq) = animation(times.len());
+    let path = dir.join(name);
+    write(&path, &rest, &seq, times);
+    let stem = name.split('.').next().unwrap();
+    let want = serde_json::json!({
+        "object": format!("/{stem}/{stem}Shape"),
+        "times": times,
+        "frames": seq,
+        "triangles": rest.faces,
+    });
+    let json = dir.join(format!("{name}.json"));
+    std::fs::write(&json, want.to_string()).unwrap();
+    let out = Command::new("python3")
+        .arg(fixture(script))
+        .arg(&path)
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{name}: {}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
 fn written_files_load_in_pyalembic() {
-    if pyalembic().is_none() {
+    if !python_module("alembic3d", true) {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let (rest, seq) = animation(12);
     let uniform: Vec<f64> = (0..12).map(|k| k as f64 / 30.0).collect();
     let acyclic: Vec<f64> = (0..12).map(|k| (k * k) as f64 / 100.0).collect();
-    for (name, times) in [("pyu.abc", &uniform), ("pya.abc", &acyclic)] {
-        let path = dir.path().join(name);
-        write(&path, &rest, &seq, times);
-        let want = serde_json::json!({
-            "object": format!("/{0}/{0}Shape", &name[..3]),
-            "times": times,
-            "frames": seq,
-            "triangles": rest.faces,
-        });
-        let json = dir.path().join(format!("{name}.json"));
-        std::fs::write(&json, want.to_string()).unwrap();
-        let out = Command::new("python3")
-            .arg(fixture("check_alembic.py"))
-            .arg(&path)
-            .arg(&json)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{name}: {}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
+    check_in_python("check_alembic.py", dir.path(), "pyu.abc", &uniform);
+    check_in_python("check_alembic.py", dir.path(), "pya.abc", &acyclic);
+}
+
+#[test]
+fn written_files_load_in_blender() {
+    // Blender as a Python module (pip install bpy) is large: used when present, never required.
+    if !python_module("bpy", false) {
+        return;
     }
+    let dir = tempfile::tempdir().unwrap();
+    let times: Vec<f64> = (0..6).map(|k| k as f64 / 24.0).collect();
+    check_in_python("check_alembic_blender.py", dir.path(), "blend.abc", &times);
 }

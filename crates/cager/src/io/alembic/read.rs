@@ -242,6 +242,8 @@ pub(super) struct Archive {
     metadata: Vec<String>,
     objects: Vec<Object>,
     file_len: u64,
+    /// The children of property groups already read (a sample read costs one data read).
+    groups: HashMap<u64, Vec<Node>>,
 }
 
 impl Archive {
@@ -292,6 +294,7 @@ impl Archive {
             metadata,
             objects: Vec::new(),
             file_len,
+            groups: HashMap::new(),
         };
         let mut seen = HashSet::new();
         archive.read_objects(top, "", None, 0, &mut seen)?;
@@ -473,16 +476,20 @@ impl Archive {
         let Node::Group(group) = prop.node else {
             return Err(self.err(format!("{what}: the property is data, not a group")));
         };
-        let children = self.ogawa.group(group, &what)?;
+        if !self.groups.contains_key(&group) {
+            let children = self.ogawa.group(group, &what)?;
+            self.groups.insert(group, children);
+        }
+        let children = &self.groups[&group];
         let s = prop.stored(i);
         let (slot, per) = match prop.kind {
             PropKind::Array => (2 * s, 2),
             _ => (s, 1),
         };
+        let held = children.len() / per;
         let node = children.get(slot).copied().ok_or_else(|| {
             self.err(format!(
-                "{what}: stored sample {s} is missing (the property holds {} samples)",
-                children.len() / per
+                "{what}: stored sample {s} is missing (the property holds {held} samples)"
             ))
         })?;
         let mut bytes = self.ogawa.data_node(node, &what)?;
