@@ -1,5 +1,5 @@
-//! Alembic (Ogawa) reading against fixtures written by PyAlembic (tests/fixtures/make_alembic.py
-//! records what PyAlembic reads back), refusals, hostile files, and the writer: round trip
+//! Alembic (Ogawa) reading against fixtures written by PyAlembic and by Blender's exporter
+//! (tests/fixtures/make_alembic*.py record what PyAlembic reads back), refusals, hostile files, and the writer: round trip
 //! through cager's reader, and loading in PyAlembic when it is installed.
 
 mod common;
@@ -17,8 +17,8 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn expected() -> serde_json::Value {
-    let text = std::fs::read_to_string(fixture("alembic_expected.json")).unwrap();
+fn expected(name: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(fixture(name)).unwrap();
     serde_json::from_str(&text).unwrap()
 }
 
@@ -86,13 +86,15 @@ fn check_against(entry: &serde_json::Value, file: &Path, object: Option<&str>) {
 
 #[test]
 fn fixtures_read_as_pyalembic_reads_them() {
-    let table = expected();
-    for (key, entry) in table.as_object().unwrap() {
-        let (file, object) = match key.split_once('#') {
-            Some((f, o)) => (f, Some(o)),
-            None => (key.as_str(), None),
-        };
-        check_against(entry, &fixture(file), object);
+    // PyAlembic's own files, and one from Blender's exporter (animated matrix Xform, twist).
+    for table in ["alembic_expected.json", "alembic_blender_expected.json"] {
+        for (key, entry) in expected(table).as_object().unwrap() {
+            let (file, object) = match key.split_once('#') {
+                Some((f, o)) => (f, Some(o)),
+                None => (key.as_str(), None),
+            };
+            check_against(entry, &fixture(file), object);
+        }
     }
     // The quad/triangle mix: 2 quads and 3 triangles give 7 triangles.
     let wave = read_alembic(&fixture("abc_uniform.abc"), None).unwrap();
@@ -169,7 +171,12 @@ fn hostile_files_give_errors_not_panics() {
     let bad = dir.path().join("bad.abc");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     let mut errors = 0;
-    for name in ["abc_uniform.abc", "abc_xform.abc", "abc_two_meshes.abc"] {
+    for name in [
+        "abc_uniform.abc",
+        "abc_xform.abc",
+        "abc_two_meshes.abc",
+        "abc_blender.abc",
+    ] {
         let good = std::fs::read(fixture(name)).unwrap();
         // Every truncation is an error (the root group is at the end).
         for len in (0..good.len()).step_by(7) {

@@ -738,6 +738,17 @@ pub fn read_alembic(path: &Path, object: Option<&str>) -> Result<BakedAnimation>
             None => vec![ts.time(0)],
         }
     };
+    if let Some(k) = times.iter().position(|t| !t.is_finite()) {
+        return Err(a.err(format!("{what}: the time of sample {k} is not finite")));
+    }
+    if let Some(k) = times.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(a.err(format!(
+            "{what}: sample times must increase: sample {k} is at {} s, sample {} at {} s",
+            times[k],
+            k + 1,
+            times[k + 1]
+        )));
+    }
     // Decoded frames are bounded by the file size: repeated samples cost nothing in the file.
     let decoded = (times.len() as u64).saturating_mul(n as u64 * 12);
     if decoded > a.file_len.saturating_mul(64) + (256 << 20) {
