@@ -98,6 +98,9 @@ pub struct FrameInputArgs {
     /// glTF input: index of the animation to play (default: the first).
     #[arg(long)]
     pub animation: Option<usize>,
+    /// USD input: the Mesh prim to read, by path (default: the first animated mesh).
+    #[arg(long)]
+    pub prim: Option<String>,
 }
 
 impl FrameInputArgs {
@@ -106,6 +109,7 @@ impl FrameInputArgs {
             mesh: self.mesh.clone(),
             fps: self.fps,
             animation: self.animation,
+            prim: self.prim.clone(),
         }
     }
 }

@@ -147,6 +147,8 @@ pub struct FrameOptions {
     pub fps: Option<f64>,
     /// glTF: the animation to play (index into the file's animations; default 0).
     pub animation: Option<usize>,
+    /// USD: the `Mesh` prim to read, by path (`/World/Body`); default the first animated mesh.
+    pub prim: Option<String>,
 }
 
 impl FrameSource {
@@ -157,8 +159,9 @@ impl FrameSource {
     }
 
     /// A folder of mesh files, an `.md2` file, a point cache (`.pc2` / `.mdd`, optionally `.gz`,
-    /// with `options.mesh`) or a glTF (`.gltf` / `.glb`, optionally `.gz`, see
-    /// [`GltfAnimation::sample_times`] for the frame times).
+    /// with `options.mesh`), a glTF (`.gltf` / `.glb`, optionally `.gz`, see
+    /// [`GltfAnimation::sample_times`] for the frame times) or a USD text layer (`.usda`, see
+    /// [`super::read_usd`]).
     pub fn open_with(path: &Path, options: &FrameOptions) -> Result<FrameSource> {
         if PointCacheFormat::from_path(path).is_some() && !path.is_dir() {
             let mesh = options.mesh.as_deref().ok_or_else(|| {
@@ -173,6 +176,11 @@ impl FrameSource {
             let anim = GltfAnimation::read(path, options.animation)?;
             let times = anim.sample_times(options.fps)?;
             return Ok(Self::from_gltf(anim, times, &stem_of(path)));
+        }
+        if super::usd::is_usd_path(path) && !path.is_dir() {
+            return Self::from_baked(
+                super::usd::read_usd(path, options.prim.as_deref())?.animation,
+            );
         }
         // Absolute, so that a `.cager` file can name its frames wherever it is read from (folders
         // and MD2 only: point caches and glTF need options that a bare path does not carry).

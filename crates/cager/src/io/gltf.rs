@@ -19,9 +19,9 @@ use super::atomic::OutFile;
 use crate::{Error, Point, Result, TriMesh};
 
 /// 4 × 4 matrix, row-major (`m[row][col]`), acting on column vectors.
-type Mat4 = [[f64; 4]; 4];
+pub(super) type Mat4 = [[f64; 4]; 4];
 
-const IDENTITY: Mat4 = [
+pub(super) const IDENTITY: Mat4 = [
     [1.0, 0.0, 0.0, 0.0],
     [0.0, 1.0, 0.0, 0.0],
     [0.0, 0.0, 1.0, 0.0],
@@ -886,7 +886,7 @@ fn from_column_slice(v: &[f64]) -> Mat4 {
     out
 }
 
-fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+pub(super) fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     let mut out = [[0.0; 4]; 4];
     for (r, row) in out.iter_mut().enumerate() {
         for (c, x) in row.iter_mut().enumerate() {
@@ -896,7 +896,7 @@ fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     out
 }
 
-fn transform(m: &Mat4, p: Point) -> Point {
+pub(super) fn transform(m: &Mat4, p: Point) -> Point {
     let row = |r: usize| m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3];
     [row(0), row(1), row(2)]
 }
@@ -925,7 +925,7 @@ fn normalize4(q: [f64; 4]) -> [f64; 4] {
 }
 
 /// Spherical linear interpolation of unit quaternions along the shorter arc.
-fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
+pub(super) fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
     let mut d: f64 = (0..4).map(|i| a[i] * b[i]).sum();
     let b = if d < 0.0 {
         d = -d;
@@ -967,15 +967,10 @@ pub fn write_glb_animation(
 ) -> Result<()> {
     let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let (n, f) = (rest.vertices.len(), names.len());
-    if n == 0 || f == 0 {
-        return Err(invalid(format!(
-            "{n} vertices and {f} frames: both must be positive"
-        )));
-    }
+    super::check_sequence_output(path, rest, f)?;
     if !(fps.is_finite() && fps > 0.0) {
         return Err(invalid(format!("frame rate {fps} must be positive")));
     }
-    rest.validate_indices(&path.display().to_string())?;
     let rest32: Vec<[f32; 3]> = rest.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
     let displacement = |k: usize| -> Result<Vec<[f32; 3]>> {
         let x = frame(k)?;

@@ -16,6 +16,7 @@ mod off;
 mod ply;
 mod pointcache;
 mod text;
+mod usd;
 
 use std::io::{Read, Write};
 use std::path::Path;
@@ -28,6 +29,7 @@ pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
 pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
+pub use usd::{parse_usda, read_usd, write_usda, UsdAnimation};
 
 use crate::{Error, Result, TriMesh};
 
@@ -164,23 +166,25 @@ pub fn write_mesh(path: &Path, mesh: &TriMesh) -> Result<()> {
 }
 
 /// True if `path` names a sequence file that [`write_animation`] writes (`.pc2`, `.mdd`, `.glb`,
-/// each optionally `.gz`) rather than a folder of mesh files.
+/// each optionally `.gz`, or `.usda`) rather than a folder of mesh files.
 pub fn is_animation_file(path: &Path) -> bool {
-    PointCacheFormat::from_path(path).is_some() || gltf::is_glb_output(path)
+    PointCacheFormat::from_path(path).is_some()
+        || gltf::is_glb_output(path)
+        || usd::is_usda_output(path)
 }
 
 /// Writes a frame sequence as one animation file, chosen by the extension of `path`.
 ///
 /// * `path`    `.pc2` / `.mdd` (point cache; the rest mesh goes beside it as `<stem>.rest.obj`,
 ///   the mesh to load the cache on) or `.glb` (rest mesh + morph-target animation); each
-///   optionally `.gz`; written atomically
+///   optionally `.gz`; or `.usda` (time-sampled points, times k / fps); written atomically
 /// * `rest`    #V by 3 rest positions and #F by 3 faces
 /// * `names`   F frame names
 /// * `fps`     frame rate (MDD times, GLB keyframe times; PC2 stores one sample per frame)
 /// * `frame`   frame k → #V by 3 positions (called from several threads)
 /// * `progress`  called with (frames written, F)
 ///
-/// Returns the rest mesh file written beside a point cache (`None` for GLB).
+/// Returns the rest mesh file written beside a point cache (`None` for GLB and USD).
 pub fn write_animation(
     path: &Path,
     rest: &TriMesh,
@@ -193,10 +197,15 @@ pub fn write_animation(
         write_glb_animation(path, rest, names, fps, frame, progress)?;
         return Ok(None);
     }
+    if usd::is_usda_output(path) {
+        let times: Vec<f64> = (0..names.len()).map(|k| k as f64 / fps).collect();
+        write_usda(path, rest, names, &times, frame, progress)?;
+        return Ok(None);
+    }
     if PointCacheFormat::from_path(path).is_none() {
         return Err(Error::file(
             path,
-            "unknown animation extension: expected .pc2, .mdd or .glb, optionally followed by .gz",
+            "unknown animation extension: expected .pc2, .mdd or .glb (optionally followed by .gz) or .usda",
         ));
     }
     let f = names.len();
@@ -215,6 +224,19 @@ pub fn write_animation(
     write_mesh(&rest_path, rest)?;
     w.finish()?;
     Ok(Some(rest_path))
+}
+
+/// Checks what every animation writer needs before it starts: vertices and `frames` both
+/// positive, faces indexing the rest mesh's vertices.
+pub(crate) fn check_sequence_output(path: &Path, rest: &TriMesh, frames: usize) -> Result<()> {
+    let n = rest.vertices.len();
+    if n == 0 || frames == 0 {
+        return Err(Error::file(
+            path,
+            format!("cannot write: {n} vertices and {frames} frames: both must be positive"),
+        ));
+    }
+    rest.validate_indices(&path.display().to_string())
 }
 
 /// `<stem>.rest.obj` beside a point cache `<stem>.pc2[.gz]` / `<stem>.mdd[.gz]`.
