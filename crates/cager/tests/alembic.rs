@@ -279,7 +279,7 @@ fn written_files_read_back_to_f32_precision() {
         &path,
         &rest,
         &names,
-        25.0,
+        &cager::io::uniform_times(40, 25.0),
         &|k| Ok(seq[k].clone()),
         &|_, _| {},
     )

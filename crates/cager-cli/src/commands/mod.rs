@@ -100,6 +100,9 @@ pub struct FrameInputArgs {
     /// Alembic input: the mesh to read, by path (/rig/body) or name (default: the first animated).
     #[arg(long)]
     pub object: Option<String>,
+    /// USD input: the Mesh prim to read, by path (default: the first animated mesh).
+    #[arg(long)]
+    pub prim: Option<String>,
 }
 
 impl FrameInputArgs {
@@ -109,6 +112,7 @@ impl FrameInputArgs {
             fps: self.fps,
             animation: self.animation,
             object: self.object.clone(),
+            prim: self.prim.clone(),
         }
     }
 }

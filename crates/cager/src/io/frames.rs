@@ -161,6 +161,8 @@ pub struct FrameOptions {
     /// Alembic: the PolyMesh to read, by full path (`/rig/body`) or name (`body`); default the
     /// first animated one.
     pub object: Option<String>,
+    /// USD: the `Mesh` prim to read, by path (`/World/Body`); default the first animated mesh.
+    pub prim: Option<String>,
 }
 
 impl FrameSource {
@@ -171,8 +173,9 @@ impl FrameSource {
     }
 
     /// A folder of mesh files, an `.md2` file, a point cache (`.pc2` / `.mdd`, optionally `.gz`,
-    /// with `options.mesh`) or a glTF (`.gltf` / `.glb`, optionally `.gz`, see
-    /// [`GltfAnimation::sample_times`] for the frame times).
+    /// with `options.mesh`), a glTF (`.gltf` / `.glb`, optionally `.gz`, see
+    /// [`GltfAnimation::sample_times`] for the frame times) or a USD text layer (`.usda`, see
+    /// [`super::read_usd`]).
     pub fn open_with(path: &Path, options: &FrameOptions) -> Result<FrameSource> {
         if PointCacheFormat::from_path(path).is_some() && !path.is_dir() {
             let mesh = options.mesh.as_deref().ok_or_else(|| {
@@ -190,6 +193,11 @@ impl FrameSource {
         }
         if super::alembic::is_alembic_path(path) && !path.is_dir() {
             return FrameSource::from_baked(super::read_alembic(path, options.object.as_deref())?);
+        }
+        if super::usd::is_usd_path(path) && !path.is_dir() {
+            return Self::from_baked(
+                super::usd::read_usd(path, options.prim.as_deref())?.animation,
+            );
         }
         // Absolute, so that a `.cager` file can name its frames wherever it is read from (folders
         // and MD2 only: point caches and glTF need options that a bare path does not carry).

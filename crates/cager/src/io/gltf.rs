@@ -1013,7 +1013,7 @@ pub(crate) fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     out
 }
 
-fn transform(m: &Mat4, p: Point) -> Point {
+pub(super) fn transform(m: &Mat4, p: Point) -> Point {
     let row = |r: usize| m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3];
     [row(0), row(1), row(2)]
 }
@@ -1042,7 +1042,7 @@ fn normalize4(q: [f64; 4]) -> [f64; 4] {
 }
 
 /// Spherical linear interpolation of unit quaternions along the shorter arc.
-fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
+pub(super) fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
     let mut d: f64 = (0..4).map(|i| a[i] * b[i]).sum();
     let b = if d < 0.0 {
         d = -d;

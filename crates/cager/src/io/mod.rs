@@ -19,6 +19,7 @@ mod off;
 mod ply;
 mod pointcache;
 mod text;
+mod usd;
 
 use std::io::{Read, Write};
 use std::path::Path;
@@ -36,6 +37,7 @@ pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
 pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
+pub use usd::{parse_usda, read_usd, write_usda, UsdAnimation};
 
 use crate::{Error, Result, TriMesh};
 
@@ -237,11 +239,12 @@ pub fn write_mesh(path: &Path, mesh: &TriMesh) -> Result<()> {
 }
 
 /// True if `path` names a sequence file that [`write_animation`] writes (`.pc2`, `.mdd`, `.glb`,
-/// each optionally `.gz`, or `.abc`) rather than a folder of mesh files.
+/// each optionally `.gz`, or `.abc`, or `.usda`) rather than a folder of mesh files.
 pub fn is_animation_file(path: &Path) -> bool {
     PointCacheFormat::from_path(path).is_some()
         || gltf::is_glb_output(path)
         || alembic::is_alembic_path(path)
+        || usd::is_usda_output(path)
 }
 
 /// `count` times k / `fps` (seconds), for outputs of inputs that store no time.
@@ -282,7 +285,8 @@ pub(crate) fn check_times(times: &[f64]) -> std::result::Result<(), String> {
 ///
 /// * `path`    `.pc2` / `.mdd` (point cache; the rest mesh goes beside it as `<stem>.rest.obj`,
 ///   the mesh to load the cache on), `.glb` (rest mesh + morph-target animation), each
-///   optionally `.gz`, or `.abc` (Alembic PolyMesh, frame k at k / fps s); written atomically
+///   optionally `.gz`, `.abc` (Alembic PolyMesh) or `.usda` (time-sampled points); written
+///   atomically
 /// * `rest`    #V by 3 rest positions and #F by 3 faces
 /// * `names`   F frame names
 /// * `times`   F frame times in seconds, increasing (MDD times, GLB keyframe times; PC2 stores
@@ -290,7 +294,7 @@ pub(crate) fn check_times(times: &[f64]) -> std::result::Result<(), String> {
 /// * `frame`   frame k → #V by 3 positions (called from several threads)
 /// * `progress`  called with (frames written, F)
 ///
-/// Returns the rest mesh file written beside a point cache (`None` for GLB and Alembic).
+/// Returns the rest mesh file written beside a point cache (`None` for GLB, Alembic and USD).
 pub fn write_animation(
     path: &Path,
     rest: &TriMesh,
@@ -314,14 +318,17 @@ pub fn write_animation(
         return Ok(None);
     }
     if alembic::is_alembic_path(path) {
-        let times: Vec<f64> = (0..names.len()).map(|k| k as f64 / fps).collect();
-        write_alembic(path, rest, names, &times, frame, progress)?;
+        write_alembic(path, rest, names, times, frame, progress)?;
+        return Ok(None);
+    }
+    if usd::is_usda_output(path) {
+        write_usda(path, rest, names, times, frame, progress)?;
         return Ok(None);
     }
     if PointCacheFormat::from_path(path).is_none() {
         return Err(Error::file(
             path,
-            "unknown animation extension: expected .pc2, .mdd or .glb (optionally followed by .gz) or .abc",
+            "unknown animation extension: expected .pc2, .mdd or .glb (optionally followed by .gz), .abc or .usda",
         ));
     }
     let f = names.len();
@@ -340,6 +347,19 @@ pub fn write_animation(
     write_mesh(&rest_path, rest)?;
     w.finish()?;
     Ok(Some(rest_path))
+}
+
+/// Checks what every animation writer needs before it starts: vertices and `frames` both
+/// positive, faces indexing the rest mesh's vertices.
+pub(crate) fn check_sequence_output(path: &Path, rest: &TriMesh, frames: usize) -> Result<()> {
+    let n = rest.vertices.len();
+    if n == 0 || frames == 0 {
+        return Err(Error::file(
+            path,
+            format!("cannot write: {n} vertices and {frames} frames: both must be positive"),
+        ));
+    }
+    rest.validate_indices(&path.display().to_string())
 }
 
 /// `<stem>.rest.obj` beside a point cache `<stem>.pc2[.gz]` / `<stem>.mdd[.gz]`.
