@@ -143,9 +143,10 @@ pub struct BakedAnimation {
 pub struct FrameOptions {
     /// Rest mesh giving the connectivity of a point cache (`.pc2`, `.mdd`).
     pub mesh: Option<PathBuf>,
-    /// glTF: sample at this rate (frames per second) instead of the animation's keyframe times.
+    /// glTF: sample at this rate (frames per second) instead of the animation's keyframe times;
+    /// FBX: instead of the scene's frame rate.
     pub fps: Option<f64>,
-    /// glTF: the animation to play (index into the file's animations; default 0).
+    /// glTF / FBX: the animation (FBX: animation stack) to play (index into the file's; default 0).
     pub animation: Option<usize>,
 }
 
@@ -173,6 +174,9 @@ impl FrameSource {
             let anim = GltfAnimation::read(path, options.animation)?;
             let times = anim.sample_times(options.fps)?;
             return Ok(Self::from_gltf(anim, times, &stem_of(path)));
+        }
+        if super::is_fbx_path(path) && !path.is_dir() {
+            return Self::from_baked(super::read_fbx(path, options.animation, options.fps)?);
         }
         // Absolute, so that a `.cager` file can name its frames wherever it is read from (folders
         // and MD2 only: point caches and glTF need options that a bare path does not carry).
@@ -426,7 +430,7 @@ impl FrameSource {
 }
 
 /// A file name without its extensions (`walk` for `walk.glb.gz`).
-fn stem_of(path: &Path) -> String {
+pub(crate) fn stem_of(path: &Path) -> String {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -1,12 +1,14 @@
 //! File input/output: triangle meshes (OBJ, OFF, PLY, each optionally gzip-compressed), Quake II
-//! MD2 animations, PC2 / MDD point caches, glTF 2.0 animations (skinning, morph targets), frame
-//! sequences read one frame at a time, NumPy arrays, atomic writes.
+//! MD2 animations, PC2 / MDD point caches, glTF 2.0 animations (skinning, morph targets), FBX
+//! animations (feature `fbx`), frame sequences read one frame at a time, NumPy arrays, atomic writes.
 //!
 //! Vertex order is always the file's order (no renumbering, no dropping of unused vertices):
 //! correspondence across the frames of an animation relies on it. Malformed input gives an
 //! [`Error`] naming the file and the line or element, never a panic or an unbounded allocation.
 
 mod atomic;
+#[cfg(feature = "fbx")]
+mod fbx;
 mod frames;
 mod gltf;
 mod md2;
@@ -21,6 +23,8 @@ use std::io::{Read, Write};
 use std::path::Path;
 
 pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
+#[cfg(feature = "fbx")]
+pub use fbx::read_fbx;
 pub use frames::{list_frame_files, natural_cmp, BakedAnimation, FrameOptions, FrameSource};
 pub use gltf::{write_glb_animation, GltfAnimation};
 
@@ -30,6 +34,25 @@ pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
 pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
 
 use crate::{Error, Result, TriMesh};
+
+/// True if `path` ends in `.fbx` (any case).
+pub(crate) fn is_fbx_path(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("fbx"))
+}
+
+/// Without the `fbx` feature an FBX file is refused with a message that says so.
+#[cfg(not(feature = "fbx"))]
+pub(crate) fn read_fbx(
+    path: &Path,
+    _animation: Option<usize>,
+    _fps: Option<f64>,
+) -> Result<BakedAnimation> {
+    Err(Error::file(
+        path,
+        "this build of cager reads no FBX (built without its `fbx` feature): rebuild with it, or export the animation as glTF / PC2",
+    ))
+}
 
 /// A mesh file format, chosen by file extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
