@@ -23,6 +23,8 @@ async function fetchOk(url, init) {
   }
   return r;
 }
+/** The per-run token the server put in the page: every write sends it (a page elsewhere has not got it). */
+const TOKEN = document.querySelector('meta[name="cager-token"]')?.content ?? '';
 const getJson = async (url) => (await fetchOk(url)).json();
 const getF32 = async (url) => new Float32Array(await (await fetchOk(url)).arrayBuffer());
 
@@ -402,7 +404,7 @@ async function main() {
   $('save').addEventListener('click', async () => {
     status('saving…');
     try {
-      const r = await fetchOk('/api/save', { method: 'POST', body: cages, headers: { 'Content-Type': 'application/octet-stream' } });
+      const r = await fetchOk('/api/save', { method: 'POST', body: cages, headers: { 'Content-Type': 'application/octet-stream', 'X-Cager-Token': TOKEN } });
       const j = await r.json();
       window.cagerTest.lastSave = j;
       const v = j.changed_cage_vertices === 1 ? '1 cage vertex' : `${j.changed_cage_vertices} cage vertices`;

@@ -9,11 +9,15 @@
 //! The HTTP API is documented in `docs/viewer.md`.
 
 mod api;
+mod server;
 
 pub use api::{decode_cages, default_save_path, edited_file, encode_f32, EditStats};
+pub use server::{
+    host_allowed, origin_allowed, ViewServer, MAX_CONNECTIONS, MAX_HEAD_BYTES, REQUEST_TIMEOUT,
+    SAVE_CONTENT_TYPE, TOKEN_HEADER, WRITE_TIMEOUT,
+};
 
 use std::borrow::Cow;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use cager::container::CagerFile;
@@ -21,7 +25,9 @@ use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Result};
 
-/// The page.
+/// Where the page carries the per-run token (replaced in [`Viewer::new`]).
+const TOKEN_PLACEHOLDER: &str = "%CAGER_TOKEN%";
+/// The page, with [`TOKEN_PLACEHOLDER`] in a `<meta name="cager-token">`.
 const INDEX_HTML: &str = include_str!("../../../viewer/index.html");
 /// The bundled front-end (viewer/src/*.js and three.js), built by build.rs.
 const VIEWER_JS: &str = include_str!(concat!(env!("OUT_DIR"), "/viewer.js"));
@@ -102,6 +108,10 @@ pub struct Viewer {
     phi: Vec<u8>,
     /// The file's cages, F × m × 3 f32 little-endian.
     cages: Vec<u8>,
+    /// The per-run random token every write must carry (see [`TOKEN_HEADER`]).
+    token: String,
+    /// The page with the token.
+    index: String,
 }
 
 impl Viewer {
@@ -182,7 +192,10 @@ impl Viewer {
             "cage_faces": h.rest_cage.faces,
             "handles": h.handles,
         });
+        let token = server::random_token()?;
         Ok(Viewer {
+            index: INDEX_HTML.replace(TOKEN_PLACEHOLDER, &token),
+            token,
             meta: meta.to_string().into_bytes(),
             rest: rest.to_string().into_bytes(),
             phi,
@@ -192,6 +205,11 @@ impl Viewer {
             save_to,
             input: options.input.clone(),
         })
+    }
+
+    /// The per-run token the served page holds and every write must send in [`TOKEN_HEADER`].
+    pub fn token(&self) -> &str {
+        &self.token
     }
 
     /// Where Save writes.
@@ -225,7 +243,7 @@ impl Viewer {
             return Reply::error(405, format!("{method} is not allowed on {route}"));
         }
         match page {
-            Page::Index => Reply::bytes("text/html; charset=utf-8", INDEX_HTML.as_bytes()),
+            Page::Index => Reply::bytes("text/html; charset=utf-8", self.index.as_bytes()),
             Page::Script => Reply::bytes("text/javascript; charset=utf-8", VIEWER_JS.as_bytes()),
             Page::Meta => Reply::bytes("application/json", &self.meta),
             Page::Rest => Reply::bytes("application/json", &self.rest),
@@ -339,135 +357,6 @@ fn same_file(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// True if a request's `Host` header names this server (`127.0.0.1:PORT` or `localhost:PORT`):
-/// a page from elsewhere that rebinds its DNS name to 127.0.0.1 cannot use the API.
-///
-/// ```
-/// use cager_view::host_allowed;
-/// assert!(host_allowed(Some("127.0.0.1:8080"), 8080));
-/// assert!(host_allowed(Some("LocalHost:8080"), 8080));
-/// assert!(!host_allowed(Some("127.0.0.1:8081"), 8080)); // another port
-/// assert!(!host_allowed(Some("evil.example:8080"), 8080)); // a rebound name
-/// assert!(!host_allowed(None, 8080));
-/// ```
-pub fn host_allowed(host: Option<&str>, port: u16) -> bool {
-    let Some(host) = host else { return false };
-    let host = host.trim().to_ascii_lowercase();
-    [format!("127.0.0.1:{port}"), format!("localhost:{port}")].contains(&host)
-}
-
-/// The HTTP server of a [`Viewer`], bound to 127.0.0.1.
-pub struct ViewServer {
-    server: tiny_http::Server,
-    viewer: Viewer,
-    port: u16,
-    exit_after_save: bool,
-}
-
-impl ViewServer {
-    /// Listens on 127.0.0.1:`options.port` (0: a free port the OS picks).
-    pub fn bind(viewer: Viewer, options: &ViewOptions) -> Result<ViewServer> {
-        let addr = format!("127.0.0.1:{}", options.port);
-        let server = tiny_http::Server::http(&addr)
-            .map_err(|e| Error::Invalid(format!("cannot listen on {addr}: {e}")))?;
-        let port = server
-            .server_addr()
-            .to_ip()
-            .map(|a| a.port())
-            .ok_or_else(|| Error::Invalid(format!("{addr} is not an IP address")))?;
-        Ok(ViewServer {
-            server,
-            viewer,
-            port,
-            exit_after_save: options.exit_after_save,
-        })
-    }
-
-    /// The page's address, `http://127.0.0.1:PORT/`.
-    pub fn url(&self) -> String {
-        format!("http://127.0.0.1:{}/", self.port)
-    }
-
-    /// Serves until the process ends, or until the first save when `exit_after_save` is set
-    /// (then returns the saved path).
-    pub fn run(self) -> Result<Option<PathBuf>> {
-        for mut req in self.server.incoming_requests() {
-            let host = req
-                .headers()
-                .iter()
-                .find(|h| h.field.equiv("Host"))
-                .map(|h| h.value.as_str().to_string());
-            let method = req.method().as_str().to_string();
-            let url = req.url().to_string();
-            let reply = if !host_allowed(host.as_deref(), self.port) {
-                Reply::error(
-                    403,
-                    format!("requests must be addressed to 127.0.0.1:{}", self.port),
-                )
-            } else {
-                match read_body(&mut req, self.viewer.save_body_len()) {
-                    Ok(body) => self.viewer.handle(&method, &url, &body),
-                    Err(reply) => reply,
-                }
-            };
-            let saved = reply.saved.clone();
-            let head = method.eq_ignore_ascii_case("HEAD");
-            respond(req, reply, head);
-            if saved.is_some() && self.exit_after_save {
-                return Ok(saved);
-            }
-        }
-        Ok(None)
-    }
-}
-
-/// The request body, at most `limit` bytes (a longer one is refused before it is read).
-fn read_body(
-    req: &mut tiny_http::Request,
-    limit: usize,
-) -> std::result::Result<Vec<u8>, Reply<'static>> {
-    if req.body_length().is_some_and(|len| len > limit) {
-        return Err(Reply::error(
-            413,
-            format!(
-                "request body of {} bytes; at most {limit} expected",
-                req.body_length().unwrap_or(0)
-            ),
-        ));
-    }
-    let mut body = Vec::new();
-    req.as_reader()
-        .take(limit as u64 + 1)
-        .read_to_end(&mut body)
-        .map_err(|e| Reply::error(400, format!("cannot read the request body: {e}")))?;
-    if body.len() > limit {
-        return Err(Reply::error(
-            413,
-            format!("request body over {limit} bytes"),
-        ));
-    }
-    Ok(body)
-}
-
-fn respond(req: tiny_http::Request, reply: Reply<'_>, head_only: bool) {
-    let header = |k: &str, v: &str| tiny_http::Header::from_bytes(k.as_bytes(), v.as_bytes()).ok();
-    let body: &[u8] = if head_only { &[] } else { &reply.body };
-    let headers = [
-        header("Content-Type", reply.content_type),
-        header("Cache-Control", "no-store"),
-        header("X-Content-Type-Options", "nosniff"),
-    ];
-    let response = tiny_http::Response::new(
-        tiny_http::StatusCode(reply.status),
-        headers.into_iter().flatten().collect(),
-        body,
-        Some(body.len()),
-        None,
-    );
-    // A client that went away is not the server's problem.
-    let _ = req.respond(response);
-}
-
 /// Prepares the viewer, listens, calls `on_ready` with the page's URL, and serves (see
 /// [`ViewServer::run`]).
 ///
@@ -486,13 +375,13 @@ pub fn serve(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use cager::container::CagerHeader;
     use cager::TriMesh;
 
     /// A cube cage (8 vertices, 12 triangles, outward) around a tetrahedron mesh, 3 frames.
-    fn fixture() -> CagerFile {
+    pub(crate) fn fixture() -> CagerFile {
         let v = |x: f64, y: f64, z: f64| [x, y, z];
         let cube = TriMesh::new(
             vec![
@@ -772,68 +661,10 @@ mod tests {
     fn only_this_host_may_call() {
         assert!(host_allowed(Some("127.0.0.1:8080"), 8080));
         assert!(host_allowed(Some("localhost:8080"), 8080));
+        assert!(!host_allowed(Some("LOCALHOST:8080"), 8080));
+        assert!(!host_allowed(Some("127.0.0.1:8080 "), 8080));
         assert!(!host_allowed(Some("evil.example:8080"), 8080));
         assert!(!host_allowed(Some("127.0.0.1:8081"), 8080));
         assert!(!host_allowed(None, 8080));
-    }
-
-    /// The server end to end over a socket: pages, a refused foreign Host, a too-long body
-    /// refused before reading, a good save that ends the server with exit_after_save.
-    #[test]
-    fn http_server_serves_and_stops_after_save() {
-        use std::io::Write;
-        use std::net::TcpStream;
-        let dir = tempfile::tempdir().unwrap();
-        let input = dir.path().join("t.cager");
-        fixture().write(&input).unwrap();
-        let options = ViewOptions {
-            input,
-            save_to: Some(dir.path().join("out.cager")),
-            port: 0,
-            exit_after_save: true,
-        };
-        let server =
-            ViewServer::bind(Viewer::new(fixture(), None, &options).unwrap(), &options).unwrap();
-        let url = server.url();
-        let port: u16 = url
-            .trim_end_matches('/')
-            .rsplit(':')
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap();
-        let handle = std::thread::spawn(move || server.run());
-        let ask = |head: String, body: &[u8]| -> String {
-            let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
-            s.write_all(head.as_bytes()).unwrap();
-            s.write_all(body).unwrap();
-            let mut out = String::new();
-            let _ = s.read_to_string(&mut out);
-            out
-        };
-        let get = |path: &str, host: &str| {
-            ask(
-                format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n"),
-                b"",
-            )
-        };
-        let host = format!("127.0.0.1:{port}");
-        assert!(get("/api/meta", &host).starts_with("HTTP/1.1 200"));
-        assert!(get("/api/meta", "evil.example").starts_with("HTTP/1.1 403"));
-        assert!(get("/missing", &host).starts_with("HTTP/1.1 404"));
-        let post = |body: &[u8]| {
-            ask(format!("POST /api/save HTTP/1.1\r\nHost: {host}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len()), body)
-        };
-        assert!(post(&vec![0u8; 3 * 8 * 12 + 1]).starts_with("HTTP/1.1 413"));
-        let good = encode_f32(fixture().cages.iter().flatten().flatten().copied());
-        assert!(post(&good).starts_with("HTTP/1.1 200"));
-        let saved = handle.join().unwrap().unwrap();
-        assert_eq!(saved, Some(dir.path().join("out.cager")));
-        assert_eq!(
-            CagerFile::read(&dir.path().join("out.cager"))
-                .unwrap()
-                .cages,
-            fixture().cages
-        );
     }
 }
