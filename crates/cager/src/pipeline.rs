@@ -205,16 +205,7 @@ pub fn fit_to_file(
 ) -> Result<FitReport> {
     let t0 = Instant::now();
     let mut fitted = prepare_source(source, cage, cage_name, options)?;
-    let header = CagerHeader {
-        rest_mesh: fitted.rest_mesh.clone(),
-        rest_cage: fitted.rest_cage.clone(),
-        handles: fitted.solver.handles().to_vec(),
-        coordinates: MeanValue.name().to_string(),
-        params: serde_json::to_value(options)
-            .map_err(|e| Error::Invalid(format!("cannot encode the options: {e}")))?,
-        frame_names: (0..source.len()).map(|k| source.frame_name(k)).collect(),
-        source: source.origin().map(|p| p.display().to_string()),
-    };
+    let header = cager_header(&fitted, source, options)?;
     let mut writer = CagerWriter::create(output, &header)?;
     let mut report = fit_frames(&mut fitted, source, options, progress, &mut |_, c| {
         writer.push_cage(c)
@@ -224,6 +215,24 @@ pub fn fit_to_file(
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
     writer.finish(&summary)?;
     Ok(report)
+}
+
+/// What the `.cager` file of a fit stores besides the cages and the summary.
+pub fn cager_header(
+    fitted: &Fitted,
+    source: &FrameSource,
+    options: &SequenceOptions,
+) -> Result<CagerHeader> {
+    Ok(CagerHeader {
+        rest_mesh: fitted.rest_mesh.clone(),
+        rest_cage: fitted.rest_cage.clone(),
+        handles: fitted.solver.handles().to_vec(),
+        coordinates: MeanValue.name().to_string(),
+        params: serde_json::to_value(options)
+            .map_err(|e| Error::Invalid(format!("cannot encode the options: {e}")))?,
+        frame_names: (0..source.len()).map(|k| source.frame_name(k)).collect(),
+        source: source.origin().map(|p| p.display().to_string()),
+    })
 }
 
 /// [`prepare`] on the rest frame of `source`, timing its reading too.

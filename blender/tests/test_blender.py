@@ -1,0 +1,104 @@
+"""The add-on headless (Blender as a Python module, `pip install bpy`): import a fit, scrub, move
+one cage vertex at one frame, check the mesh is Φ · C′, export and read the edit back."""
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT.parent / "shared" / "data"
+sys.path.insert(0, str(ROOT / "blender"))
+
+
+def _skip(reason):
+    print(f"skipping: {reason}", file=sys.stderr)
+    pytest.skip(reason)
+
+
+try:
+    import bpy  # noqa: F401
+except ImportError as e:  # bpy exists for one Python version at a time (3.11 for Blender 5)
+    bpy = None
+    _BPY_ERROR = str(e)
+
+import cager
+
+
+@pytest.fixture(scope="module")
+def addon():
+    if bpy is None:
+        if os.environ.get("CI") and sys.version_info[:2] == (3, 11):
+            pytest.fail(f"bpy cannot be imported ({_BPY_ERROR}): .ci/run installs it")
+        _skip(f"bpy cannot be imported ({_BPY_ERROR}): pip install bpy (Python 3.11)")
+    import cager_blender
+
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    cager_blender.register()
+    yield cager_blender
+    cager_blender.unregister()
+
+
+@pytest.fixture(scope="module")
+def small_fit(tmp_path_factory):
+    frames = DATA / "sequences" / "crane"
+    cage = DATA / "cages" / "crane_f0_nestedcage_500.obj"
+    if not frames.exists() or not cage.exists():
+        _skip(f"{frames} or {cage} not found")
+    files = [str(f) for f in sorted(frames.glob("mesh_*.obj.gz"))[:4]]
+    out = tmp_path_factory.mktemp("blender") / "crane.cager"
+    cager.fit(files, str(cage)).save(str(out))
+    return out
+
+
+def _co(obj):
+    co = np.empty(3 * len(obj.data.vertices), np.float32)
+    obj.data.vertices.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def test_scrub_edit_and_export(addon, small_fit, tmp_path):
+    scene = bpy.context.scene
+    mesh, cage = addon.import_cager(str(small_fit))
+    fit = cager.read(small_fit)
+    phi = fit.phi
+    assert len(mesh.data.vertices) == phi.shape[0] and len(cage.data.vertices) == phi.shape[1]
+    assert scene.frame_end - scene.frame_start + 1 == len(fit)
+
+    # Scrubbing plays the reconstruction: frame k shows Φ · C_k.
+    for k in (2, 0, 3):
+        scene.frame_set(scene.frame_start + k)
+        assert np.array_equal(_co(cage), fit.cages[k].astype(np.float32))
+        assert np.allclose(_co(mesh), phi @ fit.cages[k], rtol=0, atol=1e-5)
+
+    # Move one cage vertex at frame 1: the mesh follows, Φ · C′.
+    scene.frame_set(scene.frame_start + 1)
+    moved = fit.cages[1].copy()
+    moved[17] += [0.05, -0.03, 0.02]
+    cage.data.vertices[17].co = moved[17]
+    bpy.context.view_layer.update()
+    c_new = _co(cage).astype(np.float64)
+    assert np.allclose(c_new, moved, atol=1e-6)
+    expected = phi @ c_new
+    assert np.allclose(_co(mesh), expected, rtol=0, atol=1e-5)
+    assert not np.allclose(_co(mesh), phi @ fit.cages[1], rtol=0, atol=1e-4)
+
+    # Another frame is untouched, and coming back shows the edit.
+    scene.frame_set(scene.frame_start + 2)
+    assert np.allclose(_co(mesh), phi @ fit.cages[2], rtol=0, atol=1e-5)
+    scene.frame_set(scene.frame_start + 1)
+    assert np.allclose(_co(mesh), expected, rtol=0, atol=1e-5)
+
+    # Export: the edited frame only differs.
+    out = tmp_path / "edited.cager"
+    addon.export_cager(cage, str(out))
+    back = cager.read(out)
+    assert np.array_equal(back.cages[1], c_new.astype(np.float32).astype(np.float64))
+    for k in (0, 2, 3):
+        assert np.array_equal(back.cages[k], fit.cages[k])
+
+
+def test_operators_are_registered(addon):
+    assert hasattr(bpy.ops.import_scene, "cager") and hasattr(bpy.ops.export_scene, "cager")
