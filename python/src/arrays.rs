@@ -49,8 +49,13 @@ fn check_shape(
     if ok {
         Ok(())
     } else {
+        let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
+        let tuple = match dims.as_slice() {
+            [one] => format!("({one},)"),
+            _ => format!("({})", dims.join(", ")),
+        };
         Err(PyValueError::new_err(format!(
-            "{name}: expected {expect}, got shape {shape:?}"
+            "{name}: expected {expect}, got shape {tuple}"
         )))
     }
 }
