@@ -236,3 +236,18 @@ def test_gil_is_released_during_a_fit(crane_files, crane_cage):
         done.set()
         t.join()
     assert len(ticks) > 10
+
+
+def test_generate_cage_matches_cli(cager_bin, tmp_path):
+    hand = need(DATA / "meshes" / "hand.off")
+    out = tmp_path / "cli_cage.obj"
+    run_cli(cager_bin, "cage", hand, "--vertices", 60, "-o", out)
+    frames, faces = cager.read_frames(hand)
+    cv, cf, quality = cager.generate_cage(frames[0], faces, vertices=60)
+    cli_v, cli_f = cager.read_frames(out)
+    assert np.array_equal(cv, cli_v[0]) and np.array_equal(cf, cli_f)
+    assert quality["closed_manifold"] and quality["vertices_outside"] == 0
+    assert abs(quality["vertices"] - 60) <= 0.2 * 60
+    # The cage is usable: Φ of the mesh in it is a partition of unity.
+    phi = cager.mean_value_coordinates(cv, cf, frames[0])
+    assert np.allclose(phi.sum(axis=1), 1.0, atol=1e-12)
