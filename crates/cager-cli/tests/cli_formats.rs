@@ -463,3 +463,15 @@ fn cages_edited_elsewhere_come_back_and_move_the_mesh_only_there() {
         &["39 frames, but the fit has 40"],
     );
 }
+
+#[test]
+fn an_unknown_input_lists_every_format_that_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let x = dir.path().join("anim.xyz");
+    std::fs::write(&x, b"not an animation").unwrap();
+    let out = cager(&["fit", "--frames", s(&x), "--cage", s(&x), "-o", "x.cager"]);
+    fails_with(
+        &out,
+        &["anim.xyz", ".md2", ".pc2", ".glb", ".fbx", ".abc", ".usda"],
+    );
+}

@@ -147,7 +147,8 @@ pub struct BakedAnimation {
 /// What [`FrameSource::open_with`] says of a path it cannot read: every input it takes.
 const UNKNOWN_INPUT: &str =
     "unknown animation input: expected a folder of mesh files (.obj, .off, .ply, optionally .gz), \
-     an .md2 file, a point cache (.pc2, .mdd, with --mesh) or a glTF file (.gltf, .glb)";
+     an .md2 file, a point cache (.pc2, .mdd, with --mesh), a glTF (.gltf, .glb), an FBX (.fbx), \
+     an Alembic (.abc) or a USD file (.usda, .usd)";
 
 /// How [`FrameSource::open_with`] reads files that need more than their own content.
 #[derive(Clone, Debug, Default)]
