@@ -4,8 +4,8 @@
 
 mod common;
 
-use cager::io::{read_fbx, read_mesh, FrameOptions, FrameSource, PointCache};
-use common::{diagonal as diag, max_dist};
+use cager::io::{read_fbx, read_mesh, FrameOptions, FrameSource, GltfAnimation, PointCache};
+use common::{diagonal as diag, dist, max_dist};
 
 /// Triangles as sorted, rotation-normalised index triples (same set = same connectivity).
 fn canonical(faces: &[[usize; 3]]) -> Vec<[usize; 3]> {
@@ -118,4 +118,45 @@ fn damaged_fbx_files_give_errors_naming_the_file() {
     if let Err(e) = read_fbx(&p, None, None) {
         assert!(e.to_string().contains("damaged.fbx"), "{e}");
     }
+}
+
+/// The FBX and the GLB it was exported from agree in the same frame (Y up, metres) at the same
+/// times, vertices matched by nearest rest position (Blender keeps the 3273 vertices).
+#[test]
+fn cesium_fbx_matches_the_glb_it_came_from() {
+    let (Some(fbx), Some(glb)) = (
+        common::data("thirdparty/blender/cesium.fbx"),
+        common::data("thirdparty/gltf/CesiumMan.glb"),
+    ) else {
+        return;
+    };
+    let a = read_fbx(&fbx, None, None).unwrap();
+    let g = GltfAnimation::read(&glb, None).unwrap();
+    let rest = g.evaluate(0.0).unwrap().vertices;
+    assert_eq!(rest.len(), a.frames[0].len());
+    let map: Vec<usize> = a.frames[0]
+        .iter()
+        .map(|&p| {
+            (0..rest.len())
+                .min_by(|&i, &j| dist(p, rest[i]).total_cmp(&dist(p, rest[j])))
+                .unwrap()
+        })
+        .collect();
+    let d = diag(&rest);
+    let worst = a
+        .times
+        .iter()
+        .zip(&a.frames)
+        .map(|(&t, f)| {
+            let v = g.evaluate(t).unwrap().vertices;
+            let mapped: Vec<_> = map.iter().map(|&i| v[i]).collect();
+            max_dist(f, &mapped) / d
+        })
+        .fold(0.0, f64::max);
+    eprintln!(
+        "cesium.fbx vs CesiumMan.glb: {:.4} % of the diagonal at worst",
+        100.0 * worst
+    );
+    // As against the PC2: Blender's simplified FBX keys (0.27 % measured).
+    assert!(worst < 4e-3, "{worst}");
 }

@@ -115,8 +115,14 @@ impl FrameInputArgs {
 pub fn open_frames_with(paths: &[PathBuf], options: &FrameOptions) -> Result<FrameSource> {
     match paths {
         [] => anyhow::bail!("no frames given"),
-        [one] if one.is_dir() || !is_mesh_file(one) => FrameSource::open_with(one, options)
-            .with_context(|| format!("cannot open the frames {}", one.display())),
+        [one] if one.is_dir() || !is_mesh_file(one) => {
+            let source = FrameSource::open_with(one, options)
+                .with_context(|| format!("cannot open the frames {}", one.display()))?;
+            for w in source.warnings() {
+                eprintln!("warning: {}: {w}", one.display());
+            }
+            Ok(source)
+        }
         many => Ok(FrameSource::from_files(many.to_vec())?),
     }
 }

@@ -414,6 +414,15 @@ impl FrameSource {
         }
     }
 
+    /// What the reader repaired in the file (glTF skin weights that did not sum to 1, ...), one
+    /// line each, for the caller to show; empty for most sources.
+    pub fn warnings(&self) -> &[String] {
+        match &self.kind {
+            Kind::Gltf { anim, .. } => &anim.warnings,
+            _ => &[],
+        }
+    }
+
     /// The time of each frame in seconds where the source stores one (glTF key or sample times,
     /// MDD times, in-memory animations); `None` for mesh folders, MD2 and PC2 (which stores frame
     /// numbers, not a rate).

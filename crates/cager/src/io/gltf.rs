@@ -110,6 +110,9 @@ pub struct GltfAnimation {
     order: Vec<(usize, Option<usize>)>,
     primitives: Vec<Primitive>,
     channels: Vec<Channel>,
+    /// What was repaired while reading (e.g. skin weights that did not sum to 1), one line each,
+    /// for the caller to show.
+    pub warnings: Vec<String>,
 }
 
 impl GltfAnimation {
@@ -140,9 +143,14 @@ impl GltfAnimation {
             (data, None)
         };
         let doc = &parse_document(json).map_err(err)?;
-        let buffers = load_buffers(doc, blob, path)?;
+        let raw: serde_json::Value =
+            serde_json::from_slice(json).map_err(|e| err(format!("invalid glTF JSON: {e}")))?;
+        let fallback = fallback_buffers(&raw);
+        let buffers = load_buffers(doc, blob, path, &fallback)?;
+        let views = compressed_views(&raw, &buffers, path)?;
         let acc = Accessors {
             buffers: &buffers,
+            views: &views,
             path,
         };
 
@@ -211,6 +219,7 @@ impl GltfAnimation {
         }
 
         let mut primitives = Vec::new();
+        let mut warnings = Vec::new();
         let mut faces = Vec::new();
         let mut offset = 0usize;
         for &(n, _) in &order {
@@ -292,7 +301,11 @@ impl GltfAnimation {
                             }
                             ji.push(out);
                         }
-                        let weights = acc.vec4(&wa, nv, &format!("{what} WEIGHTS_0"))?;
+                        let mut weights = acc.vec4(&wa, nv, &format!("{what} WEIGHTS_0"))?;
+                        warnings.extend(
+                            normalise_weights(&mut weights)
+                                .map(|m| format!("{what} WEIGHTS_0: {m}")),
+                        );
                         let inverse_bind = match s.inverse_bind_matrices() {
                             Some(a) => {
                                 let w = format!("skin {} inverse bind matrices", s.index());
@@ -393,6 +406,7 @@ impl GltfAnimation {
             order,
             primitives,
             channels,
+            warnings,
         })
     }
 
@@ -563,18 +577,41 @@ impl Channel {
     }
 }
 
+/// Extensions a file may require that cager reads: quantized attributes are read as the
+/// normalised / integer accessors they are; meshopt streams are decoded (feature `meshopt`).
+const READ_EXTENSIONS: &[&str] = &[
+    "KHR_mesh_quantization",
+    #[cfg(feature = "meshopt")]
+    super::meshopt::EXT,
+];
+
 /// Parses and validates the glTF JSON (every index in range, required fields present). The
 /// `min` / `max` of POSITION accessors, required by the specification but missing from many
-/// exported files and never used here, are not insisted on.
+/// exported files and never used here, are not insisted on; nor is an accessor's buffer view
+/// (optional in the specification: the accessor is then zeros, plus its sparse values).
 fn parse_document(json: &[u8]) -> std::result::Result<gltf::Document, String> {
     use gltf::json::validation::{Error as V, Validate};
     let root: gltf::json::Root =
         gltf::json::deserialize::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    if let Some(e) = root
+        .extensions_required
+        .iter()
+        .find_map(|e| refused_extension(e))
+    {
+        return Err(e);
+    }
     let mut errors = Vec::new();
     root.validate(&root, gltf::json::Path::new, &mut |path, e| {
         let p = path();
-        let bounds = p.as_str().ends_with(".min") || p.as_str().ends_with(".max");
-        if !(bounds && matches!(e, V::Missing)) {
+        let p = p.as_str();
+        let bounds = p.ends_with(".min") || p.ends_with(".max");
+        let read = p.starts_with("extensionsRequired[")
+            && READ_EXTENSIONS
+                .iter()
+                .any(|x| p.ends_with(&format!("\"{x}\"")));
+        // An accessor without a buffer view is zeros (plus its sparse values, if any).
+        let zeros = p.starts_with("accessors[") && p.ends_with("].bufferView");
+        if !((bounds || zeros) && matches!(e, V::Missing) || read && matches!(e, V::Unsupported)) {
             errors.push(format!("{p}: {e}"));
         }
     });
@@ -636,12 +673,62 @@ fn split_glb(data: &[u8]) -> std::result::Result<(&[u8], Option<&[u8]>), String>
     }
 }
 
-/// The bytes of every buffer: the GLB's BIN chunk, a base64 data: URI, or a file beside `path`.
-fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Result<Vec<Vec<u8>>> {
+/// The message refusing a required extension that cager cannot read, with how to convert.
+fn refused_extension(name: &str) -> Option<String> {
+    match name {
+        "KHR_draco_mesh_compression" => Some(
+            "the meshes are Draco-compressed (KHR_draco_mesh_compression), which cager does not decode: \
+             decompress first, e.g. `gltf-transform cp in.glb out.glb` (it decodes Draco and writes plain \
+             accessors), `gltfpack -i in.glb -o out.glb -c` (meshopt, which cager reads) or a Blender \
+             import and export without compression"
+                .into(),
+        ),
+        #[cfg(not(feature = "meshopt"))]
+        "EXT_meshopt_compression" => Some(
+            "EXT_meshopt_compression: this build of cager has no meshopt decoder (feature `meshopt`): \
+             rebuild with it, or decompress with `gltfpack -i in.glb -o out.glb` (without -c)"
+                .into(),
+        ),
+        _ => None,
+    }
+}
+
+/// Buffers standing in for `EXT_meshopt_compression` data (none without the `meshopt` feature).
+fn fallback_buffers(_json: &serde_json::Value) -> Vec<usize> {
+    #[cfg(feature = "meshopt")]
+    return super::meshopt::fallback_buffers(_json);
+    #[cfg(not(feature = "meshopt"))]
+    Vec::new()
+}
+
+/// Decoded `EXT_meshopt_compression` buffer views by index (none without the `meshopt` feature).
+fn compressed_views(
+    _json: &serde_json::Value,
+    _buffers: &[Vec<u8>],
+    _path: &Path,
+) -> Result<std::collections::HashMap<usize, Vec<u8>>> {
+    #[cfg(feature = "meshopt")]
+    return super::meshopt::decode_views(_json, _buffers, _path);
+    #[cfg(not(feature = "meshopt"))]
+    Ok(std::collections::HashMap::new())
+}
+
+/// The bytes of every buffer: the GLB's BIN chunk, a base64 data: URI, or a file beside `path`;
+/// the `fallback` buffers (placeholders for compressed data) are left empty.
+fn load_buffers(
+    doc: &gltf::Document,
+    blob: Option<&[u8]>,
+    path: &Path,
+    fallback: &[usize],
+) -> Result<Vec<Vec<u8>>> {
     use base64::Engine;
     let err = |m: String| Error::file(path, m);
     let mut out = Vec::new();
     for b in doc.buffers() {
+        if fallback.contains(&b.index()) && matches!(b.source(), gltf::buffer::Source::Bin) {
+            out.push(Vec::new());
+            continue;
+        }
         let data = match b.source() {
             gltf::buffer::Source::Bin => blob
                 .ok_or_else(|| {
@@ -689,6 +776,8 @@ fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Resul
 /// Reads accessors out of the loaded buffers, checking bounds and values.
 struct Accessors<'a> {
     buffers: &'a [Vec<u8>],
+    /// Decoded bytes of compressed buffer views, by view index (they replace the view's bytes).
+    views: &'a std::collections::HashMap<usize, Vec<u8>>,
     path: &'a Path,
 }
 
@@ -698,12 +787,126 @@ impl Accessors<'_> {
     }
 
     /// All components of accessor `a`, count × components, as f64 (normalised integers mapped
-    /// to [0, 1] / [-1, 1]); `what` names it in errors.
+    /// to [0, 1] / [-1, 1]), sparse substitutions applied; `what` names it in errors.
     fn values(&self, a: &gltf::Accessor, what: &str) -> Result<Vec<f64>> {
-        let what = format!("{what} (accessor {})", a.index());
-        if a.sparse().is_some() {
-            return Err(self.err(format!("{what}: sparse accessors are not supported")));
+        let mut out = self.dense_values(a, what)?;
+        if let Some(sparse) = a.sparse() {
+            self.apply_sparse(
+                a,
+                &sparse,
+                &mut out,
+                &format!("{what} (accessor {}) sparse", a.index()),
+            )?;
         }
+        Ok(out)
+    }
+
+    /// The bytes of buffer view `view`: decoded when it was compressed.
+    fn view_bytes(&self, view: &gltf::buffer::View, what: &str) -> Result<&[u8]> {
+        if let Some(d) = self.views.get(&view.index()) {
+            return Ok(d);
+        }
+        let buffer = self
+            .buffers
+            .get(view.buffer().index())
+            .ok_or_else(|| self.err(format!("{what}: buffer {} missing", view.buffer().index())))?;
+        view.offset()
+            .checked_add(view.length())
+            .and_then(|end| buffer.get(view.offset()..end))
+            .ok_or_else(|| {
+                self.err(format!(
+                    "{what}: buffer view {} (bytes {}..+{}) lies outside buffer {} ({} bytes)",
+                    view.index(),
+                    view.offset(),
+                    view.length(),
+                    view.buffer().index(),
+                    buffer.len()
+                ))
+            })
+    }
+
+    /// Writes the `sparse.count()` substituted elements of `a` into `out` (count × components).
+    fn apply_sparse(
+        &self,
+        a: &gltf::Accessor,
+        sparse: &gltf::accessor::sparse::Sparse,
+        out: &mut [f64],
+        what: &str,
+    ) -> Result<()> {
+        use gltf::accessor::sparse::IndexType;
+        let n = sparse.count();
+        let comps = a.dimensions().multiplicity();
+        let size = a.data_type().size();
+        if n > a.count() {
+            return Err(self.err(format!(
+                "{what}: {n} substitutions for {} elements",
+                a.count()
+            )));
+        }
+        let idx = sparse.indices();
+        let isize = match idx.index_type() {
+            IndexType::U8 => 1,
+            IndexType::U16 => 2,
+            IndexType::U32 => 4,
+        };
+        let slice = |bytes: &'_ [u8], offset: usize, len: usize, part: &str| -> Result<Vec<u8>> {
+            offset
+                .checked_add(len)
+                .and_then(|end| bytes.get(offset..end))
+                .map(<[u8]>::to_vec)
+                .ok_or_else(|| {
+                    self.err(format!(
+                        "{what}: {part} ({len} bytes at offset {offset}) run past their buffer view ({} bytes)",
+                        bytes.len()
+                    ))
+                })
+        };
+        let ib = slice(
+            self.view_bytes(&idx.view(), what)?,
+            idx.offset(),
+            n * isize,
+            "indices",
+        )?;
+        let vals = sparse.values();
+        let elem = comps * size;
+        let vb = slice(
+            self.view_bytes(&vals.view(), what)?,
+            vals.offset(),
+            n * elem,
+            "values",
+        )?;
+        let norm = a.normalized();
+        for (k, (i, v)) in ib
+            .chunks_exact(isize)
+            .zip(vb.chunks_exact(elem))
+            .enumerate()
+        {
+            let i = match *i {
+                [b] => usize::from(b),
+                [b0, b1] => usize::from(u16::from_le_bytes([b0, b1])),
+                [b0, b1, b2, b3] => u32::from_le_bytes([b0, b1, b2, b3]) as usize,
+                _ => unreachable!("index sizes are 1, 2 or 4"),
+            };
+            if i >= a.count() {
+                return Err(self.err(format!(
+                    "{what}: substitution {k} targets element {i}, the accessor has {}",
+                    a.count()
+                )));
+            }
+            for (c, bytes) in v.chunks_exact(size).enumerate() {
+                let x = component(a.data_type(), norm, bytes);
+                if !x.is_finite() {
+                    return Err(self.err(format!("{what}: substitution {k} is not finite ({x})")));
+                }
+                out[i * comps + c] = x;
+            }
+        }
+        Ok(())
+    }
+
+    /// The accessor's own elements (zeros without a buffer view), before sparse substitution.
+    fn dense_values(&self, a: &gltf::Accessor, what: &str) -> Result<Vec<f64>> {
+        let what = format!("{what} (accessor {})", a.index());
         let comps = a.dimensions().multiplicity();
         let size = a.data_type().size();
         if matches!(a.dimensions(), Dimensions::Mat2 | Dimensions::Mat3) && size < 4 {
@@ -719,24 +922,7 @@ impl Accessors<'_> {
             }
             return Ok(vec![0.0; count * comps]);
         };
-        let buffer = self
-            .buffers
-            .get(view.buffer().index())
-            .ok_or_else(|| self.err(format!("{what}: buffer {} missing", view.buffer().index())))?;
-        let view_data = view
-            .offset()
-            .checked_add(view.length())
-            .and_then(|end| buffer.get(view.offset()..end))
-            .ok_or_else(|| {
-                self.err(format!(
-                    "{what}: buffer view {} (bytes {}..+{}) lies outside buffer {} ({} bytes)",
-                    view.index(),
-                    view.offset(),
-                    view.length(),
-                    view.buffer().index(),
-                    buffer.len()
-                ))
-            })?;
+        let view_data = self.view_bytes(&view, &what)?;
         let elem = comps * size;
         let stride = view.stride().unwrap_or(elem);
         if stride < elem {
@@ -764,42 +950,7 @@ impl Accessors<'_> {
         for i in 0..count {
             let e = &view_data[a.offset() + i * stride..][..elem];
             for c in e.chunks_exact(size) {
-                let x = match a.data_type() {
-                    DataType::F32 => f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
-                    DataType::U32 => f64::from(u32::from_le_bytes([c[0], c[1], c[2], c[3]])),
-                    DataType::U16 => {
-                        let v = f64::from(u16::from_le_bytes([c[0], c[1]]));
-                        if norm {
-                            v / 65535.0
-                        } else {
-                            v
-                        }
-                    }
-                    DataType::I16 => {
-                        let v = f64::from(i16::from_le_bytes([c[0], c[1]]));
-                        if norm {
-                            (v / 32767.0).max(-1.0)
-                        } else {
-                            v
-                        }
-                    }
-                    DataType::U8 => {
-                        let v = f64::from(c[0]);
-                        if norm {
-                            v / 255.0
-                        } else {
-                            v
-                        }
-                    }
-                    DataType::I8 => {
-                        let v = f64::from(c[0] as i8);
-                        if norm {
-                            (v / 127.0).max(-1.0)
-                        } else {
-                            v
-                        }
-                    }
-                };
+                let x = component(a.data_type(), norm, c);
                 if !x.is_finite() {
                     return Err(self.err(format!("{what}: element {i} is not finite ({x})")));
                 }
@@ -862,6 +1013,86 @@ impl Accessors<'_> {
             )));
         }
         Ok(v.into_iter().map(|x| x as usize).collect())
+    }
+}
+
+/// Scales each vertex's skin weights to sum to 1, as viewers do (three.js, Babylon.js); a vertex
+/// whose weights are all zero gets weight 1 on its first joint (three.js's choice). Returns the
+/// warning to show when some sum was off by more than 0.01 (u8 weights round to 1/255 each).
+fn normalise_weights(weights: &mut [[f64; 4]]) -> Option<String> {
+    let (mut off, mut zero) = (0usize, 0usize);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for w in weights.iter_mut() {
+        let sum: f64 = w.iter().sum();
+        if sum <= 0.0 {
+            zero += 1;
+            *w = [1.0, 0.0, 0.0, 0.0];
+            continue;
+        }
+        if (sum - 1.0).abs() > 0.01 {
+            off += 1;
+            lo = lo.min(sum);
+            hi = hi.max(sum);
+        }
+        for x in w.iter_mut() {
+            *x /= sum;
+        }
+    }
+    let n = weights.len();
+    match (off, zero) {
+        (0, 0) => None,
+        (0, z) => Some(format!(
+            "{z} of {n} vertices have no skin weight: bound to their first joint"
+        )),
+        (o, z) => Some(format!(
+            "the skin weights of {o} of {n} vertices do not sum to 1 ({lo:.3} to {hi:.3}){}: normalised, as viewers do",
+            if z > 0 {
+                format!(", {z} have none (bound to their first joint)")
+            } else {
+                String::new()
+            }
+        )),
+    }
+}
+
+/// One component of `data_type` from its little-endian bytes `c`; normalised integers map to
+/// [0, 1] / [-1, 1].
+fn component(data_type: DataType, norm: bool, c: &[u8]) -> f64 {
+    match data_type {
+        DataType::F32 => f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
+        DataType::U32 => f64::from(u32::from_le_bytes([c[0], c[1], c[2], c[3]])),
+        DataType::U16 => {
+            let v = f64::from(u16::from_le_bytes([c[0], c[1]]));
+            if norm {
+                v / 65535.0
+            } else {
+                v
+            }
+        }
+        DataType::I16 => {
+            let v = f64::from(i16::from_le_bytes([c[0], c[1]]));
+            if norm {
+                (v / 32767.0).max(-1.0)
+            } else {
+                v
+            }
+        }
+        DataType::U8 => {
+            let v = f64::from(c[0]);
+            if norm {
+                v / 255.0
+            } else {
+                v
+            }
+        }
+        DataType::I8 => {
+            let v = f64::from(c[0] as i8);
+            if norm {
+                (v / 127.0).max(-1.0)
+            } else {
+                v
+            }
+        }
     }
 }
 

@@ -12,6 +12,8 @@ mod fbx;
 mod frames;
 mod gltf;
 mod md2;
+#[cfg(feature = "meshopt")]
+mod meshopt;
 mod npy;
 mod obj;
 mod off;
