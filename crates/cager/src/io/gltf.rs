@@ -1255,7 +1255,9 @@ pub fn write_glb_animation(
         pos_len + idx_len + tgt_len,
         pos_len + idx_len + tgt_len + times_len,
     ];
-    let bin_len = offsets[4] + weights_len;
+    let normals = vertex_normals(rest);
+    let normals_at = offsets[4] + weights_len;
+    let bin_len = normals_at + n * 12;
     let (lo, hi) = bounds(&rest32);
     let mut accessors = vec![
         serde_json::json!({"bufferView": 0, "componentType": 5126, "count": n, "type": "VEC3", "min": lo, "max": hi}),
@@ -1273,6 +1275,9 @@ pub fn write_glb_animation(
         "min": [0.0], "max": [t_last as f32]}),
     );
     accessors.push(serde_json::json!({"bufferView": 4, "componentType": 5126, "count": f * f, "type": "SCALAR"}));
+    accessors.push(
+        serde_json::json!({"bufferView": 5, "componentType": 5126, "count": n, "type": "VEC3"}),
+    );
     let name = path
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())
@@ -1284,7 +1289,7 @@ pub fn write_glb_animation(
         "nodes": [{"mesh": 0, "name": name}],
         "meshes": [{
             "primitives": [{
-                "attributes": {"POSITION": 0},
+                "attributes": {"POSITION": 0, "NORMAL": 4 + f},
                 "indices": 1,
                 "mode": 4,
                 "targets": (0..f).map(|k| serde_json::json!({"POSITION": 2 + k})).collect::<Vec<_>>(),
@@ -1299,6 +1304,7 @@ pub fn write_glb_animation(
             {"buffer": 0, "byteOffset": offsets[2], "byteLength": tgt_len, "byteStride": 12, "target": 34962},
             {"buffer": 0, "byteOffset": offsets[3], "byteLength": times_len},
             {"buffer": 0, "byteOffset": offsets[4], "byteLength": weights_len},
+            {"buffer": 0, "byteOffset": normals_at, "byteLength": n * 12, "target": 34962},
         ],
         "accessors": accessors,
         "animations": [{
@@ -1365,5 +1371,125 @@ pub fn write_glb_animation(
         }
         out.write_all(&buf).map_err(io)?;
     }
+    f32s(&mut buf, &normals);
+    out.write_all(&buf).map_err(io)?;
     out.commit()
+}
+
+/// #V by 3 unit normals of the rest mesh: the area-weighted sum of the faces around each vertex
+/// (so viewers shade it smooth, not flat); +Z where that sum vanishes (unused vertices).
+fn vertex_normals(mesh: &TriMesh) -> Vec<[f32; 3]> {
+    let mut acc = vec![[0.0f64; 3]; mesh.vertices.len()];
+    for t in &mesh.faces {
+        let [a, b, c] = t.map(|i| mesh.vertices[i]);
+        let (u, v) = (
+            [0, 1, 2].map(|k| b[k] - a[k]),
+            [0, 1, 2].map(|k| c[k] - a[k]),
+        );
+        // The cross product's length is twice the area: the sum is area-weighted.
+        let cross = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        for &i in t {
+            for k in 0..3 {
+                acc[i][k] += cross[k];
+            }
+        }
+    }
+    acc.iter()
+        .map(|s| {
+            let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+            if len > 0.0 && len.is_finite() {
+                s.map(|x| (x / len) as f32)
+            } else {
+                [0.0, 0.0, 1.0]
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod normal_tests {
+    use super::*;
+
+    /// An open box (five faces of the unit cube, ten triangles, outward winding) and its GLB.
+    #[test]
+    fn written_glb_has_unit_area_weighted_rest_normals() {
+        let v: Vec<Point> = (0..8)
+            .map(|i| [f64::from(i & 1), f64::from((i >> 1) & 1), f64::from(i >> 2)])
+            .collect();
+        // Bottom (z = 0, facing -z) and the four sides; the top is left open; vertex 8 unused.
+        let faces = vec![
+            [0, 2, 1],
+            [1, 2, 3],
+            [0, 1, 5],
+            [0, 5, 4],
+            [1, 3, 7],
+            [1, 7, 5],
+            [3, 2, 6],
+            [3, 6, 7],
+            [2, 0, 4],
+            [2, 4, 6],
+        ];
+        let mut verts = v.clone();
+        verts.push([5.0, 5.0, 5.0]);
+        let mesh = TriMesh::new(verts, faces);
+        let n = vertex_normals(&mesh);
+        // Corner 0 touches the bottom and two sides: the normal points out along (-1, -1, -1)
+        // weighted by the areas around it.
+        assert!(
+            n[0][0] < -0.3 && n[0][1] < -0.3 && n[0][2] < -0.3,
+            "{:?}",
+            n[0]
+        );
+        // Corner 4 (top, open) is in two triangles of the x = 0 side and one of the y = 0 side:
+        // area weights give (-1, -0.5, 0), normalised.
+        let expect = [-2.0 / 5f32.sqrt(), -1.0 / 5f32.sqrt(), 0.0];
+        assert!(
+            (0..3).all(|c| (n[4][c] - expect[c]).abs() < 1e-6),
+            "{:?}",
+            n[4]
+        );
+        assert_eq!(n[8], [0.0, 0.0, 1.0]);
+        for x in &n {
+            let len = x.iter().map(|c| c * c).sum::<f32>().sqrt();
+            assert!((len - 1.0).abs() < 1e-6);
+        }
+
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("box.glb");
+        let frames = [mesh.vertices.clone(), mesh.vertices.clone()];
+        let names = vec!["a".to_string(), "b".to_string()];
+        write_glb_animation(
+            &path,
+            &mesh,
+            &names,
+            24.0,
+            &|k| Ok(frames[k].clone()),
+            &|_, _| {},
+        )
+        .unwrap();
+        let data = std::fs::read(&path).unwrap();
+        let (json, blob) = split_glb(&data).unwrap();
+        let doc = parse_document(json).unwrap();
+        let buffers = load_buffers(&doc, blob, &path, &[]).unwrap();
+        let views = std::collections::HashMap::new();
+        let acc = Accessors {
+            buffers: &buffers,
+            views: &views,
+            path: &path,
+        };
+        let prim = doc.meshes().next().unwrap().primitives().next().unwrap();
+        let normal = prim.get(&Semantic::Normals).expect("a NORMAL attribute");
+        let read = acc.points(&normal, "NORMAL").unwrap();
+        assert_eq!(read.len(), 9);
+        for (a, b) in read.iter().zip(&n) {
+            assert!((0..3).all(|c| (a[c] - f64::from(b[c])).abs() < 1e-7));
+        }
+        // The reader still plays the positions.
+        let anim = GltfAnimation::read(&path, None).unwrap();
+        assert_eq!(anim.evaluate(0.0).unwrap().vertices.len(), 9);
+    }
 }
