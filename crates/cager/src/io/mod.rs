@@ -15,6 +15,8 @@ mod frames;
 mod glb;
 mod gltf;
 mod md2;
+#[cfg(feature = "meshopt")]
+mod meshopt;
 mod npy;
 mod obj;
 mod off;
