@@ -570,14 +570,46 @@ fn parse_document(json: &[u8]) -> std::result::Result<gltf::Document, String> {
     use gltf::json::validation::{Error as V, Validate};
     let root: gltf::json::Root =
         gltf::json::deserialize::from_slice(json).map_err(|e| format!("invalid glTF JSON: {e}"))?;
+    // gltf-json 1.4 looks a primitive's POSITION accessor up before checking its index (and
+    // panics on a missing one): check those indices first.
+    for (i, mesh) in root.meshes.iter().enumerate() {
+        for (j, prim) in mesh.primitives.iter().enumerate() {
+            let pos = gltf::json::validation::Checked::Valid(gltf::json::mesh::Semantic::Positions);
+            if let Some(a) = prim.attributes.get(&pos) {
+                if a.value() >= root.accessors.len() {
+                    return Err(format!(
+                        "invalid glTF: meshes[{i}].primitives[{j}].attributes.POSITION: accessor {} does not exist (the file has {})",
+                        a.value(),
+                        root.accessors.len()
+                    ));
+                }
+            }
+        }
+    }
     let mut errors = Vec::new();
-    root.validate(&root, gltf::json::Path::new, &mut |path, e| {
+    let mut report = |path: &dyn Fn() -> gltf::json::Path, e: V| {
         let p = path();
         let bounds = p.as_str().ends_with(".min") || p.as_str().ends_with(".max");
         if !(bounds && matches!(e, V::Missing)) {
             errors.push(format!("{p}: {e}"));
         }
-    });
+    };
+    root.validate(&root, gltf::json::Path::new, &mut report);
+    // gltf-json 1.4 does not validate animation channel targets (their node index and path),
+    // which the gltf crate then unwraps: validate them here.
+    for (i, anim) in root.animations.iter().enumerate() {
+        for (c, ch) in anim.channels.iter().enumerate() {
+            let path = || {
+                gltf::json::Path::new()
+                    .field("animations")
+                    .index(i)
+                    .field("channels")
+                    .index(c)
+                    .field("target")
+            };
+            ch.target.validate(&root, path, &mut report);
+        }
+    }
     if errors.is_empty() {
         Ok(gltf::Document::from_json_without_validation(root))
     } else {
@@ -670,7 +702,7 @@ fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Resul
                     )));
                 }
                 let file = path.parent().unwrap_or(Path::new(".")).join(uri);
-                std::fs::read(&file).map_err(|e| Error::io(&file, e))?
+                read_buffer_file(&file, b.length())?
             }
         };
         if data.len() < b.length() {
@@ -684,6 +716,22 @@ fn load_buffers(doc: &gltf::Document, blob: Option<&[u8]>, path: &Path) -> Resul
         out.push(data);
     }
     Ok(out)
+}
+
+/// An external buffer: at most the `len` bytes it declares, and only from a regular file (a URI
+/// naming a device such as `/dev/zero` or a FIFO would otherwise be read without end).
+fn read_buffer_file(file: &Path, len: usize) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let f = std::fs::File::open(file).map_err(|e| Error::io(file, e))?;
+    let size = f.metadata().map_err(|e| Error::io(file, e))?;
+    if !size.is_file() {
+        return Err(Error::file(file, "glTF buffer: not a regular file"));
+    }
+    let mut data = Vec::with_capacity(len.min(usize::try_from(size.len()).unwrap_or(len)));
+    f.take(len as u64)
+        .read_to_end(&mut data)
+        .map_err(|e| Error::io(file, e))?;
+    Ok(data)
 }
 
 /// Reads accessors out of the loaded buffers, checking bounds and values.

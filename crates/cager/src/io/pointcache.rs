@@ -125,6 +125,23 @@ impl PointCache {
             Data::File => file.metadata().map_err(|e| Error::io(path, e))?.len(),
             Data::Memory(b) => b.len() as u64,
         };
+        PointCache::from_data(path, format, data, file_len)
+    }
+
+    /// Parses an uncompressed point cache held in memory, as [`PointCache::open`] does a file;
+    /// `name` only names it in errors.
+    pub fn from_bytes(bytes: Vec<u8>, format: PointCacheFormat, name: &Path) -> Result<PointCache> {
+        let len = bytes.len() as u64;
+        PointCache::from_data(name, format, Data::Memory(bytes), len)
+    }
+
+    /// Checks the header of `data` (`file_len` bytes) and reads the frame times.
+    fn from_data(
+        path: &Path,
+        format: PointCacheFormat,
+        data: Data,
+        file_len: u64,
+    ) -> Result<PointCache> {
         let mut cache = PointCache {
             path: path.to_path_buf(),
             format,
@@ -144,7 +161,7 @@ impl PointCache {
                 format.name()
             )));
         }
-        let head = cache.read_at(&mut file, 0, head_len as usize)?;
+        let head = cache.read_at(0, head_len as usize)?;
         let i32_at = |i: usize| {
             let b = [head[i], head[i + 1], head[i + 2], head[i + 3]];
             match format {
@@ -206,7 +223,7 @@ impl PointCache {
         cache.times = match format {
             PointCacheFormat::Pc2 => (0..frames).map(|k| start + k as f64 * step).collect(),
             PointCacheFormat::Mdd => {
-                let t = cache.read_at(&mut file, 8, 4 * frames)?;
+                let t = cache.read_at(8, 4 * frames)?;
                 let mut times = Vec::with_capacity(frames);
                 for (k, c) in t.chunks_exact(4).enumerate() {
                     let x = format.f32_from([c[0], c[1], c[2], c[3]]);
@@ -241,18 +258,7 @@ impl PointCache {
             )));
         }
         let offset = self.data_offset + (k * self.points * 12) as u64;
-        let bytes = match &self.data {
-            Data::File => {
-                let mut file = File::open(&self.path).map_err(|e| Error::io(&self.path, e))?;
-                self.read_at(&mut file, offset, self.points * 12)?
-            }
-            Data::Memory(b) => {
-                let o = offset as usize;
-                b.get(o..o + self.points * 12)
-                    .ok_or_else(|| self.err(format!("frame {k} runs past the end of the data")))?
-                    .to_vec()
-            }
-        };
+        let bytes = self.read_at(offset, self.points * 12)?;
         let mut out = Vec::with_capacity(self.points);
         for (i, c) in bytes.chunks_exact(12).enumerate() {
             let p = [0, 4, 8].map(|j| self.format.f32_from([c[j], c[j + 1], c[j + 2], c[j + 3]]));
@@ -271,8 +277,8 @@ impl PointCache {
         )
     }
 
-    /// `len` bytes at `offset` (of the file, or of the decompressed data).
-    fn read_at(&self, file: &mut File, offset: u64, len: usize) -> Result<Vec<u8>> {
+    /// `len` bytes at `offset` (of the file, opened anew, or of the bytes in memory).
+    fn read_at(&self, offset: u64, len: usize) -> Result<Vec<u8>> {
         match &self.data {
             Data::Memory(b) => {
                 let o = offset as usize;
@@ -283,6 +289,7 @@ impl PointCache {
                     })
             }
             Data::File => {
+                let mut file = File::open(&self.path).map_err(|e| Error::io(&self.path, e))?;
                 let mut buf = vec![0u8; len];
                 file.seek(SeekFrom::Start(offset))
                     .and_then(|_| file.read_exact(&mut buf))
