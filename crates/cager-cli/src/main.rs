@@ -1,6 +1,9 @@
 //! `cager`: the command-line face of the cager library. Argument parsing, progress and
 //! printing only; every computation lives in the library.
 
+// First: its macros (`outln!`, `out!`) serve the modules below.
+#[macro_use]
+mod stdout;
 mod commands;
 mod progress;
 mod summary;
@@ -69,8 +72,15 @@ fn main() -> ExitCode {
         Command::Report(a) => commands::report::run(a),
         Command::View(a) => commands::view::run(a),
     };
-    match result {
+    match result.and_then(|()| Ok(stdout::flush()?)) {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader of our stdout went away (`| head`): nothing to tell it, the work is done.
+        Err(e)
+            if e.downcast_ref::<stdout::StdoutError>()
+                .is_some_and(stdout::StdoutError::is_closed_pipe) =>
+        {
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

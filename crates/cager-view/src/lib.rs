@@ -21,7 +21,7 @@ use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 use cager::container::CagerFile;
-use cager::io::FrameSource;
+use cager::io::{FrameSource, OutputKind};
 use cager::mesh::bounding_box_diagonal;
 use cager::{Error, Result};
 
@@ -156,11 +156,19 @@ impl Viewer {
             Some(p) => p.clone(),
             None => default_save_path(&options.input),
         };
-        if same_file(&save_to, &options.input) {
-            return Err(Error::Invalid(format!(
-                "the save path {} is the input file: choose another (the input is never overwritten)",
-                save_to.display()
-            )));
+        cager::io::check_output(&save_to, OutputKind::File, &[&options.input])?;
+        let folder = match save_to.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        if !folder.is_dir() {
+            return Err(Error::file(
+                &save_to,
+                format!(
+                    "cannot save here: the folder {} does not exist",
+                    folder.display()
+                ),
+            ));
         }
         let phi = h.rest_coordinates()?;
         let phi = encode_f32(
@@ -314,11 +322,9 @@ impl Viewer {
                 )
             }
         };
-        if same_file(&self.save_to, &self.input) {
-            return Reply::error(
-                409,
-                format!("refusing to overwrite the input {}", self.input.display()),
-            );
+        // Checked at start too; again here in case a link appeared since.
+        if let Err(e) = cager::io::check_output(&self.save_to, OutputKind::File, &[&self.input]) {
+            return Reply::error(409, e.to_string());
         }
         let (edited, stats) = edited_file(&self.file, cages, &self.input);
         match edited.write(&self.save_to) {
@@ -336,24 +342,6 @@ impl Viewer {
             }
             Err(e) => Reply::error(500, e.to_string()),
         }
-    }
-}
-
-/// True if `a` and `b` name the same file (after resolving links; a missing `a` is compared by
-/// its canonical folder and name).
-fn same_file(a: &Path, b: &Path) -> bool {
-    let canon = |p: &Path| -> Option<PathBuf> {
-        std::fs::canonicalize(p).ok().or_else(|| {
-            let parent = match p.parent() {
-                Some(d) if !d.as_os_str().is_empty() => d,
-                _ => Path::new("."),
-            };
-            Some(std::fs::canonicalize(parent).ok()?.join(p.file_name()?))
-        })
-    };
-    match (canon(a), canon(b)) {
-        (Some(x), Some(y)) => x == y,
-        _ => a == b,
     }
 }
 
@@ -602,7 +590,7 @@ pub(crate) mod tests {
         let err = Viewer::new(fixture(), None, &options)
             .err()
             .expect("refused");
-        assert!(err.to_string().contains("is the input file"), "{err}");
+        assert!(err.to_string().contains("is the input"), "{err}");
     }
 
     #[test]

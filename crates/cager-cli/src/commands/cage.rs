@@ -70,6 +70,13 @@ pub fn min_clearance(full_offset: bool) -> f64 {
 }
 
 pub fn run(a: CageArgs) -> Result<()> {
+    if let Some(out) = &a.output {
+        super::check_output(
+            out,
+            cager::io::OutputKind::File,
+            std::slice::from_ref(&a.mesh),
+        )?;
+    }
     let source = open_frames(std::slice::from_ref(&a.mesh))?;
     anyhow::ensure!(
         a.frame < source.len(),
@@ -109,24 +116,31 @@ pub fn run(a: CageArgs) -> Result<()> {
             (q, out.display().to_string(), Vec::new())
         }
     };
+    let failed = failures.len();
     if a.json {
-        return print_json(&Summary {
+        print_json(&Summary {
             mesh: a.mesh.display().to_string(),
             mesh_vertices: mesh.vertices.len(),
-            cage: cage_name,
+            cage: cage_name.clone(),
             quality: &quality,
             failures,
-        });
-    }
-    if a.measure.is_none() {
-        println!("wrote {cage_name}");
+        })?;
     } else {
-        println!("measured {cage_name}");
+        if a.measure.is_none() {
+            outln!("wrote {cage_name}")?;
+        } else {
+            outln!("measured {cage_name}")?;
+        }
+        print_table(&quality)?;
+        for f in &failures {
+            outln!("FAILS: {f}")?;
+        }
     }
-    print_table(&quality);
-    for f in &failures {
-        println!("FAILS: {f}");
-    }
+    // A measured cage that fails a check is a failure of the command (scripts test the status).
+    anyhow::ensure!(
+        failed == 0,
+        "{cage_name} fails {failed} of the cage checks (listed above)"
+    );
     Ok(())
 }
 
@@ -139,40 +153,46 @@ pub fn read_motion(source: &FrameSource, rest: usize) -> Result<Vec<Vec<cager::P
         .collect()
 }
 
-fn print_table(q: &CageQuality) {
+fn print_table(q: &CageQuality) -> Result<(), crate::stdout::StdoutError> {
     let yes = |b: bool| if b { "yes" } else { "NO" };
-    println!(
+    outln!(
         "  vertices            {} (asked {})",
-        q.vertices, q.requested_vertices
-    );
-    println!("  faces               {}", q.faces);
-    println!("  closed 2-manifold   {}", yes(q.closed_manifold));
-    println!("  outward             {}", yes(q.outward));
-    println!("  genus               {}", q.genus);
-    println!("  self-intersections  {}", q.self_intersections);
-    println!("  min angle           {:.1}°", q.min_angle_deg);
-    println!(
+        q.vertices,
+        q.requested_vertices
+    )?;
+    outln!("  faces               {}", q.faces)?;
+    outln!("  closed 2-manifold   {}", yes(q.closed_manifold))?;
+    outln!("  outward             {}", yes(q.outward))?;
+    outln!("  genus               {}", q.genus)?;
+    outln!("  self-intersections  {}", q.self_intersections)?;
+    outln!("  min angle           {:.1}°", q.min_angle_deg)?;
+    outln!(
         "  min winding number  {:.6} ({} mesh vertices outside)",
-        q.min_winding_number, q.vertices_outside
-    );
-    println!("  clearance           {:.4} of the diagonal", q.clearance);
-    println!(
+        q.min_winding_number,
+        q.vertices_outside
+    )?;
+    outln!("  clearance           {:.4} of the diagonal", q.clearance)?;
+    outln!(
         "  cage-mesh distance  mean {:.4}, max {:.4} of the diagonal (offset asked {})",
-        q.mean_distance, q.max_distance, q.offset
-    );
+        q.mean_distance,
+        q.max_distance,
+        q.offset
+    )?;
     if let Some(v) = q.volume_ratio {
-        println!("  volume ratio        {v:.3} (cage / mesh)");
+        outln!("  volume ratio        {v:.3} (cage / mesh)")?;
     }
-    println!(
+    outln!(
         "  Φ min column        {:.3} of the median (cage vertex {})",
-        q.min_column_ratio, q.min_column_vertex
-    );
+        q.min_column_ratio,
+        q.min_column_vertex
+    )?;
     if let Some(r) = q.trial_fit_rms {
-        println!("  trial fit RMS       {r:.4} % of the diagonal, over the animation's frames");
+        outln!("  trial fit RMS       {r:.4} % of the diagonal, over the animation's frames")?;
     }
-    println!("  method              {}", q.method);
-    println!(
+    outln!("  method              {}", q.method)?;
+    outln!(
         "  time                {:.2} s build, {:.2} s checks",
-        q.seconds_build, q.seconds_check
-    );
+        q.seconds_build,
+        q.seconds_check
+    )
 }

@@ -8,7 +8,7 @@ use cager::codec::{
     Decoder, ErrorKind, ResidualFrame,
 };
 use cager::container::CagerFile;
-use cager::io::{read_mesh, FrameSource};
+use cager::io::{read_mesh, FrameSource, OutputKind};
 use cager::pipeline::{fit_sequence, reconstruct_block};
 use cager::{Point, TriMesh};
 use clap::Args;
@@ -213,6 +213,12 @@ pub fn compress(a: CompressArgs) -> Result<()> {
         level: a.level,
     };
     options.validate()?;
+    let mut inputs = a.frames.clone();
+    inputs.extend(a.cage.iter().map(PathBuf::from));
+    if let Some(input) = &a.input {
+        inputs.extend(super::cager_inputs(input, &CagerFile::read(input)?));
+    }
+    super::check_output(&a.output, OutputKind::File, &inputs)?;
     let (mesh, cage, cages, frames, names) = load(&a)?;
     let input = CodecInput {
         rest_mesh: &mesh,
@@ -233,55 +239,55 @@ pub fn compress(a: CompressArgs) -> Result<()> {
         return print_json(&report);
     }
     let r = &report;
-    println!("wrote {}", a.output.display());
-    let row = |k: &str, v: String| println!("  {k:<28} {v}");
+    outln!("wrote {}", a.output.display())?;
+    let row = |k: &str, v: String| outln!("  {k:<28} {v}");
     row(
         "mesh / cage / frames",
         format!("{} / {} / {}", r.mesh_vertices, r.cage_vertices, r.frames),
-    );
+    )?;
     row(
         "bound",
         match r.options.max_error {
             Some(e) => format!("{e} % of the diagonal ({} per frame)", r.options.error_kind),
             None => "none (cage only)".into(),
         },
-    );
+    )?;
     row(
         "cage alone",
         format!(
             "worst frame RMS {:.4} %, max {:.4} %",
             r.cage_only.worst_frame_rms, r.cage_only.max
         ),
-    );
-    row("residual rank", r.residual_rank.to_string());
+    )?;
+    row("residual rank", r.residual_rank.to_string())?;
     row(
         "decoded error",
         format!(
             "RMS {:.4} %, max {:.4} %, KG {:.4}, worst frame {} {:.4} %",
             r.error.rms, r.error.max, r.error.kg, r.options.error_kind, r.worst_frame_error
         ),
-    );
+    )?;
     row(
         "size",
         format!(
             "{} bytes: {:.3} bits per vertex per frame (cages {:.3}, residual {:.3}), {:.1}x smaller than float32",
             r.bytes.total, r.bits_per_vertex_per_frame, r.bpvf_cages, r.bpvf_residual, r.ratio_to_float32
         ),
-    );
+    )?;
     row(
         "paper's ratio",
         format!(
             "{:.2} % (cage + rest floats vs frame floats, before entropy coding)",
             100.0 * r.paper_compression.ratio
         ),
-    );
+    )?;
     row(
         "time",
         format!(
             "coordinates {:.3} s, encode {:.3} s, verify {:.3} s ({:.0} fps), total {:.3} s",
             r.times.coordinates, r.times.encode, r.times.verify, r.decode_fps, r.times.total
         ),
-    );
+    )?;
     Ok(())
 }
 
@@ -303,6 +309,11 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     if a.format != "obj" && a.format != "pc2" {
         bail!("unknown format '{}': expected obj or pc2", a.format);
     }
+    let kind = match a.format.as_str() {
+        "pc2" => OutputKind::File,
+        _ => OutputKind::Folder,
+    };
+    super::check_output(&a.output, kind, std::slice::from_ref(&a.input))?;
     let t0 = Instant::now();
     let dec = Decoder::open(&a.input)?;
     let open_seconds = t0.elapsed().as_secs_f64();
@@ -310,7 +321,7 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     let bar = progress::bar(dec.frame_count(), "decoding", a.json);
     let step = |done: usize, _| bar.set_position(done as u64);
     if a.format == "obj" {
-        write_obj_frames(&dec, &a.output, &step)?;
+        super::write_folder(&a.output, |work| Ok(write_obj_frames(&dec, work, &step)?))?;
     } else {
         write_pc2(&dec, &a.output, &step)?;
     }
@@ -329,9 +340,9 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     if a.json {
         return print_json(&s);
     }
-    println!(
+    outln!(
         "wrote {} frames ({} vertices, residual rank {}) to {} as {}: open {:.3} s, decode + write {:.3} s ({:.0} fps)",
         s.frames, s.vertices, s.residual_rank, s.output.display(), s.format, s.open_seconds, s.write_seconds, s.frames_per_second
-    );
+    )?;
     Ok(())
 }

@@ -21,6 +21,11 @@ pub struct CoordsArgs {
 }
 
 pub fn run(a: CoordsArgs) -> Result<()> {
+    super::check_output(
+        &a.output,
+        cager::io::OutputKind::File,
+        &[a.cage.clone(), a.points.clone()],
+    )?;
     let (cage, report) = prepare_cage(read_mesh(&a.cage)?, &a.cage.display().to_string())?;
     if report.flipped {
         eprintln!(
@@ -38,6 +43,6 @@ pub fn run(a: CoordsArgs) -> Result<()> {
         }
     }
     write_npy(&a.output, n, m, &data)?;
-    println!("wrote {} ({n} × {m})", a.output.display());
+    outln!("wrote {} ({n} × {m})", a.output.display())?;
     Ok(())
 }

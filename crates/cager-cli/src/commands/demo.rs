@@ -31,6 +31,9 @@ pub struct DemoArgs {
 }
 
 pub fn run(a: DemoArgs) -> Result<()> {
+    if let Some(out) = &a.output {
+        super::check_output(out, cager::io::OutputKind::File, &[])?;
+    }
     let md2 = parse_md2(FAERIE, Path::new("faerie.md2 (embedded)"))?;
     let rest = cager::TriMesh::new(
         md2.frames[a.solver.rest.min(md2.frames.len() - 1)].clone(),
@@ -64,13 +67,14 @@ pub fn run(a: DemoArgs) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!(
+    outln!(
         "cager demo: Irrlicht's faerie.md2 ({} frames), cage generated around frame {}",
-        report.frames, report.rest_frame
-    );
+        report.frames,
+        report.rest_frame
+    )?;
     if let Some(p) = &a.output {
-        println!("wrote {}", p.display());
+        outln!("wrote {}", p.display())?;
     }
-    print!("{}", summary::table(&report));
+    out!("{}", summary::table(&report))?;
     Ok(())
 }

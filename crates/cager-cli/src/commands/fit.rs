@@ -3,7 +3,7 @@
 use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
 use crate::{progress, summary};
 use anyhow::{Context, Result};
-use cager::io::read_mesh;
+use cager::io::{read_mesh, OutputKind};
 use cager::pipeline::fit_to_file;
 use clap::Args;
 use std::path::PathBuf;
@@ -47,6 +47,16 @@ pub struct FitArgs {
 }
 
 pub fn run(a: FitArgs) -> Result<()> {
+    let mut inputs = a.frames.clone();
+    inputs.extend(a.input.mesh.clone());
+    if a.cage.as_os_str() != "auto" {
+        inputs.push(a.cage.clone());
+    }
+    super::check_output(&a.output, OutputKind::File, &inputs)?;
+    if let Some(dir) = &a.report {
+        inputs.push(a.output.clone());
+        super::check_output(dir, OutputKind::Folder, &inputs)?;
+    }
     let source = open_frames_with(&a.frames, &a.input.options())?;
     let cage = if a.cage.as_os_str() == "auto" {
         let options = cager::cage::CageOptions {
@@ -99,14 +109,14 @@ pub fn run(a: FitArgs) -> Result<()> {
         }
         print_json(&value)
     } else {
-        println!("wrote {}", a.output.display());
-        print!("{}", summary::table(&report));
+        outln!("wrote {}", a.output.display())?;
+        out!("{}", summary::table(&report))?;
         if let Some(v) = &visual {
-            println!(
+            outln!(
                 "wrote {} ({} files)",
                 v.out_dir.join("index.html").display(),
                 v.files.len()
-            );
+            )?;
         }
         Ok(())
     }

@@ -35,8 +35,8 @@ pub fn run(a: InfoArgs) -> Result<()> {
             "summary": f.summary,
         }));
     }
-    println!("{} ({bytes} bytes)", a.file.display());
-    println!(
+    outln!("{} ({bytes} bytes)", a.file.display())?;
+    outln!(
         "  rest mesh {} vertices / {} faces; cage {} vertices / {} faces; {} frames; {} coordinates",
         h.rest_mesh.vertices.len(),
         h.rest_mesh.faces.len(),
@@ -44,25 +44,31 @@ pub fn run(a: InfoArgs) -> Result<()> {
         h.rest_cage.faces.len(),
         f.frame_count(),
         h.coordinates
-    );
-    println!("  parameters: {}", h.params);
+    )?;
+    outln!("  parameters: {}", h.params)?;
     match serde_json::from_value::<FitReport>(f.summary.clone()) {
         Ok(r) => {
-            print!("{}", summary::table(&r));
-            println!("  per-frame error (% of diagonal):");
-            println!(
+            out!("{}", summary::table(&r))?;
+            outln!("  per-frame error (% of diagonal):")?;
+            outln!(
                 "  {:>6} {:<24} {:>9} {:>9} {:>8}",
-                "frame", "name", "RMS", "max", "KG"
-            );
+                "frame",
+                "name",
+                "RMS",
+                "max",
+                "KG"
+            )?;
             for (k, e) in r.per_frame.iter().enumerate() {
                 let name = h.frame_names.get(k).map(String::as_str).unwrap_or("");
-                println!(
+                outln!(
                     "  {k:>6} {name:<24} {:>9.4} {:>9.4} {:>8.4}",
-                    e.rms, e.max, e.kg
-                );
+                    e.rms,
+                    e.max,
+                    e.kg
+                )?;
             }
         }
-        Err(_) => println!("  summary: {}", f.summary),
+        Err(_) => outln!("  summary: {}", f.summary)?,
     }
     Ok(())
 }

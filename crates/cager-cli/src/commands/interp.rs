@@ -64,6 +64,11 @@ struct Summary {
 
 pub fn run(a: InterpArgs) -> Result<()> {
     let file = CagerFile::read(&a.file)?;
+    let kind = match a.steps {
+        Some(_) => cager::io::OutputKind::Folder,
+        None => cager::io::OutputKind::File,
+    };
+    super::check_output(&a.output, kind, &super::cager_inputs(&a.file, &file))?;
     let (keys, steps) = match (a.from, a.to, a.steps) {
         (Some(f), Some(t), Some(s)) => (vec![f, t], Some(s)),
         (None, None, None) if !a.keys.is_empty() => (a.keys.clone(), None),
@@ -79,8 +84,10 @@ pub fn run(a: InterpArgs) -> Result<()> {
     let outputs = match steps {
         Some(s) => {
             let bar = progress::bar(s, "in-betweens", a.json);
-            let names = write_inbetweens(&space, s, &a.output, &a.format, &|d, _| {
-                bar.set_position(d as u64)
+            let names = super::write_folder(&a.output, |work| {
+                Ok(write_inbetweens(&space, s, work, &a.format, &|d, _| {
+                    bar.set_position(d as u64)
+                })?)
             })
             .with_context(|| format!("cannot write the in-betweens to {}", a.output.display()))?;
             bar.finish_and_clear();
@@ -109,12 +116,15 @@ pub fn run(a: InterpArgs) -> Result<()> {
         return print_json(&summary);
     }
     match summary.steps {
-        Some(s) => println!("wrote {s} in-betweens to {}", a.output.display()),
-        None => println!("wrote {}", a.output.display()),
+        Some(s) => outln!("wrote {s} in-betweens to {}", a.output.display())?,
+        None => outln!("wrote {}", a.output.display())?,
     }
-    println!(
+    outln!(
         "  {:?} blend of frames {:?}; setup {:.3} s, poses {:.3} s",
-        summary.method, summary.keys, summary.seconds_setup, summary.seconds_poses
-    );
+        summary.method,
+        summary.keys,
+        summary.seconds_setup,
+        summary.seconds_poses
+    )?;
     Ok(())
 }

@@ -14,11 +14,14 @@ pub mod view;
 
 use anyhow::{Context, Result};
 use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
-use cager::io::{FrameOptions, FrameSource};
+use cager::io::{
+    is_animation_file, rest_mesh_path, FolderOutput, FrameOptions, FrameSource, OutputKind,
+    PointCacheFormat, INCOMPLETE_MARKER,
+};
 use cager::laplacian::LaplacianKind;
 use cager::pipeline::SequenceOptions;
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Solver options shared by `fit` and `demo`.
 #[derive(Args, Clone, Debug)]
@@ -130,8 +133,56 @@ fn is_mesh_file(p: &std::path::Path) -> bool {
     [".obj", ".off", ".ply"].iter().any(|e| name.ends_with(e))
 }
 
+/// The inputs a command that reads the .cager file `path` never overwrites: the file and the
+/// captured frames it names (its `source`).
+pub fn cager_inputs(path: &Path, file: &cager::container::CagerFile) -> Vec<PathBuf> {
+    let mut inputs = vec![path.to_path_buf()];
+    inputs.extend(file.header.source.as_ref().map(PathBuf::from));
+    inputs
+}
+
+/// Refuses an `output` that would overwrite one of `inputs` or a non-regular file (see
+/// [`cager::io::check_output`]).
+pub fn check_output(output: &Path, kind: OutputKind, inputs: &[PathBuf]) -> Result<()> {
+    let inputs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    Ok(cager::io::check_output(output, kind, &inputs)?)
+}
+
+/// [`check_output`] for the frames a command writes: one animation file (and, for a point
+/// cache, the rest mesh `NAME.rest.obj` beside it) or a folder.
+pub fn check_frames_output(output: &Path, inputs: &[PathBuf]) -> Result<()> {
+    if !is_animation_file(output) {
+        return check_output(output, OutputKind::Folder, inputs);
+    }
+    check_output(output, OutputKind::File, inputs)?;
+    if PointCacheFormat::from_path(output).is_some() {
+        check_output(&rest_mesh_path(output), OutputKind::File, inputs)?;
+    }
+    Ok(())
+}
+
+/// Writes the folder `dest` through a [`FolderOutput`]: `write` gets the folder to write into.
+/// A new folder appears whole or not at all; an existing one that a failure leaves half
+/// rewritten keeps the marker [`INCOMPLETE_MARKER`], and the error says so.
+pub fn write_folder<T>(dest: &Path, write: impl FnOnce(&Path) -> Result<T>) -> Result<T> {
+    let out = FolderOutput::begin(dest)?;
+    let in_place = out.in_place();
+    match write(out.path()) {
+        Ok(v) => {
+            out.finish()?;
+            Ok(v)
+        }
+        Err(e) if in_place => Err(e.context(format!(
+            "{} now holds a mix of old and new files: its file {INCOMPLETE_MARKER} marks that \
+             until a write of the whole folder completes",
+            dest.display()
+        ))),
+        Err(e) => Err(e.context(format!("nothing written to {}", dest.display()))),
+    }
+}
+
 /// Prints `value` as pretty JSON on stdout.
 pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
-    println!("{}", serde_json::to_string_pretty(value)?);
+    outln!("{}", serde_json::to_string_pretty(value)?)?;
     Ok(())
 }

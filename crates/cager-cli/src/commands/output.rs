@@ -1,6 +1,7 @@
 //! `cager reconstruct` and `cager export-cages`: one mesh file per frame, or one animation file
 //! (PC2 / MDD point cache with its rest mesh beside it, or GLB).
 
+use super::{cager_inputs, check_frames_output, write_folder};
 use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
@@ -59,16 +60,18 @@ fn write_frames(
     what: &str,
     mesh_of: &(dyn Fn(usize) -> TriMesh + Sync),
 ) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let names = &file.header.frame_names;
     let bar = progress::bar(names.len(), what, false);
-    cager::par_map_in_order(0..names.len(), |k| {
-        write_mesh(&dir.join(format!("{}.{ext}", names[k])), &mesh_of(k))?;
-        bar.inc(1);
-        Ok::<(), anyhow::Error>(())
+    write_folder(dir, |work| {
+        cager::par_map_in_order(0..names.len(), |k| {
+            write_mesh(&work.join(format!("{}.{ext}", names[k])), &mesh_of(k))?;
+            bar.inc(1);
+            Ok::<(), anyhow::Error>(())
+        })?;
+        Ok(())
     })?;
     bar.finish_and_clear();
-    println!("wrote {} {what} files to {}", names.len(), dir.display());
+    outln!("wrote {} {what} files to {}", names.len(), dir.display())?;
     Ok(())
 }
 
@@ -88,22 +91,23 @@ fn write_animation_file(
     })
     .with_context(|| format!("cannot write {}", path.display()))?;
     bar.finish_and_clear();
-    println!(
+    outln!(
         "wrote {} frames ({what}) to {}",
         names.len(),
         path.display()
-    );
+    )?;
     if let Some(r) = rest_path {
-        println!(
+        outln!(
             "wrote the rest {what} to {}: load the point cache on it (e.g. Blender's Mesh Cache modifier)",
             r.display()
-        );
+        )?;
     }
     Ok(())
 }
 
 pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let f = CagerFile::read(&a.file)?;
+    check_frames_output(&a.output, &cager_inputs(&a.file, &f))?;
     let h = &f.header;
     let phi = h.rest_coordinates()?;
     if is_animation_file(&a.output) {
@@ -122,6 +126,7 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
 
 pub fn export_cages(a: ExportCagesArgs) -> Result<()> {
     let f = CagerFile::read(&a.file)?;
+    check_frames_output(&a.output, &cager_inputs(&a.file, &f))?;
     if is_animation_file(&a.output) {
         return write_animation_file(&f, &a.output, &f.header.rest_cage, a.fps, "cage", &|k| {
             f.cage_f64(k)

@@ -81,6 +81,9 @@ pub struct ReportCmdArgs {
 
 pub fn run(a: ReportCmdArgs) -> Result<()> {
     let file = CagerFile::read(&a.file)?;
+    let mut inputs = super::cager_inputs(&a.file, &file);
+    inputs.extend(a.frames.iter().cloned());
+    super::check_output(&a.output, cager::io::OutputKind::Folder, &inputs)?;
     let source = if a.frames.is_empty() {
         stored_source(&file)
     } else {
@@ -90,12 +93,12 @@ pub fn run(a: ReportCmdArgs) -> Result<()> {
     if a.json {
         print_json(&summary)
     } else {
-        println!(
+        outln!(
             "wrote {} ({} files) in {:.1} s",
             a.output.join("index.html").display(),
             summary.files.len(),
             summary.seconds
-        );
+        )?;
         Ok(())
     }
 }
@@ -137,26 +140,29 @@ pub fn make(
     let f = file.frame_count();
     let renders = args.show_frames.as_ref().map_or(3, Vec::len) + 1;
     let bar = progress::bar(f + renders, "report", quiet);
-    let summary = write_report_with_progress(
-        file,
-        frames,
-        &ReportOptions {
-            use_stored_errors: fresh_fit,
-            ..args.options(file)
-        },
-        out_dir,
-        &|stage, done, total| {
-            // One bar: measuring every frame, then rendering the images.
-            if stage == STAGE_MEASURE {
-                bar.set_position(done as u64);
-            } else {
-                bar.set_length((f + total) as u64);
-                bar.set_position((f + done) as u64);
-            }
-            bar.set_message(stage.to_string());
-        },
-    )
+    let mut summary = super::write_folder(out_dir, |work| {
+        Ok(write_report_with_progress(
+            file,
+            frames,
+            &ReportOptions {
+                use_stored_errors: fresh_fit,
+                ..args.options(file)
+            },
+            work,
+            &|stage, done, total| {
+                // One bar: measuring every frame, then rendering the images.
+                if stage == STAGE_MEASURE {
+                    bar.set_position(done as u64);
+                } else {
+                    bar.set_length((f + total) as u64);
+                    bar.set_position((f + done) as u64);
+                }
+                bar.set_message(stage.to_string());
+            },
+        )?)
+    })
     .with_context(|| format!("the report in {} could not be written", out_dir.display()))?;
+    summary.out_dir = out_dir.to_path_buf();
     bar.finish_and_clear();
     for n in &summary.notes {
         eprintln!("note: {n}");

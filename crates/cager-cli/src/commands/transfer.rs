@@ -36,14 +36,24 @@ pub struct TransferArgs {
 
 pub fn run(a: TransferArgs) -> Result<()> {
     let file = CagerFile::read(&a.file)?;
+    let mut inputs = super::cager_inputs(&a.file, &file);
+    inputs.push(a.target.clone());
+    super::check_output(&a.output, cager::io::OutputKind::Folder, &inputs)?;
     let target = read_mesh(&a.target)?;
     let options = TransferOptions {
         align: a.align,
         strict: a.strict,
     };
     let bar = progress::bar(file.frame_count(), "transferring", a.json);
-    let report = transfer_to_dir(&file, target, &options, &a.output, &a.format, &|done, _| {
-        bar.set_position(done as u64)
+    let report = super::write_folder(&a.output, |work| {
+        Ok(transfer_to_dir(
+            &file,
+            target,
+            &options,
+            work,
+            &a.format,
+            &|done, _| bar.set_position(done as u64),
+        )?)
     })
     .with_context(|| format!("cannot transfer the motion to {}", a.target.display()))?;
     bar.finish_and_clear();
@@ -57,31 +67,39 @@ pub fn run(a: TransferArgs) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!(
+    outln!(
         "wrote {} frames of {} vertices to {}",
         report.frames,
         report.target_vertices,
         a.output.display()
-    );
+    )?;
     if let Some(s) = report.alignment {
-        println!(
+        outln!(
             "  aligned: scale {:.6}, translation [{:.6}, {:.6}, {:.6}]",
-            s.scale, s.translation[0], s.translation[1], s.translation[2]
-        );
+            s.scale,
+            s.translation[0],
+            s.translation[1],
+            s.translation[2]
+        )?;
     }
-    println!(
+    outln!(
         "  outside the rest cage: {} vertices (worst {:.4} % of the rest diagonal)",
-        report.outside.count, report.outside_distance_percent
-    );
+        report.outside.count,
+        report.outside_distance_percent
+    )?;
     if let Some(s) = report.stretch {
-        println!(
+        outln!(
             "  edge length ratios: {:.4} to {:.4} (1st to 99th percentile {:.4} to {:.4})",
-            s.min, s.max, s.p01, s.p99
-        );
+            s.min,
+            s.max,
+            s.p01,
+            s.p99
+        )?;
     }
-    println!(
+    outln!(
         "  time: coordinates {:.3} s, frames {:.3} s",
-        report.seconds_coordinates, report.seconds_frames
-    );
+        report.seconds_coordinates,
+        report.seconds_frames
+    )?;
     Ok(())
 }

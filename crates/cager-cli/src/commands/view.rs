@@ -5,7 +5,6 @@ use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager_view::{serve, ViewOptions};
 use clap::Args;
-use std::io::Write;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -32,6 +31,13 @@ pub struct ViewArgs {
 
 pub fn run(a: ViewArgs) -> Result<()> {
     let file = CagerFile::read(&a.file)?;
+    let mut inputs = super::cager_inputs(&a.file, &file);
+    inputs.extend(a.frames.iter().cloned());
+    let save_to = a
+        .save_to
+        .clone()
+        .unwrap_or_else(|| cager_view::default_save_path(&a.file));
+    super::check_output(&save_to, cager::io::OutputKind::File, &inputs)?;
     let frames = if a.frames.is_empty() {
         None
     } else {
@@ -49,9 +55,9 @@ pub fn run(a: ViewArgs) -> Result<()> {
     );
     let no_open = a.no_open;
     let saved = serve(file, frames, &options, |url| {
-        // The URL is the first line of stdout, flushed: scripts wait for it.
-        println!("cager view: {url}");
-        let _ = std::io::stdout().flush();
+        // The URL is the first line of stdout, flushed: scripts wait for it. Without a
+        // reader (a closed stdout) the page still serves.
+        let _ = outln!("cager view: {url}").and_then(|()| crate::stdout::flush());
         eprintln!("serving until Ctrl-C");
         if !no_open {
             open_browser(url);
@@ -59,7 +65,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
     })
     .with_context(|| format!("cannot serve {}", a.file.display()))?;
     if let Some(p) = saved {
-        println!("cager view: saved {}", p.display());
+        outln!("cager view: saved {}", p.display())?;
     }
     Ok(())
 }

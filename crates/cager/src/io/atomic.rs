@@ -37,23 +37,10 @@ pub struct AtomicFile {
 
 impl AtomicFile {
     /// Starts writing `path` (its folder must exist) into `.name.tmp.<pid>.<n>` beside it
-    /// (same file system, so the final rename is atomic).
+    /// (same file system, so the final rename is atomic). Such files of killed writers (their
+    /// process gone) are removed first (see [`remove_stale_temps`]).
     pub fn create(path: &Path) -> Result<AtomicFile> {
-        let file_name = path
-            .file_name()
-            .ok_or_else(|| Error::file(path, "cannot write: the path has no file name"))?;
-        let dir = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
-        let mut tmp_name = OsString::from(".");
-        tmp_name.push(file_name);
-        tmp_name.push(format!(
-            ".tmp.{}.{}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        ));
-        let tmp = dir.join(tmp_name);
+        let tmp = temp_beside(path, "file")?;
         let file = OpenOptions::new()
             .write(true)
             .create_new(true)
@@ -127,6 +114,77 @@ impl Write for AtomicFile {
     }
 }
 
+/// The unique temporary name `.NAME.tmp.<pid>.<n>` beside `path` (a `what`: file or folder),
+/// after removing those of killed writers in that folder.
+fn temp_beside(path: &Path, what: &str) -> Result<PathBuf> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| Error::file(path, format!("cannot write: the path has no {what} name")))?;
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    remove_stale_temps(dir);
+    let mut tmp_name = OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(
+        ".tmp.{}.{}",
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    Ok(dir.join(tmp_name))
+}
+
+/// Folders [`remove_stale_temps`] has tidied in this process (each once: a folder output
+/// writes thousands of files into one folder).
+static TIDIED: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// Removes the temporary files and folders `.NAME.tmp.<pid>.<n>` in `dir` left by killed
+/// writers: those whose process no longer runs. Once per folder and process, and only where that
+/// can be told (Linux: no `/proc/<pid>`); elsewhere they stay. Errors are ignored: this is
+/// tidying, not the write.
+fn remove_stale_temps(dir: &Path) {
+    if !cfg!(target_os = "linux") || !Path::new("/proc/self").exists() {
+        return;
+    }
+    let key = fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+    {
+        let mut tidied = TIDIED.lock().unwrap_or_else(|e| e.into_inner());
+        if tidied.contains(&key) {
+            return;
+        }
+        tidied.push(key);
+    }
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name.to_str().and_then(temp_owner) else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists() {
+            let p = entry.path();
+            let _ = if p.is_dir() {
+                fs::remove_dir_all(p)
+            } else {
+                fs::remove_file(p)
+            };
+        }
+    }
+}
+
+/// The writer's process id in a temporary name `.NAME.tmp.<pid>.<n>`, or `None`.
+fn temp_owner(name: &str) -> Option<u32> {
+    let (head, n) = name.strip_prefix('.')?.rsplit_once('.')?;
+    let (head, pid) = head.rsplit_once('.')?;
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    if !digits(n) || !digits(pid) || head.strip_suffix(".tmp").is_none_or(str::is_empty) {
+        return None;
+    }
+    pid.parse().ok()
+}
+
 /// Writes `path` atomically.
 ///
 /// * `path`   destination; its folder must exist
@@ -191,6 +249,88 @@ impl Write for OutFile {
         match self {
             OutFile::Plain(f) => f.flush(),
             OutFile::Gz(f) => f.flush(),
+        }
+    }
+}
+
+/// The name of the marker a folder output holds while it is being rewritten in place.
+pub const INCOMPLETE_MARKER: &str = ".cager-incomplete";
+
+/// A folder of output files written all at once where it can be: a new folder is assembled as a
+/// hidden sibling `.NAME.tmp.<pid>.<n>` and renamed into place by [`FolderOutput::finish`]
+/// (so it appears whole or not at all); an existing folder is rewritten in place, file by file
+/// (each atomic), holding [`INCOMPLETE_MARKER`] until `finish`: a folder with the marker holds
+/// a mix of old and new files.
+pub struct FolderOutput {
+    dest: PathBuf,
+    work: PathBuf,
+    fresh: bool,
+    done: bool,
+}
+
+impl FolderOutput {
+    /// Starts writing the folder `dest` (its parents are created).
+    pub fn begin(dest: &Path) -> Result<FolderOutput> {
+        if dest.is_dir() {
+            fs::write(
+                dest.join(INCOMPLETE_MARKER),
+                b"a cager command is writing this folder\n",
+            )
+            .map_err(|e| Error::io(dest, e))?;
+            return Ok(FolderOutput {
+                dest: dest.to_path_buf(),
+                work: dest.to_path_buf(),
+                fresh: false,
+                done: false,
+            });
+        }
+        if let Some(parent) = dest.parent().filter(|p| !p.as_os_str().is_empty()) {
+            fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+        }
+        let work = temp_beside(dest, "folder")?;
+        fs::create_dir(&work).map_err(|e| Error::io(&work, e))?;
+        Ok(FolderOutput {
+            dest: dest.to_path_buf(),
+            work,
+            fresh: true,
+            done: false,
+        })
+    }
+
+    /// The folder to write the files into (a hidden sibling of the destination when it is new).
+    pub fn path(&self) -> &Path {
+        &self.work
+    }
+
+    /// True if the destination existed, so it is rewritten in place.
+    pub fn in_place(&self) -> bool {
+        !self.fresh
+    }
+
+    /// Puts the finished folder in place (or removes the marker).
+    pub fn finish(mut self) -> Result<()> {
+        if self.fresh {
+            if self.dest.exists() {
+                return Err(Error::file(
+                    &self.dest,
+                    "appeared while it was being written: nothing replaced",
+                ));
+            }
+            fs::rename(&self.work, &self.dest).map_err(|e| Error::io(&self.dest, e))?;
+        } else {
+            fs::remove_file(self.dest.join(INCOMPLETE_MARKER))
+                .map_err(|e| Error::io(&self.dest, e))?;
+        }
+        self.done = true;
+        Ok(())
+    }
+}
+
+impl Drop for FolderOutput {
+    /// Unfinished: a new folder is removed whole; an existing one keeps its marker.
+    fn drop(&mut self) {
+        if !self.done && self.fresh {
+            let _ = fs::remove_dir_all(&self.work);
         }
     }
 }

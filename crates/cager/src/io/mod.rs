@@ -13,6 +13,7 @@ mod md2;
 mod npy;
 mod obj;
 mod off;
+mod outputs;
 mod ply;
 mod pointcache;
 mod text;
@@ -20,13 +21,14 @@ mod text;
 use std::io::{Read, Write};
 use std::path::Path;
 
-pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
+pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile, FolderOutput, INCOMPLETE_MARKER};
 pub use frames::{list_frame_files, natural_cmp, BakedAnimation, FrameOptions, FrameSource};
 pub use gltf::{write_glb_animation, GltfAnimation};
 
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
+pub use outputs::{check_output, OutputKind};
 pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
 
 use crate::{Error, Result, TriMesh};
