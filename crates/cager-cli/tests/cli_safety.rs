@@ -348,3 +348,32 @@ fn a_measured_cage_that_fails_a_check_fails_the_command() {
     let failures = report["failures"].as_array().unwrap();
     assert_eq!(run.status.success(), failures.is_empty(), "{failures:?}");
 }
+
+/// A folder output that fails mid-way: a new folder does not appear at all; an existing one
+/// keeps the marker and the error says how to tell.
+#[test]
+fn a_failed_folder_output_is_absent_or_marked() {
+    let f = Fixture::new();
+    let demo = f.p("demo.cager");
+    // In place: one frame's name is taken by a folder, so that frame cannot be written.
+    let old = f.p("old");
+    std::fs::create_dir(&old).unwrap();
+    std::fs::create_dir(old.join("stand01.obj")).unwrap();
+    fails_with(
+        &cager(&["reconstruct", s(&demo), "-o", s(&old)]),
+        &["now holds a mix of old and new files", ".cager-incomplete"],
+    );
+    assert!(old.join(".cager-incomplete").exists());
+    // Rewritten whole, the marker goes.
+    std::fs::remove_dir(old.join("stand01.obj")).unwrap();
+    ok(&cager(&["reconstruct", s(&demo), "-o", s(&old)]));
+    assert!(!old.join(".cager-incomplete").exists());
+    assert_eq!(std::fs::read_dir(&old).unwrap().count(), 198);
+    // A new folder whose parent is a file: nothing is created, no hidden sibling is left.
+    let before = snapshot(&f.dir);
+    fails_with(
+        &cager(&["reconstruct", s(&demo), "-o", s(&demo.join("sub"))]),
+        &["demo.cager"],
+    );
+    assert!(snapshot(&f.dir) == before);
+}

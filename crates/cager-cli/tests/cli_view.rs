@@ -243,7 +243,7 @@ fn view_refuses_bad_input_cleanly() {
     assert!(run(&["view", s(&missing), "--no-open"]).contains("missing.cager"));
     let input = demo_fit(dir.path());
     let err = run(&["view", s(&input), "--no-open", "--save-to", s(&input)]);
-    assert!(err.contains("is the input file"), "{err}");
+    assert!(err.contains("the output is the input"), "{err}");
     // A folder of 1 frame for a 198-frame fit.
     let frames = dir.path().join("frames");
     std::fs::create_dir(&frames).unwrap();

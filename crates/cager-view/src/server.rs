@@ -152,52 +152,47 @@ impl ViewServer {
     pub fn run(self) -> Result<Option<PathBuf>> {
         let (saved_tx, saved_rx) = mpsc::channel::<PathBuf>();
         let active = Arc::new(AtomicUsize::new(0));
-        // Non-blocking accept, so the loop also sees a save made by a connection thread.
-        self.listener
-            .set_nonblocking(true)
-            .map_err(|e| Error::Invalid(format!("cannot serve: {e}")))?;
-        loop {
-            match self.listener.accept() {
-                Ok((stream, _)) => {
-                    if active.load(Ordering::SeqCst) >= MAX_CONNECTIONS {
-                        refuse_busy(stream);
-                        continue;
-                    }
-                    active.fetch_add(1, Ordering::SeqCst);
-                    let (viewer, count, saved_tx) = (
-                        Arc::clone(&self.viewer),
-                        Arc::clone(&active),
-                        saved_tx.clone(),
-                    );
-                    let (port, timeout) = (self.port, self.request_timeout);
-                    let spawned = std::thread::Builder::new()
-                        .name("cager-view-conn".into())
-                        .spawn(move || {
-                            if let Some(p) = serve_connection(stream, &viewer, port, timeout) {
-                                let _ = saved_tx.send(p);
-                            }
-                            count.fetch_sub(1, Ordering::SeqCst);
-                        });
-                    if spawned.is_err() {
-                        // The connection went with the closure; the server goes on.
-                        active.fetch_sub(1, Ordering::SeqCst);
-                    }
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {}
-                // A connection that failed before accept completed concerns that client only.
-                Err(_) => {}
+        // A save ends the server when exit_after_save: its thread sends the path, then wakes
+        // the blocking accept below with a connection of its own.
+        let wake = SocketAddr::from(([127, 0, 0, 1], self.port));
+        for stream in self.listener.incoming() {
+            if let Ok(p) = saved_rx.try_recv() {
+                return Ok(Some(p));
             }
-            match saved_rx.recv_timeout(Duration::from_millis(20)) {
-                Ok(p) if self.exit_after_save => return Ok(Some(p)),
-                _ => {}
+            // A connection that failed before accept completed concerns that client only.
+            let Ok(stream) = stream else { continue };
+            if active.load(Ordering::SeqCst) >= MAX_CONNECTIONS {
+                refuse_busy(stream);
+                continue;
+            }
+            active.fetch_add(1, Ordering::SeqCst);
+            let (viewer, count, saved_tx) = (
+                Arc::clone(&self.viewer),
+                Arc::clone(&active),
+                saved_tx.clone(),
+            );
+            let (port, timeout, exit) = (self.port, self.request_timeout, self.exit_after_save);
+            let spawned = std::thread::Builder::new()
+                .name("cager-view-conn".into())
+                .spawn(move || {
+                    let saved = serve_connection(stream, &viewer, port, timeout);
+                    count.fetch_sub(1, Ordering::SeqCst);
+                    if let (Some(p), true) = (saved, exit) {
+                        let _ = saved_tx.send(p);
+                        let _ = TcpStream::connect(wake);
+                    }
+                });
+            if spawned.is_err() {
+                // The connection went with the closure; the server goes on.
+                active.fetch_sub(1, Ordering::SeqCst);
             }
         }
+        Ok(None)
     }
 }
 
 /// Answers 503 to a connection over the limit, without reading it.
 fn refuse_busy(mut stream: TcpStream) {
-    let _ = stream.set_nonblocking(false);
     let _ = stream.set_write_timeout(Some(Duration::from_secs(1)));
     let reply = Reply::error(
         503,
@@ -214,9 +209,7 @@ fn serve_connection(
     timeout: Duration,
 ) -> Option<PathBuf> {
     let deadline = Instant::now() + timeout;
-    if stream.set_nonblocking(false).is_err()
-        || stream.set_write_timeout(Some(WRITE_TIMEOUT)).is_err()
-    {
+    if stream.set_write_timeout(Some(WRITE_TIMEOUT)).is_err() {
         return None;
     }
     let (reply, head_only) = match read_request(&mut stream, deadline, viewer, port) {
