@@ -2,7 +2,7 @@
 //! keeping the frames' vertex order and times.
 
 use super::output::{check_format, frame_times, write_animation_file, write_frames};
-use super::{open_frames_with, FrameInputArgs};
+use super::{check_frames_output, open_frames_with, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::io::is_animation_file;
 use clap::Args;
@@ -32,6 +32,9 @@ pub struct ConvertArgs {
 }
 
 pub fn run(a: ConvertArgs) -> Result<()> {
+    let mut inputs = a.input.clone();
+    inputs.extend(a.frames.mesh.clone());
+    check_frames_output(&a.output, &inputs)?;
     let source = open_frames_with(&a.input, &a.frames.options())?;
     let names: Vec<String> = (0..source.len()).map(|k| source.frame_name(k)).collect();
     let frame = |k: usize| source.read_frame(k);

@@ -1,7 +1,7 @@
 //! `cager import-cages`: a cage animation edited in another tool (exported by `export-cages`)
 //! back into a `.cager` file, with what changed.
 
-use super::print_json;
+use super::{check_output, print_json};
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager::edit::{edited_file, imported_cages};
@@ -27,6 +27,11 @@ pub struct ImportCagesArgs {
 }
 
 pub fn run(a: ImportCagesArgs) -> Result<()> {
+    check_output(
+        &a.output,
+        cager::io::OutputKind::File,
+        &[a.file.clone(), a.cages.clone()],
+    )?;
     let original = CagerFile::read(&a.file)?;
     let (frames, faces) = read_cages(&a.cages)
         .with_context(|| format!("cannot read the cages {}", a.cages.display()))?;
@@ -42,14 +47,14 @@ pub fn run(a: ImportCagesArgs) -> Result<()> {
             "edited_frames": frames_changed,
         }));
     }
-    println!(
+    outln!(
         "wrote {}: {} of {} frames and {} of {} cage vertices changed",
         a.output.display(),
         stats.frames,
         edited.cages.len(),
         stats.vertices,
         edited.header.rest_cage.vertices.len()
-    );
+    )?;
     Ok(())
 }
 

@@ -20,6 +20,7 @@ mod meshopt;
 mod npy;
 mod obj;
 mod off;
+mod outputs;
 mod ply;
 mod pointcache;
 mod text;
@@ -29,7 +30,7 @@ use std::io::{Read, Write};
 use std::path::Path;
 
 pub use alembic::{read_alembic, write_alembic};
-pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile};
+pub use atomic::{atomic_write, atomic_write_bytes, AtomicFile, FolderOutput, INCOMPLETE_MARKER};
 #[cfg(feature = "fbx")]
 pub use fbx::read_fbx;
 pub use frames::{
@@ -42,6 +43,7 @@ pub use gltf::GltfAnimation;
 pub use md2::{parse_md2, read_md2, Md2};
 pub use npy::{read_npy, write_npy};
 pub use obj::{write_obj, CoordPrecision, ObjFrameWriter};
+pub use outputs::{check_output, OutputKind};
 pub use pointcache::{write_point_cache, PointCache, PointCacheFormat, PointCacheWriter};
 pub use usd::{parse_usda, read_usd, write_usda, UsdAnimation};
 
