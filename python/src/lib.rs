@@ -732,11 +732,11 @@ fn read_frames<'py>(
     PyTuple::new(py, [f.into_any(), faces.into_any()])
 }
 
+/// Every frame's vertices (F by #V by 3) and the triangles of frame 0.
+type FramesAndFaces = (Vec<Vec<Point>>, Vec<[usize; 3]>);
+
 /// Frames read in parallel a block at a time (stopping when cancelled); the faces of frame 0.
-fn read_all(
-    source: &FrameSource,
-    cancel: &AtomicBool,
-) -> cager::Result<(Vec<Vec<Point>>, Vec<[usize; 3]>)> {
+fn read_all(source: &FrameSource, cancel: &AtomicBool) -> cager::Result<FramesAndFaces> {
     let count = source.len();
     let mut frames = Vec::with_capacity(count);
     let mut faces = Vec::new();
