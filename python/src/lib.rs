@@ -739,7 +739,7 @@ fn read_frames<'py>(
     PyTuple::new(py, [f.into_any(), faces.into_any()])
 }
 
-/// Every frame's positions and the faces of frame 0.
+/// Every frame's vertices (F by #V by 3) and the triangles of frame 0.
 type FramesAndFaces = (Vec<Vec<Point>>, Vec<[usize; 3]>);
 
 /// Frames read in parallel a block at a time (stopping when cancelled); the faces of frame 0.
