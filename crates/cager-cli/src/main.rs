@@ -26,9 +26,10 @@ enum Command {
     /// Fit one cage per frame to a mesh sequence and store the result as a .cager file.
     Fit(commands::fit::FitArgs),
     /// Write the reconstructed mesh of every frame (one file per frame, named like the input, or
-    /// one .pc2 / .mdd / .glb animation).
+    /// one .pc2 / .mdd / .glb / .usda animation).
     Reconstruct(commands::output::ReconstructArgs),
-    /// Write the fitted cage of every frame (one OBJ per frame, or one .pc2 / .mdd / .glb animation).
+    /// Write the fitted cage of every frame (one OBJ per frame, or one .pc2 / .mdd / .glb / .usda
+    /// animation).
     ExportCages(commands::output::ExportCagesArgs),
     /// Print sizes, parameters and the error table of a .cager file.
     Info(commands::info::InfoArgs),

@@ -1,5 +1,6 @@
-//! The `cager` binary with interchange formats: fitting from a PC2 point cache and a GLB,
-//! reconstructing and exporting cages as PC2 / MDD / GLB, and clear errors for bad input.
+//! The `cager` binary with interchange formats: fitting from a PC2 point cache, a GLB and a USD
+//! layer, reconstructing and exporting cages as PC2 / MDD / GLB / USDA, and clear errors for bad
+//! input.
 
 mod common;
 
@@ -213,19 +214,23 @@ fn fit_reads_a_glb_sequence() {
     // 198 frames at 30 fps span 197/30 s: 66 frames at 10 fps.
     assert_eq!(v["frames"], 66);
     // A truncated GLB: a clear error.
-    let bytes = std::fs::read(&glb).unwrap();
-    let bad = dir.path().join("bad.glb");
-    std::fs::write(&bad, &bytes[..bytes.len() / 2]).unwrap();
-    let out = cager(&[
+    let out = fit_truncated(&glb, &dir.path().join("bad.glb"), &rest_cage);
+    fails_with(&out, &["bad.glb", "truncated"]);
+}
+
+/// `cager fit` on the first half of `file`, copied to `bad`, with `cage`.
+fn fit_truncated(file: &Path, bad: &Path, cage: &Path) -> std::process::Output {
+    let bytes = std::fs::read(file).unwrap();
+    std::fs::write(bad, &bytes[..bytes.len() / 2]).unwrap();
+    cager(&[
         "fit",
         "--frames",
-        s(&bad),
+        s(bad),
         "--cage",
-        s(&rest_cage),
+        s(cage),
         "-o",
         "x.cager",
-    ]);
-    fails_with(&out, &["bad.glb", "truncated"]);
+    ])
 }
 
 /// The Khronos glTF-Validator (installed with the viewer's front-end tools by `npm ci` in
@@ -281,4 +286,72 @@ fn written_glb_files_pass_the_khronos_validator() {
     let (code, reports) = run(&[&truncated]);
     assert_eq!(code, Some(1), "{reports:?}");
     assert!(reports[0]["errors"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn reconstruct_to_usda_matches_the_obj_reconstruction_and_fits_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = demo(dir.path());
+    let objs = dir.path().join("recon");
+    ok(&cager(&["reconstruct", s(&file), "-o", s(&objs)]));
+    let usda = dir.path().join("recon.usda");
+    ok(&cager(&[
+        "reconstruct",
+        s(&file),
+        "-o",
+        s(&usda),
+        "--fps",
+        "25",
+    ]));
+    let c = CagerFile::read(&file).unwrap();
+    let anim = cager::io::read_usd(&usda, None).unwrap();
+    assert_eq!(anim.time_codes_per_second, 25.0);
+    assert_eq!(anim.animation.frames.len(), c.frame_count());
+    assert_eq!(anim.animation.times[50], 2.0, "frame 50 at 25 fps");
+    assert_eq!(anim.animation.faces, c.header.rest_mesh.faces);
+    for k in [0, 1, 77, c.frame_count() - 1] {
+        let obj = read_mesh(&objs.join(format!("{}.obj", c.header.frame_names[k]))).unwrap();
+        let scale = cager::mesh::bounding_box_diagonal(&obj.vertices);
+        let d = max_diff(&anim.animation.frames[k], &obj.vertices);
+        assert!(d <= 1e-6 * scale, "usda frame {k}: {d}");
+    }
+    // The cages as USD, and a fit from the USD frames with the rest cage.
+    let cages = dir.path().join("cages.usda");
+    ok(&cager(&["export-cages", s(&file), "-o", s(&cages)]));
+    let cage_anim = cager::io::read_usd(&cages, None).unwrap();
+    assert_eq!(cage_anim.animation.frames.len(), c.frame_count());
+    ok(&cager(&[
+        "export-cages",
+        s(&file),
+        "-o",
+        s(&dir.path().join("cages.pc2")),
+    ]));
+    let rest_cage = dir.path().join("cages.rest.obj");
+    let out = cager(&[
+        "fit",
+        "--frames",
+        s(&usda),
+        "--cage",
+        s(&rest_cage),
+        "-o",
+        s(&dir.path().join("u.cager")),
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    assert_eq!(v["frames"], c.frame_count());
+    // A missing prim and a truncated layer: clear errors.
+    let out = cager(&[
+        "fit",
+        "--frames",
+        s(&usda),
+        "--prim",
+        "/nope",
+        "--cage",
+        s(&rest_cage),
+        "-o",
+        "x.cager",
+    ]);
+    fails_with(&out, &["recon.usda", "no Mesh prim '/nope'", "/recon/mesh"]);
+    let out = fit_truncated(&usda, &dir.path().join("bad.usda"), &rest_cage);
+    fails_with(&out, &["bad.usda:", "column"]);
 }

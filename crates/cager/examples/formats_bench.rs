@@ -46,7 +46,13 @@ fn main() -> Result<()> {
         f as f64 / obj_s,
         folder_size(&dir)? as f64 / 1e6
     );
-    for name in ["anim.pc2", "anim.mdd", "anim.glb", "anim.pc2.gz"] {
+    for name in [
+        "anim.pc2",
+        "anim.mdd",
+        "anim.glb",
+        "anim.pc2.gz",
+        "anim.usda",
+    ] {
         let path = out.join(name);
         let t = Instant::now();
         write_animation(

@@ -464,6 +464,34 @@ fn hostile_nesting_and_sizes_fail_cleanly() {
         err.contains("2000 frames × 40000 points exceed the limit"),
         "{err}"
     );
+    // 20 000 transform operations on one parent of 20 000 still meshes: each is looked at once
+    // (not once per mesh), and 4 000 samples of one of them make too many evaluations.
+    let ops: Vec<String> = (0..20_000)
+        .map(|k| format!("xformOp:translate:t{k}"))
+        .collect();
+    let mut many = String::from("#usda 1.0\ndef Xform \"X\" {\n");
+    for op in &ops {
+        many.push_str(&format!(" double3 {op} = (0, 0, 1)\n"));
+    }
+    let order: Vec<String> = ops.iter().map(|o| format!("\"{o}\"")).collect();
+    many.push_str(&format!(
+        " uniform token[] xformOpOrder = [{}]\n",
+        order.join(", ")
+    ));
+    let meshes = "def Mesh \"M\" { point3f[] points = [(0,0,0), (1,0,0), (0,1,0)]\n int[] faceVertexCounts = [3]\n int[] faceVertexIndices = [0, 1, 2] }\n";
+    let still = format!("{many}{}}}\n", meshes.repeat(20_000));
+    let t = std::time::Instant::now();
+    let a = parse_usda(still.as_bytes(), Path::new("many.usda"), None).unwrap();
+    assert_eq!(a.animation.frames[0][0], [0.0, 0.0, 20_000.0]);
+    assert!(t.elapsed().as_secs() < 20, "{:?}", t.elapsed());
+    let samples: String = (0..4000).map(|k| format!("{k}: (0, 0, 1),")).collect();
+    let moving =
+        format!("{many} double3 xformOp:translate:t0.timeSamples = {{ {samples} }}\n{meshes}}}\n");
+    let err = error_of("moving.usda", moving.as_bytes());
+    assert!(
+        err.contains("4000 frames × 20000 transform operations"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -11,7 +11,8 @@ use std::path::PathBuf;
 #[derive(Args, Debug)]
 pub struct FitArgs {
     /// The frames: a folder of meshes (natural order of names), an MD2 file, a point cache
-    /// (.pc2 / .mdd, with --mesh), a glTF (.glb / .gltf), or a list of files.
+    /// (.pc2 / .mdd, with --mesh), a glTF (.glb / .gltf), a USD text layer (.usda, --prim), or a
+    /// list of files.
     #[arg(long, required = true, num_args = 1..)]
     pub frames: Vec<PathBuf>,
     #[command(flatten)]

@@ -17,13 +17,14 @@ pub struct ReconstructArgs {
     pub file: PathBuf,
     /// Output folder (created if missing), or one animation file chosen by its extension:
     /// .pc2 / .mdd (point cache, the rest mesh written beside it as `<name>.rest.obj`) or .glb
-    /// (morph-target animation), each optionally .gz.
+    /// (morph-target animation), each optionally .gz, or .usda (time-sampled points).
     #[arg(short, long)]
     pub output: PathBuf,
     /// File format of each frame in a folder: obj, off or ply.
     #[arg(long, default_value = "obj")]
     pub format: String,
-    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per frame).
+    /// Frame rate of an animation file (MDD times, GLB keyframes, USD time codes; PC2 stores one
+    /// sample per frame).
     #[arg(long, default_value_t = 30.0)]
     pub fps: f64,
 }
@@ -34,13 +35,14 @@ pub struct ExportCagesArgs {
     pub file: PathBuf,
     /// Output folder (created if missing), or one animation file chosen by its extension:
     /// .pc2 / .mdd (point cache, the rest cage written beside it as `<name>.rest.obj`) or .glb
-    /// (morph-target animation), each optionally .gz.
+    /// (morph-target animation), each optionally .gz, or .usda (time-sampled points).
     #[arg(short, long)]
     pub output: PathBuf,
     /// File format of each cage in a folder: obj, off or ply.
     #[arg(long, default_value = "obj")]
     pub format: String,
-    /// Frame rate of an animation file (MDD times, GLB keyframes; PC2 stores one sample per frame).
+    /// Frame rate of an animation file (MDD times, GLB keyframes, USD time codes; PC2 stores one
+    /// sample per frame).
     #[arg(long, default_value_t = 30.0)]
     pub fps: f64,
 }

@@ -506,16 +506,34 @@ impl<'a> Scene<'a> {
         Ok(out)
     }
 
-    /// Whether the mesh's points or any transform above it is time-sampled.
-    fn animated(&self, i: usize) -> Result<bool> {
+    /// Whether the mesh's points or any transform above it is time-sampled; `memo` holds
+    /// (animated, resets the stack) of each prim already looked at, so that many meshes under
+    /// one parent cost its operations once.
+    fn animated(&self, i: usize, memo: &mut [Option<(bool, bool)>]) -> Result<bool> {
         let p = &self.layer.prims[i];
-        let points = p.attr("points").is_some_and(|a| a.samples().len() > 1);
-        Ok(points
-            || self
-                .chain(i)?
-                .iter()
-                .flat_map(|x| &x.ops)
-                .any(|o| o.track.samples.len() > 1))
+        if p.attr("points").is_some_and(|a| a.samples().len() > 1) {
+            return Ok(true);
+        }
+        let mut cur = Some(i);
+        while let Some(k) = cur {
+            let (moves, resets) = match memo[k] {
+                Some(m) => m,
+                None => {
+                    let x = self.xformable(&self.layer.prims[k])?;
+                    let m = (x.ops.iter().any(|o| o.track.samples.len() > 1), x.resets);
+                    memo[k] = Some(m);
+                    m
+                }
+            };
+            if moves {
+                return Ok(true);
+            }
+            if resets {
+                break;
+            }
+            cur = self.layer.prims[k].parent;
+        }
+        Ok(false)
     }
 
     fn animation(&self, prim: Option<&str>) -> Result<UsdAnimation> {
@@ -544,8 +562,9 @@ impl<'a> Scene<'a> {
                 })?,
             None => {
                 let mut pick = None;
+                let mut memo = vec![None; self.layer.prims.len()];
                 for &i in &meshes {
-                    if self.animated(i)? {
+                    if self.animated(i, &mut memo)? {
                         pick = Some(i);
                         break;
                     }
@@ -671,6 +690,16 @@ impl<'a> Scene<'a> {
         codes.dedup();
         if codes.is_empty() {
             codes.push(l.start_time_code.unwrap_or(0.0));
+        }
+        let ops: usize = chain.iter().map(|x| x.ops.len()).sum();
+        if codes.len().saturating_mul(ops) > MAX_POSITIONS {
+            return Err(self.prim_err(
+                p,
+                format!(
+                    "{} frames × {ops} transform operations above the mesh exceed the limit of {MAX_POSITIONS} evaluations",
+                    codes.len()
+                ),
+            ));
         }
         let first = points.at(codes[0], self, false)?;
         if first.len() % 3 != 0 || first.is_empty() {

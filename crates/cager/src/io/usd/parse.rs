@@ -5,6 +5,7 @@
 //! skipped groups are matched by an iterative bracket counter, so hostile files cannot overflow
 //! the stack. Errors name the file, the line and column, and what was expected.
 
+use std::collections::HashMap;
 use std::path::Path;
 
 use super::super::text::{parse_f64, show};
@@ -85,14 +86,15 @@ pub(super) struct Prim {
     /// The prim path (`/World/Body`).
     pub path: String,
     pub parent: Option<usize>,
-    pub attrs: Vec<Attr>,
+    /// The kept attributes by name (a map: a prim may declare very many).
+    pub attrs: HashMap<String, Attr>,
     /// Byte offset of the prim's specifier, for errors.
     pub offset: usize,
 }
 
 impl Prim {
     pub fn attr(&self, name: &str) -> Option<&Attr> {
-        self.attrs.iter().find(|a| a.name == name)
+        self.attrs.get(name)
     }
 }
 
@@ -582,7 +584,7 @@ impl Parser<'_> {
             type_name,
             path,
             parent,
-            attrs: Vec::new(),
+            attrs: HashMap::new(),
             offset: spec_tok.start,
         });
         loop {
@@ -676,20 +678,23 @@ impl Parser<'_> {
             return Ok(());
         }
         let attrs = &mut self.layer.prims[prim].attrs;
-        match attrs.iter_mut().find(|a| a.name == name) {
+        match attrs.get_mut(&name) {
             Some(a) => {
                 if default.is_some() {
                     a.default = default;
                 }
                 a.samples.extend(samples);
             }
-            None => attrs.push(Attr {
-                name,
-                type_name,
-                default,
-                samples,
-                offset: t.start,
-            }),
+            None => {
+                let attr = Attr {
+                    name: name.clone(),
+                    type_name,
+                    default,
+                    samples,
+                    offset: t.start,
+                };
+                attrs.insert(name, attr);
+            }
         }
         Ok(())
     }
