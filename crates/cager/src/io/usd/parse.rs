@@ -738,22 +738,7 @@ impl Parser<'_> {
             Kind::Str => Value::Text(unquote(self.lx.text(t))),
             Kind::Punct(b'(') => {
                 let mut nums = Vec::new();
-                let mut numeric = true;
-                loop {
-                    if self.eat(b')')? {
-                        break;
-                    }
-                    match self.value(float32, depth + 1)? {
-                        Value::Num(x) => nums.push(x),
-                        Value::Tuple(v) => nums.extend(v),
-                        _ => numeric = false,
-                    }
-                    if !self.eat(b',')? {
-                        self.expect(b')', "',' or ')' in a tuple")?;
-                        break;
-                    }
-                }
-                if numeric {
+                if self.tuple_into(t, &mut nums, float32, depth)? {
                     Value::Tuple(nums)
                 } else {
                     Value::Other
@@ -787,11 +772,16 @@ impl Parser<'_> {
                 self.lx.next()?;
                 break;
             }
-            // Fast path for the bulk of a file: plain numbers.
+            // Fast paths for the bulk of a file: plain numbers, tuples of numbers.
             let (w, v) = if t.kind == Kind::Number {
                 self.lx.next()?;
                 data.push(self.number(t, float32)?);
                 (1, None)
+            } else if t.kind == Kind::Punct(b'(') {
+                self.lx.next()?;
+                let before = data.len();
+                mixed |= !self.tuple_into(t, &mut data, float32, depth + 1)?;
+                (data.len() - before, None)
             } else {
                 match self.value(float32, depth + 1)? {
                     Value::Num(x) => {
@@ -832,6 +822,46 @@ impl Parser<'_> {
             Some(0) => Value::Tokens(tokens),
             Some(w) => Value::Array { data, width: w },
         })
+    }
+
+    /// The rest of a tuple opened by `open` (at nesting `depth`), its numbers (nested tuples
+    /// flattened) appended to `out`; false if an element is not a number or a tuple.
+    fn tuple_into(
+        &mut self,
+        open: Token,
+        out: &mut Vec<f64>,
+        float32: bool,
+        depth: usize,
+    ) -> Result<bool> {
+        if depth >= MAX_VALUE_DEPTH {
+            return Err(self.lx.err(
+                open.start,
+                format!("values nested deeper than {MAX_VALUE_DEPTH} levels"),
+            ));
+        }
+        let mut numeric = true;
+        loop {
+            let t = self.lx.peek()?;
+            match t.kind {
+                Kind::Punct(b')') => {
+                    self.lx.next()?;
+                    return Ok(numeric);
+                }
+                Kind::Number => {
+                    self.lx.next()?;
+                    out.push(self.number(t, float32)?);
+                }
+                _ => match self.value(float32, depth + 1)? {
+                    Value::Num(x) => out.push(x),
+                    Value::Tuple(v) => out.extend(v),
+                    _ => numeric = false,
+                },
+            }
+            if !self.eat(b',')? {
+                self.expect(b')', "',' or ')' in a tuple")?;
+                return Ok(numeric);
+            }
+        }
     }
 
     fn number(&self, t: Token, float32: bool) -> Result<f64> {
