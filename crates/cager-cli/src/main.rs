@@ -29,9 +29,10 @@ enum Command {
     /// Fit one cage per frame to a mesh sequence and store the result as a .cager file.
     Fit(commands::fit::FitArgs),
     /// Write the reconstructed mesh of every frame (one file per frame, named like the input, or
-    /// one .pc2 / .mdd / .glb animation).
+    /// one .pc2 / .mdd / .glb / .usda animation).
     Reconstruct(commands::output::ReconstructArgs),
-    /// Write the fitted cage of every frame (one OBJ per frame, or one .pc2 / .mdd / .glb animation).
+    /// Write the fitted cage of every frame (one OBJ per frame, or one .pc2 / .mdd / .glb / .usda
+    /// animation).
     ExportCages(commands::output::ExportCagesArgs),
     /// Bring a cage animation edited in another tool (exported by export-cages) back into a
     /// new .cager file, and say what changed.

@@ -53,6 +53,7 @@ fn main() -> Result<()> {
         "anim.glb",
         "anim.pc2.gz",
         "anim.abc",
+        "anim.usda",
     ] {
         let path = out.join(name);
         let t = Instant::now();

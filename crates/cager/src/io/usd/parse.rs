@@ -5,6 +5,7 @@
 //! skipped groups are matched by an iterative bracket counter, so hostile files cannot overflow
 //! the stack. Errors name the file, the line and column, and what was expected.
 
+use std::collections::HashMap;
 use std::path::Path;
 
 use super::super::text::{parse_f64, show};
@@ -85,14 +86,15 @@ pub(super) struct Prim {
     /// The prim path (`/World/Body`).
     pub path: String,
     pub parent: Option<usize>,
-    pub attrs: Vec<Attr>,
+    /// The kept attributes by name (a map: a prim may declare very many).
+    pub attrs: HashMap<String, Attr>,
     /// Byte offset of the prim's specifier, for errors.
     pub offset: usize,
 }
 
 impl Prim {
     pub fn attr(&self, name: &str) -> Option<&Attr> {
-        self.attrs.iter().find(|a| a.name == name)
+        self.attrs.get(name)
     }
 }
 
@@ -582,7 +584,7 @@ impl Parser<'_> {
             type_name,
             path,
             parent,
-            attrs: Vec::new(),
+            attrs: HashMap::new(),
             offset: spec_tok.start,
         });
         loop {
@@ -676,20 +678,23 @@ impl Parser<'_> {
             return Ok(());
         }
         let attrs = &mut self.layer.prims[prim].attrs;
-        match attrs.iter_mut().find(|a| a.name == name) {
+        match attrs.get_mut(&name) {
             Some(a) => {
                 if default.is_some() {
                     a.default = default;
                 }
                 a.samples.extend(samples);
             }
-            None => attrs.push(Attr {
-                name,
-                type_name,
-                default,
-                samples,
-                offset: t.start,
-            }),
+            None => {
+                let attr = Attr {
+                    name: name.clone(),
+                    type_name,
+                    default,
+                    samples,
+                    offset: t.start,
+                };
+                attrs.insert(name, attr);
+            }
         }
         Ok(())
     }
@@ -733,22 +738,7 @@ impl Parser<'_> {
             Kind::Str => Value::Text(unquote(self.lx.text(t))),
             Kind::Punct(b'(') => {
                 let mut nums = Vec::new();
-                let mut numeric = true;
-                loop {
-                    if self.eat(b')')? {
-                        break;
-                    }
-                    match self.value(float32, depth + 1)? {
-                        Value::Num(x) => nums.push(x),
-                        Value::Tuple(v) => nums.extend(v),
-                        _ => numeric = false,
-                    }
-                    if !self.eat(b',')? {
-                        self.expect(b')', "',' or ')' in a tuple")?;
-                        break;
-                    }
-                }
-                if numeric {
+                if self.tuple_into(t, &mut nums, float32, depth)? {
                     Value::Tuple(nums)
                 } else {
                     Value::Other
@@ -782,11 +772,16 @@ impl Parser<'_> {
                 self.lx.next()?;
                 break;
             }
-            // Fast path for the bulk of a file: plain numbers.
+            // Fast paths for the bulk of a file: plain numbers, tuples of numbers.
             let (w, v) = if t.kind == Kind::Number {
                 self.lx.next()?;
                 data.push(self.number(t, float32)?);
                 (1, None)
+            } else if t.kind == Kind::Punct(b'(') {
+                self.lx.next()?;
+                let before = data.len();
+                mixed |= !self.tuple_into(t, &mut data, float32, depth + 1)?;
+                (data.len() - before, None)
             } else {
                 match self.value(float32, depth + 1)? {
                     Value::Num(x) => {
@@ -827,6 +822,46 @@ impl Parser<'_> {
             Some(0) => Value::Tokens(tokens),
             Some(w) => Value::Array { data, width: w },
         })
+    }
+
+    /// The rest of a tuple opened by `open` (at nesting `depth`), its numbers (nested tuples
+    /// flattened) appended to `out`; false if an element is not a number or a tuple.
+    fn tuple_into(
+        &mut self,
+        open: Token,
+        out: &mut Vec<f64>,
+        float32: bool,
+        depth: usize,
+    ) -> Result<bool> {
+        if depth >= MAX_VALUE_DEPTH {
+            return Err(self.lx.err(
+                open.start,
+                format!("values nested deeper than {MAX_VALUE_DEPTH} levels"),
+            ));
+        }
+        let mut numeric = true;
+        loop {
+            let t = self.lx.peek()?;
+            match t.kind {
+                Kind::Punct(b')') => {
+                    self.lx.next()?;
+                    return Ok(numeric);
+                }
+                Kind::Number => {
+                    self.lx.next()?;
+                    out.push(self.number(t, float32)?);
+                }
+                _ => match self.value(float32, depth + 1)? {
+                    Value::Num(x) => out.push(x),
+                    Value::Tuple(v) => out.extend(v),
+                    _ => numeric = false,
+                },
+            }
+            if !self.eat(b',')? {
+                self.expect(b')', "',' or ')' in a tuple")?;
+                return Ok(numeric);
+            }
+        }
     }
 
     fn number(&self, t: Token, float32: bool) -> Result<f64> {
