@@ -627,53 +627,7 @@ struct XformChain {
 /// over time, a file that is not Ogawa, offsets or counts past the end of the file.
 pub fn read_alembic(path: &Path, object: Option<&str>) -> Result<BakedAnimation> {
     let mut a = Archive::open(path)?;
-    let is_mesh = |s: &str| s.starts_with("AbcGeom_PolyMesh_v") || s.starts_with("AbcGeom_SubD_v");
-    let meshes: Vec<usize> = (0..a.objects.len())
-        .filter(|&i| is_mesh(&a.objects[i].schema))
-        .collect();
-    if meshes.is_empty() {
-        return Err(a.err("no PolyMesh (or SubD) object in the Alembic file"));
-    }
-    let listing = meshes
-        .iter()
-        .map(|&i| a.objects[i].path.as_str())
-        .collect::<Vec<_>>()
-        .join(", ");
-    // The mesh's geometry, and the Xforms that move it (nearest first), for each candidate.
-    let mut chosen = None;
-    for &m in &meshes {
-        let obj = &a.objects[m];
-        let name = obj.path.rsplit('/').next().unwrap_or_default();
-        if let Some(want) = object {
-            if obj.path == want || name == want {
-                chosen = Some(m);
-                break;
-            }
-            continue;
-        }
-        let geom = a.schema_props(m, ".geom")?.unwrap_or_default();
-        let p_changes = geom
-            .iter()
-            .find(|p| p.name == "P")
-            .map_or(0, |p| p.last_changed);
-        let animated = p_changes > 0
-            || xform_chain(&mut a, m)?
-                .iter()
-                .any(|x| x.vals.as_ref().is_some_and(|v| v.last_changed > 0));
-        if animated {
-            chosen = Some(m);
-            break;
-        }
-    }
-    let m = match (chosen, object) {
-        (Some(m), _) => m,
-        (None, Some(want)) => {
-            return Err(a.err(format!(
-                "no mesh object {want} in the Alembic file: its meshes are {listing}"
-            )))
-        }
-        (None, None) => meshes[0],
-    };
+    let m = choose_mesh(&mut a, object)?;
     let mesh_path = a.objects[m].path.clone();
     let what = format!("mesh {mesh_path}");
     let geom = a
@@ -792,6 +746,57 @@ pub fn read_alembic(path: &Path, object: Option<&str>) -> Result<BakedAnimation>
         frames,
         times,
         name,
+    })
+}
+
+/// The mesh to read: `object` by full path or name, else the first animated one in depth-first
+/// file order, else the first mesh.
+fn choose_mesh(a: &mut Archive, object: Option<&str>) -> Result<usize> {
+    let is_mesh = |s: &str| s.starts_with("AbcGeom_PolyMesh_v") || s.starts_with("AbcGeom_SubD_v");
+    let meshes: Vec<usize> = (0..a.objects.len())
+        .filter(|&i| is_mesh(&a.objects[i].schema))
+        .collect();
+    if meshes.is_empty() {
+        return Err(a.err("no PolyMesh (or SubD) object in the Alembic file"));
+    }
+    let listing = meshes
+        .iter()
+        .map(|&i| a.objects[i].path.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let mut chosen = None;
+    for &m in &meshes {
+        let obj = &a.objects[m];
+        let name = obj.path.rsplit('/').next().unwrap_or_default();
+        if let Some(want) = object {
+            if obj.path == want || name == want {
+                chosen = Some(m);
+                break;
+            }
+            continue;
+        }
+        let geom = a.schema_props(m, ".geom")?.unwrap_or_default();
+        let p_changes = geom
+            .iter()
+            .find(|p| p.name == "P")
+            .map_or(0, |p| p.last_changed);
+        let animated = p_changes > 0
+            || xform_chain(a, m)?
+                .iter()
+                .any(|x| x.vals.as_ref().is_some_and(|v| v.last_changed > 0));
+        if animated {
+            chosen = Some(m);
+            break;
+        }
+    }
+    Ok(match (chosen, object) {
+        (Some(m), _) => m,
+        (None, Some(want)) => {
+            return Err(a.err(format!(
+                "no mesh object {want} in the Alembic file: its meshes are {listing}"
+            )))
+        }
+        (None, None) => meshes[0],
     })
 }
 
