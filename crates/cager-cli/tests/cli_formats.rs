@@ -282,3 +282,54 @@ fn written_glb_files_pass_the_khronos_validator() {
     assert_eq!(code, Some(1), "{reports:?}");
     assert!(reports[0]["errors"].as_u64().unwrap() > 0);
 }
+
+#[test]
+fn reconstruct_to_alembic_and_fit_from_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = demo(dir.path());
+    let objs = dir.path().join("recon");
+    ok(&cager(&["reconstruct", s(&file), "-o", s(&objs)]));
+    let abc = dir.path().join("recon.abc");
+    ok(&cager(&[
+        "reconstruct",
+        s(&file),
+        "-o",
+        s(&abc),
+        "--fps",
+        "24",
+    ]));
+    let c = CagerFile::read(&file).unwrap();
+    let anim = cager::io::read_alembic(&abc, None).unwrap();
+    assert_eq!(anim.frames.len(), c.frame_count());
+    assert_eq!(anim.faces, c.header.rest_mesh.faces);
+    assert!((anim.times[48] - 2.0).abs() < 1e-12, "48 / 24 fps = 2 s");
+    for k in [0, 1, 77, c.frame_count() - 1] {
+        let obj = read_mesh(&objs.join(format!("{}.obj", c.header.frame_names[k]))).unwrap();
+        let scale = cager::mesh::bounding_box_diagonal(&obj.vertices);
+        let d = max_diff(&anim.frames[k], &obj.vertices);
+        assert!(d <= 1e-6 * scale, "abc frame {k}: {d}");
+    }
+    let cage = dir.path().join("cages.pc2");
+    ok(&cager(&["export-cages", s(&file), "-o", s(&cage)]));
+    let rest_cage = dir.path().join("cages.rest.obj");
+    let fit = |object: &str| {
+        cager(&[
+            "fit",
+            "--frames",
+            s(&abc),
+            "--object",
+            object,
+            "--cage",
+            s(&rest_cage),
+            "-o",
+            s(&dir.path().join("a.cager")),
+            "--json",
+        ])
+    };
+    let v: serde_json::Value = serde_json::from_str(&ok(&fit("reconShape"))).unwrap();
+    assert_eq!(v["frames"], c.frame_count());
+    fails_with(
+        &fit("/nope"),
+        &["recon.abc", "no mesh object /nope", "/recon/reconShape"],
+    );
+}
