@@ -622,7 +622,7 @@ fn huge_counts_with_tiny_payloads_are_refused_without_allocating() {
     let (head, mut secs) = split(&sample_bytes());
     let m = secs.iter_mut().find(|s| &s.tag == b"META").unwrap();
     let mut meta: serde_json::Value = serde_json::from_slice(&m.payload).unwrap();
-    meta["frame_names"] = json!(vec![""; 3]);
+    meta["frame_names"] = json!(["a", "b", "c"]);
     m.payload = serde_json::to_vec(&meta).unwrap();
     let fr = secs.iter_mut().find(|s| &s.tag == b"FRMS").unwrap();
     put_u64(&mut fr.payload, 0, 3);
