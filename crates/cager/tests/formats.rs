@@ -701,7 +701,7 @@ fn gltf_json_reads_data_uri_and_external_buffers() {
     std::fs::write(dir.path().join("m.bin"), &bin[..bin.len() / 2]).unwrap();
     assert_err(
         GltfAnimation::read(&p, None),
-        &["buffer 0 declares", "truncated"],
+        &["buffer 0", "m.bin", "the buffer declares", "truncated"],
     );
     // A GLB buffer without the BIN chunk.
     assert_err(

@@ -40,13 +40,14 @@ fn point_cache_from_bytes_reads_what_open_reads() {
 }
 
 /// A buffer URI naming a device was read to its (absent) end: `/dev/zero` grew without bound.
+/// It is refused before anything is read (an absolute path leaves the glTF's folder).
 #[cfg(unix)]
 #[test]
 fn gltf_buffer_naming_a_device_is_refused() {
     let doc = br#"{"asset":{"version":"2.0"},"buffers":[{"uri":"/dev/zero","byteLength":12}]}"#;
     let e = err_text(GltfAnimation::parse(doc, Path::new("dev.gltf"), None));
     assert!(
-        e.contains("/dev/zero") && e.contains("not a regular file"),
+        e.contains("/dev/zero") && (e.contains("absolute") || e.contains("not a regular file")),
         "{e}"
     );
 }
