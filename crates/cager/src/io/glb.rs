@@ -32,7 +32,8 @@ struct Chunk {
 ///   memory stays at one frame's size whatever F is
 /// * `progress`  called with (frames written, F)
 ///
-/// Positions are stored as f32. Up to [`GLB_FRAMES_PER_MESH`] frames: one node and one mesh.
+/// Positions are stored as f32, with the rest mesh's area-weighted vertex normals (so viewers
+/// shade it smooth). Up to [`GLB_FRAMES_PER_MESH`] frames: one node and one mesh.
 /// Longer sequences: one node per run of [`GLB_FRAMES_PER_MESH`] frames, all sharing the rest
 /// positions and indices, each shown (scale 1, STEP) only during its run and hidden (scale 0)
 /// otherwise; the file then grows as F (#V + 257) and glTF readers see one mesh per run.
@@ -135,6 +136,7 @@ pub fn write_glb_animation(
     } else {
         (0, 0)
     };
+    let normals = vertex_normals(rest);
     let lens = [
         pos_len,
         idx_len,
@@ -143,6 +145,7 @@ pub fn write_glb_animation(
         weights_len,
         vis_times_len,
         vis_scale_len,
+        n * 12,
     ];
     let offsets: Vec<usize> = lens
         .iter()
@@ -165,6 +168,13 @@ pub fn write_glb_animation(
             "count": n, "type": "VEC3", "min": lo, "max": hi}),
         );
     }
+    // The rest normals (smooth shading in viewers), after the visibility views when chunked.
+    let normals_acc = accessors.len();
+    let normals_view = if chunked { 7 } else { 5 };
+    accessors.push(
+        serde_json::json!({"bufferView": normals_view, "componentType": 5126,
+        "count": n, "type": "VEC3"}),
+    );
     let mut samplers = Vec::new();
     let mut channels = Vec::new();
     let mut meshes = Vec::new();
@@ -197,7 +207,7 @@ pub fn write_glb_animation(
             .map(|k| serde_json::json!({"POSITION": 2 + k}))
             .collect();
         meshes.push(serde_json::json!({
-            "primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4, "targets": targets}],
+            "primitives": [{"attributes": {"POSITION": 0, "NORMAL": normals_acc}, "indices": 1, "mode": 4, "targets": targets}],
             "weights": vec![0.0; c.keys],
             "extras": {"targetNames": &names[c.first..c.first + c.keys]},
         }));
@@ -246,6 +256,9 @@ pub fn write_glb_animation(
             serde_json::json!({"buffer": 0, "byteOffset": offsets[6], "byteLength": vis_scale_len}),
         );
     }
+    views.push(
+        serde_json::json!({"buffer": 0, "byteOffset": offsets[7], "byteLength": n * 12, "target": 34962}),
+    );
     let json = serde_json::json!({
         "asset": {"version": "2.0", "generator": concat!("cager ", env!("CARGO_PKG_VERSION"))},
         "scene": 0,
@@ -330,5 +343,108 @@ pub fn write_glb_animation(
         }
         out.write_all(&buf).map_err(io)?;
     }
+    f32s(&mut buf, &normals);
+    out.write_all(&buf).map_err(io)?;
     out.commit()
+}
+
+/// #V by 3 unit normals of the rest mesh: the area-weighted sum of the faces around each vertex
+/// (so viewers shade it smooth, not flat); +Z where that sum vanishes (unused vertices).
+fn vertex_normals(mesh: &TriMesh) -> Vec<[f32; 3]> {
+    let mut acc = vec![[0.0f64; 3]; mesh.vertices.len()];
+    for t in &mesh.faces {
+        let [a, b, c] = t.map(|i| mesh.vertices[i]);
+        let (u, v) = (
+            [0, 1, 2].map(|k| b[k] - a[k]),
+            [0, 1, 2].map(|k| c[k] - a[k]),
+        );
+        // The cross product's length is twice the area: the sum is area-weighted.
+        let cross = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        for &i in t {
+            for k in 0..3 {
+                acc[i][k] += cross[k];
+            }
+        }
+    }
+    acc.iter()
+        .map(|s| {
+            let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+            if len > 0.0 && len.is_finite() {
+                s.map(|x| (x / len) as f32)
+            } else {
+                [0.0, 0.0, 1.0]
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An open box (the unit cube without its top, outward winding) and an unused vertex.
+    fn open_box() -> TriMesh {
+        let mut v: Vec<Point> = (0..8)
+            .map(|i| [f64::from(i & 1), f64::from((i >> 1) & 1), f64::from(i >> 2)])
+            .collect();
+        v.push([5.0, 5.0, 5.0]);
+        let faces = vec![
+            [0, 2, 1],
+            [1, 2, 3],
+            [0, 1, 5],
+            [0, 5, 4],
+            [1, 3, 7],
+            [1, 7, 5],
+            [3, 2, 6],
+            [3, 6, 7],
+            [2, 0, 4],
+            [2, 4, 6],
+        ];
+        TriMesh::new(v, faces)
+    }
+
+    #[test]
+    fn written_glb_has_unit_area_weighted_rest_normals() {
+        let mesh = open_box();
+        let n = vertex_normals(&mesh);
+        // Corner 4 (top, open) is in two triangles of the x = 0 side and one of the y = 0 side.
+        let expect = [-2.0 / 5f32.sqrt(), -1.0 / 5f32.sqrt(), 0.0];
+        assert!(
+            (0..3).all(|c| (n[4][c] - expect[c]).abs() < 1e-6),
+            "{:?}",
+            n[4]
+        );
+        assert!(n[0].iter().all(|&c| c < -0.3), "{:?}", n[0]);
+        assert_eq!(n[8], [0.0, 0.0, 1.0]);
+        for f in [2, GLB_FRAMES_PER_MESH + 3] {
+            let dir = tempfile::tempdir().unwrap();
+            let path = dir.path().join("box.glb");
+            let names: Vec<String> = (0..f).map(|k| format!("f{k}")).collect();
+            let times = super::super::uniform_times(f, 24.0);
+            write_glb_animation(
+                &path,
+                &mesh,
+                &names,
+                &times,
+                &|_| Ok(mesh.vertices.clone()),
+                &|_, _| {},
+            )
+            .unwrap();
+            let glb = gltf::Gltf::open(&path).unwrap();
+            let blob = glb.blob.clone().unwrap();
+            for m in glb.meshes() {
+                let prim = m.primitives().next().unwrap();
+                let read: Vec<[f32; 3]> = prim
+                    .reader(|_| Some(&blob))
+                    .read_normals()
+                    .expect("a NORMAL attribute")
+                    .collect();
+                assert_eq!(read, n, "{f} frames");
+            }
+        }
+    }
 }
