@@ -47,19 +47,7 @@ pub fn write_glb_animation(
 ) -> Result<()> {
     let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let (n, f) = (rest.vertices.len(), names.len());
-    if n == 0 || f == 0 {
-        return Err(invalid(format!(
-            "{n} vertices and {f} frames: both must be positive"
-        )));
-    }
-    if times.len() != f {
-        return Err(invalid(format!(
-            "{} frame times for {f} frames",
-            times.len()
-        )));
-    }
-    super::check_times(times).map_err(invalid)?;
-    rest.validate_indices(&path.display().to_string())?;
+    super::check_sequence_output(path, rest, f, times)?;
     let rest32: Vec<[f32; 3]> = rest.vertices.iter().map(|p| p.map(|c| c as f32)).collect();
     let displacement = |k: usize| -> Result<Vec<[f32; 3]>> {
         let x = frame(k)?;

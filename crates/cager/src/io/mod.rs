@@ -376,16 +376,28 @@ pub fn write_animation(
     Ok(Some(rest_path))
 }
 
-/// Checks what every animation writer needs before it starts: vertices and `frames` both
-/// positive, faces indexing the rest mesh's vertices.
-pub(crate) fn check_sequence_output(path: &Path, rest: &TriMesh, frames: usize) -> Result<()> {
+/// Checks what every sequence writer needs before touching the disk: vertices and frames,
+/// face indices in range, and one finite, strictly increasing time per frame.
+pub(crate) fn check_sequence_output(
+    path: &Path,
+    rest: &TriMesh,
+    frames: usize,
+    times: &[f64],
+) -> Result<()> {
+    let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let n = rest.vertices.len();
     if n == 0 || frames == 0 {
-        return Err(Error::file(
-            path,
-            format!("cannot write: {n} vertices and {frames} frames: both must be positive"),
-        ));
+        return Err(invalid(format!(
+            "{n} vertices and {frames} frames: both must be positive"
+        )));
     }
+    if times.len() != frames {
+        return Err(invalid(format!(
+            "{} frame times for {frames} frames",
+            times.len()
+        )));
+    }
+    check_times(times).map_err(invalid)?;
     rest.validate_indices(&path.display().to_string())
 }
 

@@ -318,31 +318,7 @@ pub fn write_alembic(
 ) -> Result<()> {
     let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let (n, f) = (rest.vertices.len(), names.len());
-    if n == 0 || f == 0 {
-        return Err(invalid(format!(
-            "{n} vertices and {f} frames: both must be positive"
-        )));
-    }
-    if times.len() != f {
-        return Err(invalid(format!(
-            "{} frame times for {f} frames",
-            times.len()
-        )));
-    }
-    if let Some(k) = times.iter().position(|t| !t.is_finite()) {
-        return Err(invalid(format!(
-            "frame {k}'s time {} is not finite",
-            times[k]
-        )));
-    }
-    if let Some(k) = times.windows(2).position(|w| w[1] <= w[0]) {
-        return Err(invalid(format!(
-            "frame times must increase: frame {k} is at {} s, frame {} at {} s",
-            times[k],
-            k + 1,
-            times[k + 1]
-        )));
-    }
+    super::super::check_sequence_output(path, rest, f, times)?;
     if n > i32::MAX as usize || f > u32::MAX as usize {
         return Err(invalid(format!(
             "{n} vertices, {f} frames: too many for Alembic's counts"

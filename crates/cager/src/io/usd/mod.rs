@@ -875,23 +875,7 @@ pub fn write_usda(
 ) -> Result<()> {
     let invalid = |m: String| Error::file(path, format!("cannot write: {m}"));
     let (n, f) = (rest.vertices.len(), names.len());
-    super::check_sequence_output(path, rest, f)?;
-    if times.len() != f {
-        return Err(invalid(format!(
-            "{} frame times for {f} frames",
-            times.len()
-        )));
-    }
-    if let Some(k) = times
-        .windows(2)
-        .position(|w| !w[0].is_finite() || !w[1].is_finite() || w[1] <= w[0])
-        .or_else(|| (!times[0].is_finite()).then_some(0))
-    {
-        return Err(invalid(format!(
-            "frame times must be finite and increase (frame {k} at {} s)",
-            times[k]
-        )));
-    }
+    super::check_sequence_output(path, rest, f, times)?;
     let to_f32 = |k: Option<usize>, x: &[Point]| -> Result<Vec<[f32; 3]>> {
         x.iter()
             .enumerate()
