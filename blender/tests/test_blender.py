@@ -1,7 +1,10 @@
 """The add-on headless (Blender as a Python module, `pip install bpy`): import a fit, scrub, move
-one cage vertex at one frame, check the mesh is Φ · C′, export and read the edit back."""
+one cage vertex at one frame, check the mesh is Φ · C′, export and read the edit back; and the
+command-line round trip through Blender's own Alembic importer and exporter."""
 
+import json
 import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -102,3 +105,77 @@ def test_scrub_edit_and_export(addon, small_fit, tmp_path):
 
 def test_operators_are_registered(addon):
     assert hasattr(bpy.ops.import_scene, "cager") and hasattr(bpy.ops.export_scene, "cager")
+
+
+def _cager_bin():
+    env = os.environ.get("CAGER_BIN")
+    for p in [Path(env)] if env else [ROOT / "target" / "debug" / "cager", ROOT / "target" / "release" / "cager"]:
+        if p.exists():
+            return p
+    msg = "the cager binary is missing (cargo build -p cager-cli)"
+    if os.environ.get("CI"):
+        pytest.fail(msg)
+    _skip(msg)
+
+
+def _evaluated(obj):
+    e = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    co = np.empty(3 * len(e.data.vertices), np.float32)
+    e.data.vertices.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def test_cages_edited_in_blender_come_back(addon, small_fit, tmp_path):
+    """export-cages → Blender's Alembic importer → one cage vertex hooked over frames 1-2 →
+    Blender's Alembic exporter → import-cages: the mesh is Φ·C′ on those frames, as before elsewhere."""
+    cli = _cager_bin()
+    fit = cager.read(small_fit)
+    cages = tmp_path / "cages.abc"
+    subprocess.run([cli, "export-cages", small_fit, "-o", cages], check=True, capture_output=True)
+
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    scene = bpy.context.scene
+    scene.render.fps = 30  # the rate export-cages keys a fit without stored times at
+    bpy.ops.wm.alembic_import(filepath=str(cages), set_frame_range=True)
+    (cage,) = [o for o in bpy.data.objects if o.type == "MESH"]
+    assert (scene.frame_start, scene.frame_end) == (0, len(fit) - 1)
+    scene.frame_set(2)
+    # Blender is Z-up: cager's (x, y, z) shows as (x, -z, y).
+    to_blender = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], np.float64)
+    assert np.allclose(_evaluated(cage), fit.cages[2] @ to_blender.T, atol=1e-6)
+
+    # The artist's edit: vertex 17 in a vertex group, hooked to an empty keyed over frames 1-2.
+    vertex, edited, offset = 17, (1, 2), np.array([0.05, -0.02, 0.03])
+    group = cage.vertex_groups.new(name="edit")
+    group.add([vertex], 1.0, "REPLACE")
+    handle = bpy.data.objects.new("handle", None)
+    scene.collection.objects.link(handle)
+    hook = cage.modifiers.new("edit", "HOOK")
+    hook.object, hook.vertex_group, hook.falloff_type = handle, "edit", "NONE"
+    for frame in range(len(fit)):
+        handle.location = offset if frame in edited else (0, 0, 0)
+        handle.keyframe_insert("location", frame=frame)
+    edited_abc = tmp_path / "edited.abc"
+    bpy.ops.wm.alembic_export(filepath=str(edited_abc), start=scene.frame_start, end=scene.frame_end)
+
+    out = tmp_path / "crane.edited.cager"
+    run = subprocess.run(
+        [cli, "import-cages", small_fit, "--cages", edited_abc, "-o", out, "--json"],
+        check=True, capture_output=True, text=True,
+    )
+    changed = json.loads(run.stdout)
+    assert changed["edited_frames"] == list(edited) and changed["changed_cage_vertices"] == 1
+
+    # The mesh, as `reconstruct` writes it, against Φ·C′ with C′ made here from the edit alone.
+    recon = tmp_path / "recon.pc2"
+    subprocess.run([cli, "reconstruct", out, "-o", recon], check=True, capture_output=True)
+    meshes, _ = cager.read_frames(recon, mesh=tmp_path / "recon.rest.obj")
+    phi = fit.phi
+    for k in range(len(fit)):
+        want = fit.cages[k].copy()
+        if k in edited:
+            want[vertex] += to_blender.T @ offset
+        assert np.allclose(meshes[k], phi @ want, rtol=0, atol=2e-5), k
+        moved = np.abs(meshes[k] - phi @ fit.cages[k]).max()
+        assert (moved > 1e-3) == (k in edited), (k, moved)
