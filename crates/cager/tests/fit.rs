@@ -290,3 +290,41 @@ fn the_soft_split_interpolates_between_data_and_prior() {
         "the prior changes the fit"
     );
 }
+
+/// Φ·C against a plain sum, on contiguous and strided Φ, with rows not a multiple of the block,
+/// and with the same bits on 1 and 3 threads.
+#[test]
+fn apply_cage_is_the_product_on_any_layout_and_thread_count() {
+    let (n, m) = (1500, 37);
+    let phi = Mat::<f64>::from_fn(n, m, |i, j| ((i * 31 + j * 17) % 101) as f64 / 101.0 - 0.3);
+    let cage: Vec<Point> = (0..m)
+        .map(|j| [j as f64 * 0.1, (j as f64).sin(), 2.0 - j as f64 * 0.05])
+        .collect();
+    let want: Vec<Point> = (0..n)
+        .map(|i| {
+            let mut x = [0.0; 3];
+            for (j, c) in cage.iter().enumerate() {
+                for d in 0..3 {
+                    x[d] += phi[(i, j)] * c[d];
+                }
+            }
+            x
+        })
+        .collect();
+    let got = apply_cage(phi.as_ref(), &cage);
+    assert!(max_dist(&got, &want) < 1e-12);
+    // Row-strided view: the transpose of Φᵀ stored column-major (row stride m).
+    let phi_t = Mat::<f64>::from_fn(m, n, |j, i| phi[(i, j)]);
+    let strided = phi_t.as_ref().transpose();
+    assert_ne!(strided.row_stride(), 1);
+    assert_eq!(apply_cage(strided, &cage), got);
+    let on = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| apply_cage(phi.as_ref(), &cage))
+    };
+    assert_eq!(on(1), on(3));
+    assert_eq!(on(1), got);
+}
