@@ -291,8 +291,8 @@ fn the_soft_split_interpolates_between_data_and_prior() {
     );
 }
 
-/// Φ·C against a plain sum, on contiguous and strided Φ, with rows not a multiple of the block,
-/// and with the same bits on 1 and 3 threads.
+/// Φ·C against a plain sum, the same bits from a strided Φ and on 1 and 3 threads (reconstructions
+/// must not depend on the machine).
 #[test]
 fn apply_cage_is_the_product_on_any_layout_and_thread_count() {
     let (n, m) = (1500, 37);
