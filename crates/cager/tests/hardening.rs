@@ -553,7 +553,7 @@ fn write_strip_glb(path: &Path, f: usize) -> u64 {
 
 /// A written GLB grows linearly with the frame count (one weight per target per key would be
 /// F²: 1.6 GB at 20 000 frames), and the chunked layout plays every frame, blending across
-/// the seams. Run with `--nocapture` for the sizes.
+/// the seams, and reads back as one mesh. Run with `--nocapture` for the sizes.
 #[test]
 fn glb_size_grows_linearly_and_every_frame_plays() {
     let dir = tempfile::tempdir().unwrap();
@@ -570,15 +570,16 @@ fn glb_size_grows_linearly_and_every_frame_plays() {
     assert!(sizes[2] < 22 * sizes[1], "{sizes:?}");
     assert!(sizes[2] < 60_000_000, "{sizes:?}");
 
-    // 600 frames: three meshes of 256 frames; the reader sees each (hidden ones at scale 0).
+    // 600 frames: three meshes of 256 frames that take turns; the reader gives the one shown.
     let path = dir.path().join("s600.glb");
     write_strip_glb(&path, 600);
     let anim = cager::io::GltfAnimation::read(&path, None).unwrap();
-    assert_eq!(anim.vertex_count(), 3 * 50);
+    let n = 50;
+    assert_eq!(anim.vertex_count(), n);
     let times = anim.sample_times(None).unwrap();
     assert_eq!(times.len(), 600);
-    let n = 50;
     let close = |a: &[Point], b: &[Point], what: &str| {
+        assert_eq!(a.len(), b.len(), "{what}");
         for (p, q) in a.iter().zip(b) {
             assert!(
                 (0..3).all(|c| (p[c] - q[c]).abs() < 1e-5),
@@ -588,20 +589,8 @@ fn glb_size_grows_linearly_and_every_frame_plays() {
     };
     for k in [0, 1, 255, 256, 300, 511, 512, 599] {
         let m = anim.evaluate(times[k]).unwrap();
-        let shown = k / 256;
-        close(
-            &m.vertices[shown * n..(shown + 1) * n],
-            &strip_frame(k),
-            &format!("frame {k}"),
-        );
-        for j in (0..3).filter(|&j| j != shown) {
-            assert!(
-                m.vertices[j * n..(j + 1) * n]
-                    .iter()
-                    .all(|p| *p == [0.0; 3]),
-                "frame {k}: mesh {j} is not hidden"
-            );
-        }
+        assert_eq!(m.faces, strip().faces, "frame {k}");
+        close(&m.vertices, &strip_frame(k), &format!("frame {k}"));
     }
     // Across the seam between frames 255 and 256 the first mesh blends the two.
     let m = anim.evaluate((times[255] + times[256]) / 2.0).unwrap();
@@ -611,5 +600,5 @@ fn glb_size_grows_linearly_and_every_frame_plays() {
         .zip(&b)
         .map(|(p, q)| std::array::from_fn(|c| (p[c] + q[c]) / 2.0))
         .collect();
-    close(&m.vertices[..n], &mid, "seam");
+    close(&m.vertices, &mid, "seam");
 }

@@ -74,6 +74,8 @@ struct Skin {
 struct Primitive {
     node: usize,
     offset: usize,
+    /// The POSITION and indices accessors: meshes that take turns share them.
+    base: (usize, Option<usize>),
     /// #V by 3 positions.
     positions: Vec<Point>,
     /// #T by #V by 3 displacements.
@@ -108,6 +110,8 @@ pub struct GltfAnimation {
     order: Vec<(usize, Option<usize>)>,
     primitives: Vec<Primitive>,
     channels: Vec<Channel>,
+    /// The primitives are one mesh shown in turns (see [`takes_turns`]), not parts to merge.
+    in_turns: bool,
     /// What was repaired while reading (e.g. skin weights that did not sum to 1), one line each,
     /// for the caller to show.
     pub warnings: Vec<String>,
@@ -335,6 +339,7 @@ impl GltfAnimation {
                 primitives.push(Primitive {
                     node: n,
                     offset,
+                    base: (pos.index(), prim.indices().map(|a| a.index())),
                     positions,
                     targets,
                     skin,
@@ -397,14 +402,22 @@ impl GltfAnimation {
                 });
             }
         }
+        let in_turns = takes_turns(&primitives, &channels);
+        let mut vertex_count = offset;
+        if in_turns {
+            vertex_count = primitives[0].positions.len();
+            faces.truncate(faces.len() / primitives.len());
+            primitives.iter_mut().for_each(|p| p.offset = 0);
+        }
         Ok(GltfAnimation {
             path: path.to_path_buf(),
             faces,
-            vertex_count: offset,
+            vertex_count,
             nodes,
             order,
             primitives,
             channels,
+            in_turns,
             warnings,
         })
     }
@@ -485,7 +498,22 @@ impl GltfAnimation {
             };
         }
         let mut out = vec![[0.0; 3]; self.vertex_count];
-        for p in &self.primitives {
+        let mut shown = self.primitives.iter().collect::<Vec<_>>();
+        if self.in_turns {
+            shown.retain(|p| det3(&world[p.node]) != 0.0);
+            if shown.len() != 1 {
+                return Err(Error::file(
+                    &self.path,
+                    format!(
+                        "at t = {t} s, {} of the {} meshes that take turns (one base mesh, \
+                         nodes shown by a stepped scale) are shown; expected exactly one",
+                        shown.len(),
+                        self.primitives.len()
+                    ),
+                ));
+            }
+        }
+        for p in shown {
             let w = &local[p.node].weights;
             let joint_mats: Vec<Mat4> = p.skin.as_ref().map_or_else(Vec::new, |s| {
                 s.joint_nodes
@@ -588,6 +616,35 @@ impl Channel {
             }
         }
     }
+}
+
+/// Whether the primitives are one mesh shown in turns, as cager writes a GLB of more frames than
+/// one mesh holds: every primitive on its own node, all with the same POSITION and indices
+/// accessors, each node's visibility keyed by a stepped scale (0 hides it). Each frame then has
+/// the vertices of the one node shown, not the parts side by side.
+fn takes_turns(primitives: &[Primitive], channels: &[Channel]) -> bool {
+    let stepped_scale = |node| {
+        channels.iter().any(|c| {
+            c.node == node
+                && c.property == Property::Scale
+                && c.interpolation == Interpolation::Step
+        })
+    };
+    let mut nodes: Vec<usize> = primitives.iter().map(|p| p.node).collect();
+    nodes.sort_unstable();
+    nodes.dedup();
+    primitives.len() > 1
+        && nodes.len() == primitives.len()
+        && primitives
+            .iter()
+            .all(|p| p.base == primitives[0].base && stepped_scale(p.node))
+}
+
+/// Determinant of a transform's linear part (0 for a node scaled to nothing).
+fn det3(m: &Mat4) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
 /// Extensions a file may require that cager reads: quantized attributes are read as the
