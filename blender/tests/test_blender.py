@@ -179,3 +179,21 @@ def test_cages_edited_in_blender_come_back(addon, small_fit, tmp_path):
         assert np.allclose(meshes[k], phi @ want, rtol=0, atol=2e-5), k
         moved = np.abs(meshes[k] - phi @ fit.cages[k]).max()
         assert (moved > 1e-3) == (k in edited), (k, moved)
+
+
+def test_reconstruction_glb_plays_smooth_and_in_time(addon, small_fit, tmp_path):
+    """Blender's glTF importer on `reconstruct -o .glb`: normals make it shade smooth (without
+    them every face is flat), and the keys keep the fit's times (k / 30 s, shown at 24 fps)."""
+    glb = tmp_path / "recon.glb"
+    subprocess.run([_cager_bin(), "reconstruct", small_fit, "-o", glb], check=True, capture_output=True)
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    scene = bpy.context.scene
+    scene.render.fps = 24
+    bpy.ops.import_scene.gltf(filepath=str(glb))
+    (mesh,) = [o for o in bpy.data.objects if o.type == "MESH"]
+    fit = cager.read(small_fit)
+    assert len(mesh.data.vertices) == fit.phi.shape[0]
+    assert all(p.use_smooth for p in mesh.data.polygons)
+    start, end = mesh.data.shape_keys.animation_data.action.frame_range
+    assert start == 0 and abs(end - (len(fit) - 1) / 30 * 24) < 1e-4, (start, end)
