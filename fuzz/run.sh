@@ -6,6 +6,10 @@
 # The last libFuzzer line of each run (executions, cov: edges, ft: features) is printed, and the
 # full log kept in fuzz/logs/TARGET.log.
 #
+# FUZZ_DEV=1 builds without optimisation (cargo fuzz --dev): about half the build time for a tenth of
+# the executions per second, which is what CI uses for its short runs. FUZZ_SEED=N fixes
+# libFuzzer's random seed, so a run of FUZZ_RUNS=N executions per target (instead of SECONDS) is
+# the same run every time.
 # FUZZ_SANITIZER=address for AddressSanitizer (slower to build and run; the default, none, is what
 # CI uses: the readers are safe Rust, and panics, overflow checks and debug assertions are on
 # either way). FUZZ_JOBS=N runs N libFuzzer processes per target.
@@ -17,6 +21,11 @@ shift
 sanitizer=${FUZZ_SANITIZER:-none}
 parallel=()
 [ "${FUZZ_JOBS:-1}" -le 1 ] || parallel=(-j "$FUZZ_JOBS")
+profile=()
+[ -z "${FUZZ_DEV:-}" ] || profile=(--dev)
+limit=(-max_total_time="$secs")
+[ -z "${FUZZ_RUNS:-}" ] || limit=(-runs="$FUZZ_RUNS")
+[ -z "${FUZZ_SEED:-}" ] || limit+=(-seed="$FUZZ_SEED")
 CARGO_FUZZ_VERSION=0.13.2
 
 if ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
@@ -33,7 +42,7 @@ fi
 [ -d corpus ] || ./seed.sh
 
 start=$(date +%s)
-cargo fuzz build --sanitizer "$sanitizer"
+cargo fuzz build "${profile[@]}" --sanitizer "$sanitizer"
 echo "fuzz build: $(($(date +%s) - start)) s"
 
 mkdir -p logs
@@ -41,8 +50,8 @@ failed=()
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"
   set +e
-  cargo fuzz run --sanitizer "$sanitizer" "${parallel[@]}" "$t" "corpus/$t" -- \
-    -max_total_time="$secs" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
+  cargo fuzz run "${profile[@]}" --sanitizer "$sanitizer" "${parallel[@]}" "$t" "corpus/$t" -- \
+    "${limit[@]}" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
     -print_final_stats=1 >"logs/$t.log" 2>&1
   rc=$?
   set -e
@@ -59,4 +68,4 @@ if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzzing found crashes in: ${failed[*]} (reproduce: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --sanitizer $sanitizer TARGET ARTIFACT)"
   exit 1
 fi
-echo "fuzzing: ${#targets[@]} targets, ${secs} s each, no crash"
+echo "fuzzing: ${#targets[@]} targets, ${FUZZ_RUNS:+$FUZZ_RUNS runs}${FUZZ_RUNS:-$secs s} each, no crash"
