@@ -55,12 +55,16 @@ for t in "${targets[@]}"; do
     -print_final_stats=1 >"logs/$t.log" 2>&1
   rc=$?
   set -e
-  summary=$(grep -E '^#[0-9]+' "logs/$t.log" | tail -n 1)
-  execs=$(grep -E '^stat::number_of_executed_units' "logs/$t.log" | awk '{ s += $2 } END { print s + 0 }')
+  summary=$(grep -E '^#[0-9]+' "logs/$t.log" | tail -n 1 || true)
+  execs=$( (grep -E '^stat::number_of_executed_units' "logs/$t.log" || true) | awk '{ s += $2 } END { print s + 0 }')
   echo "$t: rc $rc, $execs executions; ${summary:-no libFuzzer status line}"
   if [ "$rc" -ne 0 ]; then
     failed+=("$t")
-    grep -E -A1 'panicked at|ERROR: libFuzzer|^SUMMARY' "logs/$t.log" | cut -c1-300 | head -n 12 || true
+    if grep -q -E 'panicked at|ERROR: libFuzzer|^SUMMARY' "logs/$t.log"; then
+      grep -E -A1 'panicked at|ERROR: libFuzzer|^SUMMARY' "logs/$t.log" | cut -c1-300 | head -n 12
+    else  # it did not start (a build error, say): the end of its log
+      tail -n 15 "logs/$t.log" | cut -c1-300
+    fi
     ls "artifacts/$t" 2>/dev/null | sed "s|^|  artifact: fuzz/artifacts/$t/|"
   fi
 done

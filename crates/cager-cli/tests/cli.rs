@@ -302,6 +302,32 @@ fn the_application_commands_run_end_to_end_on_the_demo() {
     .status
     .success());
     assert_eq!(cager::io::read_mesh(&pose).unwrap().vertices.len(), 366);
+    // The nonlinear blend, extrapolating: another pose than the rotation-aware one, finite.
+    let (rigid, shells) = (t.join("rigid.obj"), t.join("shells.obj"));
+    for (method, out) in [("rigid", &rigid), ("shells", &shells)] {
+        let args = [
+            "interp",
+            s(&file),
+            "--keys",
+            "0,10",
+            "--weights",
+            "-0.2,1.2",
+        ];
+        let o = cager(&[&args[..], &["--method", method, "-o", s(out)]].concat());
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let (a, b) = (
+        cager::io::read_mesh(&rigid).unwrap(),
+        cager::io::read_mesh(&shells).unwrap(),
+    );
+    assert!(b.vertices.iter().flatten().all(|x| x.is_finite()));
+    let moved_by = a
+        .vertices
+        .iter()
+        .zip(&b.vertices)
+        .map(|(p, q)| (0..3).map(|c| (p[c] - q[c]).abs()).fold(0.0, f64::max))
+        .fold(0.0, f64::max);
+    assert!(moved_by > 1e-6, "{moved_by}");
     let moved = t.join("moved");
     assert!(
         cager(&["transfer", s(&file), "--target", s(&rest), "-o", s(&moved)])

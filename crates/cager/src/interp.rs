@@ -28,6 +28,7 @@ use crate::container::CagerFile;
 use crate::fit::apply_cage;
 use crate::io::write_mesh;
 use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
+use crate::shells::ShellInterpolator;
 use crate::transfer::check_extension;
 use crate::{Error, Point, Result, TriMesh};
 
@@ -43,6 +44,9 @@ pub enum InterpMethod {
     /// Rotation-aware blend of cage triangle gradients, then a Poisson solve.
     #[default]
     Rigid,
+    /// Edge lengths and dihedral angles blended, positions found by Gauss-Newton
+    /// ([`crate::shells`]).
+    Shells,
 }
 
 impl std::str::FromStr for InterpMethod {
@@ -51,7 +55,10 @@ impl std::str::FromStr for InterpMethod {
         match s {
             "linear" => Ok(InterpMethod::Linear),
             "rigid" => Ok(InterpMethod::Rigid),
-            _ => Err(format!("unknown method '{s}': expected linear or rigid")),
+            "shells" => Ok(InterpMethod::Shells),
+            _ => Err(format!(
+                "unknown method '{s}': expected linear, rigid or shells"
+            )),
         }
     }
 }
@@ -692,6 +699,7 @@ pub struct PoseSpace {
     pub faces: Vec<[usize; 3]>,
     key_cages: Vec<Vec<Point>>,
     rigid: Option<RigidInterpolator>,
+    shells: Option<ShellInterpolator>,
 }
 
 impl PoseSpace {
@@ -722,16 +730,15 @@ impl PoseSpace {
             )));
         }
         let key_cages: Vec<Vec<Point>> = keys.iter().map(|&k| file.cage_f64(k)).collect();
+        let refs: Vec<&[Point]> = key_cages.iter().map(Vec::as_slice).collect();
+        let (rest, faces) = (&h.rest_cage.vertices, &h.rest_cage.faces);
         let rigid = match method {
-            InterpMethod::Linear => None,
-            InterpMethod::Rigid => {
-                let refs: Vec<&[Point]> = key_cages.iter().map(Vec::as_slice).collect();
-                Some(RigidInterpolator::new(
-                    &h.rest_cage.vertices,
-                    &h.rest_cage.faces,
-                    &refs,
-                )?)
-            }
+            InterpMethod::Rigid => Some(RigidInterpolator::new(rest, faces, &refs)?),
+            _ => None,
+        };
+        let shells = match method {
+            InterpMethod::Shells => Some(ShellInterpolator::new(rest, faces, &refs)?),
+            _ => None,
         };
         Ok(PoseSpace {
             keys: keys.to_vec(),
@@ -740,11 +747,15 @@ impl PoseSpace {
             faces: h.rest_mesh.faces.clone(),
             key_cages,
             rigid,
+            shells,
         })
     }
 
     /// The blended cage for `weights` (one per key, summing to 1): m by 3.
     pub fn cage(&self, weights: &[f64]) -> Result<Vec<Point>> {
+        if let Some(s) = &self.shells {
+            return Ok(s.pose(weights)?.positions);
+        }
         match &self.rigid {
             Some(r) => r.pose(weights),
             None => {

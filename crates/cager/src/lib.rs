@@ -20,6 +20,7 @@ pub mod metrics;
 pub mod parallel;
 pub mod pipeline;
 pub mod rotation;
+pub mod shells;
 pub mod simd;
 pub mod transfer;
 

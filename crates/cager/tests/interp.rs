@@ -343,3 +343,111 @@ fn measure_cage_against_mesh_interpolation() {
     println!("new pose from new weights, keys {keys3:?}, 200 poses: rigid median {:.3} ms (90th percentile {:.3}), linear median {:.3} ms (90th percentile {:.3})",
         1e3 * median(tr.clone()), 1e3 * worst(&tr), 1e3 * median(tl.clone()), 1e3 * worst(&tl));
 }
+
+/// A closed tube along x (rings of 8 vertices, capped), and the same tube bent by `angle`
+/// radians about the z axis through (0, radius, 0): the centre line keeps its length.
+fn tube(angle: f64) -> (Vec<Point>, Vec<[usize; 3]>) {
+    let (rings, around, len) = (25, 8, 4.0);
+    let radius = len / angle.max(1e-9);
+    let place = |x: f64, y: f64, z: f64| -> Point {
+        if angle == 0.0 {
+            return [x, y, z];
+        }
+        let (phi, r) = (x / radius, radius - y);
+        [r * phi.sin(), radius - r * phi.cos(), z]
+    };
+    let mut v = Vec::new();
+    for i in 0..rings {
+        let x = len * i as f64 / (rings - 1) as f64;
+        for j in 0..around {
+            let a = std::f64::consts::TAU * j as f64 / around as f64;
+            v.push(place(x, 0.3 * a.cos(), 0.3 * a.sin()));
+        }
+    }
+    let (c0, c1) = (v.len(), v.len() + 1);
+    v.push(place(0.0, 0.0, 0.0));
+    v.push(place(len, 0.0, 0.0));
+    let mut f = Vec::new();
+    for i in 0..rings - 1 {
+        for j in 0..around {
+            let (a, b) = (i * around + j, i * around + (j + 1) % around);
+            let (c, d) = (a + around, b + around);
+            f.push([a, b, d]);
+            f.push([a, d, c]);
+        }
+    }
+    for j in 0..around {
+        let (a, b) = (j, (j + 1) % around);
+        f.push([c0, b, a]);
+        let (a, b) = (
+            (rings - 1) * around + j,
+            (rings - 1) * around + (j + 1) % around,
+        );
+        f.push([c1, a, b]);
+    }
+    (v, f)
+}
+
+fn dist(a: Point, b: Point) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+fn edge_lengths(p: &[Point], f: &[[usize; 3]]) -> Vec<f64> {
+    let mut e: Vec<[usize; 2]> = f
+        .iter()
+        .flat_map(|t| (0..3).map(move |c| [t[c].min(t[(c + 1) % 3]), t[c].max(t[(c + 1) % 3])]))
+        .collect();
+    e.sort_unstable();
+    e.dedup();
+    e.iter().map(|&[a, b]| dist(p[a], p[b])).collect()
+}
+
+/// Straight and bent by 180°: the halfway blend keeps the tube's edge lengths (both keys have
+/// nearly the same), which the linear blend shrinks, and lowers the energy of its rigid start;
+/// each key weight returns its key, and the result is the same on 1 and 2 threads.
+#[test]
+fn shells_blend_keeps_lengths_and_reproduces_keys() {
+    use cager::shells::ShellInterpolator;
+    let (rest, f) = tube(0.0);
+    let (bent, _) = tube(std::f64::consts::PI);
+    let s = ShellInterpolator::new(&rest, &f, &[&rest, &bent]).unwrap();
+    assert_eq!(s.hinge_count(), edge_lengths(&rest, &f).len());
+    for (w, key) in [([1.0, 0.0], &rest), ([0.0, 1.0], &bent)] {
+        let p = s.pose(&w).unwrap();
+        assert!(max_dist(&p.positions, key) < 1e-9, "{w:?}");
+    }
+    let half = s.pose(&[0.5, 0.5]).unwrap();
+    assert!(half.energy[1] < 0.5 * half.energy[0], "{:?}", half.energy);
+    let target: Vec<f64> = edge_lengths(&rest, &f)
+        .iter()
+        .zip(edge_lengths(&bent, &f))
+        .map(|(a, b)| 0.5 * (a + b))
+        .collect();
+    let worst = |p: &[Point]| {
+        edge_lengths(p, &f)
+            .iter()
+            .zip(&target)
+            .map(|(l, t)| (l / t - 1.0).abs())
+            .fold(0.0f64, f64::max)
+    };
+    let linear = blend_linear(&[&rest, &bent], &[0.5, 0.5]).unwrap();
+    assert!(
+        worst(&half.positions) < 0.01,
+        "shells: {}",
+        worst(&half.positions)
+    );
+    assert!(worst(&linear) > 0.1, "linear: {}", worst(&linear));
+    // Halfway is the 90° bend: the chord between the two cap centres is that bend's.
+    let (quarter, _) = tube(std::f64::consts::FRAC_PI_2);
+    let end = half.positions.len() - 1;
+    let d = |p: &[Point]| dist(p[end], p[end - 1]);
+    assert!((d(&half.positions) - d(&quarter)).abs() < 0.02 * d(&quarter));
+    let on = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| s.pose(&[0.3, 0.7]).unwrap().positions)
+    };
+    assert_eq!(on(1), on(2));
+}

@@ -35,7 +35,8 @@ pub struct InterpArgs {
     /// Number of in-betweens, both end frames included (at least 2).
     #[arg(long, requires = "from")]
     pub steps: Option<usize>,
-    /// Blend: linear (cage positions) or rigid (rotation-aware, on the cage triangles).
+    /// Blend: linear (cage positions), rigid (rotation-aware, on the cage triangles) or shells
+    /// (nonlinear: the cage's edge lengths and dihedral angles, Gauss-Newton).
     #[arg(long, default_value = "rigid")]
     pub method: InterpMethod,
     /// Output: a mesh file (with --keys) or a folder (with --from/--to).
