@@ -12,7 +12,12 @@ const PICK_RADIUS = 10;
 const COLOUR_RECON = [0.42, 0.6, 0.86];
 const COLOUR_POINT = [1.0, 0.55, 0.1];
 const COLOUR_SELECTED = [1.0, 1.0, 1.0];
-const COLOUR_EDITED = [0.95, 0.25, 0.55];
+// Cyan: far from the orange of an untouched vertex in hue and in lightness.
+const COLOUR_EDITED = [0.1, 0.85, 1.0];
+/** How far (fraction of the diagonal) the mesh must be in front of a cage vertex to hide it. */
+const HIDE_TOLERANCE = 0.01;
+/** Edits that Ctrl+Z can undo. */
+const UNDO_LIMIT = 200;
 
 async function fetchOk(url, init) {
   const r = await fetch(url, init);
@@ -111,15 +116,24 @@ async function main() {
   const cageGeom = new THREE.BufferGeometry();
   cageGeom.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * m), 3));
   cageGeom.setIndex(cageEdges);
-  const cageLines = new THREE.LineSegments(cageGeom, new THREE.LineBasicMaterial({ color: 0xffa040, transparent: true, opacity: 0.45 }));
+  // The cage twice: dim and drawn through the mesh (so its shape reads), then bright where no
+  // mesh is in front (depth-tested), so a hidden vertex is told apart from one that can be picked.
+  const lineMat = (opacity, depthTest) => new THREE.LineBasicMaterial({ color: 0xffa040, transparent: true, opacity, depthTest, depthWrite: false });
+  const cageLines = new THREE.LineSegments(cageGeom, lineMat(0.5, true));
+  const cageLinesDim = new THREE.LineSegments(cageGeom, lineMat(0.12, false));
   const pointGeom = new THREE.BufferGeometry();
   pointGeom.setAttribute('position', cageGeom.getAttribute('position'));
   pointGeom.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * m), 3));
-  const cagePoints = new THREE.Points(pointGeom, new THREE.PointsMaterial({
-    size: 8, sizeAttenuation: false, vertexColors: true, depthTest: false, map: discTexture(), alphaTest: 0.5,
-  }));
-  cagePoints.renderOrder = 2;
-  recon.add(cageLines, cagePoints);
+  const disc = discTexture();
+  const pointMat = (dim) => new THREE.PointsMaterial({
+    size: dim ? 6 : 8, sizeAttenuation: false, vertexColors: true, map: disc, alphaTest: 0.5,
+    color: dim ? 0x4a4a4a : 0xffffff, depthTest: !dim, depthWrite: false,
+  });
+  const cagePoints = new THREE.Points(pointGeom, pointMat(false));
+  const cagePointsDim = new THREE.Points(pointGeom, pointMat(true));
+  cageLinesDim.renderOrder = 1; cagePointsDim.renderOrder = 2; cageLines.renderOrder = 3; cagePoints.renderOrder = 4;
+  const cageParts = [cageLinesDim, cagePointsDim, cageLines, cagePoints];
+  recon.add(...cageParts);
 
   // --- state -------------------------------------------------------------------------------
   const state = {
@@ -134,6 +148,57 @@ async function main() {
   const reconPos = reconGeom.getAttribute('position').array;
   const errors = new Float32Array(n);
   const timings = { load_ms: 0, drag_updates_ms: [] };
+  // Per-frame error of the current cages (% of the diagonal): the server's measure of the
+  // file's cages, re-measured here for every frame an edit changes.
+  const frameRms = Float64Array.from(meta.frame_errors?.rms ?? []);
+  const frameMax = Float64Array.from(meta.frame_errors?.max ?? []);
+  let savedCages = cagesOrig.slice();
+  const history = { undo: [], redo: [] };
+
+  // --- what hides a cage vertex --------------------------------------------------------------
+  // The reconstruction's distance to the camera per pixel, rendered on demand into a float
+  // target (one render per camera or mesh change), read one pixel per cage vertex asked about.
+  const depthTarget = new THREE.WebGLRenderTarget(1, 1, { type: THREE.FloatType, depthBuffer: true });
+  const depthMat = new THREE.ShaderMaterial({
+    side: THREE.DoubleSide,
+    vertexShader: 'varying float vDist; void main() { vec4 mv = modelViewMatrix * vec4(position, 1.0); vDist = -mv.z; gl_Position = projectionMatrix * mv; }',
+    fragmentShader: 'varying float vDist; void main() { gl_FragColor = vec4(vDist, 0.0, 0.0, 1.0); }',
+  });
+  let depthDirty = true;
+  const depthPixel = new Float32Array(4);
+  function renderDepth() {
+    const size = renderer.getDrawingBufferSize(new THREE.Vector2());
+    if (depthTarget.width !== size.x || depthTarget.height !== size.y) depthTarget.setSize(size.x, size.y);
+    const shown = scene.children.map((c) => c.visible);
+    const others = [input, ...cageParts];
+    const was = others.map((o) => o.visible);
+    others.forEach((o) => { o.visible = false; });
+    const material = reconMesh.material, background = scene.background;
+    reconMesh.material = depthMat; scene.background = null;
+    const clear = renderer.getClearColor(new THREE.Color()), clearAlpha = renderer.getClearAlpha();
+    renderer.setClearColor(0x000000, 0);
+    renderer.setRenderTarget(depthTarget);
+    renderer.clear();
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(null);
+    renderer.setClearColor(clear, clearAlpha);
+    reconMesh.material = material; scene.background = background;
+    others.forEach((o, i) => { o.visible = was[i]; });
+    scene.children.forEach((c, i) => { c.visible = shown[i]; });
+    depthDirty = false;
+  }
+  /** Whether the reconstruction covers cage vertex j (seen from the camera). */
+  function hidden(j) {
+    if (depthDirty) renderDepth();
+    const v = recon.localToWorld(new THREE.Vector3().fromBufferAttribute(cageGeom.getAttribute('position'), j));
+    const dist = -v.clone().applyMatrix4(camera.matrixWorldInverse).z;
+    v.project(camera);
+    if (v.x < -1 || v.x > 1 || v.y < -1 || v.y > 1) return false;
+    const x = Math.min(depthTarget.width - 1, Math.floor((v.x + 1) * 0.5 * depthTarget.width));
+    const y = Math.min(depthTarget.height - 1, Math.floor((v.y + 1) * 0.5 * depthTarget.height));
+    renderer.readRenderTargetPixels(depthTarget, x, y, 1, 1, depthPixel);
+    return depthPixel[3] > 0.5 && depthPixel[0] < dist - HIDE_TOLERANCE * meta.diagonal;
+  }
 
   function layout() {
     const gap = state.side ? 0.6 * Math.max(size.x, 0.5 * size.z, 1e-9) : 0;
@@ -155,6 +220,7 @@ async function main() {
     camera.updateProjectionMatrix();
     controls.target.set(0, 0, 0);
     controls.update();
+    depthDirty = true;
   }
 
   function cageOf(k) { return cages.subarray(k * m * 3, (k + 1) * m * 3); }
@@ -182,6 +248,7 @@ async function main() {
     pointGeom.computeBoundingSphere();
     colourPoints();
     colourRecon();
+    depthDirty = true;
     return performance.now() - t0;
   }
 
@@ -206,6 +273,7 @@ async function main() {
         max = Math.max(max, errors[i]);
       }
       const rms = Math.sqrt(sum / n);
+      if (frameRms.length === F) { frameRms[state.frame] = rms; frameMax[state.frame] = max; drawStrip(); }
       $('frame-error').textContent = `RMS ${rms.toFixed(3)} % · max ${max.toFixed(3)} %`;
       // Once: the smallest scale above 3 × the fit's RMS error (from the file's summary, else
       // from the first frame shown that is not fitted exactly, as the rest frame is).
@@ -221,7 +289,7 @@ async function main() {
       }
     } else {
       for (let i = 0; i < n; i++) col.array.set(COLOUR_RECON, 3 * i);
-      $('frame-error').textContent = meta.has_frames ? '' : 'no input frames (start with --frames)';
+      $('frame-error').textContent = meta.has_frames ? '' : 'no input frames';
     }
     col.needsUpdate = true;
   }
@@ -251,6 +319,7 @@ async function main() {
       $('range-b').value = String(Math.min(F - 1, state.frame + 10));
     }
     updateRecon();
+    drawStrip();
     if (meta.has_frames) {
       const want = state.frame;
       pending = loadInput(want).then(() => {
@@ -275,6 +344,108 @@ async function main() {
       : 'none selected';
   }
 
+  // --- edits: undo, redo, unsaved ------------------------------------------------------------
+  /** Records the change from `before` (a copy of the cages) to now as one undoable step. */
+  function record(before) {
+    const idx = [];
+    for (let i = 0; i < cages.length; i++) if (cages[i] !== before[i]) idx.push(i);
+    if (idx.length) {
+      const at = Uint32Array.from(idx);
+      history.undo.push({ at, old: Float32Array.from(at, (i) => before[i]), now: Float32Array.from(at, (i) => cages[i]) });
+      if (history.undo.length > UNDO_LIMIT) history.undo.shift();
+      history.redo.length = 0;
+    }
+    edited(idx);
+  }
+  /** After cage values `idx` (flat indices) changed: redraw, re-measure their frames. */
+  function edited(idx) {
+    updateRecon(); updateEditInfo();
+    remeasure([...new Set(Array.from(idx, (i) => Math.floor(i / (3 * m))))]);
+  }
+  function undoRedo(from, to, key) {
+    const step = from.pop();
+    if (!step) return;
+    step.at.forEach((i, c) => { cages[i] = step[key][c]; });
+    to.push(step);
+    edited(step.at);
+    status(`${key === 'old' ? 'undone' : 'redone'}: ${step.at.length / 3} cage coordinates (${history.undo.length} to undo, ${history.redo.length} to redo)`, 'ok');
+  }
+  const undo = () => undoRedo(history.undo, history.redo, 'old');
+  const redo = () => undoRedo(history.redo, history.undo, 'now');
+  function unsaved() {
+    for (let i = 0; i < cages.length; i++) if (cages[i] !== savedCages[i]) return true;
+    return false;
+  }
+  window.addEventListener('beforeunload', (e) => {
+    if (unsaved()) { e.preventDefault(); e.returnValue = ''; }
+  });
+
+  // Frames re-measured one after the other (input fetched as needed), latest request wins.
+  let measureQueue = Promise.resolve();
+  function remeasure(frames) {
+    if (!meta.has_frames || frameRms.length !== F) return;
+    const out = new Float32Array(3 * n), err = new Float32Array(n);
+    measureQueue = measureQueue.then(async () => {
+      for (const k of frames) {
+        if (k === state.frame) continue; // colourRecon measures the frame shown
+        await loadInput(k);
+        applyCage(phi, n, m, cageOf(k), out);
+        errorPercent(out, frameCache.get(k), n, meta.diagonal, err);
+        let sum = 0, max = 0;
+        for (let i = 0; i < n; i++) { sum += err[i] * err[i]; max = Math.max(max, err[i]); }
+        frameRms[k] = Math.sqrt(sum / n); frameMax[k] = max;
+      }
+      drawStrip();
+    }).catch((e) => status(String(e), 'err'));
+  }
+
+  // --- error strip: RMS per frame under the timeline, worst frames marked, click to jump -----
+  const strip = $('strip');
+  /** The frames with the largest RMS error, worst first (at most 3, none at 0). */
+  function worstFrames() {
+    return [...frameRms.keys()].filter((k) => frameRms[k] > 0)
+      .sort((a, b) => frameRms[b] - frameRms[a] || a - b).slice(0, 3);
+  }
+  function drawStrip() {
+    if (frameRms.length !== F) {
+      strip.style.display = 'none';
+      $('strip-info').textContent = 'no error per frame: it needs the input frames';
+      return;
+    }
+    const w = strip.clientWidth, h = strip.clientHeight, dpr = window.devicePixelRatio || 1;
+    if (strip.width !== Math.round(w * dpr)) { strip.width = Math.round(w * dpr); strip.height = Math.round(h * dpr); }
+    const g = strip.getContext('2d');
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, h);
+    const top = Math.max(...frameRms, 1e-12), bw = w / F, worst = worstFrames();
+    for (let k = 0; k < F; k++) {
+      const bh = Math.max(1, (h - 4) * (frameRms[k] / top));
+      const [r, gr, b] = rampColour(frameRms[k], state.errorMax);
+      g.fillStyle = `rgb(${255 * r | 0},${255 * gr | 0},${255 * b | 0})`;
+      g.fillRect(k * bw, h - bh, Math.max(1, bw - (bw > 3 ? 1 : 0)), bh);
+    }
+    g.fillStyle = '#ff4d4d';
+    for (const k of worst) {
+      const x = (k + 0.5) * bw;
+      g.beginPath(); g.moveTo(x - 4, 0); g.lineTo(x + 4, 0); g.lineTo(x, 5); g.fill();
+    }
+    g.fillStyle = '#ffffff';
+    g.fillRect((state.frame + 0.5) * bw - 0.5, 0, 1, h);
+    strip.dataset.worst = worst.join(',');
+    $('strip-info').textContent = worst.length
+      ? `worst: ${worst.map((k) => `${k} (${frameRms[k].toFixed(3)} %)`).join(', ')} · RMS per frame, click to jump`
+      : '';
+  }
+  const stripFrame = (e) => {
+    const r = strip.getBoundingClientRect();
+    return Math.max(0, Math.min(F - 1, Math.floor(((e.clientX - r.left) / r.width) * F)));
+  };
+  strip.addEventListener('click', (e) => { setPlaying(false); setFrame(stripFrame(e)); });
+  strip.addEventListener('mousemove', (e) => {
+    const k = stripFrame(e);
+    strip.title = `frame ${k} ${meta.frame_names[k] ?? ''}: RMS ${frameRms[k]?.toFixed(3)} %, max ${frameMax[k]?.toFixed(3)} % of the diagonal`;
+  });
+
   // --- picking and dragging ----------------------------------------------------------------
   const ndc = new THREE.Vector2(), raycaster = new THREE.Raycaster();
   function screenOf(j) {
@@ -284,15 +455,18 @@ async function main() {
     const r = renderer.domElement.getBoundingClientRect();
     return [r.left + (v.x + 1) * 0.5 * r.width, r.top + (1 - v.y) * 0.5 * r.height, v.z];
   }
+  /** The nearest cage vertex within PICK_RADIUS px of (x, y) that the mesh does not hide, or -1. */
   function pick(x, y) {
-    let best = -1, bestD = PICK_RADIUS * PICK_RADIUS;
+    if (!cagePoints.visible) return -1;
+    const near = [];
     for (let j = 0; j < m; j++) {
       const [sx, sy, sz] = screenOf(j);
       if (sz < -1 || sz > 1) continue;
       const d = (sx - x) ** 2 + (sy - y) ** 2;
-      if (d < bestD) { bestD = d; best = j; }
+      if (d < PICK_RADIUS * PICK_RADIUS) near.push([d, j]);
     }
-    return best;
+    near.sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+    return near.find(([, j]) => !hidden(j))?.[1] ?? -1;
   }
   function planeHit(e, plane) {
     const r = renderer.domElement.getBoundingClientRect();
@@ -324,11 +498,15 @@ async function main() {
     if (!start) { controls.enabled = true; return; }
     const base = state.frame * m * 3;
     const from = new Map([...state.selection].map((s) => [s, [cages[base + 3 * s], cages[base + 3 * s + 1], cages[base + 3 * s + 2]]]));
-    drag = { plane, start, from, base, recon: reconPos.slice(), cols: [...from.keys()], delta: new Float32Array(3 * from.size) };
+    drag = { plane, start, from, base, recon: reconPos.slice(), cols: [...from.keys()], delta: new Float32Array(3 * from.size), before: cages.slice() };
     canvas.setPointerCapture(e.pointerId);
+    canvas.style.cursor = 'grabbing';
   }, { capture: true });
   canvas.addEventListener('pointermove', (e) => {
-    if (!drag) return;
+    if (!drag) {
+      if (e.buttons === 0) canvas.style.cursor = pick(e.clientX, e.clientY) >= 0 ? 'pointer' : '';
+      return;
+    }
     const hit = planeHit(e, drag.plane);
     if (!hit) return;
     const d = hit.sub(drag.start);
@@ -344,7 +522,12 @@ async function main() {
   });
   canvas.addEventListener('pointerup', (e) => {
     // The drag's end recomputes the full Φ·C, so rounding never accumulates over drags.
-    if (drag) { drag = null; controls.enabled = true; updateRecon(); updateEditInfo(); return; }
+    if (drag) {
+      const before = drag.before;
+      drag = null; controls.enabled = true; canvas.style.cursor = 'pointer';
+      updateRecon(); record(before);
+      return;
+    }
     if (click && Math.hypot(e.clientX - click.x, e.clientY - click.y) < 3 && !click.shift) {
       state.selection.clear(); colourPoints(); updateEditInfo();
     }
@@ -362,22 +545,40 @@ async function main() {
   $('play').addEventListener('click', () => setPlaying(!state.playing));
   $('fps').addEventListener('change', () => { state.fps = +$('fps').value; });
   window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLInputElement) return;
+    if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+    const mod = e.ctrlKey || e.metaKey;
+    if (mod && e.code === 'KeyZ') { e.preventDefault(); if (drag) return; if (e.shiftKey) redo(); else undo(); return; }
+    if (mod && e.code === 'KeyY') { e.preventDefault(); if (!drag) redo(); return; }
+    if (mod || e.altKey) return;
     if (e.code === 'Space') { e.preventDefault(); setPlaying(!state.playing); }
     if (e.code === 'ArrowRight') setFrame(state.frame + 1);
     if (e.code === 'ArrowLeft') setFrame(state.frame - 1);
+    if (e.code === 'KeyC') { $('show-cage').checked = !$('show-cage').checked; showCage(); }
+    if (e.code === 'KeyF' || e.code === 'Home') frameView();
   });
-  $('mode-side').addEventListener('click', () => { state.side = true; layout(); frameView(); });
-  $('mode-overlay').addEventListener('click', () => { state.side = false; layout(); frameView(); });
-  $('show-cage').addEventListener('change', () => {
-    cageLines.visible = cagePoints.visible = $('show-cage').checked;
-  });
+  controls.addEventListener('change', () => { depthDirty = true; });
+  $('reset-view').addEventListener('click', () => frameView());
+  $('undo').addEventListener('click', () => undo());
+  $('redo').addEventListener('click', () => redo());
+  $('mode-side').addEventListener('click', () => { state.side = true; layout(); frameView(); depthDirty = true; });
+  $('mode-overlay').addEventListener('click', () => { state.side = false; layout(); frameView(); depthDirty = true; });
+  function showCage() {
+    for (const o of cageParts) o.visible = $('show-cage').checked;
+  }
+  $('show-cage').addEventListener('change', showCage);
   $('up').textContent = `up: ${state.up}`;
   $('up').addEventListener('click', () => { state.up = state.up === 'y' ? 'z' : 'y'; $('up').textContent = `up: ${state.up}`; frameView(); });
   $('error').checked = state.error;
-  $('error').disabled = !meta.has_frames;
+  // Without input frames: no input to show beside or over, no error to colour by; say why.
+  if (!meta.has_frames) {
+    const why = `needs the input frames: ${meta.frames_note ?? 'start with --frames'}`;
+    for (const id of ['error', 'mode-side', 'mode-overlay']) { $(id).disabled = true; $(id).title = why; }
+    $('error-label').title = why; $('error-label').classList.add('off');
+    $('no-frames').textContent = `No input frames: ${meta.frames_note ?? 'start with --frames'}. Input display and error colours are off.`;
+    $('no-frames').style.display = '';
+  }
   $('error').addEventListener('change', () => { state.error = $('error').checked; colourBar(); colourRecon(); });
-  $('error-max').addEventListener('change', () => { state.errorMax = +$('error-max').value; colourBar(); colourRecon(); });
+  $('error-max').addEventListener('change', () => { state.errorMax = +$('error-max').value; colourBar(); colourRecon(); drawStrip(); });
   function colourBar() {
     $('colour-bar').style.display = state.error ? '' : 'none';
     $('bar-gradient').style.background = rampGradient();
@@ -385,11 +586,11 @@ async function main() {
     $('bar-max').textContent = `${state.errorMax} % of diagonal`;
   }
   $('reset-frame').addEventListener('click', () => {
-    const s = state.frame * m * 3;
+    const s = state.frame * m * 3, before = cages.slice();
     cages.set(cagesOrig.subarray(s, s + m * 3), s);
-    updateRecon(); updateEditInfo();
+    record(before);
   });
-  $('reset-all').addEventListener('click', () => { cages.set(cagesOrig); updateRecon(); updateEditInfo(); });
+  $('reset-all').addEventListener('click', () => { const before = cages.slice(); cages.set(cagesOrig); record(before); });
   $('range-a').max = $('range-b').max = String(F - 1);
   $('propagate').addEventListener('click', () => {
     const a = Math.round(+$('range-a').value), b = Math.round(+$('range-b').value), k = state.frame;
@@ -397,15 +598,18 @@ async function main() {
       status(`the range ${a}..${b} must hold the current frame ${k} and lie in 0..${F - 1}`, 'err');
       return;
     }
+    const before = cages.slice();
     const written = propagate(cages, cagesOrig, m, k, a, b);
+    record(before);
     status(`edit of frame ${k} propagated to ${written} frames (${a}..${b}, smoothstep falloff)`, 'ok');
-    updateEditInfo();
   });
   $('save').addEventListener('click', async () => {
     status('saving…');
+    const posted = cages.slice();
     try {
       const r = await fetchOk('/api/save', { method: 'POST', body: cages, headers: { 'Content-Type': 'application/octet-stream', 'X-Cager-Token': TOKEN } });
       const j = await r.json();
+      savedCages = posted;
       window.cagerTest.lastSave = j;
       const v = j.changed_cage_vertices === 1 ? '1 cage vertex' : `${j.changed_cage_vertices} cage vertices`;
       status(`saved ${j.path} (${v} in ${j.changed_frames} frame${j.changed_frames === 1 ? '' : 's'})`, 'ok');
@@ -438,6 +642,8 @@ async function main() {
     renderer.setSize(el.clientWidth, el.clientHeight);
     camera.aspect = el.clientWidth / Math.max(1, el.clientHeight);
     camera.updateProjectionMatrix();
+    depthDirty = true;
+    drawStrip();
   }
   window.addEventListener('resize', resize);
 
@@ -475,6 +681,24 @@ async function main() {
     screenPositions: () => Array.from({ length: m }, (_, j) => screenOf(j)),
     cageVertex: (k, j) => Array.from(cages.subarray((k * m + j) * 3, (k * m + j) * 3 + 3)),
     selection: () => [...state.selection],
+    hidden: (j) => hidden(j),
+    /** Resolves when the frames queued for re-measuring are done. */
+    settle: () => measureQueue,
+    unsaved: () => unsaved(),
+    history: () => ({ undo: history.undo.length, redo: history.redo.length }),
+    frameRms: () => Array.from(frameRms),
+    pointColour: (j) => Array.from(pointGeom.getAttribute('color').array.subarray(3 * j, 3 * j + 3)),
+    cageShown: () => cagePoints.visible,
+    cameraPosition: () => camera.position.toArray(),
+    /** RGBA of the page's WebGL canvas at CSS pixel (x, y) of the viewport. */
+    pixel: (x, y) => {
+      const r = canvas.getBoundingClientRect(), c = document.createElement('canvas');
+      c.width = c.height = 1;
+      const g = c.getContext('2d');
+      const dpr = canvas.width / r.width;
+      g.drawImage(canvas, Math.floor((x - r.left) * dpr), Math.floor((y - r.top) * dpr), 1, 1, 0, 0, 1, 1);
+      return Array.from(g.getImageData(0, 0, 1, 1).data);
+    },
     /** Mean ms of `reps` full Φ·C products of the current frame (reconstruction + normals + colours). */
     benchPhiC: (reps) => {
       let t = 0;

@@ -1,4 +1,7 @@
-// Browser test of `cager view`: node test/e2e.mjs URL ARTIFACT_DIR
+// Browser test of `cager view`: node test/e2e.mjs URL ARTIFACT_DIR [--no-frames]
+//
+// With --no-frames (a server without input frames): checks that the controls needing them are
+// disabled and say why, then exits.
 //
 // Headless Chromium (/usr/bin/chromium, or $CHROMIUM) loads the page, plays frames, selects one
 // cage vertex by clicking it and drags it with real mouse events, propagates the edit over a
@@ -9,7 +12,7 @@ import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 
-const [url, artifacts] = process.argv.slice(2);
+const [url, artifacts, mode] = process.argv.slice(2);
 if (!url || !artifacts) {
   console.error('usage: node test/e2e.mjs URL ARTIFACT_DIR');
   process.exit(2);
@@ -37,6 +40,26 @@ try {
   if (err) fail(`the page failed to load: ${err}`);
   const meta = await page.evaluate(() => window.cagerTest.meta);
   const F = meta.frames;
+  if (mode === '--no-frames') {
+    if (meta.has_frames) fail('the server has input frames');
+    const state = await page.evaluate(() => ['error', 'mode-side', 'mode-overlay'].map((id) => {
+      const e = document.getElementById(id);
+      return { id, disabled: e.disabled, title: e.title };
+    }));
+    for (const c of state) {
+      if (!c.disabled || !c.title.includes('input frames')) fail(`#${c.id} is not disabled with a reason: ${JSON.stringify(c)}`);
+    }
+    const note = await page.$eval('#no-frames', (e) => ({ text: e.textContent, shown: e.offsetParent !== null }));
+    if (!note.shown || !note.text.includes(meta.frames_note)) fail(`no explanation shown: ${JSON.stringify(note)}`);
+    const strip = await page.$eval('#strip', (e) => e.offsetParent !== null);
+    if (strip) fail('the error strip shows without input frames');
+    await page.screenshot({ path: join(artifacts, 'viewer-no-frames.png') });
+    if (pageErrors.length) fail(`errors on the page: ${pageErrors.join('; ')}`);
+    console.log(JSON.stringify({ no_frames: state, note: note.text }));
+    process.exit(0);
+  }
+  const checks = {};
+  const bright = ([r, g, b]) => Math.max(r, g, b);
 
   // Plays: the timeline advances by itself, then pauses.
   await page.click('#play');
@@ -46,6 +69,18 @@ try {
   if (played.playing) fail('still playing after pause');
   const slider = await page.$eval('#timeline', (e) => +e.value);
   if (slider !== played.frame) fail(`timeline shows ${slider}, the frame is ${played.frame}`);
+
+  // The error strip: the worst frames marked are the largest RMS; a click on one jumps there.
+  const rms = await page.evaluate(() => window.cagerTest.frameRms());
+  if (rms.length !== F) fail(`strip has ${rms.length} frames, not ${F}`);
+  const worst = await page.$eval('#strip', (e) => e.dataset.worst.split(',').map(Number));
+  const argmax = rms.indexOf(Math.max(...rms));
+  if (worst[0] !== argmax) fail(`strip marks ${worst} as worst, the largest RMS is frame ${argmax}`);
+  const sb = await page.$eval('#strip', (e) => { const r = e.getBoundingClientRect(); return { x: r.left, y: r.top, w: r.width, h: r.height }; });
+  await page.mouse.click(sb.x + ((worst[0] + 0.5) / F) * sb.w, sb.y + sb.h / 2);
+  const jumped = await page.evaluate(() => window.cagerTest.frame());
+  if (jumped !== worst[0]) fail(`clicking the strip at frame ${worst[0]} went to ${jumped}`);
+  checks.strip = { worst, rms_worst: rms[worst[0]], jumped };
 
   // The frame to edit, and a cage vertex that a click picks unambiguously: on screen, clear of
   // the panels, farther than 24 px from every other vertex; the one nearest the view's centre.
@@ -65,6 +100,58 @@ try {
     if (d < best) { best = d; vertex = j; }
   }
   if (vertex < 0) fail('no cage vertex can be picked unambiguously');
+
+  // Hidden cage vertices: some are behind the mesh; those are drawn dim, a click on one picks
+  // nothing and the cursor does not change; the vertex to drag is visible, bright, and shows the
+  // pointer cursor.
+  const hidden = await page.evaluate((m) => Array.from({ length: m }, (_, j) => window.cagerTest.hidden(j)), pos.length);
+  const isolated = (j) => {
+    const [x, y] = pos[j];
+    if (x < 40 || x > view.w - 320 || y < 80 || y > view.h - 90) return false;
+    return pos.every((p, i) => i === j || Math.hypot(p[0] - x, p[1] - y) >= 24);
+  };
+  const hiddenOne = hidden.findIndex((h, j) => h && isolated(j));
+  if (hidden[vertex]) fail(`vertex ${vertex} chosen for the drag is hidden`);
+  if (hiddenOne < 0) fail(`no isolated hidden cage vertex (${hidden.filter(Boolean).length} hidden of ${hidden.length})`);
+  const pixelAt = (j) => page.evaluate(([x, y]) => window.cagerTest.pixel(x, y), pos[j]);
+  const visiblePx = await pixelAt(vertex), hiddenPx = await pixelAt(hiddenOne);
+  if (!(bright(visiblePx) > 200 && visiblePx[0] > visiblePx[2] + 80)) fail(`visible vertex ${vertex} is not bright orange: ${visiblePx}`);
+  if (bright(hiddenPx) > 170) fail(`hidden vertex ${hiddenOne} is drawn bright: ${hiddenPx}`);
+  const cursorAt = async ([x, y]) => { await page.mouse.move(x, y); return page.$eval('#view canvas', (c) => c.style.cursor); };
+  const cursors = { visible: await cursorAt(pos[vertex]), hidden: await cursorAt(pos[hiddenOne]) };
+  if (cursors.visible !== 'pointer' || cursors.hidden === 'pointer') fail(`cursor ${JSON.stringify(cursors)}`);
+  await page.mouse.click(pos[hiddenOne][0], pos[hiddenOne][1]);
+  const picked = await page.evaluate(() => window.cagerTest.selection());
+  if (picked.length) fail(`a click on hidden vertex ${hiddenOne} selected ${picked}`);
+  checks.hidden = { count: hidden.filter(Boolean).length, of: hidden.length, hidden_vertex: hiddenOne, hidden_px: hiddenPx, visible_px: visiblePx, cursors };
+
+  // A point of the view with no cage vertex within 40 px (orbits and deselects start there).
+  let spot = null;
+  for (let y = view.h - 100; y > 80 && !spot; y -= 20) {
+    for (let x = 60; x < view.w - 340 && !spot; x += 20) {
+      if (pos.every((p) => Math.hypot(p[0] - x, p[1] - y) > 40)) spot = [x, y];
+    }
+  }
+  if (!spot) fail('no empty spot in the view');
+
+  // C toggles the cage; F resets the view after an orbit.
+  const cam0 = await page.evaluate(() => window.cagerTest.cameraPosition());
+  await page.keyboard.press('c');
+  const off = await page.evaluate(() => window.cagerTest.cageShown());
+  await page.keyboard.press('c');
+  const on = await page.evaluate(() => window.cagerTest.cageShown());
+  if (off || !on) fail(`the C key does not toggle the cage (${off}, ${on})`);
+  await page.mouse.move(spot[0], spot[1]);
+  await page.mouse.down();
+  await page.mouse.move(spot[0] + 100, spot[1] - 20, { steps: 5 });
+  await page.mouse.up();
+  const cam1 = await page.evaluate(() => window.cagerTest.cameraPosition());
+  await page.keyboard.press('f');
+  const cam2 = await page.evaluate(() => window.cagerTest.cameraPosition());
+  const dist = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
+  if (dist(cam0, cam1) < 1e-3 * meta.diagonal) fail('the orbit did not move the camera');
+  if (dist(cam0, cam2) > 1e-6 * meta.diagonal) fail(`F does not reset the view: ${cam2} vs ${cam0}`);
+  await page.waitForTimeout(100);
   const before = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [k, vertex]);
   const [x, y] = pos[vertex];
 
@@ -78,18 +165,49 @@ try {
   const after = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [k, vertex]);
   if (after.every((c, d) => c === before[d])) fail('the drag did not move the vertex');
 
+  // Edited colour: cyan, unlike the orange of the others (deselect first: selected is white).
+  await page.mouse.click(spot[0], spot[1]);
+  const edited = await page.evaluate((j) => window.cagerTest.pointColour(j), vertex);
+  const plain = await page.evaluate((j) => window.cagerTest.pointColour(j), hiddenOne);
+  if (!(edited[2] > 0.8 && edited[0] < 0.3 && plain[0] > 0.8 && plain[2] < 0.3)) fail(`edited ${edited} vs plain ${plain}`);
+  const unloadBlocked = () => page.evaluate(() => {
+    const e = new Event('beforeunload', { cancelable: true });
+    window.dispatchEvent(e);
+    return e.defaultPrevented;
+  });
+  if (!(await unloadBlocked()) || !(await page.evaluate(() => window.cagerTest.unsaved()))) fail('no warning before closing with an unsaved edit');
+  // Undo, redo.
+  await page.keyboard.press('Control+z');
+  const undone = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [k, vertex]);
+  if (undone.some((c, d) => c !== before[d])) fail(`undo gave ${undone}, not ${before}`);
+  if (await unloadBlocked()) fail('the warning stays after undoing the only edit');
+  await page.keyboard.press('Control+Shift+z');
+  const redone = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [k, vertex]);
+  if (redone.some((c, d) => c !== after[d])) fail(`redo gave ${redone}, not ${after}`);
+  checks.edit = { edited_colour: edited, plain_colour: plain, undo: undone, redo: redone };
+
   // Propagate over a range around k, then save.
   const range = [Math.max(0, k - 3), Math.min(F - 1, k + 4)];
   await page.fill('#range-a', String(range[0]));
   await page.fill('#range-b', String(range[1]));
   await page.click('#propagate');
   if (pageErrors.length) fail(`errors on the page: ${pageErrors.join('; ')}`);
+  // The strip re-measures the frames the propagation changed.
+  await page.evaluate(() => window.cagerTest.settle());
+  const rmsAfter = await page.evaluate(() => window.cagerTest.frameRms());
+  for (let t = range[0]; t <= range[1]; t++) {
+    if (Math.abs(rmsAfter[t] - rms[t]) < 1e-5) fail(`frame ${t}'s error was not re-measured after the propagation`);
+  }
+  for (let t = 0; t < F; t++) {
+    if ((t < range[0] || t > range[1]) && Math.abs(rmsAfter[t] - rms[t]) > 1e-5) fail(`frame ${t} outside the range changed its error`);
+  }
   // The server may stop after the save (--exit-after-save): later failed requests are expected.
   page.removeAllListeners('console');
   await page.click('#save');
   await page.waitForFunction(() => window.cagerTest.lastSave !== null, null, { timeout: 60_000 });
   const saved = await page.evaluate(() => window.cagerTest.lastSave);
   if (saved.error) fail(`save failed: ${saved.error}`);
+  if (await unloadBlocked()) fail('the warning stays after saving');
   await page.waitForTimeout(200);
   await page.screenshot({ path: join(artifacts, 'viewer.png') });
   // The other display: overlaid, error colours off (no server needed: frames are cached).
@@ -113,7 +231,7 @@ try {
   });
   timings.load_wall_ms = loadWallMs;
   if (pageErrors.length) fail(`errors on the page: ${pageErrors.join('; ')}`);
-  console.log(JSON.stringify({ frames: F, played: played.frame, frame: k, vertex, range, before, after, saved, timings }));
+  console.log(JSON.stringify({ frames: F, played: played.frame, frame: k, vertex, range, before, after, saved, checks, timings }));
 } finally {
   await browser.close();
 }

@@ -23,6 +23,8 @@ use std::path::{Path, PathBuf};
 use cager::container::CagerFile;
 use cager::io::{FrameSource, OutputKind};
 use cager::mesh::bounding_box_diagonal;
+use cager::metrics::{frame_error, FrameError};
+use cager::pipeline::reconstruct_block;
 use cager::{Error, Result};
 
 /// Where the page carries the per-run token (replaced in [`Viewer::new`]).
@@ -45,6 +47,8 @@ pub struct ViewOptions {
     pub port: u16,
     /// Stop serving after the first successful save (for scripts and tests).
     pub exit_after_save: bool,
+    /// Why there are no input frames (shown in the page), when `frames` is `None`.
+    pub frames_note: Option<String>,
 }
 
 /// One HTTP answer: status, content type and body (borrowed for the large constant payloads).
@@ -172,6 +176,15 @@ impl Viewer {
             ));
         }
         let phi = h.rest_coordinates()?;
+        let frame_errors = match &frames {
+            Some(src) => Some(frame_errors(
+                src,
+                &phi,
+                &file,
+                bounding_box_diagonal(&h.rest_mesh.vertices),
+            )?),
+            None => None,
+        };
         let phi = encode_f32(
             (0..n)
                 .flat_map(|i| (0..m).map(move |j| (i, j)))
@@ -189,6 +202,13 @@ impl Viewer {
             "frame_names": h.frame_names,
             "diagonal": diag,
             "has_frames": frames.is_some(),
+            "frames_note": options.frames_note,
+            // Per frame: RMS and max error (% of the diagonal) of the file's cages, for the
+            // page's error strip; the page re-measures the frames it edits.
+            "frame_errors": frame_errors.map(|e| serde_json::json!({
+                "rms": e.iter().map(|x| x.rms).collect::<Vec<_>>(),
+                "max": e.iter().map(|x| x.max).collect::<Vec<_>>(),
+            })),
             "save_to": save_to.display().to_string(),
             // The fit's RMS error (% of the diagonal) when the summary has it: the page's
             // default error-colour scale.
@@ -346,6 +366,46 @@ impl Viewer {
     }
 }
 
+/// Error of every frame's reconstruction Φ·C_k against input frame k, reading frames in parallel
+/// blocks (memory bounded by the block).
+///
+/// * `phi`   n by m coordinates
+/// * `diag`  the rest mesh's bounding-box diagonal (the unit of the errors)
+fn frame_errors(
+    src: &FrameSource,
+    phi: &faer::Mat<f64>,
+    file: &CagerFile,
+    diag: f64,
+) -> Result<Vec<FrameError>> {
+    const BLOCK: usize = 16;
+    let n = phi.nrows();
+    let f = file.frame_count();
+    let mut out = Vec::with_capacity(f);
+    for start in (0..f).step_by(BLOCK) {
+        let end = (start + BLOCK).min(f);
+        let cages: Vec<Vec<cager::Point>> = (start..end).map(|k| file.cage_f64(k)).collect();
+        let meshes = cager::par_map_in_order(start..end, |k| {
+            let mesh = src.read_frame(k)?;
+            if mesh.vertices.len() != n {
+                return Err(Error::Invalid(format!(
+                    "input frame {k} ({}) has {} vertices, the rest mesh {n}",
+                    src.frame_name(k),
+                    mesh.vertices.len()
+                )));
+            }
+            Ok(mesh.vertices)
+        })?;
+        let recon = reconstruct_block(phi, &cages);
+        out.extend(
+            meshes
+                .iter()
+                .zip(&recon)
+                .map(|(x, r)| frame_error(x, r, diag)),
+        );
+    }
+    Ok(out)
+}
+
 /// Prepares the viewer, listens, calls `on_ready` with the page's URL, and serves (see
 /// [`ViewServer::run`]).
 ///
@@ -440,6 +500,7 @@ pub(crate) mod tests {
             save_to: None,
             port: 0,
             exit_after_save: false,
+            frames_note: None,
         };
         Viewer::new(file, None, &options).unwrap()
     }
@@ -588,6 +649,7 @@ pub(crate) mod tests {
             save_to: Some(via_dot),
             port: 0,
             exit_after_save: false,
+            frames_note: None,
         };
         let err = Viewer::new(fixture(), None, &options)
             .err()
@@ -612,6 +674,7 @@ pub(crate) mod tests {
             save_to: None,
             port: 0,
             exit_after_save: false,
+            frames_note: None,
         };
         let frames = FrameSource::from_files(files.clone()).unwrap();
         let err = Viewer::new(f.clone(), Some(frames), &options)
@@ -633,6 +696,22 @@ pub(crate) mod tests {
         assert_eq!(v.handle("GET", "/api/frame/3", b"").status, 404);
         assert_eq!(v.handle("GET", "/api/frame/x", b"").status, 400);
         assert_eq!(v.handle("GET", "/api/frame/-1", b"").status, 400);
+        // Cage k is the rest cage moved by 0.1·k in x and every frame is the rest mesh, so
+        // every vertex of frame k is off by 0.1·k (MVC reproduce translations).
+        let meta: serde_json::Value =
+            serde_json::from_slice(&v.handle("GET", "/api/meta", b"").body).unwrap();
+        let diag = bounding_box_diagonal(&f.header.rest_mesh.vertices);
+        for key in ["rms", "max"] {
+            let e = meta["frame_errors"][key].as_array().unwrap();
+            assert_eq!(e.len(), 3);
+            for (k, x) in e.iter().enumerate() {
+                let want = 100.0 * 0.1 * k as f64 / diag;
+                assert!(
+                    (x.as_f64().unwrap() - want).abs() < 1e-4,
+                    "{key}[{k}] = {x}, not {want}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -481,6 +481,7 @@ mod tests {
             save_to: Some(dir.path().join("out.cager")),
             port: 0,
             exit_after_save,
+            frames_note: None,
         };
         let viewer = Viewer::new(fixture(), None, &options).unwrap();
         let token = viewer.token().to_string();

@@ -3,9 +3,10 @@
 use super::{open_frames_with, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
+use cager::io::FrameSource;
 use cager_view::{serve, ViewOptions};
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct ViewArgs {
@@ -40,16 +41,20 @@ pub fn run(a: ViewArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| cager_view::default_save_path(&a.file));
     super::check_output(&save_to, cager::io::OutputKind::File, &inputs)?;
-    let frames = if a.frames.is_empty() {
-        None
+    let (frames, frames_note) = if a.frames.is_empty() {
+        stored_frames(&file)
     } else {
-        Some(open_frames_with(&a.frames, &a.frame_input.options())?)
+        (
+            Some(open_frames_with(&a.frames, &a.frame_input.options())?),
+            None,
+        )
     };
     let options = ViewOptions {
         input: a.file.clone(),
         save_to: a.save_to.clone(),
         port: a.port,
         exit_after_save: a.exit_after_save,
+        frames_note,
     };
     eprintln!(
         "cager view: computing the cage coordinates of {} vertices…",
@@ -70,6 +75,37 @@ pub fn run(a: ViewArgs) -> Result<()> {
         outln!("cager view: saved {}", p.display())?;
     }
     Ok(())
+}
+
+/// Without `--frames`: the frames the file names (as `cager report` does) when they open and
+/// match the file, else `None` and why (printed, and shown in the page beside the controls
+/// that need them).
+fn stored_frames(file: &CagerFile) -> (Option<FrameSource>, Option<String>) {
+    let (n, f) = (file.header.rest_mesh.vertices.len(), file.frame_count());
+    let why = match &file.header.source {
+        None => "the file does not say where its input frames are: start with --frames".to_string(),
+        Some(src) => match FrameSource::open(Path::new(src)) {
+            Err(e) => format!("the stored frames {src} cannot be opened ({e}): give --frames"),
+            Ok(s) if s.len() != f => format!(
+                "the stored frames {src} hold {} frames, the file {f}: give --frames",
+                s.len()
+            ),
+            Ok(s) => match s.read_frame(0) {
+                Ok(m) if m.vertices.len() == n => {
+                    eprintln!("cager view: input frames from {src} (stored in the file)");
+                    return (Some(s), None);
+                }
+                Ok(m) => format!(
+                    "frame 0 of the stored frames {src} has {} vertices, the rest mesh {n}: \
+                     give --frames",
+                    m.vertices.len()
+                ),
+                Err(e) => format!("the stored frames {src} cannot be read ({e}): give --frames"),
+            },
+        },
+    };
+    eprintln!("note: {why}; showing the reconstruction only");
+    (None, Some(why))
 }
 
 /// Asks the desktop to open `url`; a failure only prints a hint (the URL is on stdout).
