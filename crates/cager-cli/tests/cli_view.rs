@@ -267,3 +267,93 @@ fn view_refuses_bad_input_cleanly() {
         "{err}"
     );
 }
+
+/// Starts `cager view FILE --no-open` and returns the server and its URL.
+fn start_view(file: &Path) -> (Server, String) {
+    let mut child = cager()
+        .args(["view", s(file), "--no-open", "--port", "0"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let server = Server(child);
+    let mut first = String::new();
+    stdout.read_line(&mut first).unwrap();
+    let url = first
+        .trim()
+        .strip_prefix("cager view: ")
+        .unwrap_or_else(|| panic!("first line is not the URL: {first:?}"))
+        .to_string();
+    (server, url)
+}
+
+/// `GET /api/meta` of the server at `url`, as JSON.
+fn meta(url: &str) -> serde_json::Value {
+    use std::io::{Read, Write};
+    let host = url.trim_start_matches("http://").trim_end_matches('/');
+    let mut tcp = std::net::TcpStream::connect(host).unwrap();
+    write!(tcp, "GET /api/meta HTTP/1.1\r\nHost: {host}\r\n\r\n").unwrap();
+    let mut answer = String::new();
+    tcp.read_to_string(&mut answer).unwrap();
+    let body = answer.split_once("\r\n\r\n").unwrap().1;
+    serde_json::from_str(body).unwrap()
+}
+
+#[test]
+fn without_frames_the_stored_ones_are_used_or_the_page_says_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = demo_fit(dir.path());
+    let mut f = CagerFile::read(&input).unwrap();
+
+    // The file names its frames: they are used as if given with --frames.
+    f.header.source = Some(s(&std::fs::canonicalize(FAERIE).unwrap()).to_string());
+    let stored = dir.path().join("stored.cager");
+    f.write(&stored).unwrap();
+    let (_server, url) = start_view(&stored);
+    let m = meta(&url);
+    assert_eq!(m["has_frames"], true, "{m}");
+    assert_eq!(m["frames_note"], serde_json::Value::Null);
+    let rms = m["frame_errors"]["rms"].as_array().unwrap();
+    assert_eq!(rms.len(), 198);
+    assert!(rms.iter().any(|x| x.as_f64().unwrap() > 0.01), "{rms:?}");
+
+    // It does not, or they are gone: reconstruction only, and the page says why.
+    for (name, source, why) in [
+        ("none.cager", None, "does not say where"),
+        (
+            "gone.cager",
+            Some(s(&dir.path().join("gone.md2")).to_string()),
+            "cannot be opened",
+        ),
+    ] {
+        f.header.source = source;
+        let file = dir.path().join(name);
+        f.write(&file).unwrap();
+        let (_server, url) = start_view(&file);
+        let m = meta(&url);
+        assert_eq!(m["has_frames"], false, "{m}");
+        let note = m["frames_note"].as_str().unwrap();
+        assert!(note.contains(why) && note.contains("--frames"), "{note}");
+        assert_eq!(m["frame_errors"], serde_json::Value::Null);
+        if name != "none.cager" {
+            continue;
+        }
+        let Some(browser) = chromium() else { continue };
+        let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
+        let e2e = Command::new("node")
+            .args(["test/e2e.mjs", &url, s(&artifacts), "--no-frames"])
+            .env("CHROMIUM", &browser)
+            .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer"))
+            .output()
+            .expect("run node (the browser test needs Node.js)");
+        assert!(
+            e2e.status.success(),
+            "e2e --no-frames failed:\n{}\n{}",
+            String::from_utf8_lossy(&e2e.stdout),
+            String::from_utf8_lossy(&e2e.stderr)
+        );
+    }
+}
