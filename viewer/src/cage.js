@@ -103,7 +103,7 @@ export function errorPercent(a, b, n, diag, out) {
 }
 
 // A perceptually ordered ramp (dark blue → teal → yellow → red), stops at 0, 1/3, 2/3, 1.
-const RAMP = [
+export const RAMP = [
   [0.17, 0.2, 0.53],
   [0.13, 0.63, 0.6],
   [0.98, 0.85, 0.25],

@@ -4,7 +4,8 @@
 // without a round trip.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { applyCage, applyCageDelta, errorPercent, propagate, rampColour, rampGradient } from './cage.js';
+import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient } from './cage.js';
+import { deformStandard, deformUniforms, distanceMaterial, phiTexture, setCage } from './gpu.js';
 
 const $ = (id) => document.getElementById(id);
 /** Pixels within which a click picks a cage vertex. */
@@ -18,6 +19,13 @@ const COLOUR_EDITED = [0.1, 0.85, 1.0];
 const HIDE_TOLERANCE = 0.01;
 /** Edits that Ctrl+Z can undo. */
 const UNDO_LIMIT = 200;
+/**
+ * n·m from which Φ·C runs in the vertex shader rather than in JavaScript (crane, 10k × 252,
+ * stays in JavaScript with smooth normals), unless WebGL is a software renderer, where the
+ * shader's n × m texture reads were measured slower than JavaScript (BENCHMARKS.md);
+ * `?phi=gpu` or `?phi=cpu` in the URL forces one.
+ */
+const GPU_MIN = 4e6;
 
 async function fetchOk(url, init) {
   const r = await fetch(url, init);
@@ -101,10 +109,22 @@ async function main() {
   const recon = new THREE.Group(), input = new THREE.Group();
   scene.add(recon, input);
   const reconGeom = meshGeometry(n, rest.mesh_faces);
-  const reconMesh = new THREE.Mesh(reconGeom, new THREE.MeshStandardMaterial({
+  reconGeom.setAttribute('cagerInput', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+  const reconMaterial = () => new THREE.MeshStandardMaterial({
     vertexColors: true, roughness: 0.65, metalness: 0.05, side: THREE.DoubleSide,
     polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
-  }));
+  });
+  // Φ·C in JavaScript (smooth normals, the CPU's positions) or in the vertex shader.
+  const cpu = { material: reconMaterial(), distance: distanceMaterial(null) };
+  const phiTex = phiTexture(phi, n, m, renderer.capabilities.maxTextureSize);
+  const uniforms = phiTex && deformUniforms(phiTex);
+  const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP), distance: distanceMaterial(uniforms) };
+  if (uniforms) uniforms.cagerPlain.value.setRGB(...COLOUR_RECON, THREE.SRGBColorSpace);
+  const phiMode = new URLSearchParams(window.location.search).get('phi');
+  const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
+  const glRenderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  const softwareGl = /swiftshader|llvmpipe|softpipe|software/i.test(glRenderer);
+  const reconMesh = new THREE.Mesh(reconGeom, cpu.material);
   recon.add(reconMesh);
   const inputGeom = meshGeometry(n, rest.mesh_faces);
   const inputSolid = new THREE.MeshStandardMaterial({ color: 0xb9b4aa, roughness: 0.7, side: THREE.DoubleSide });
@@ -143,7 +163,16 @@ async function main() {
     // Characters stand: the taller of y and z is up (MD2 files are z-up, most captures y-up).
     up: size.z > size.y ? 'z' : 'y',
     errorScaleChosen: false,
+    gpu: Boolean(gpu) && phiMode !== 'cpu' && (phiMode === 'gpu' || (n * m >= GPU_MIN && !softwareGl)),
   };
+  function setGpu(on) {
+    state.gpu = Boolean(gpu) && on;
+    reconMesh.material = state.gpu ? gpu.material : cpu.material;
+    // The shader moves the vertices: the CPU's bounding sphere would cull wrongly.
+    reconMesh.frustumCulled = !state.gpu;
+    $('phi-mode').textContent = state.gpu ? 'Φ·C on the GPU' : 'Φ·C in JavaScript';
+    $('phi-mode').title = `WebGL: ${glRenderer}${softwareGl ? ' (software: Φ·C in JavaScript is faster here)' : ''}; ?phi=gpu or ?phi=cpu in the URL to choose`;
+  }
   const frameCache = new Map();
   const reconPos = reconGeom.getAttribute('position').array;
   const errors = new Float32Array(n);
@@ -159,11 +188,6 @@ async function main() {
   // The reconstruction's distance to the camera per pixel, rendered on demand into a float
   // target (one render per camera or mesh change), read one pixel per cage vertex asked about.
   const depthTarget = new THREE.WebGLRenderTarget(1, 1, { type: THREE.FloatType, depthBuffer: true });
-  const depthMat = new THREE.ShaderMaterial({
-    side: THREE.DoubleSide,
-    vertexShader: 'varying float vDist; void main() { vec4 mv = modelViewMatrix * vec4(position, 1.0); vDist = -mv.z; gl_Position = projectionMatrix * mv; }',
-    fragmentShader: 'varying float vDist; void main() { gl_FragColor = vec4(vDist, 0.0, 0.0, 1.0); }',
-  });
   let depthDirty = true;
   const depthPixel = new Float32Array(4);
   function renderDepth() {
@@ -174,7 +198,7 @@ async function main() {
     const was = others.map((o) => o.visible);
     others.forEach((o) => { o.visible = false; });
     const material = reconMesh.material, background = scene.background;
-    reconMesh.material = depthMat; scene.background = null;
+    reconMesh.material = state.gpu ? gpu.distance : cpu.distance; scene.background = null;
     const clear = renderer.getClearColor(new THREE.Color()), clearAlpha = renderer.getClearAlpha();
     renderer.setClearColor(0x000000, 0);
     renderer.setRenderTarget(depthTarget);
@@ -237,10 +261,13 @@ async function main() {
   function updateRecon(moved) {
     const t0 = performance.now();
     const k = state.frame;
-    if (moved) applyCageDelta(phi, n, m, moved.base, moved.cols, moved.delta, reconPos);
-    else applyCage(phi, n, m, cageOf(k), reconPos);
-    reconGeom.getAttribute('position').needsUpdate = true;
-    reconGeom.computeVertexNormals();
+    if (state.gpu) setCage(uniforms, cageOf(k));
+    else {
+      if (moved) applyCageDelta(phi, n, m, moved.base, moved.cols, moved.delta, reconPos);
+      else applyCage(phi, n, m, cageOf(k), reconPos);
+      reconGeom.getAttribute('position').needsUpdate = true;
+      reconGeom.computeVertexNormals();
+    }
     const cagePos = cageGeom.getAttribute('position');
     cagePos.array.set(cageOf(k));
     cagePos.needsUpdate = true;
@@ -264,6 +291,17 @@ async function main() {
   function colourRecon() {
     const col = reconGeom.getAttribute('color');
     const inputPos = frameCache.get(state.frame);
+    if (state.gpu) {
+      // The shader colours; the numbers are the frame's measure (the server's, or the page's
+      // after an edit).
+      uniforms.cagerError.value = Boolean(state.error && inputPos);
+      uniforms.cagerErrorScale.value = 100 / meta.diagonal / state.errorMax;
+      const k = state.frame;
+      $('frame-error').textContent = state.error && frameRms.length === F ? `RMS ${frameRms[k].toFixed(3)} % · max ${frameMax[k].toFixed(3)} %` : '';
+      const ref = meta.fit_rms ?? (frameRms.length === F ? frameRms[k] : 0);
+      if (!state.errorScaleChosen && ref > 1e-6) chooseScale(ref);
+      return;
+    }
     if (state.error && inputPos) {
       errorPercent(reconPos, inputPos, n, meta.diagonal, errors);
       let sum = 0, max = 0;
@@ -278,20 +316,23 @@ async function main() {
       // Once: the smallest scale above 3 × the fit's RMS error (from the file's summary, else
       // from the first frame shown that is not fitted exactly, as the rest frame is).
       const ref = meta.fit_rms ?? (rms > 1e-6 ? rms : null);
-      if (!state.errorScaleChosen && ref !== null) {
-        state.errorScaleChosen = true;
-        const opts = [...$('error-max').options].map((o) => +o.value);
-        const pick = opts.find((v) => v >= 3 * ref) ?? opts.at(-1);
-        if (pick !== state.errorMax) {
-          state.errorMax = pick; $('error-max').value = String(pick); colourBar();
-          return colourRecon();
-        }
-      }
+      if (!state.errorScaleChosen && ref !== null && chooseScale(ref)) return;
     } else {
       for (let i = 0; i < n; i++) col.array.set(COLOUR_RECON, 3 * i);
       $('frame-error').textContent = meta.has_frames ? '' : 'no input frames';
     }
     col.needsUpdate = true;
+  }
+
+  /** Once: the smallest scale above 3 × ref; recolours and returns true when it changed. */
+  function chooseScale(ref) {
+    state.errorScaleChosen = true;
+    const opts = [...$('error-max').options].map((o) => +o.value);
+    const pick = opts.find((v) => v >= 3 * ref) ?? opts.at(-1);
+    if (pick === state.errorMax) return false;
+    state.errorMax = pick; $('error-max').value = String(pick); colourBar();
+    colourRecon();
+    return true;
   }
 
   async function loadInput(k) {
@@ -304,6 +345,8 @@ async function main() {
     if (!p) return;
     inputGeom.getAttribute('position').array.set(p);
     inputGeom.getAttribute('position').needsUpdate = true;
+    reconGeom.getAttribute('cagerInput').array.set(p);
+    reconGeom.getAttribute('cagerInput').needsUpdate = true;
     inputGeom.computeVertexNormals();
     inputGeom.computeBoundingSphere();
   }
@@ -387,7 +430,7 @@ async function main() {
     const out = new Float32Array(3 * n), err = new Float32Array(n);
     measureQueue = measureQueue.then(async () => {
       for (const k of frames) {
-        if (k === state.frame) continue; // colourRecon measures the frame shown
+        if (k === state.frame && !state.gpu) continue; // colourRecon measures the frame shown
         await loadInput(k);
         applyCage(phi, n, m, cageOf(k), out);
         errorPercent(out, frameCache.get(k), n, meta.diagonal, err);
@@ -396,6 +439,7 @@ async function main() {
         frameRms[k] = Math.sqrt(sum / n); frameMax[k] = max;
       }
       drawStrip();
+      if (state.gpu) colourRecon();
     }).catch((e) => status(String(e), 'err'));
   }
 
@@ -665,6 +709,7 @@ async function main() {
 
   $('range-a').value = '0';
   $('range-b').value = String(Math.min(F - 1, 10));
+  setGpu(state.gpu);
   layout(); resize(); frameView(); colourBar(); setFrame(0); updateEditInfo();
   if (meta.has_frames) await pending;
   timings.load_ms = performance.now();
@@ -682,6 +727,49 @@ async function main() {
     cageVertex: (k, j) => Array.from(cages.subarray((k * m + j) * 3, (k * m + j) * 3 + 3)),
     selection: () => [...state.selection],
     hidden: (j) => hidden(j),
+    gpu: () => state.gpu,
+    /** Switches Φ·C between JavaScript (false) and the vertex shader (true); returns the mode. */
+    setGpu: (on) => { setGpu(on); updateRecon(); return state.gpu; },
+    /**
+     * The reconstruction's distance image in JavaScript and on the GPU, compared: pixels each
+     * covers, pixels only one covers, and the 99th percentile and max of |difference| over both
+     * (fraction of the diagonal). Leaves the mode as it was.
+     */
+    compareModes: () => {
+      const was = state.gpu, images = [], drawn = [];
+      const gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+      const rgba = new Uint8Array(4 * w * h), bg = scene.background.clone().convertLinearToSRGB();
+      for (const on of [false, true]) {
+        setGpu(on); updateRecon();
+        // Pixels of the displayed reconstruction (the rest hidden) that are not background.
+        const others = [input, ...cageParts], vis = others.map((o) => o.visible);
+        others.forEach((o) => { o.visible = false; });
+        renderer.render(scene, camera);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+        others.forEach((o, i) => { o.visible = vis[i]; });
+        let count = 0;
+        for (let p = 0; p < rgba.length; p += 4) {
+          if (Math.abs(rgba[p] - 255 * bg.r) + Math.abs(rgba[p + 1] - 255 * bg.g) + Math.abs(rgba[p + 2] - 255 * bg.b) > 12) count++;
+        }
+        drawn.push(count);
+        renderDepth();
+        const buf = new Float32Array(4 * depthTarget.width * depthTarget.height);
+        renderer.readRenderTargetPixels(depthTarget, 0, 0, depthTarget.width, depthTarget.height, buf);
+        images.push(buf);
+      }
+      setGpu(was); updateRecon();
+      const [a, b] = images, diffs = [];
+      let onlyOne = 0, cpuPixels = 0, gpuPixels = 0;
+      for (let p = 0; p < a.length; p += 4) {
+        const ca = a[p + 3] > 0.5, cb = b[p + 3] > 0.5;
+        cpuPixels += ca; gpuPixels += cb;
+        if (ca !== cb) onlyOne++;
+        else if (ca) diffs.push(Math.abs(a[p] - b[p]) / meta.diagonal);
+      }
+      diffs.sort((x, y) => x - y);
+      return { cpuPixels, gpuPixels, onlyOne, cpuDrawn: drawn[0], gpuDrawn: drawn[1], p99: diffs[Math.floor(0.99 * (diffs.length - 1))] ?? 0, max: diffs.at(-1) ?? 0 };
+    },
+    benchScale: (nb, mb, reps) => benchScale(renderer, nb, mb, reps),
     /** Resolves when the frames queued for re-measuring are done. */
     settle: () => measureQueue,
     unsaved: () => unsaved(),
@@ -723,6 +811,70 @@ async function main() {
       return (performance.now() - t0) / reps;
     },
   };
+}
+
+/**
+ * Milliseconds per frame of Φ·C for a synthetic mesh (a grid of about nb vertices, a random Φ
+ * with rows summing to 1, a random cage of mb vertices), drawn and waited for (one pixel read
+ * back): the draw alone (nothing changed); in JavaScript, full product and a one-vertex drag
+ * (incremental), with normals; in the vertex shader (the first frame, with Φ's upload and the
+ * compile, apart). Also the WebGL renderer's name.
+ */
+function benchScale(renderer, nb, mb, reps) {
+  const side = Math.ceil(Math.sqrt(nb)), n = side * side;
+  const faces = [];
+  for (let y = 0; y + 1 < side; y++) {
+    for (let x = 0; x + 1 < side; x++) {
+      const i = y * side + x;
+      faces.push([i, i + 1, i + side], [i + 1, i + side + 1, i + side]);
+    }
+  }
+  // A unit square of cage vertices on a grid, and rows of Φ that are dense but peak at the cage
+  // vertices near each mesh vertex, so that Φ·C is a smooth sheet (one layer of fragments, like
+  // a mesh seen from outside) and the product costs n × m like any Φ.
+  const cs = Math.ceil(Math.sqrt(mb)), cage = new Float32Array(3 * mb), phi = new Float32Array(n * mb);
+  for (let j = 0; j < mb; j++) { cage[3 * j] = (j % cs) / (cs - 1) - 0.5; cage[3 * j + 1] = Math.floor(j / cs) / (cs - 1) - 0.5; }
+  const s2 = 1 / (cs - 1) ** 2;
+  for (let i = 0; i < n; i++) {
+    const x = (i % side) / (side - 1) - 0.5, y = Math.floor(i / side) / (side - 1) - 0.5;
+    let sum = 0;
+    for (let j = 0; j < mb; j++) {
+      const w = Math.exp(-((x - cage[3 * j]) ** 2 + (y - cage[3 * j + 1]) ** 2) / s2) + 1e-6;
+      phi[i * mb + j] = w; sum += w;
+    }
+    for (let j = 0; j < mb; j++) phi[i * mb + j] /= sum;
+  }
+  const geom = meshGeometry(n, faces);
+  geom.setAttribute('cagerInput', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+  const mat = () => new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.DoubleSide });
+  const tex = phiTexture(phi, n, mb, renderer.capabilities.maxTextureSize);
+  if (!tex) return { n, m: mb, error: 'Φ does not fit in a texture' };
+  const uniforms = deformUniforms(tex);
+  const mesh = new THREE.Mesh(geom, mat());
+  mesh.frustumCulled = false;
+  const scene = new THREE.Scene();
+  scene.add(mesh, new THREE.HemisphereLight(0xffffff, 0x303040, 2));
+  const camera = new THREE.PerspectiveCamera(35, 1.6, 0.01, 100);
+  camera.position.set(0.2, -0.3, 1.8);
+  camera.lookAt(0, 0, 0);
+  const gl = renderer.getContext(), px = new Uint8Array(4);
+  const draw = () => { renderer.render(scene, camera); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); };
+  const time = (f) => { const t0 = performance.now(); for (let r = 0; r < reps; r++) f(r); return (performance.now() - t0) / reps; };
+  const pos = geom.getAttribute('position');
+  const full = () => { cage[0] += 1e-4; applyCage(phi, n, mb, cage, pos.array); pos.needsUpdate = true; geom.computeVertexNormals(); draw(); };
+  full();
+  const drawOnly = time(draw);
+  const cpuFrame = time(full);
+  const base = pos.array.slice(), delta = new Float32Array([1e-4, 0, 0]);
+  const cpuDrag = time(() => { applyCageDelta(phi, n, mb, base, [7], delta, pos.array); pos.needsUpdate = true; geom.computeVertexNormals(); draw(); });
+  mesh.material = deformStandard(mat(), uniforms, RAMP);
+  let t0 = performance.now();
+  setCage(uniforms, cage); draw();
+  const gpuFirst = performance.now() - t0;
+  const gpuFrame = time(() => { cage[0] += 1e-4; setCage(uniforms, cage); draw(); });
+  t0 = performance.now();
+  geom.dispose(); tex.texture.dispose(); uniforms.cagerCage.value.dispose(); mesh.material.dispose();
+  return { n, m: mb, draw_ms: drawOnly, js_frame_ms: cpuFrame, js_drag_ms: cpuDrag, gpu_frame_ms: gpuFrame, gpu_first_ms: gpuFirst, phi_mb: (4 * n * mb) / 1e6, webgl: String(gl.getParameter(gl.RENDERER)) };
 }
 
 main().catch((e) => {

@@ -230,6 +230,18 @@ try {
     };
   });
   timings.load_wall_ms = loadWallMs;
+
+  // Φ·C in the vertex shader draws the same mesh as in JavaScript (distance images compared).
+  const modes = await page.evaluate(() => window.cagerTest.compareModes());
+  const sameDrawn = Math.abs(modes.gpuDrawn - modes.cpuDrawn) < 0.02 * modes.cpuDrawn;
+  if (!(modes.cpuPixels > 2000 && modes.onlyOne < 0.01 * modes.cpuPixels && modes.p99 < 1e-4 && sameDrawn)) {
+    fail(`the GPU's Φ·C differs from JavaScript's: ${JSON.stringify(modes)}`);
+  }
+  checks.gpu_vs_js = modes;
+  // Timings of both at scale (synthetic Φ): CAGER_BENCH="n×m,n×m" (default 10002×252, 100000×500).
+  const sizes = (process.env.CAGER_BENCH ?? '10002x252,100000x500').split(',').filter(Boolean).map((x) => x.split('x').map(Number));
+  timings.scale = [];
+  for (const [bn, bm] of sizes) timings.scale.push(await page.evaluate(([bn, bm]) => window.cagerTest.benchScale(bn, bm, 3), [bn, bm]));
   if (pageErrors.length) fail(`errors on the page: ${pageErrors.join('; ')}`);
   console.log(JSON.stringify({ frames: F, played: played.frame, frame: k, vertex, range, before, after, saved, checks, timings }));
 } finally {
