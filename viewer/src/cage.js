@@ -102,13 +102,14 @@ export function errorPercent(a, b, n, diag, out) {
   return out;
 }
 
-// A perceptually ordered ramp (dark blue → teal → yellow → red), stops at 0, 1/3, 2/3, 1.
+// Viridis (perceptually uniform; the report's colour map too), 9 even samples, sRGB 0..1.
 export const RAMP = [
-  [0.17, 0.2, 0.53],
-  [0.13, 0.63, 0.6],
-  [0.98, 0.85, 0.25],
-  [0.85, 0.15, 0.12],
-];
+  [68, 1, 84], [71, 44, 122], [59, 81, 139], [44, 113, 142], [33, 144, 141],
+  [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
+].map((c) => c.map((x) => x / 255));
+
+/** sRGB component (0..1) to linear light, the space of WebGL vertex colours. */
+export const srgbToLinear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
 
 /** Colour of value v on a scale 0..max, as [r, g, b] in 0..1 (clamped). */
 export function rampColour(v, max) {

@@ -67,10 +67,12 @@ vec3 cagerPosition() {
 /**
  * Makes a MeshStandardMaterial place each vertex at Φ·C (flat shaded: normals come from the
  * screen-space derivatives, there being no per-vertex normal to update) and colour it by its
- * distance to attribute `cagerInput` when uniform cagerError is set. `rampStops`: [r, g, b] x 4.
+ * distance to attribute `cagerInput` when uniform cagerError is set. `rampStops`: [r, g, b]
+ * (linear), at least 2, evenly spaced.
  */
 export function deformStandard(material, uniforms, rampStops) {
   const stops = rampStops.map(([r, g, b]) => `vec3(${r}, ${g}, ${b})`);
+  const last = stops.length - 1;
   material.flatShading = true;
   material.onBeforeCompile = (shader) => {
     Object.assign(shader.uniforms, uniforms);
@@ -80,10 +82,10 @@ uniform float cagerErrorScale;
 uniform vec3 cagerPlain;
 attribute vec3 cagerInput;
 vec3 cagerRamp(float x) {
-  x = clamp(x, 0.0, 1.0) * 3.0;
-  if (x < 1.0) return mix(${stops[0]}, ${stops[1]}, x);
-  if (x < 2.0) return mix(${stops[1]}, ${stops[2]}, x - 1.0);
-  return mix(${stops[2]}, ${stops[3]}, x - 2.0);
+  const vec3 stops[${stops.length}] = vec3[](${stops.join(', ')});
+  x = clamp(x, 0.0, 1.0) * ${last}.0;
+  int i = min(int(x), ${last - 1});
+  return mix(stops[i], stops[i + 1], x - float(i));
 }
 ${shader.vertexShader}`.replace('#include <begin_vertex>', `#include <begin_vertex>
   transformed = cagerPosition();

@@ -4,7 +4,7 @@
 // without a round trip.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient } from './cage.js';
+import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient, srgbToLinear } from './cage.js';
 import { deformStandard, deformUniforms, distanceMaterial, phiTexture, setCage } from './gpu.js';
 
 const $ = (id) => document.getElementById(id);
@@ -26,6 +26,9 @@ const UNDO_LIMIT = 200;
  * `?phi=gpu` or `?phi=cpu` in the URL forces one.
  */
 const GPU_MIN = 4e6;
+/** The error ramp in linear light (vertex colours), so the mesh shows the colour bar's colours. */
+const RAMP_LINEAR = RAMP.map((c) => c.map(srgbToLinear));
+const RAMP_LUT = Array.from({ length: 256 }, (_, i) => rampColour(i / 255, 1).map(srgbToLinear));
 
 async function fetchOk(url, init) {
   const r = await fetch(url, init);
@@ -118,8 +121,8 @@ async function main() {
   const cpu = { material: reconMaterial(), distance: distanceMaterial(null) };
   const phiTex = phiTexture(phi, n, m, renderer.capabilities.maxTextureSize);
   const uniforms = phiTex && deformUniforms(phiTex);
-  const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP), distance: distanceMaterial(uniforms) };
-  if (uniforms) uniforms.cagerPlain.value.setRGB(...COLOUR_RECON, THREE.SRGBColorSpace);
+  const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP_LINEAR), distance: distanceMaterial(uniforms) };
+  if (uniforms) uniforms.cagerPlain.value.setRGB(...COLOUR_RECON);
   const phiMode = new URLSearchParams(window.location.search).get('phi');
   const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
   const glRenderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
@@ -306,7 +309,7 @@ async function main() {
       errorPercent(reconPos, inputPos, n, meta.diagonal, errors);
       let sum = 0, max = 0;
       for (let i = 0; i < n; i++) {
-        col.array.set(rampColour(errors[i], state.errorMax), 3 * i);
+        col.array.set(RAMP_LUT[Math.min(255, Math.max(0, Math.round((255 * errors[i]) / state.errorMax)))], 3 * i);
         sum += errors[i] * errors[i];
         max = Math.max(max, errors[i]);
       }
@@ -733,10 +736,11 @@ async function main() {
     /**
      * The reconstruction's distance image in JavaScript and on the GPU, compared: pixels each
      * covers, pixels only one covers, and the 99th percentile and max of |difference| over both
-     * (fraction of the diagonal). Leaves the mode as it was.
+     * (fraction of the diagonal); the displayed mesh's pixels in each and their mean RGB. Leaves
+     * the mode as it was.
      */
     compareModes: () => {
-      const was = state.gpu, images = [], drawn = [];
+      const was = state.gpu, images = [], drawn = [], means = [];
       const gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
       const rgba = new Uint8Array(4 * w * h), bg = scene.background.clone().convertLinearToSRGB();
       for (const on of [false, true]) {
@@ -748,10 +752,15 @@ async function main() {
         gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
         others.forEach((o, i) => { o.visible = vis[i]; });
         let count = 0;
+        const mean = [0, 0, 0];
         for (let p = 0; p < rgba.length; p += 4) {
-          if (Math.abs(rgba[p] - 255 * bg.r) + Math.abs(rgba[p + 1] - 255 * bg.g) + Math.abs(rgba[p + 2] - 255 * bg.b) > 12) count++;
+          if (Math.abs(rgba[p] - 255 * bg.r) + Math.abs(rgba[p + 1] - 255 * bg.g) + Math.abs(rgba[p + 2] - 255 * bg.b) > 12) {
+            count++;
+            for (let c = 0; c < 3; c++) mean[c] += rgba[p + c];
+          }
         }
         drawn.push(count);
+        means.push(mean.map((x) => x / Math.max(1, count)));
         renderDepth();
         const buf = new Float32Array(4 * depthTarget.width * depthTarget.height);
         renderer.readRenderTargetPixels(depthTarget, 0, 0, depthTarget.width, depthTarget.height, buf);
@@ -767,7 +776,7 @@ async function main() {
         else if (ca) diffs.push(Math.abs(a[p] - b[p]) / meta.diagonal);
       }
       diffs.sort((x, y) => x - y);
-      return { cpuPixels, gpuPixels, onlyOne, cpuDrawn: drawn[0], gpuDrawn: drawn[1], p99: diffs[Math.floor(0.99 * (diffs.length - 1))] ?? 0, max: diffs.at(-1) ?? 0 };
+      return { cpuPixels, gpuPixels, onlyOne, cpuDrawn: drawn[0], gpuDrawn: drawn[1], cpuMean: means[0], gpuMean: means[1], p99: diffs[Math.floor(0.99 * (diffs.length - 1))] ?? 0, max: diffs.at(-1) ?? 0 };
     },
     benchScale: (nb, mb, reps) => benchScale(renderer, nb, mb, reps),
     /** Resolves when the frames queued for re-measuring are done. */

@@ -231,10 +231,13 @@ try {
   });
   timings.load_wall_ms = loadWallMs;
 
-  // Φ·C in the vertex shader draws the same mesh as in JavaScript (distance images compared).
+  // Φ·C in the vertex shader draws the same mesh as in JavaScript: distance images, pixels
+  // covered, and the mean colour with error colours on (flat shading moves it a little).
+  await page.click('#error');
   const modes = await page.evaluate(() => window.cagerTest.compareModes());
   const sameDrawn = Math.abs(modes.gpuDrawn - modes.cpuDrawn) < 0.02 * modes.cpuDrawn;
-  if (!(modes.cpuPixels > 2000 && modes.onlyOne < 0.01 * modes.cpuPixels && modes.p99 < 1e-4 && sameDrawn)) {
+  const sameColour = modes.cpuMean.every((c, i) => Math.abs(c - modes.gpuMean[i]) < 20);
+  if (!(modes.cpuPixels > 2000 && modes.onlyOne < 0.01 * modes.cpuPixels && modes.p99 < 1e-4 && sameDrawn && sameColour)) {
     fail(`the GPU's Φ·C differs from JavaScript's: ${JSON.stringify(modes)}`);
   }
   checks.gpu_vs_js = modes;
