@@ -108,9 +108,6 @@ export const RAMP = [
   [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
 ].map((c) => c.map((x) => x / 255));
 
-/** sRGB component (0..1) to linear light, the space of WebGL vertex colours. */
-export const srgbToLinear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
-
 /** Colour of value v on a scale 0..max, as [r, g, b] in 0..1 (clamped). */
 export function rampColour(v, max) {
   const x = Math.min(Math.max(v / max, 0), 1) * (RAMP.length - 1);

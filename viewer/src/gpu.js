@@ -67,8 +67,8 @@ vec3 cagerPosition() {
 /**
  * Makes a MeshStandardMaterial place each vertex at Φ·C (flat shaded: normals come from the
  * screen-space derivatives, there being no per-vertex normal to update) and colour it by its
- * distance to attribute `cagerInput` when uniform cagerError is set. `rampStops`: [r, g, b]
- * (linear), at least 2, evenly spaced.
+ * distance to attribute `cagerInput` when uniform cagerError is set. `rampStops`: [r, g, b],
+ * at least 2, evenly spaced.
  */
 export function deformStandard(material, uniforms, rampStops) {
   const stops = rampStops.map(([r, g, b]) => `vec3(${r}, ${g}, ${b})`);

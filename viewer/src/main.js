@@ -4,7 +4,7 @@
 // without a round trip.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient, srgbToLinear } from './cage.js';
+import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient } from './cage.js';
 import { deformStandard, deformUniforms, distanceMaterial, phiTexture, setCage } from './gpu.js';
 
 const $ = (id) => document.getElementById(id);
@@ -26,9 +26,12 @@ const UNDO_LIMIT = 200;
  * `?phi=gpu` or `?phi=cpu` in the URL forces one.
  */
 const GPU_MIN = 4e6;
-/** The error ramp in linear light (vertex colours), so the mesh shows the colour bar's colours. */
-const RAMP_LINEAR = RAMP.map((c) => c.map(srgbToLinear));
-const RAMP_LUT = Array.from({ length: 256 }, (_, i) => rampColour(i / 255, 1).map(srgbToLinear));
+/**
+ * The error ramp as vertex colours, 256 steps. The sRGB values go in as they are (WebGL takes
+ * them as linear, so the mesh shows them lighter than the colour bar): converted, viridis' dark
+ * end under the lighting hides the shading.
+ */
+const RAMP_LUT = Array.from({ length: 256 }, (_, i) => rampColour(i / 255, 1));
 
 async function fetchOk(url, init) {
   const r = await fetch(url, init);
@@ -121,7 +124,7 @@ async function main() {
   const cpu = { material: reconMaterial(), distance: distanceMaterial(null) };
   const phiTex = phiTexture(phi, n, m, renderer.capabilities.maxTextureSize);
   const uniforms = phiTex && deformUniforms(phiTex);
-  const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP_LINEAR), distance: distanceMaterial(uniforms) };
+  const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP), distance: distanceMaterial(uniforms) };
   if (uniforms) uniforms.cagerPlain.value.setRGB(...COLOUR_RECON);
   const phiMode = new URLSearchParams(window.location.search).get('phi');
   const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
