@@ -127,8 +127,7 @@ async function main() {
   const gpu = phiTex && { material: deformStandard(reconMaterial(), uniforms, RAMP), distance: distanceMaterial(uniforms) };
   if (uniforms) uniforms.cagerPlain.value.setRGB(...COLOUR_RECON);
   const phiMode = new URLSearchParams(window.location.search).get('phi');
-  const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
-  const glRenderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  const gl = renderer.getContext(), glRenderer = glName(gl);
   const softwareGl = /swiftshader|llvmpipe|softpipe|software/i.test(glRenderer);
   const reconMesh = new THREE.Mesh(reconGeom, cpu.material);
   recon.add(reconMesh);
@@ -825,6 +824,12 @@ async function main() {
   };
 }
 
+/** The WebGL renderer's name (the unmasked one where the browser gives it). */
+function glName(gl) {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+}
+
 /**
  * Milliseconds per frame of Φ·C for a synthetic mesh (a grid of about nb vertices, a random Φ
  * with rows summing to 1, a random cage of mb vertices), drawn and waited for (one pixel read
@@ -886,7 +891,7 @@ function benchScale(renderer, nb, mb, reps) {
   const gpuFrame = time(() => { cage[0] += 1e-4; setCage(uniforms, cage); draw(); });
   t0 = performance.now();
   geom.dispose(); tex.texture.dispose(); uniforms.cagerCage.value.dispose(); mesh.material.dispose();
-  return { n, m: mb, draw_ms: drawOnly, js_frame_ms: cpuFrame, js_drag_ms: cpuDrag, gpu_frame_ms: gpuFrame, gpu_first_ms: gpuFirst, phi_mb: (4 * n * mb) / 1e6, webgl: String(gl.getParameter(gl.RENDERER)) };
+  return { n, m: mb, draw_ms: drawOnly, js_frame_ms: cpuFrame, js_drag_ms: cpuDrag, gpu_frame_ms: gpuFrame, gpu_first_ms: gpuFirst, phi_mb: (4 * n * mb) / 1e6, webgl: glName(gl) };
 }
 
 main().catch((e) => {
