@@ -241,6 +241,27 @@ try {
     fail(`the GPU's Φ·C differs from JavaScript's: ${JSON.stringify(modes)}`);
   }
   checks.gpu_vs_js = modes;
+  // A drag with Φ·C in the shader: the vertex moves, the frame's error is re-measured.
+  if (!(await page.evaluate(() => window.cagerTest.setGpu(true)))) fail('Φ·C on the GPU is not available');
+  await page.waitForTimeout(200);
+  const gpos = await page.evaluate(() => window.cagerTest.screenPositions());
+  const ghid = await page.evaluate((m) => Array.from({ length: m }, (_, j) => window.cagerTest.hidden(j)), gpos.length);
+  const gv = gpos.findIndex(([x, y], j) => !ghid[j] && j !== vertex && x > 40 && x < view.w - 320 && y > 80 && y < view.h - 90
+    && gpos.every((p, i) => i === j || Math.hypot(p[0] - x, p[1] - y) >= 24));
+  if (gv < 0) fail('no cage vertex to drag with Φ·C on the GPU');
+  const gk = await page.evaluate(() => window.cagerTest.frame());
+  const gBefore = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [gk, gv]);
+  const rmsBefore = (await page.evaluate(() => window.cagerTest.frameRms()))[gk];
+  await page.mouse.move(gpos[gv][0], gpos[gv][1]);
+  await page.mouse.down();
+  await page.mouse.move(gpos[gv][0] + 40, gpos[gv][1] + 30, { steps: 6 });
+  await page.mouse.up();
+  await page.evaluate(() => window.cagerTest.settle());
+  const gAfter = await page.evaluate(([k, j]) => window.cagerTest.cageVertex(k, j), [gk, gv]);
+  const rmsGpu = (await page.evaluate(() => window.cagerTest.frameRms()))[gk];
+  if (gAfter.every((c, d) => c === gBefore[d])) fail('the drag with Φ·C on the GPU did not move the vertex');
+  if (Math.abs(rmsGpu - rmsBefore) < 1e-5) fail(`frame ${gk}'s error was not re-measured after a drag on the GPU`);
+  checks.gpu_drag = { frame: gk, vertex: gv, rms_before: rmsBefore, rms_after: rmsGpu };
   // Timings of both at scale (synthetic Φ): CAGER_BENCH="n×m,n×m" (default 10002×252, 100000×500).
   const sizes = (process.env.CAGER_BENCH ?? '10002x252,100000x500').split(',').filter(Boolean).map((x) => x.split('x').map(Number));
   timings.scale = [];
