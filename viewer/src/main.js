@@ -458,7 +458,7 @@ async function main() {
   function drawStrip() {
     if (frameRms.length !== F) {
       strip.style.display = 'none';
-      $('strip-info').textContent = 'no error per frame: it needs the input frames';
+      $('strip-info').textContent = meta.frame_errors_note ?? 'no error per frame: it needs the input frames';
       return;
     }
     const w = strip.clientWidth, h = strip.clientHeight, dpr = window.devicePixelRatio || 1;

@@ -176,14 +176,18 @@ impl Viewer {
             ));
         }
         let phi = h.rest_coordinates()?;
-        let frame_errors = match &frames {
-            Some(src) => Some(frame_errors(
-                src,
-                &phi,
-                &file,
-                bounding_box_diagonal(&h.rest_mesh.vertices),
-            )?),
-            None => None,
+        let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
+        // A frame that cannot be measured costs the strip, not the viewer (that frame's own
+        // request answers with the reason).
+        let (frame_errors, frame_errors_note) = match &frames {
+            Some(src) => match frame_errors(src, &phi, &file, diag) {
+                Ok(e) => (Some(e), None),
+                Err(e) => (
+                    None,
+                    Some(format!("cannot measure the frames' errors: {e}")),
+                ),
+            },
+            None => (None, None),
         };
         let phi = encode_f32(
             (0..n)
@@ -191,7 +195,6 @@ impl Viewer {
                 .map(|(i, j)| phi[(i, j)] as f32),
         );
         let cages = encode_f32(file.cages.iter().flatten().flatten().copied());
-        let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
         let meta = serde_json::json!({
             "file": options.input.display().to_string(),
             "mesh_vertices": n,
@@ -209,6 +212,7 @@ impl Viewer {
                 "rms": e.iter().map(|x| x.rms).collect::<Vec<_>>(),
                 "max": e.iter().map(|x| x.max).collect::<Vec<_>>(),
             })),
+            "frame_errors_note": frame_errors_note,
             "save_to": save_to.display().to_string(),
             // The fit's RMS error (% of the diagonal) when the summary has it: the page's
             // default error-colour scale.
@@ -686,7 +690,7 @@ pub(crate) mod tests {
         files.push(p);
         let v = Viewer::new(
             f.clone(),
-            Some(FrameSource::from_files(files).unwrap()),
+            Some(FrameSource::from_files(files.clone()).unwrap()),
             &options,
         )
         .unwrap();
@@ -696,6 +700,30 @@ pub(crate) mod tests {
         assert_eq!(v.handle("GET", "/api/frame/3", b"").status, 404);
         assert_eq!(v.handle("GET", "/api/frame/x", b"").status, 400);
         assert_eq!(v.handle("GET", "/api/frame/-1", b"").status, 400);
+        let good_meta: serde_json::Value =
+            serde_json::from_slice(&v.handle("GET", "/api/meta", b"").body).unwrap();
+        assert_eq!(good_meta["frame_errors_note"], serde_json::Value::Null);
+        // A frame of another mesh: no strip, and why; the viewer still starts.
+        let odd = dir.path().join("odd.obj");
+        let mut other = f.header.rest_mesh.clone();
+        other.vertices.push([0.0; 3]);
+        cager::io::write_mesh(&odd, &other).unwrap();
+        let mut odd_files = files.clone();
+        odd_files[2] = odd;
+        let w = Viewer::new(
+            f.clone(),
+            Some(FrameSource::from_files(odd_files).unwrap()),
+            &options,
+        )
+        .unwrap();
+        let odd_meta: serde_json::Value =
+            serde_json::from_slice(&w.handle("GET", "/api/meta", b"").body).unwrap();
+        assert_eq!(odd_meta["frame_errors"], serde_json::Value::Null);
+        let note = odd_meta["frame_errors_note"].as_str().unwrap();
+        assert!(
+            note.contains("frame 2") && note.contains("5 vertices"),
+            "{note}"
+        );
         // Cage k is the rest cage moved by 0.1·k in x and every frame is the rest mesh, so
         // every vertex of frame k is off by 0.1·k (MVC reproduce translations).
         let meta: serde_json::Value =

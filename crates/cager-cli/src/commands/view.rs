@@ -57,8 +57,13 @@ pub fn run(a: ViewArgs) -> Result<()> {
         frames_note,
     };
     eprintln!(
-        "cager view: computing the cage coordinates of {} vertices…",
-        file.header.rest_mesh.vertices.len()
+        "cager view: computing the cage coordinates of {} vertices{}…",
+        file.header.rest_mesh.vertices.len(),
+        if frames.is_some() {
+            format!(", measuring {} frames", file.frame_count())
+        } else {
+            String::new()
+        }
     );
     let no_open = a.no_open;
     let saved = serve(file, frames, &options, |url| {
