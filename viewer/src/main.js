@@ -437,6 +437,8 @@ async function main() {
       for (const k of frames) {
         if (k === state.frame && !state.gpu) continue; // colourRecon measures the frame shown
         await loadInput(k);
+        // Let the page draw between frames (n × m each: 0.4 s at 100k × 500 in JavaScript).
+        await new Promise((r) => { setTimeout(r, 0); });
         applyCage(phi, n, m, cageOf(k), out);
         errorPercent(out, frameCache.get(k), n, meta.diagonal, err);
         let sum = 0, max = 0;
@@ -553,7 +555,8 @@ async function main() {
   }, { capture: true });
   canvas.addEventListener('pointermove', (e) => {
     if (!drag) {
-      if (e.buttons === 0) canvas.style.cursor = pick(e.clientX, e.clientY) >= 0 ? 'pointer' : '';
+      // Not while playing: each frame would cost another render of the hidden-vertex test.
+      if (e.buttons === 0) canvas.style.cursor = !state.playing && pick(e.clientX, e.clientY) >= 0 ? 'pointer' : '';
       return;
     }
     const hit = planeHit(e, drag.plane);
@@ -594,14 +597,17 @@ async function main() {
   $('play').addEventListener('click', () => setPlaying(!state.playing));
   $('fps').addEventListener('change', () => { state.fps = +$('fps').value; });
   window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+    // Number fields and menus keep their keys; a focused checkbox or slider keeps space and the
+    // arrows (its own), the rest still works there.
+    const field = e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
+    if (field && !['checkbox', 'range'].includes(e.target.type)) return;
     const mod = e.ctrlKey || e.metaKey;
     if (mod && e.code === 'KeyZ') { e.preventDefault(); if (drag) return; if (e.shiftKey) redo(); else undo(); return; }
     if (mod && e.code === 'KeyY') { e.preventDefault(); if (!drag) redo(); return; }
     if (mod || e.altKey) return;
-    if (e.code === 'Space') { e.preventDefault(); setPlaying(!state.playing); }
-    if (e.code === 'ArrowRight') setFrame(state.frame + 1);
-    if (e.code === 'ArrowLeft') setFrame(state.frame - 1);
+    if (!field && e.code === 'Space') { e.preventDefault(); setPlaying(!state.playing); }
+    if (!field && e.code === 'ArrowRight') setFrame(state.frame + 1);
+    if (!field && e.code === 'ArrowLeft') setFrame(state.frame - 1);
     if (e.code === 'KeyC') { $('show-cage').checked = !$('show-cage').checked; showCage(); }
     if (e.code === 'KeyF' || e.code === 'Home') frameView();
   });

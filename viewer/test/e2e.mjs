@@ -81,6 +81,11 @@ try {
   const jumped = await page.evaluate(() => window.cagerTest.frame());
   if (jumped !== worst[0]) fail(`clicking the strip at frame ${worst[0]} went to ${jumped}`);
   checks.strip = { worst, rms_worst: rms[worst[0]], jumped };
+  // An arrow key on the focused slider steps once (the slider's own step, not also the page's).
+  await page.focus('#timeline');
+  await page.keyboard.press('ArrowRight');
+  const stepped = await page.evaluate(() => window.cagerTest.frame());
+  if (stepped !== jumped + 1) fail(`ArrowRight on the slider went from ${jumped} to ${stepped}`);
 
   // The frame to edit, and a cage vertex that a click picks unambiguously: on screen, clear of
   // the panels, farther than 24 px from every other vertex; the one nearest the view's centre.
