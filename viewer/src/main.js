@@ -570,7 +570,8 @@ async function main() {
       drag.delta[3 * c] = d.x; drag.delta[3 * c + 1] = d.y; drag.delta[3 * c + 2] = d.z;
     });
     timings.drag_updates_ms.push(updateRecon({ base: drag.recon, cols: drag.cols, delta: drag.delta }));
-    $('drag-time').textContent = `Φ·C ${timings.drag_updates_ms.at(-1).toFixed(1)} ms`;
+    // On the GPU this is the page's share (the cage upload), the product runs in the draw.
+    $('drag-time').textContent = `${state.gpu ? 'cage update' : 'Φ·C'} ${timings.drag_updates_ms.at(-1).toFixed(1)} ms`;
   });
   canvas.addEventListener('pointerup', (e) => {
     // The drag's end recomputes the full Φ·C, so rounding never accumulates over drags.
