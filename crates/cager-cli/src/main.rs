@@ -93,8 +93,53 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", message(&e));
             ExitCode::FAILURE
         }
+    }
+}
+
+/// The error and its causes on one line, each said once: a cause whose text an outer message
+/// already contains is left out, and a context ending in the file that its cause starts with
+/// ("cannot open the frames F" then "F: no such file") names the file once.
+fn message(e: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if text.is_empty() || parts.iter().any(|p| p.contains(&text)) {
+            continue;
+        }
+        if let (Some(last), Some((head, _))) = (parts.last_mut(), text.split_once(": ")) {
+            if let Some(kept) = last.strip_suffix(head).filter(|k| k.ends_with(' ')) {
+                *last = kept.trim_end().to_string();
+            }
+        }
+        parts.push(text);
+    }
+    parts.join(": ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::message;
+
+    #[test]
+    fn error_chain_says_each_thing_once() {
+        let io = std::io::Error::new(std::io::ErrorKind::NotFound, "No such file");
+        let e = anyhow::Error::new(io).context("a.obj: No such file");
+        assert_eq!(message(&e), "a.obj: No such file");
+        let e = anyhow::anyhow!("nope/: no such file or folder")
+            .context("cannot open the frames nope/");
+        assert_eq!(
+            message(&e),
+            "cannot open the frames: nope/: no such file or folder"
+        );
+        // Distinct causes are all kept, outermost first.
+        let e = anyhow::anyhow!("frame 3 has 9 vertices")
+            .context("fit failed; x.cager was not written");
+        assert_eq!(
+            message(&e),
+            "fit failed; x.cager was not written: frame 3 has 9 vertices"
+        );
     }
 }

@@ -197,9 +197,11 @@ fn outside_vertices_warn_and_strict_refuses_and_fits_are_deterministic() {
         .collect();
     for p in &mut cage.vertices {
         for k in 0..3 {
-            p[k] = c[k] + 0.9 * (p[k] - c[k]);
+            p[k] = c[k] + 0.97 * (p[k] - c[k]);
         }
     }
+    // Shrunk by 3 %: about a quarter of the mesh is outside, a warning (at 10 %, most is
+    // outside, which is refused: see cli_terminal.rs).
     let shrunk = tmp.path().join("shrunk.obj");
     cager::io::write_mesh(&shrunk, &cage).unwrap();
     // A short explicit list of frames keeps this quick.

@@ -28,6 +28,10 @@ pub struct SequenceOptions {
     pub strict: bool,
     /// Frames read and solved together (bounded memory; larger blocks make faster products).
     pub block: usize,
+    /// Fit even when most rest-mesh vertices lie outside the cage (by default that is refused:
+    /// such a cage is almost always the cage of another mesh, and Φ is then ill-conditioned).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub allow_outside: bool,
 }
 
 impl Default for SequenceOptions {
@@ -37,6 +41,7 @@ impl Default for SequenceOptions {
             rest: 0,
             strict: false,
             block: 16,
+            allow_outside: false,
         }
     }
 }
@@ -51,7 +56,37 @@ pub struct StageTimes {
     pub coordinates: f64,
     pub precompute: f64,
     pub frames: f64,
+    /// Building the cage, when the caller generated one for this fit (`fit --cage auto`).
+    #[serde(default)]
+    pub cage: f64,
     pub total: f64,
+}
+
+/// A stage of a fit, announced as it starts, so that a caller can show progress.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Reading the rest frame.
+    ReadRest,
+    /// Checking the cage and testing which rest-mesh vertices it encloses.
+    Checks,
+    /// Computing the coordinates Φ of the rest mesh.
+    Coordinates,
+    /// Maxvol, the SVD of the fitted rows and the solver's matrices.
+    Precompute,
+    /// Solving the frames (the frame callback then counts them).
+    Frames,
+}
+
+impl std::fmt::Display for Stage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Stage::ReadRest => "reading the rest frame",
+            Stage::Checks => "checking the cage",
+            Stage::Coordinates => "coordinates Φ",
+            Stage::Precompute => "precomputing the solver",
+            Stage::Frames => "fitting the frames",
+        })
+    }
 }
 
 /// Everything a fit measured: the summary table of `cager fit`.
@@ -80,6 +115,13 @@ pub struct FitReport {
     pub cage: CageReport,
     pub outside: OutsideReport,
     pub warnings: Vec<String>,
+    /// The rest mesh's bounding-box diagonal in scene units: errors are % of it (0 in files
+    /// written before it was stored).
+    #[serde(default)]
+    pub diagonal: f64,
+    /// The cage as the caller named it: its file, or how it was generated.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub cage_source: String,
     /// Seconds per stage; not stored in `.cager` files (all zero when read from one).
     #[serde(default)]
     pub times: StageTimes,
@@ -96,6 +138,8 @@ pub struct Fitted {
     pub warnings: Vec<String>,
     pub cond_phi: f64,
     pub times: StageTimes,
+    /// The cage as the caller named it (its file, or how it was generated).
+    pub cage_name: String,
 }
 
 /// Reads the rest frame, checks the cage, computes Φ and precomputes the solver.
@@ -109,7 +153,19 @@ pub fn prepare(
     cage_name: &str,
     options: &SequenceOptions,
 ) -> Result<Fitted> {
+    prepare_with_stages(rest_mesh, cage, cage_name, options, &|_| {})
+}
+
+/// [`prepare`], announcing each [`Stage`] to `stage` as it starts.
+pub fn prepare_with_stages(
+    rest_mesh: TriMesh,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+    stage: &dyn Fn(Stage),
+) -> Result<Fitted> {
     crate::parallel::fix_linear_algebra_parallelism();
+    stage(Stage::Checks);
     let t0 = Instant::now();
     rest_mesh.validate_indices("rest mesh")?;
     if rest_mesh.vertices.is_empty() {
@@ -129,6 +185,16 @@ pub fn prepare(
         ));
     }
     let outside = vertices_outside(&cage, &rest_mesh.vertices);
+    let n = rest_mesh.vertices.len();
+    if 2 * outside.count > n && !options.allow_outside {
+        return Err(Error::Invalid(format!(
+            "{} of the {n} rest-mesh vertices ({:.1} %) lie outside the cage {cage_name}: is it \
+             the cage of another mesh, or of another frame? Refused; to fit anyway, pass \
+             --allow-outside (allow_outside in the options)",
+            outside.count,
+            100.0 * outside.count as f64 / n as f64
+        )));
+    }
     if outside.count > 0 {
         let diag = bounding_box_diagonal(&rest_mesh.vertices);
         let msg = format!(
@@ -143,10 +209,12 @@ pub fn prepare(
         }
         warnings.push(msg);
     }
+    stage(Stage::Coordinates);
     let t1 = Instant::now();
     let phi = MeanValue
         .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
         .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
+    stage(Stage::Precompute);
     let t2 = Instant::now();
     let solver = CageFit::new(phi.as_ref(), &cage, &options.fit)?;
     // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
@@ -167,12 +235,14 @@ pub fn prepare(
         outside,
         warnings,
         cond_phi,
+        cage_name: cage_name.to_string(),
         times: StageTimes {
             read_rest: 0.0,
             checks: (t1 - t0).as_secs_f64(),
             coordinates: (t2 - t1).as_secs_f64(),
             precompute: (t3 - t2).as_secs_f64(),
             frames: 0.0,
+            cage: 0.0,
             total: (t0.elapsed()).as_secs_f64(),
         },
     })
@@ -194,7 +264,7 @@ pub fn fit_sequence(
     progress: &(dyn Fn(usize, usize) + Sync),
     sink: &mut dyn FnMut(usize, &[Point]) -> Result<()>,
 ) -> Result<(Fitted, FitReport)> {
-    let mut fitted = prepare_source(source, cage, cage_name, options)?;
+    let mut fitted = prepare_source(source, cage, cage_name, options, &|_| {})?;
     let report = fit_frames(&mut fitted, source, options, progress, sink)?;
     Ok((fitted, report))
 }
@@ -208,10 +278,24 @@ pub fn fit_to_file(
     output: &Path,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<FitReport> {
+    fit_to_file_with_stages(source, cage, cage_name, options, output, progress, &|_| {})
+}
+
+/// [`fit_to_file`], announcing each [`Stage`] to `stage` as it starts.
+pub fn fit_to_file_with_stages(
+    source: &FrameSource,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+    output: &Path,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    stage: &dyn Fn(Stage),
+) -> Result<FitReport> {
     let t0 = Instant::now();
-    let mut fitted = prepare_source(source, cage, cage_name, options)?;
+    let mut fitted = prepare_source(source, cage, cage_name, options, stage)?;
     let header = cager_header(&fitted, source, options)?;
     let mut writer = CagerWriter::create(output, &header)?;
+    stage(Stage::Frames);
     let mut report = fit_frames(&mut fitted, source, options, progress, &mut |_, c| {
         writer.push_cage(c)
     })?;
@@ -252,11 +336,13 @@ fn prepare_source(
     cage: TriMesh,
     cage_name: &str,
     options: &SequenceOptions,
+    stage: &dyn Fn(Stage),
 ) -> Result<Fitted> {
+    stage(Stage::ReadRest);
     let t0 = Instant::now();
     let rest_mesh = read_rest_frame(source, options.rest)?;
     let read_rest = t0.elapsed().as_secs_f64();
-    let mut fitted = prepare(rest_mesh, cage, cage_name, options)?;
+    let mut fitted = prepare_with_stages(rest_mesh, cage, cage_name, options, stage)?;
     fitted.times.read_rest = read_rest;
     Ok(fitted)
 }
@@ -338,6 +424,8 @@ pub fn fit_frames(
         cage: fitted.cage_report.clone(),
         outside: fitted.outside.clone(),
         warnings: fitted.warnings.clone(),
+        diagonal: diag,
+        cage_source: fitted.cage_name.clone(),
         times: fitted.times.clone(),
     })
 }

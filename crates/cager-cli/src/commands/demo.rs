@@ -72,9 +72,36 @@ pub fn run(a: DemoArgs) -> Result<()> {
         report.frames,
         report.rest_frame
     )?;
-    if let Some(p) = &a.output {
-        outln!("wrote {}", p.display())?;
+    out!("{}", summary::table(&report, 0.0))?;
+    if let Some(text) = explain_error(&report) {
+        outln!("{text}")?;
     }
-    out!("{}", summary::table(&report))?;
+    match &a.output {
+        Some(p) => outln!("wrote {}", p.display())?,
+        None => outln!(
+            "Nothing was written: `cager demo -o faerie.cager` keeps the fit, for `cager report`,\n\
+             `cager view` or `cager info`."
+        )?,
+    }
     Ok(())
+}
+
+/// Why the demo's max error is large, when it is: the faerie's legs share one region of the
+/// generated cage, and in the run they move apart, which no cage motion can follow.
+fn explain_error(r: &cager::pipeline::FitReport) -> Option<String> {
+    let (frame, worst) = r
+        .per_frame
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.max.total_cmp(&b.1.max))?;
+    (worst.max > 10.0).then(|| {
+        format!(
+            "Why the max error is large: it is {:.1} % in frame {frame}, at the feet, where the\n\
+             legs are apart. The {}-vertex cage at this offset encloses both legs in one region,\n\
+             and points of one region move together; the RMS error ({:.2} %) is what most of\n\
+             the mesh sees. More cage vertices or a tighter cage (--cage-vertices,\n\
+             --cage-offset) separate the legs.",
+            worst.max, r.cage_vertices, r.error.rms
+        )
+    })
 }

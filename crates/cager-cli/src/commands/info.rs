@@ -35,20 +35,51 @@ pub fn run(a: InfoArgs) -> Result<()> {
             "summary": f.summary,
         }));
     }
+    let diag = cager::mesh::bounding_box_diagonal(&h.rest_mesh.vertices);
     outln!("{} ({bytes} bytes)", a.file.display())?;
-    outln!(
-        "  rest mesh {} vertices / {} faces; cage {} vertices / {} faces; {} frames; {} coordinates",
-        h.rest_mesh.vertices.len(),
-        h.rest_mesh.faces.len(),
-        h.rest_cage.vertices.len(),
-        h.rest_cage.faces.len(),
-        f.frame_count(),
-        h.coordinates
-    )?;
-    outln!("  parameters: {}", h.params)?;
-    match serde_json::from_value::<FitReport>(f.summary.clone()) {
+    let row = |k: &str, v: String| outln!("  {k:<28} {v}");
+    let size =
+        |m: &cager::TriMesh| format!("{} vertices, {} faces", m.vertices.len(), m.faces.len());
+    row("rest mesh", size(&h.rest_mesh))?;
+    row("rest cage", size(&h.rest_cage))?;
+    row("frames", f.frame_count().to_string())?;
+    row("coordinates", h.coordinates.clone())?;
+    if let Some(src) = &h.source {
+        row("input frames", src.clone())?;
+    }
+    outln!("  parameters:")?;
+    for (k, v) in flatten_json(&h.params) {
+        row(&format!("  {k}"), v)?;
+    }
+    let mut fit_summary = &f.summary;
+    if let Some(from) = f.summary.get("edited_from") {
+        let frames: Vec<usize> = f.summary["edited_frames"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .filter_map(|v| v.as_u64())
+                    .map(|k| k as usize)
+                    .collect()
+            })
+            .unwrap_or_default();
+        outln!(
+            "  EDITED from {}: {} of {} frames changed ({}), {} of {} cage vertices moved",
+            from.as_str().unwrap_or("?"),
+            frames.len(),
+            f.frame_count(),
+            ranges(&frames),
+            f.summary["edited_cage_vertices"],
+            h.rest_cage.vertices.len()
+        )?;
+        outln!(
+            "  the errors below are the original fit's, before the edit (`cager report` with \
+             the frames measures the edited cages)"
+        )?;
+        fit_summary = &f.summary["fit_summary"];
+    }
+    match serde_json::from_value::<FitReport>(fit_summary.clone()) {
         Ok(r) => {
-            out!("{}", summary::table(&r))?;
+            out!("{}", summary::table(&r, diag))?;
             outln!("  per-frame error (% of diagonal):")?;
             outln!(
                 "  {:>6} {:<24} {:>9} {:>9} {:>8}",
@@ -68,7 +99,64 @@ pub fn run(a: InfoArgs) -> Result<()> {
                 )?;
             }
         }
-        Err(_) => outln!("  summary: {}", f.summary)?,
+        Err(_) => {
+            outln!("  summary:")?;
+            for (k, v) in flatten_json(fit_summary) {
+                row(&format!("  {k}"), v)?;
+            }
+        }
     }
     Ok(())
+}
+
+/// The leaves of a JSON value as (dotted path, value) rows; arrays longer than 8 are shown
+/// by their length.
+fn flatten_json(v: &serde_json::Value) -> Vec<(String, String)> {
+    fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>) {
+        let key = |k: &str| {
+            if prefix.is_empty() {
+                k.to_string()
+            } else {
+                format!("{prefix}.{k}")
+            }
+        };
+        match v {
+            serde_json::Value::Object(map) => {
+                for (k, v) in map {
+                    walk(&key(k), v, out);
+                }
+            }
+            serde_json::Value::Array(a) if a.len() > 8 => {
+                out.push((prefix.to_string(), format!("[{} values]", a.len())))
+            }
+            serde_json::Value::String(s) => out.push((prefix.to_string(), s.clone())),
+            v => out.push((prefix.to_string(), v.to_string())),
+        }
+    }
+    let mut out = Vec::new();
+    walk("", v, &mut out);
+    out
+}
+
+/// Sorted frame indices as ranges: `0-3, 7, 9-10` ("none" when empty).
+pub fn ranges(frames: &[usize]) -> String {
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < frames.len() {
+        let mut j = i;
+        while j + 1 < frames.len() && frames[j + 1] == frames[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j {
+            frames[i].to_string()
+        } else {
+            format!("{}-{}", frames[i], frames[j])
+        });
+        i = j + 1;
+    }
+    if parts.is_empty() {
+        "none".into()
+    } else {
+        parts.join(", ")
+    }
 }

@@ -64,6 +64,10 @@ pub struct SolverArgs {
     /// Make rest-mesh vertices outside the cage an error instead of a warning.
     #[arg(long)]
     pub strict: bool,
+    /// Fit even when most rest-mesh vertices lie outside the cage (refused by default: that
+    /// is usually the cage of another mesh, and Φ is then nearly singular).
+    #[arg(long)]
+    pub allow_outside: bool,
 }
 
 impl SolverArgs {
@@ -80,6 +84,7 @@ impl SolverArgs {
             },
             rest: self.rest,
             strict: self.strict,
+            allow_outside: self.allow_outside,
             ..SequenceOptions::default()
         }
     }
