@@ -15,6 +15,8 @@ pub(crate) struct FrameImage {
     pub file: String,
     /// The frame's error against the input, when it was available.
     pub error: Option<FrameError>,
+    /// Why the frame is shown.
+    pub why: String,
 }
 
 /// Everything the page shows.
@@ -27,6 +29,8 @@ pub(crate) struct Page<'a> {
     pub plots: &'a [String],
     pub notes: &'a [String],
     pub colour_bar_max: f64,
+    /// The largest vertex error of the shown frames.
+    pub error_max: f64,
     /// σ(Φ), σ(Φ□), τ.
     pub spectrum: (&'a [f64], &'a [f64], Option<f64>),
 }
@@ -38,10 +42,17 @@ text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}img{max-
 border:1px solid #ddd;margin:.4em 0}.note{background:#fff4e0;border-left:4px solid #f0a020;\
 padding:.5em 1em}figure{margin:1em 0}figcaption{color:#555}";
 
-/// The page as HTML text.
+/// The page as HTML text: what was fitted (input, cage, solver), the images (rest pose, frames,
+/// plots), then the tables (summary, parameters) and the fit's warnings.
 pub(crate) fn index_html(p: &Page) -> String {
-    let s = &p.file.summary;
     let h = &p.file.header;
+    let edited = cager::edit::edited_frames(&p.file.summary);
+    // An edited file keeps the fit's summary under `fit_summary`: its rows describe the cages
+    // before the edit.
+    let s = match edited {
+        Some(_) => &p.file.summary["fit_summary"],
+        None => &p.file.summary,
+    };
     let mut o = String::new();
     let _ = write!(
         o,
@@ -52,79 +63,24 @@ pub(crate) fn index_html(p: &Page) -> String {
     for n in p.notes {
         let _ = writeln!(o, "<p class=\"note\">{}</p>", esc(n));
     }
-    if let Some(src) = &h.source {
-        let _ = writeln!(
-            o,
-            "<p>Fitted to the frames of <code>{}</code>.</p>",
-            esc(src)
-        );
+    if let Some(frames) = &edited {
+        o.push_str(&edited_note(p, frames, s));
     }
-
-    o.push_str("<h2>Summary</h2>\n<table>\n");
-    let num = |path: &str| s.pointer(path).and_then(Value::as_f64);
-    let rows: Vec<(&str, String)> = vec![
-        (
-            "mesh vertices n",
-            int(s, "/mesh_vertices", h.rest_mesh.vertices.len()),
+    o.push_str("<table>\n");
+    let input = h.source.clone().unwrap_or_else(|| "not recorded".into());
+    let cage = match s.get("cage_source").and_then(Value::as_str) {
+        Some(c) => format!("{c}; {} vertices", h.rest_cage.vertices.len()),
+        None => format!(
+            "{} vertices (its file is not recorded)",
+            h.rest_cage.vertices.len()
         ),
-        ("mesh triangles", h.rest_mesh.faces.len().to_string()),
-        (
-            "cage vertices m",
-            int(s, "/cage_vertices", h.rest_cage.vertices.len()),
-        ),
-        ("handles", h.handles.len().to_string()),
-        ("frames F", int(s, "/frames", p.file.frame_count())),
-        ("cond(Φ)", sci(num("/cond_phi"))),
-        ("cond(Φ□)", sci(num("/cond_handles"))),
-        ("cond(fitted rows)", sci(num("/cond_fitted"))),
-        (
-            "regularised directions",
-            opt_int(s, "/regularised_directions"),
-        ),
-        ("RMS error (% of diagonal)", fix(num("/error/rms"), 4)),
-        ("KG error", fix(num("/error/kg"), 3)),
-        ("max error (% of diagonal)", fix(num("/error/max"), 4)),
-        ("worst frame (RMS %)", worst(s)),
-        ("jitter ratio (cage / mesh)", fix(num("/jitter_ratio"), 3)),
-        ("cage extent (over rest cage)", fix(num("/extent"), 3)),
-        ("compression ratio", fix(num("/compression/ratio"), 4)),
-        (
-            "bits / vertex / frame",
-            fix(num("/compression/bits_per_vertex_per_frame"), 3),
-        ),
-        ("time: coordinates (s)", fix(num("/times/coordinates"), 3)),
-        ("time: precompute (s)", fix(num("/times/precompute"), 3)),
-        ("time: frames (s)", fix(num("/times/frames"), 3)),
-        ("time: total fit (s)", fix(num("/times/total"), 3)),
-    ];
-    for (k, v) in rows {
-        let _ = writeln!(
-            o,
-            "<tr><th>{}</th><td class=\"n\">{}</td></tr>",
-            esc(k),
-            esc(&v)
-        );
-    }
-    if let Some(m) = &p.measured {
-        let _ = writeln!(
-            o,
-            "<tr><th>RMS / max error, re-measured against the input</th>\
-             <td class=\"n\">{:.4} / {:.4}</td></tr>",
-            m.rms, m.max
-        );
-    }
-    o.push_str("</table>\n");
-
-    o.push_str("<h2>Parameters</h2>\n<table>\n");
-    let mut params = Vec::new();
-    flatten("", &h.params, &mut params);
-    let _ = writeln!(
-        o,
-        "<tr><th>coordinates</th><td>{}</td></tr>",
-        esc(&h.coordinates)
-    );
-    for (k, v) in params {
-        let _ = writeln!(o, "<tr><th>{}</th><td>{}</td></tr>", esc(&k), esc(&v));
+    };
+    for (k, v) in [
+        ("input", input),
+        ("cage", cage),
+        ("solver", solver_line(&h.params)),
+    ] {
+        let _ = writeln!(o, "<tr><th>{k}</th><td>{}</td></tr>", esc(&v));
     }
     o.push_str("</table>\n");
 
@@ -140,18 +96,25 @@ pub(crate) fn index_html(p: &Page) -> String {
             o,
             "<p>Each image shows the input (left) and the reconstruction Φ·C<sub>k</sub> \
              (right) from one camera, the reconstruction coloured by per-vertex error in % of \
-             the rest bounding-box diagonal (colour bar 0 to {:.3} %, the same for every \
-             frame).</p>",
-            p.colour_bar_max
+             the rest bounding-box diagonal. The colour bar, the same for every frame, runs \
+             from 0 to {:.3} %, the {:.0}th percentile of the shown vertex errors, so that \
+             the bulk of the error spans the colours; the largest, {:.3} %, and every error \
+             above the top share its colour.</p>",
+            p.colour_bar_max,
+            crate::COLOUR_BAR_PERCENTILE,
+            p.error_max
         );
     }
     for f in p.frames {
         let caption = match &f.error {
             Some(e) => format!(
-                "frame {} ({}): RMS {:.4} %, max {:.4} %, KG {:.3}",
-                f.frame, f.name, e.rms, e.max, e.kg
+                "frame {} ({}): RMS {:.4} %, max {:.4} %, KG {:.3}; shown for its {}",
+                f.frame, f.name, e.rms, e.max, e.kg, f.why
             ),
-            None => format!("frame {} ({}): reconstruction only", f.frame, f.name),
+            None => format!(
+                "frame {} ({}): reconstruction only; shown: {}",
+                f.frame, f.name, f.why
+            ),
         };
         let _ = writeln!(
             o,
@@ -200,6 +163,36 @@ pub(crate) fn index_html(p: &Page) -> String {
             sh.len()
         );
     }
+
+    let title = if edited.is_some() {
+        "Summary of the fit, before the edit"
+    } else {
+        "Summary"
+    };
+    let _ = writeln!(o, "<h2>{title}</h2>\n<table>");
+    o.push_str(&summary_rows(p, s));
+    if let Some(m) = &p.measured {
+        let _ = writeln!(
+            o,
+            "<tr><th>RMS / max error of these cages, measured by the report</th>\
+             <td class=\"n\">{:.4} / {:.4}</td></tr>",
+            m.rms, m.max
+        );
+    }
+    o.push_str("</table>\n");
+
+    o.push_str("<h2>Parameters</h2>\n<table>\n");
+    let mut params = Vec::new();
+    flatten("", &h.params, &mut params);
+    let _ = writeln!(
+        o,
+        "<tr><th>coordinates</th><td>{}</td></tr>",
+        esc(&h.coordinates)
+    );
+    for (k, v) in params {
+        let _ = writeln!(o, "<tr><th>{}</th><td>{}</td></tr>", esc(&k), esc(&v));
+    }
+    o.push_str("</table>\n");
     if let Some(w) = s.get("warnings").and_then(Value::as_array) {
         if !w.is_empty() {
             o.push_str("<h2>Warnings of the fit</h2>\n<ul>\n");
@@ -214,6 +207,120 @@ pub(crate) fn index_html(p: &Page) -> String {
         "<p><small>Written by cager-report {}.</small></p>\n</body></html>",
         env!("CARGO_PKG_VERSION")
     );
+    o
+}
+
+/// The note at the top of an edited file's page: where it came from, what changed, and the
+/// error before and after the edit.
+fn edited_note(p: &Page, frames: &[usize], before: &Value) -> String {
+    let sm = &p.file.summary;
+    let err = |v: Option<f64>| v.map_or("unknown".to_string(), |x| format!("{x:.4} %"));
+    let after = match &p.measured {
+        Some(m) => format!(
+            "after the edit (measured now against the input): RMS {}, max {}",
+            err(Some(m.rms)),
+            err(Some(m.max))
+        ),
+        None => "after the edit: not measured (the input frames were not available)".into(),
+    };
+    format!(
+        "<p class=\"note\">Edited file, from <code>{}</code>: {} of {} frames changed ({}), \
+         {} of {} cage vertices moved. Error before the edit (the fit's): RMS {}, max {}; \
+         {}.</p>\n",
+        esc(sm["edited_from"].as_str().unwrap_or("?")),
+        frames.len(),
+        p.file.frame_count(),
+        esc(&cager::edit::index_ranges(frames)),
+        sm["edited_cage_vertices"],
+        p.file.header.rest_cage.vertices.len(),
+        err(before.pointer("/error/rms").and_then(Value::as_f64)),
+        err(before.pointer("/error/max").and_then(Value::as_f64)),
+        esc(&after)
+    )
+}
+
+/// The solver's settings in one line, from the file's parameters.
+fn solver_line(params: &Value) -> String {
+    let get = |k: &str| {
+        params.pointer(k).map(|v| match v {
+            Value::String(s) => s.clone(),
+            v => v.to_string(),
+        })
+    };
+    let mut parts = Vec::new();
+    for (label, key) in [
+        ("τ", "/fit/tau"),
+        ("prior weight", "/fit/prior_weight"),
+        ("Laplacian", "/fit/laplacian"),
+        ("temporal", "/fit/temporal"),
+        ("rows", "/fit/rows/kind"),
+        ("rotation iterations", "/fit/rotation_iterations"),
+        ("rest frame", "/rest"),
+    ] {
+        if let Some(v) = get(key) {
+            let v = if v == "null" {
+                "none (hard split)".to_string()
+            } else {
+                v
+            };
+            parts.push(format!("{label} {v}"));
+        }
+    }
+    if parts.is_empty() {
+        "not recorded".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+/// The summary table's rows (`<tr>` lines) from the fit's summary `s`.
+fn summary_rows(p: &Page, s: &Value) -> String {
+    let h = &p.file.header;
+    let num = |path: &str| s.pointer(path).and_then(Value::as_f64);
+    let rows: Vec<(&str, String)> = vec![
+        (
+            "mesh vertices n",
+            int(s, "/mesh_vertices", h.rest_mesh.vertices.len()),
+        ),
+        ("mesh triangles", h.rest_mesh.faces.len().to_string()),
+        (
+            "cage vertices m",
+            int(s, "/cage_vertices", h.rest_cage.vertices.len()),
+        ),
+        ("handles", h.handles.len().to_string()),
+        ("frames F", int(s, "/frames", p.file.frame_count())),
+        ("cond(Φ)", sci(num("/cond_phi"))),
+        ("cond(Φ□)", sci(num("/cond_handles"))),
+        ("cond(fitted rows)", sci(num("/cond_fitted"))),
+        (
+            "regularised directions",
+            opt_int(s, "/regularised_directions"),
+        ),
+        ("RMS error (% of diagonal)", fix(num("/error/rms"), 4)),
+        ("KG error", fix(num("/error/kg"), 3)),
+        ("max error (% of diagonal)", fix(num("/error/max"), 4)),
+        ("worst frame (RMS %)", worst(s)),
+        ("jitter ratio (cage / mesh)", fix(num("/jitter_ratio"), 3)),
+        ("cage extent (over rest cage)", fix(num("/extent"), 3)),
+        ("compression ratio", fix(num("/compression/ratio"), 4)),
+        (
+            "bits / vertex / frame",
+            fix(num("/compression/bits_per_vertex_per_frame"), 3),
+        ),
+        ("time: coordinates (s)", fix(num("/times/coordinates"), 3)),
+        ("time: precompute (s)", fix(num("/times/precompute"), 3)),
+        ("time: frames (s)", fix(num("/times/frames"), 3)),
+        ("time: total fit (s)", fix(num("/times/total"), 3)),
+    ];
+    let mut o = String::new();
+    for (k, v) in rows {
+        let _ = writeln!(
+            o,
+            "<tr><th>{}</th><td class=\"n\">{}</td></tr>",
+            esc(k),
+            esc(&v)
+        );
+    }
     o
 }
 

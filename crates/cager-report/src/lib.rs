@@ -39,7 +39,7 @@ pub struct ReportOptions {
     pub supersample: usize,
     /// Camera direction; `None`: [`View::auto`] on the rest mesh.
     pub view: Option<View>,
-    /// Frames to render; `None`: the rest frame, the worst-RMS frame and the middle frame.
+    /// Frames to render; `None`: the worst-RMS frame and two others (see [`ReportSummary`]).
     pub show_frames: Option<Vec<usize>>,
     /// Take the per-frame errors and the mesh's jitter from the file's stored summary instead of
     /// reading and measuring every input frame (only the shown frames are read). Right only
@@ -68,13 +68,19 @@ pub struct ReportSummary {
     pub out_dir: PathBuf,
     /// The files written, relative to `out_dir`, `index.html` last.
     pub files: Vec<String>,
-    /// The frames rendered.
+    /// The frames rendered, in frame order.
     pub shown_frames: Vec<usize>,
+    /// Why each shown frame was chosen (by default: the largest RMS error, the largest single
+    /// vertex error, the median RMS error; never the rest frame, whose error is 0).
+    pub shown_because: Vec<String>,
     /// Whether the input frames were used (per-vertex errors, mesh jitter).
     pub with_input: bool,
-    /// Top of the error colour bar, % of the diagonal (the largest vertex error of the shown
-    /// frames; 0 without input).
+    /// Top of the error colour bar, % of the diagonal: the [`COLOUR_BAR_PERCENTILE`]th
+    /// percentile of the shown frames' vertex errors, so that the bulk of the error spans the
+    /// colours (0 without input). Larger errors get the top colour.
     pub colour_bar_max: f64,
+    /// The largest vertex error of the shown frames, % of the diagonal (in the legend too).
+    pub shown_error_max: f64,
     /// Sequence RMS and max error measured against the input (None without input).
     pub rms: Option<f64>,
     pub max: Option<f64>,
@@ -98,6 +104,9 @@ pub struct ReportTimes {
     /// Singular values of Φ and Φ□.
     pub spectrum: f64,
 }
+
+/// The percentile of the shown vertex errors at the top of the colour bar.
+pub const COLOUR_BAR_PERCENTILE: f64 = 99.0;
 
 /// Stage names passed to the progress callback.
 pub const STAGE_MEASURE: &str = "measuring";
@@ -204,7 +213,10 @@ pub fn write_report_with_progress(
         cage_motion.push(c);
     }
 
-    let shown = shown_frames(file, per_frame.as_deref(), options)?;
+    let (shown, shown_because): (Vec<usize>, Vec<String>) =
+        shown_frames(file, per_frame.as_deref(), options)?
+            .into_iter()
+            .unzip();
     let view = options
         .view
         .unwrap_or_else(|| View::auto(&h.rest_mesh.vertices));
@@ -224,10 +236,16 @@ pub fn write_report_with_progress(
     let shown_images = render_shown_frames(file, frames, &phi, &shown, &view, options, &|i| {
         progress(STAGE_RENDER, i + 2, shown.len() + 1)
     })?;
-    let bar_max = shown_images.bar_max;
+    let (bar_max, error_max) = (shown_images.bar_max, shown_images.error_max);
     let mut frame_files = Vec::new();
-    for (image, png) in shown_images.images.into_iter().zip(&shown_images.png) {
+    for ((mut image, png), why) in shown_images
+        .images
+        .into_iter()
+        .zip(&shown_images.png)
+        .zip(&shown_because)
+    {
         write(&image.file, png, &mut files)?;
+        image.why = why.clone();
         frame_files.push(image);
     }
 
@@ -266,6 +284,7 @@ pub fn write_report_with_progress(
         plots: &plot_files,
         notes: &notes,
         colour_bar_max: bar_max,
+        error_max,
         spectrum: (&sigma_phi, &sigma_handles, tau),
     });
     write("index.html", page.as_bytes(), &mut files)?;
@@ -274,8 +293,10 @@ pub fn write_report_with_progress(
         out_dir: out_dir.to_path_buf(),
         files,
         shown_frames: shown,
+        shown_because,
         with_input: measured.is_some(),
         colour_bar_max: bar_max,
+        shown_error_max: error_max,
         rms: total.map(|t| t.rms),
         max: total.map(|t| t.max),
         notes,
@@ -288,8 +309,11 @@ pub fn write_report_with_progress(
 struct ShownFrames {
     images: Vec<html::FrameImage>,
     png: Vec<Vec<u8>>,
-    /// Largest vertex error over the shown frames, % of the diagonal (0 without input).
+    /// Top of the colour bar: a high percentile of the shown vertex errors, % of the diagonal
+    /// (0 without input).
     bar_max: f64,
+    /// Largest vertex error over the shown frames, % of the diagonal (0 without input).
+    error_max: f64,
 }
 
 /// Renders `frame_NNNN.png` for each of `shown`: the reconstruction Φ C_k and, when `frames`
@@ -323,27 +347,37 @@ fn render_shown_frames(
         };
         panels.push((k, recon, input));
     }
-    let bar_max = panels
+    let mut errors: Vec<f64> = panels
         .iter()
         .filter_map(|p| p.2.as_ref())
-        .flat_map(|i| &i.1)
-        .fold(0.0f64, |a, &b| a.max(b));
+        .flat_map(|i| i.1.iter().copied())
+        .filter(|e| e.is_finite())
+        .collect();
+    errors.sort_unstable_by(f64::total_cmp);
+    let error_max = errors.last().copied().unwrap_or(0.0);
+    let bar_max = match percentile(&errors, COLOUR_BAR_PERCENTILE) {
+        p if p > 0.0 => p,
+        _ => error_max,
+    };
     let mut out = ShownFrames {
         images: Vec::new(),
         png: Vec::new(),
         bar_max,
+        error_max,
     };
     for (i, (k, recon, input)) in panels.iter().enumerate() {
         let with_input = input
             .as_ref()
             .map(|(x, e, fe)| (x.as_slice(), e.as_slice(), fe));
-        let img = render_frame(file, *k, with_input, recon, bar_max, view, options)?;
+        let scale = (bar_max, error_max);
+        let img = render_frame(file, *k, with_input, recon, scale, view, options)?;
         out.png.push(img.encode_png()?);
         out.images.push(html::FrameImage {
             frame: *k,
             name: h.frame_names.get(*k).cloned().unwrap_or_default(),
             file: format!("frame_{k:04}.png"),
             error: input.as_ref().map(|i| i.2),
+            why: String::new(),
         });
         done(i);
     }
@@ -438,13 +472,25 @@ fn stored_per_frame(summary: &serde_json::Value, f: usize) -> Option<Vec<FrameEr
     (v.len() == f).then_some(v)
 }
 
-/// The frames to render: as asked (checked against F), or rest, worst-RMS and middle frames
-/// (sorted, without repeats).
+/// The `p`th percentile (0-100, nearest rank) of `sorted` values (ascending); 0 when empty.
+pub fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return 0.0;
+    }
+    let rank = (p / 100.0 * sorted.len() as f64).ceil() as usize;
+    sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+/// The frames to render with why each was chosen, in frame order: as asked (checked against
+/// F), or the frame with the largest RMS error, the one with the largest single-vertex error
+/// and the one with the median RMS error (a typical frame), filled up to three with evenly
+/// spaced frames. The rest frame (error 0 by construction) is left out unless it is all there
+/// is.
 fn shown_frames(
     file: &CagerFile,
     per_frame: Option<&[FrameError]>,
     options: &ReportOptions,
-) -> Result<Vec<usize>> {
+) -> Result<Vec<(usize, String)>> {
     let f = file.frame_count();
     if let Some(asked) = &options.show_frames {
         if let Some(&bad) = asked.iter().find(|&&k| k >= f) {
@@ -454,7 +500,12 @@ fn shown_frames(
             )));
         }
         let mut seen = std::collections::HashSet::new();
-        return Ok(asked.iter().copied().filter(|k| seen.insert(*k)).collect());
+        return Ok(asked
+            .iter()
+            .copied()
+            .filter(|k| seen.insert(*k))
+            .map(|k| (k, "asked for".to_string()))
+            .collect());
     }
     let rest = file
         .header
@@ -463,18 +514,47 @@ fn shown_frames(
         .and_then(|r| r.as_u64())
         .map_or(0, |r| r as usize)
         .min(f - 1);
-    let mut v = vec![rest, f / 2];
+    let mut chosen: Vec<(usize, String)> = Vec::new();
+    let add = |k: usize, why: String, chosen: &mut Vec<(usize, String)>| {
+        if (k != rest || f == 1) && chosen.len() < 3 && chosen.iter().all(|c| c.0 != k) {
+            chosen.push((k, why));
+        }
+    };
     if let Some(pf) = per_frame {
-        let worst = pf
+        let mut by_rms: Vec<usize> = (0..pf.len()).filter(|&k| k != rest).collect();
+        by_rms.sort_by(|&a, &b| pf[b].rms.total_cmp(&pf[a].rms).then(a.cmp(&b)));
+        if let Some(&w) = by_rms.first() {
+            let why = format!("largest RMS error ({:.3} %)", pf[w].rms);
+            add(w, why, &mut chosen);
+        }
+        let worst_max = by_rms
             .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.rms.total_cmp(&b.1.rms))
-            .map_or(0, |(k, _)| k);
-        v.push(worst);
+            .copied()
+            .max_by(|&a, &b| pf[a].max.total_cmp(&pf[b].max).then(b.cmp(&a)));
+        if let Some(w) = worst_max {
+            let why = format!("largest single-vertex error ({:.3} %)", pf[w].max);
+            add(w, why, &mut chosen);
+        }
+        if !by_rms.is_empty() {
+            let m = by_rms[by_rms.len() / 2];
+            let why = format!("median RMS error ({:.3} %): a typical frame", pf[m].rms);
+            add(m, why, &mut chosen);
+        }
     }
-    v.sort_unstable();
-    v.dedup();
-    Ok(v)
+    for q in [2, 1, 3, 0, 4] {
+        let k = (q * f / 4).min(f - 1);
+        let why = if per_frame.is_some() {
+            "evenly spaced (the frames above coincide)"
+        } else {
+            "evenly spaced (no per-frame errors known)"
+        };
+        add(k, why.to_string(), &mut chosen);
+    }
+    if chosen.is_empty() {
+        chosen.push((rest, "the only frame".into()));
+    }
+    chosen.sort_by_key(|c| c.0);
+    Ok(chosen)
 }
 
 const BACKGROUND: Rgb = [1.0, 1.0, 1.0];
@@ -486,6 +566,8 @@ const INK: [u8; 3] = [30, 30, 30];
 const TITLE: usize = 40;
 /// Width of the colour bar column.
 const BAR: usize = 150;
+/// Height of the legend under the colour bar (two lines).
+const LEGEND: usize = 50;
 
 /// Renders one mesh panel (supersampled, then filtered down).
 fn render_panel(
@@ -562,13 +644,14 @@ fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result
 ///
 /// * `input`    (n by 3 input positions, n per-vertex errors in %, the frame's error) if known
 /// * `recon`    n by 3 reconstruction Φ C_k
-/// * `bar_max`  top of the colour bar, % of the diagonal (shared by every shown frame)
+/// * `scale`    (top of the colour bar, largest shown vertex error), % of the diagonal (shared
+///   by every shown frame)
 fn render_frame(
     file: &CagerFile,
     k: usize,
     input: Option<(&[Point], &[f64], &FrameError)>,
     recon: &[Point],
-    bar_max: f64,
+    scale: (f64, f64),
     view: &View,
     options: &ReportOptions,
 ) -> Result<Image> {
@@ -587,6 +670,7 @@ fn render_frame(
         Some((x, e, fe)) => {
             let neutral = vec![NEUTRAL; x.len()];
             let left = render_panel(&camera, options, x, faces, &neutral, |_, _| {});
+            let (bar_max, error_max) = scale;
             let colours = colour::map_values(e, bar_max);
             let right = render_panel(&camera, options, recon, faces, &colours, |_, _| {});
             let mut img = Image::new(2 * pw + BAR, ph + TITLE + 24, [255, 255, 255]);
@@ -605,9 +689,19 @@ fn render_frame(
                 x: (2 * pw + 16) as i64,
                 y: (TITLE + 24 + 40) as i64,
                 width: 26,
-                height: (ph - 80) as i64,
+                // Room below for the two legend lines.
+                height: (ph - 80 - LEGEND) as i64,
             };
             colour::draw_colour_bar(&mut img, bar, bar_max, "%", "error");
+            // The legend says where the top is and how far the worst vertex goes beyond it.
+            let legend = [
+                format!("top {COLOUR_BAR_PERCENTILE:.0}th pct"),
+                format!("max {error_max:.3}%"),
+            ];
+            for (i, line) in legend.iter().enumerate() {
+                let y = bar.y + bar.height + 12 + 20 * i as i64;
+                img.draw_text((2 * pw + 6) as i64, y, line, 2, INK);
+            }
             let title = format!(
                 "frame {k} ({name}): RMS {:.3}%  max {:.3}% of the diagonal",
                 fe.rms, fe.max

@@ -462,7 +462,11 @@ pub fn shade_vertices(
                 (0.5, 0.0)
             };
             let k = (0.38 + 0.62 * diffuse - 0.12 * rim * rim) as f32;
-            c.map(|x| (x * k).clamp(0.0, 1.0))
+            // Light added in proportion to how dark the colour is: on a dark error colour
+            // (viridis' low end) the product alone leaves the shape unreadable.
+            let luma = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+            let lift = (0.35 * diffuse.powi(3)) as f32 * (1.0 - luma).max(0.0);
+            c.map(|x| (x * k + lift).clamp(0.0, 1.0))
         })
         .collect()
 }

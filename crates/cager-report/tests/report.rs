@@ -301,11 +301,14 @@ fn a_report_of_the_faerie_writes_every_file_and_a_self_contained_page() {
     let out = dir.path().join("report");
     let summary = write_report(&file, Some(&source), &small(), &out).expect("report");
     assert!(summary.with_input);
+    // The worst frame and two others, never the rest frame (whose error is 0).
     let worst = file.summary["error"]["worst_frame"].as_u64().unwrap() as usize;
-    let mut expected = vec![0, file.frame_count() / 2, worst];
-    expected.sort_unstable();
-    expected.dedup();
-    assert_eq!(summary.shown_frames, expected);
+    let expected = summary.shown_frames.clone();
+    assert_eq!(expected.len(), 3, "{expected:?}");
+    assert!(
+        expected.contains(&worst) && !expected.contains(&0),
+        "{expected:?}"
+    );
     // The re-measured error is the fit's own (same frames, same cages up to f32 storage).
     let rms = file.summary["error"]["rms"].as_f64().unwrap();
     assert!((summary.rms.unwrap() - rms).abs() < 1e-3 * rms.max(1.0));

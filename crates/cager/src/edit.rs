@@ -15,6 +15,46 @@ pub struct EditStats {
     pub vertices: usize,
 }
 
+/// Sorted indices as ranges, for messages: `0-3, 7, 9-10` ("none" when empty).
+pub fn index_ranges(indices: &[usize]) -> String {
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < indices.len() {
+        let mut j = i;
+        while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j {
+            indices[i].to_string()
+        } else {
+            format!("{}-{}", indices[i], indices[j])
+        });
+        i = j + 1;
+    }
+    if parts.is_empty() {
+        "none".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+/// The frames an edited file's summary lists as changed (`edited_frames`), or `None` when the
+/// summary is not an edit's.
+pub fn edited_frames(summary: &serde_json::Value) -> Option<Vec<usize>> {
+    summary.get("edited_from")?;
+    Some(
+        summary["edited_frames"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .filter_map(|v| v.as_u64())
+                    .map(|k| k as usize)
+                    .collect()
+            })
+            .unwrap_or_default(),
+    )
+}
+
 /// `original` with its cages replaced by `cages` (same shape: F cages of m points).
 ///
 /// Everything else is kept bit for bit (rest mesh, rest cage, handles, coordinates, parameters,
@@ -258,5 +298,12 @@ mod tests {
         let mut nan = good;
         nan[0][0][1] = f64::NAN;
         assert!(err(imported_cages(&f, &nan, None, Path::new("x"))).contains("not a finite"));
+    }
+
+    #[test]
+    fn index_ranges_join_runs() {
+        assert_eq!(super::index_ranges(&[0, 1, 2, 3, 7, 9, 10]), "0-3, 7, 9-10");
+        assert_eq!(super::index_ranges(&[4]), "4");
+        assert_eq!(super::index_ranges(&[]), "none");
     }
 }

@@ -52,22 +52,14 @@ pub fn run(a: InfoArgs) -> Result<()> {
         row(&format!("  {k}"), v)?;
     }
     let mut fit_summary = &f.summary;
-    if let Some(from) = f.summary.get("edited_from") {
-        let frames: Vec<usize> = f.summary["edited_frames"]
-            .as_array()
-            .map(|a| {
-                a.iter()
-                    .filter_map(|v| v.as_u64())
-                    .map(|k| k as usize)
-                    .collect()
-            })
-            .unwrap_or_default();
+    if let Some(frames) = cager::edit::edited_frames(&f.summary) {
+        let from = &f.summary["edited_from"];
         outln!(
             "  EDITED from {}: {} of {} frames changed ({}), {} of {} cage vertices moved",
             from.as_str().unwrap_or("?"),
             frames.len(),
             f.frame_count(),
-            ranges(&frames),
+            cager::edit::index_ranges(&frames),
             f.summary["edited_cage_vertices"],
             h.rest_cage.vertices.len()
         )?;
@@ -136,27 +128,4 @@ fn flatten_json(v: &serde_json::Value) -> Vec<(String, String)> {
     let mut out = Vec::new();
     walk("", v, &mut out);
     out
-}
-
-/// Sorted frame indices as ranges: `0-3, 7, 9-10` ("none" when empty).
-pub fn ranges(frames: &[usize]) -> String {
-    let mut parts = Vec::new();
-    let mut i = 0;
-    while i < frames.len() {
-        let mut j = i;
-        while j + 1 < frames.len() && frames[j + 1] == frames[j] + 1 {
-            j += 1;
-        }
-        parts.push(if i == j {
-            frames[i].to_string()
-        } else {
-            format!("{}-{}", frames[i], frames[j])
-        });
-        i = j + 1;
-    }
-    if parts.is_empty() {
-        "none".into()
-    } else {
-        parts.join(", ")
-    }
 }
