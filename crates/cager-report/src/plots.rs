@@ -3,7 +3,9 @@
 //!
 //! Every series is one `<polyline class="series" data-name=".." data-count="N">` with N points;
 //! every horizontal marker is one `<line class="marker" data-value="v">`, so tests and scripts
-//! can read the plots back.
+//! can read the plots back. Legends sit in a row above the data (`<g class="legend">`), and a
+//! series may use a second y axis on the right (`data-axis="right"`), so that a small curve is
+//! not flattened by a large one.
 
 use crate::colour::{nice_ticks, tick_decimals};
 use cager::metrics::FrameError;
@@ -17,6 +19,8 @@ pub struct Series {
     pub colour: String,
     /// (x, y) points in data units, drawn in this order.
     pub points: Vec<(f64, f64)>,
+    /// Drawn against the right y axis (the plot's `y2_label`) instead of the left one.
+    pub right_axis: bool,
 }
 
 /// A horizontal line across the plot at `value` (e.g. a cut-off), with a label.
@@ -33,6 +37,8 @@ pub struct Plot {
     pub title: String,
     pub x_label: String,
     pub y_label: String,
+    /// Label of the right y axis, used by series with `right_axis` (empty: none).
+    pub y2_label: String,
     /// Logarithmic y axis (values <= 0 are left out).
     pub log_y: bool,
     pub series: Vec<Series>,
@@ -42,8 +48,9 @@ pub struct Plot {
 const W: f64 = 720.0;
 const H: f64 = 360.0;
 const LEFT: f64 = 78.0;
-const RIGHT: f64 = 20.0;
-const TOP: f64 = 34.0;
+const RIGHT: f64 = 78.0;
+/// Title, then the legend row, then the data.
+const TOP: f64 = 56.0;
 const BOTTOM: f64 = 50.0;
 
 /// Error per frame: RMS and max vertex error, % of the rest bounding-box diagonal.
@@ -60,18 +67,21 @@ pub fn error_plot(errors: &[FrameError]) -> Plot {
     Plot {
         title: "Reconstruction error per frame".into(),
         x_label: "frame".into(),
-        y_label: "% of the bounding-box diagonal".into(),
+        y_label: "RMS, % of the bounding-box diagonal".into(),
+        y2_label: "max, % of the bounding-box diagonal".into(),
         log_y: false,
         series: vec![
             Series {
-                name: "max".into(),
-                colour: "#d62728".into(),
-                points: pts(|e| e.max),
-            },
-            Series {
-                name: "RMS".into(),
+                name: "RMS (left axis)".into(),
                 colour: "#1f77b4".into(),
                 points: pts(|e| e.rms),
+                right_axis: false,
+            },
+            Series {
+                name: "max (right axis)".into(),
+                colour: "#d62728".into(),
+                points: pts(|e| e.max),
+                right_axis: true,
             },
         ],
         markers: Vec::new(),
@@ -95,18 +105,21 @@ pub fn jitter_plot(cage: &[f64], mesh: Option<&[f64]>, diag: f64) -> Plot {
         name: "cage".into(),
         colour: "#ff7f0e".into(),
         points: pts(cage),
+        right_axis: false,
     }];
     if let Some(m) = mesh {
         series.push(Series {
             name: "input mesh".into(),
             colour: "#2ca02c".into(),
             points: pts(m),
+            right_axis: false,
         });
     }
     Plot {
         title: "Jitter per frame: mean |x(k+1) - 2x(k) + x(k-1)|".into(),
         x_label: "frame".into(),
         y_label: "% of the bounding-box diagonal".into(),
+        y2_label: String::new(),
         log_y: false,
         series,
         markers: Vec::new(),
@@ -142,20 +155,71 @@ pub fn spectrum_plot(sigma_phi: &[f64], sigma_handles: &[f64], tau: Option<f64>)
         title: "Singular values of Φ and of the handle rows Φ□".into(),
         x_label: "index i".into(),
         y_label: "σ_i".into(),
+        y2_label: String::new(),
         log_y: true,
         series: vec![
             Series {
                 name: "Φ (all rows)".into(),
                 colour: c_phi.into(),
                 points: pts(sigma_phi),
+                right_axis: false,
             },
             Series {
                 name: "Φ□ (handle rows)".into(),
                 colour: c_h.into(),
                 points: pts(sigma_handles),
+                right_axis: false,
             },
         ],
         markers,
+    }
+}
+
+/// A y axis: its range in data units and whether it is logarithmic.
+#[derive(Clone, Copy)]
+struct YAxis {
+    lo: f64,
+    hi: f64,
+    log: bool,
+}
+
+impl YAxis {
+    /// The axis over `ys` (and 0, on a linear axis), padded to round decades on a log one.
+    fn over(ys: impl Iterator<Item = f64>, log: bool) -> YAxis {
+        let ys = ys.filter(|&y| y.is_finite() && (!log || y > 0.0));
+        let (mut lo, mut hi) = min_max(ys, if log { (0.1, 1.0) } else { (0.0, 1.0) });
+        if !log {
+            lo = lo.min(0.0);
+            hi = if hi > lo { hi * 1.05 } else { lo + 1.0 };
+        } else {
+            lo = 10f64.powf(lo.log10().floor());
+            hi = 10f64.powf(hi.log10().ceil());
+            if hi <= lo {
+                hi = lo * 10.0;
+            }
+        }
+        YAxis { lo, hi, log }
+    }
+
+    /// 0 at the bottom, 1 at the top.
+    fn t(&self, y: f64) -> f64 {
+        if self.log {
+            (y.log10() - self.lo.log10()) / (self.hi.log10() - self.lo.log10())
+        } else {
+            (y - self.lo) / (self.hi - self.lo)
+        }
+    }
+
+    fn ticks(&self) -> Vec<f64> {
+        if self.log {
+            let (a, b) = (
+                self.lo.log10().round() as i32,
+                self.hi.log10().round() as i32,
+            );
+            (a..=b).map(|e| 10f64.powi(e)).collect()
+        } else {
+            nice_ticks(self.lo, self.hi, 6)
+        }
     }
 }
 
@@ -166,35 +230,26 @@ pub fn plot_svg(plot: &Plot) -> String {
         .series
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.0));
-    let ys = plot
+    let axis_of = |right: bool| {
+        let ys = plot
+            .series
+            .iter()
+            .filter(|s| s.right_axis == right)
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(plot.markers.iter().filter(|_| !right).map(|m| m.value));
+        YAxis::over(ys, plot.log_y)
+    };
+    let left = axis_of(false);
+    let right = plot
         .series
         .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1))
-        .chain(plot.markers.iter().map(|m| m.value))
-        .filter(|&y| y.is_finite() && usable(y));
+        .any(|s| s.right_axis)
+        .then(|| axis_of(true));
     let (x_lo, x_hi) = min_max(xs, (0.0, 1.0));
-    let (mut y_lo, mut y_hi) = min_max(ys, if plot.log_y { (0.1, 1.0) } else { (0.0, 1.0) });
-    if !plot.log_y {
-        y_lo = y_lo.min(0.0);
-        y_hi = if y_hi > y_lo { y_hi * 1.05 } else { y_lo + 1.0 };
-    } else {
-        y_lo = 10f64.powf(y_lo.log10().floor());
-        y_hi = 10f64.powf(y_hi.log10().ceil());
-        if y_hi <= y_lo {
-            y_hi = y_lo * 10.0;
-        }
-    }
     let x_hi = if x_hi > x_lo { x_hi } else { x_lo + 1.0 };
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let sx = |x: f64| LEFT + (x - x_lo) / (x_hi - x_lo) * pw;
-    let sy = |y: f64| {
-        let t = if plot.log_y {
-            (y.log10() - y_lo.log10()) / (y_hi.log10() - y_lo.log10())
-        } else {
-            (y - y_lo) / (y_hi - y_lo)
-        };
-        TOP + (1.0 - t) * ph
-    };
+    let sy = |axis: &YAxis, y: f64| TOP + (1.0 - axis.t(y)) * ph;
 
     let mut s = String::new();
     let _ = writeln!(
@@ -220,26 +275,44 @@ pub fn plot_svg(plot: &Plot) -> String {
             TOP + ph + 16.0
         );
     }
-    let y_ticks: Vec<f64> = if plot.log_y {
-        let (a, b) = (y_lo.log10().round() as i32, y_hi.log10().round() as i32);
-        (a..=b).map(|e| 10f64.powi(e)).collect()
-    } else {
-        nice_ticks(y_lo, y_hi, 6)
-    };
-    let yd = tick_decimals(&y_ticks);
-    for &t in &y_ticks {
-        let y = sy(t);
-        let label = if plot.log_y {
+    let label = |t: f64, d: usize| {
+        if plot.log_y {
             format!("1e{}", t.log10().round() as i32)
         } else {
-            format!("{t:.yd$}")
-        };
+            format!("{t:.d$}")
+        }
+    };
+    let y_ticks = left.ticks();
+    let yd = tick_decimals(&y_ticks);
+    for &t in &y_ticks {
+        let y = sy(&left, t);
         let _ = writeln!(
             s,
-            r##"<line x1="{LEFT}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="#e4e4e4"/><text x="{:.1}" y="{:.1}" text-anchor="end">{label}</text>"##,
+            r##"<line x1="{LEFT}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="#e4e4e4"/><text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"##,
             LEFT + pw,
             LEFT - 6.0,
-            y + 4.0
+            y + 4.0,
+            label(t, yd)
+        );
+    }
+    if let Some(r) = &right {
+        let ticks = r.ticks();
+        let d = tick_decimals(&ticks);
+        for &t in &ticks {
+            let _ = writeln!(
+                s,
+                r#"<text class="y2" x="{:.1}" y="{:.1}" text-anchor="start">{}</text>"#,
+                LEFT + pw + 6.0,
+                sy(r, t) + 4.0,
+                label(t, d)
+            );
+        }
+        let _ = writeln!(
+            s,
+            r#"<text transform="translate({:.1} {:.1}) rotate(90)" text-anchor="middle">{}</text>"#,
+            W - 16.0,
+            TOP + ph / 2.0,
+            esc(&plot.y2_label)
         );
     }
     let _ = writeln!(
@@ -259,51 +332,67 @@ pub fn plot_svg(plot: &Plot) -> String {
         TOP + ph / 2.0,
         esc(&plot.y_label)
     );
-    for m in &plot.markers {
+    for (i, m) in plot.markers.iter().enumerate() {
         if !(m.value.is_finite() && usable(m.value)) {
             continue;
         }
-        let y = sy(m.value);
+        let y = sy(&left, m.value);
+        // Labels alternate between the right and left ends (two cut-offs close together do
+        // not overprint), on a white halo so that no line strikes them through.
+        let (lx, anchor) = if i % 2 == 0 {
+            (LEFT + pw - 6.0, "end")
+        } else {
+            (LEFT + 6.0, "start")
+        };
         let _ = writeln!(
             s,
-            r#"<line class="marker" data-value="{:e}" x1="{LEFT}" y1="{y:.2}" x2="{:.1}" y2="{y:.2}" stroke="{}" stroke-dasharray="6 4" stroke-width="1.5"/><text x="{:.1}" y="{:.1}" text-anchor="end" fill="{}">{}</text>"#,
+            r#"<line class="marker" data-value="{:e}" x1="{LEFT}" y1="{y:.2}" x2="{:.1}" y2="{y:.2}" stroke="{}" stroke-dasharray="6 4" stroke-width="1.5"/>"#,
             m.value,
             LEFT + pw,
             esc(&m.colour),
-            LEFT + pw - 6.0,
+        );
+        let _ = writeln!(
+            s,
+            r#"<text class="marker-label" x="{lx:.1}" y="{:.1}" text-anchor="{anchor}" fill="{}" stroke="white" stroke-width="4" paint-order="stroke">{}</text>"#,
             y - 5.0,
             esc(&m.colour),
             esc(&m.label)
         );
     }
-    for (i, series) in plot.series.iter().enumerate() {
+    let mut legend_x = LEFT;
+    for series in &plot.series {
+        let axis = match &right {
+            Some(r) if series.right_axis => r,
+            _ => &left,
+        };
         let pts: Vec<String> = series
             .points
             .iter()
             .filter(|p| p.0.is_finite() && p.1.is_finite() && usable(p.1))
-            .map(|&(x, y)| format!("{:.2},{:.2}", sx(x), sy(y)))
+            .map(|&(x, y)| format!("{:.2},{:.2}", sx(x), sy(axis, y)))
             .collect();
         let _ = writeln!(
             s,
-            r#"<polyline class="series" data-name="{}" data-count="{}" fill="none" stroke="{}" stroke-width="1.6" stroke-linejoin="round" points="{}"/>"#,
+            r#"<polyline class="series" data-name="{}" data-count="{}" data-axis="{}" fill="none" stroke="{}" stroke-width="1.6" stroke-linejoin="round" points="{}"/>"#,
             esc(&series.name),
             pts.len(),
+            if series.right_axis { "right" } else { "left" },
             esc(&series.colour),
             pts.join(" ")
         );
-        // Legend, top right inside the plot.
-        let ly = TOP + 16.0 + 16.0 * i as f64;
-        let lx = LEFT + pw - 150.0;
+        // Legend: one row between the title and the data, left to right.
+        let ly = TOP - 12.0;
         let _ = writeln!(
             s,
-            r#"<line x1="{lx:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{}" stroke-width="3"/><text x="{:.1}" y="{ly:.1}">{}</text>"#,
+            r#"<g class="legend"><line x1="{legend_x:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{}" stroke-width="3"/><text x="{:.1}" y="{ly:.1}">{}</text></g>"#,
             ly - 4.0,
-            lx + 18.0,
+            legend_x + 18.0,
             ly - 4.0,
             esc(&series.colour),
-            lx + 24.0,
+            legend_x + 24.0,
             esc(&series.name)
         );
+        legend_x += 24.0 + 7.0 * series.name.chars().count() as f64 + 24.0;
     }
     s.push_str("</svg>\n");
     s

@@ -258,3 +258,75 @@ fn an_edited_file_says_what_changed_and_the_error_before_and_after() {
         "{html}"
     );
 }
+
+/// The value of attribute `name` in the SVG element `line`.
+fn attr(line: &str, name: &str) -> Option<String> {
+    let key = format!(" {name}=\"");
+    let start = line.find(&key)? + key.len();
+    Some(line[start..].split('"').next()?.to_string())
+}
+
+#[test]
+fn plots_keep_legends_off_the_data_and_rms_on_its_own_axis() {
+    use cager::metrics::FrameError;
+    use cager_report::plots::{error_plot, plot_svg, spectrum_plot};
+    // Max errors ten times the RMS, as in real fits.
+    let errors: Vec<FrameError> = (0..50)
+        .map(|k| FrameError {
+            rms: 0.1 + 0.002 * k as f64,
+            max: 1.0 + 0.05 * (k % 7) as f64,
+            kg: 1.0,
+        })
+        .collect();
+    let svg = plot_svg(&error_plot(&errors));
+    let frame = svg.lines().find(|l| l.contains("stroke=\"#333\"")).unwrap();
+    let top: f64 = attr(frame, "y").unwrap().parse().unwrap();
+    let height: f64 = attr(frame, "height").unwrap().parse().unwrap();
+    // Every legend entry is above the data rectangle.
+    let legends: Vec<&str> = svg
+        .lines()
+        .filter(|l| l.contains("class=\"legend\""))
+        .collect();
+    assert_eq!(legends.len(), 2);
+    for l in &legends {
+        let y: f64 = attr(l, "y1").unwrap().parse().unwrap();
+        assert!(y < top, "legend at {y}, data from {top}");
+    }
+    // RMS on the left axis, max on the right: the RMS curve spans most of the height.
+    let span = |name: &str| {
+        let l = svg
+            .lines()
+            .find(|l| l.contains(&format!("data-name=\"{name}")))
+            .unwrap();
+        let ys: Vec<f64> = attr(l, "points")
+            .unwrap()
+            .split_whitespace()
+            .map(|p| p.split(',').nth(1).unwrap().parse().unwrap())
+            .collect();
+        let axis = attr(l, "data-axis").unwrap();
+        let hi = ys.iter().copied().fold(f64::MIN, f64::max);
+        let lo = ys.iter().copied().fold(f64::MAX, f64::min);
+        ((hi - lo) / height, axis)
+    };
+    let (rms_span, rms_axis) = span("RMS");
+    let (_, max_axis) = span("max");
+    assert_eq!((rms_axis.as_str(), max_axis.as_str()), ("left", "right"));
+    assert!(
+        rms_span > 0.3,
+        "the RMS curve spans {rms_span} of the height"
+    );
+    assert!(svg.contains("class=\"y2\""), "right axis ticks");
+
+    // Cut-off labels: on a white halo, at opposite ends when there are two.
+    let phi = [8.0, 4.0, 2.0, 0.5, 0.01];
+    let handles = [7.0, 1.0, 0.2, 0.05, 0.001];
+    let svg = plot_svg(&spectrum_plot(&phi, &handles, Some(0.1)));
+    let labels: Vec<&str> = svg.lines().filter(|l| l.contains("marker-label")).collect();
+    assert_eq!(labels.len(), 2);
+    assert!(labels.iter().all(|l| l.contains("paint-order=\"stroke\"")));
+    let anchors: Vec<String> = labels
+        .iter()
+        .map(|l| attr(l, "text-anchor").unwrap())
+        .collect();
+    assert_ne!(anchors[0], anchors[1]);
+}
