@@ -695,8 +695,8 @@ fn render_frame(
             colour::draw_colour_bar(&mut img, bar, bar_max, "%", "error");
             // The legend says where the top is and how far the worst vertex goes beyond it.
             let legend = [
-                format!("top {COLOUR_BAR_PERCENTILE:.0}th pct"),
-                format!("max {error_max:.3}%"),
+                format!("top: p{COLOUR_BAR_PERCENTILE:.0}"),
+                format!("max {error_max:.2}%"),
             ];
             for (i, line) in legend.iter().enumerate() {
                 let y = bar.y + bar.height + 12 + 20 * i as i64;
