@@ -504,7 +504,7 @@ fn shown_frames(
             .iter()
             .copied()
             .filter(|k| seen.insert(*k))
-            .map(|k| (k, "asked for".to_string()))
+            .map(|k| (k, "place in --show-frames".to_string()))
             .collect());
     }
     let rest = file
