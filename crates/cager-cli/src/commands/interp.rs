@@ -18,12 +18,12 @@ pub struct InterpArgs {
     /// Key frame indices, comma separated (with --weights; writes one mesh).
     #[arg(long, value_delimiter = ',', conflicts_with_all = ["from", "to", "steps"])]
     pub keys: Vec<usize>,
-    /// One weight per key, comma separated, summing to 1.
+    /// One weight per key, comma separated, summing to 1 (negative extrapolates: -0.2,1.2).
     #[arg(
         long,
         value_delimiter = ',',
         requires = "keys",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub weights: Vec<f64>,
     /// First frame of an in-between sequence (with --to and --steps; writes a folder).
