@@ -197,3 +197,23 @@ def test_reconstruction_glb_plays_smooth_and_in_time(addon, small_fit, tmp_path)
     assert all(p.use_smooth for p in mesh.data.polygons)
     start, end = mesh.data.shape_keys.animation_data.action.frame_range
     assert start == 0 and abs(end - (len(fit) - 1) / 30 * 24) < 1e-4, (start, end)
+
+
+def test_reconstruction_usda_loads_in_blender_at_its_size(addon, small_fit, tmp_path):
+    """Blender's USD importer on `reconstruct -o .usda`: every frame's world positions are Φ·C_k
+    (Y-up converted to Z-up, metres kept: an unauthored metersPerUnit would mean centimetres)."""
+    usda = tmp_path / "recon.usda"
+    subprocess.run([_cager_bin(), "reconstruct", small_fit, "-o", usda], check=True, capture_output=True)
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    scene = bpy.context.scene
+    bpy.ops.wm.usd_import(filepath=str(usda), set_frame_range=True)
+    (mesh,) = [o for o in bpy.data.objects if o.type == "MESH"]
+    fit = cager.read(small_fit)
+    assert (scene.frame_start, scene.frame_end) == (0, len(fit) - 1)
+    to_blender = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], np.float64)
+    for k in range(len(fit)):
+        scene.frame_set(k)
+        world = np.array(mesh.matrix_world)
+        x = _evaluated(mesh).astype(np.float64) @ world[:3, :3].T + world[:3, 3]
+        assert np.allclose(x, (fit.phi @ fit.cages[k]) @ to_blender.T, atol=1e-5), k

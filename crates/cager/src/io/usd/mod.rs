@@ -864,7 +864,8 @@ fn quoted(s: &str) -> String {
 ///   `points.timeSamples`, with the per-frame `extent`
 /// * `progress`  called with (frames written, F)
 ///
-/// One `Mesh` prim `/<stem>/mesh` under an `Xform`, `upAxis = "Y"`, start and end time codes.
+/// One `Mesh` prim `/<stem>/mesh` under an `Xform`, `upAxis = "Y"`, `metersPerUnit = 1`, start
+/// and end time codes.
 pub fn write_usda(
     path: &Path,
     rest: &TriMesh,
@@ -910,6 +911,9 @@ pub fn write_usda(
     out.extend_from_slice(format!("    defaultPrim = \"{root}\"\n").as_bytes());
     out.extend_from_slice(b"    doc = \"Mesh animation written by cager\"\n    endTimeCode = ");
     push_f64(&mut out, codes[f - 1]);
+    // cager's unit is the metre (glTF's, and FBX input is converted to it); USD's default when
+    // unauthored is the centimetre, which made Blender show the mesh at a hundredth of its size.
+    out.extend_from_slice(b"\n    metersPerUnit = 1");
     out.extend_from_slice(b"\n    startTimeCode = ");
     push_f64(&mut out, codes[0]);
     out.extend_from_slice(b"\n    timeCodesPerSecond = ");
