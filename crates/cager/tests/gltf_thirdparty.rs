@@ -104,6 +104,8 @@ fn morphsphere_sparse_reads() {
     );
 }
 
+/// Without the `draco` feature the Draco Fox is refused, saying how to convert it.
+#[cfg(not(feature = "draco"))]
 #[test]
 fn fox_draco_is_refused_with_how_to_convert() {
     let Some(p) = common::data("thirdparty/gltf-optimised/fox_draco.glb") else {
@@ -113,10 +115,227 @@ fn fox_draco_is_refused_with_how_to_convert() {
     for needle in [
         "fox_draco.glb",
         "KHR_draco_mesh_compression",
+        "feature `draco`",
         "gltf-transform cp",
     ] {
         assert!(e.contains(needle), "{e}");
     }
+}
+
+/// Total area of the triangles `faces` of `v`.
+fn area(v: &[Point], faces: &[[usize; 3]]) -> f64 {
+    faces
+        .iter()
+        .map(|t| {
+            let (a, b, c) = (v[t[0]], v[t[1]], v[t[2]]);
+            let (u, w) = (
+                [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+                [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+            );
+            let n = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+        })
+        .sum()
+}
+
+/// gltf-transform's Draco Fox decodes to Fox: the 434 distinct corners gltfpack also finds, the
+/// same 576 triangles (same area), and at every key time the same point set up to Draco's
+/// quantisation, vertices matched by nearest rest position (both ways at rest).
+#[cfg(feature = "draco")]
+#[test]
+fn fox_draco_decodes_to_fox() {
+    let (Some(fox), Some(draco)) = (
+        read("thirdparty/gltf/Fox.glb"),
+        read("thirdparty/gltf-optimised/fox_draco.glb"),
+    ) else {
+        return;
+    };
+    assert_eq!(draco.vertex_count(), 434);
+    assert_eq!(draco.faces.len(), fox.faces.len());
+    assert_eq!(draco.faces.len(), 576);
+    let times = fox.sample_times(None).unwrap();
+    assert_eq!(draco.sample_times(None).unwrap(), times);
+    let e = agreement(&draco, &fox, &times);
+    let (rd, rf) = (
+        draco.evaluate(times[0]).unwrap().vertices,
+        fox.evaluate(times[0]).unwrap().vertices,
+    );
+    let d = diagonal(&rf);
+    let back = nearest(&rf, &rd)
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| dist(rf[i], rd[j]) / d)
+        .fold(0.0, f64::max);
+    let (ad, af) = (area(&rd, &draco.faces), area(&rf, &fox.faces));
+    eprintln!(
+        "fox_draco vs Fox: {:.4} % of the diagonal over {} frames, {:.4} % back at rest; area {ad} vs {af}",
+        100.0 * e,
+        times.len(),
+        100.0 * back
+    );
+    // Measured 0.0043 % (0.0075 units of a 175-unit diagonal): gltf-transform's default 14-bit
+    // positions, a step of 155 / 2^14 on the longest side, half a step per coordinate at most.
+    assert!(e < 1e-4 && back < 1e-4, "{e} {back}");
+    assert!((ad - af).abs() < 1e-3 * af, "{ad} {af}");
+}
+
+/// The bytes of the Draco Fox, or `None` (skipping) when the data is missing.
+#[cfg(feature = "draco")]
+fn fox_draco_bytes() -> Option<Vec<u8>> {
+    let p = common::data("thirdparty/gltf-optimised/fox_draco.glb")?;
+    Some(std::fs::read(p).unwrap())
+}
+
+/// The Draco Fox as a `.gltf` with its binary buffer embedded, `edit` applied to the JSON and
+/// the buffer first: a way to corrupt the Draco stream without writing a GLB.
+#[cfg(feature = "draco")]
+fn fox_draco_variant(
+    glb: &[u8],
+    edit: impl FnOnce(&mut serde_json::Value, &mut Vec<u8>),
+) -> Vec<u8> {
+    use base64::Engine;
+    let u32_at = |i: usize| u32::from_le_bytes(glb[i..i + 4].try_into().unwrap()) as usize;
+    let json_len = u32_at(12);
+    let mut doc: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
+    let bin_at = 20 + json_len;
+    let mut bin = glb[bin_at + 8..bin_at + 8 + u32_at(bin_at)].to_vec();
+    edit(&mut doc, &mut bin);
+    doc["buffers"][0]["uri"] = format!(
+        "data:application/octet-stream;base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(&bin)
+    )
+    .into();
+    serde_json::to_vec(&doc).unwrap()
+}
+
+/// An accessor that disagrees with the Draco stream (count, type, componentType, attribute id,
+/// buffer view) is an error naming the primitive, the accessor and both sides.
+#[cfg(feature = "draco")]
+#[test]
+fn fox_draco_accessors_must_match_the_stream() {
+    let Some(glb) = fox_draco_bytes() else { return };
+    type Edit = fn(&mut serde_json::Value);
+    let cases: [(Edit, &[&str]); 7] = [
+        (
+            |d| d["accessors"][0]["count"] = 6.into(),
+            &["576 faces", "more than its accessors declare"],
+        ),
+        (
+            |d| d["accessors"][1]["count"] = 435.into(),
+            &["accessor 1", "435 Vec3 F32", "434 elements of 3 Float32"],
+        ),
+        (
+            |d| d["accessors"][0]["count"] = 1731.into(),
+            &["indices accessor is 1731", "576 triangles"],
+        ),
+        (
+            |d| d["accessors"][3]["componentType"] = 5121.into(),
+            &["accessor 3", "Vec4 U8", "Uint16"],
+        ),
+        (
+            |d| d["accessors"][4]["type"] = "VEC3".into(),
+            &["accessor 4", "Vec3 F32", "of 4 Float32"],
+        ),
+        (
+            |d| {
+                d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]
+                    ["attributes"]["POSITION"] = 9.into()
+            },
+            &["Draco attribute id 9 is not in the stream"],
+        ),
+        (
+            |d| {
+                d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]
+                    ["bufferView"] = 9.into()
+            },
+            &["bufferView is 9", "4 buffer views"],
+        ),
+    ];
+    for (edit, needles) in cases {
+        let bytes = fox_draco_variant(&glb, |doc, _| edit(doc));
+        let e = GltfAnimation::parse(&bytes, std::path::Path::new("fox_draco.gltf"), None)
+            .unwrap_err()
+            .to_string();
+        eprintln!("{e}");
+        for needle in [
+            "fox_draco.gltf",
+            "mesh 0 primitive 0 (KHR_draco_mesh_compression)",
+        ]
+        .iter()
+        .chain(needles)
+        {
+            assert!(e.contains(needle), "{needle:?} not in {e}");
+        }
+    }
+}
+
+/// Truncated Draco streams are errors naming the file and the primitive; byte flips anywhere
+/// in the stream are errors or decode to a consistent mesh, never a panic or a hang.
+#[cfg(feature = "draco")]
+#[test]
+fn fox_draco_corrupt_streams_are_errors_not_panics() {
+    let Some(glb) = fox_draco_bytes() else { return };
+    let name = std::path::Path::new("fox_draco.gltf");
+    let parse = |bytes: &[u8]| GltfAnimation::parse(bytes, name, None);
+    // The untouched variant reads: the corruptions below are what fails.
+    let view = |doc: &serde_json::Value, key: &str| doc["bufferViews"][3][key].as_u64().unwrap();
+    let mut span = (0, 0);
+    let plain = fox_draco_variant(&glb, |doc, _| {
+        span = (
+            view(doc, "byteOffset") as usize,
+            view(doc, "byteLength") as usize,
+        );
+    });
+    assert_eq!(parse(&plain).unwrap().vertex_count(), 434);
+    let (start, len) = span;
+    let start_time = std::time::Instant::now();
+    let mut cuts = 0;
+    for keep in (0..len).step_by(97).chain([1, 2, 3, 8, len - 1]) {
+        let bytes = fox_draco_variant(&glb, |doc, _| {
+            doc["bufferViews"][3]["byteLength"] = keep.into();
+        });
+        let e = parse(&bytes)
+            .expect_err("a truncated stream decodes")
+            .to_string();
+        for needle in [
+            "fox_draco.gltf",
+            "mesh 0 primitive 0",
+            "KHR_draco_mesh_compression",
+        ] {
+            assert!(e.contains(needle), "{keep} bytes: {e}");
+        }
+        cuts += 1;
+    }
+    let (mut errors, mut decoded) = (0, 0);
+    let mut rng = common::Rng(7);
+    for k in 0..300 {
+        let at = start + (k * len) / 300;
+        let mask = 1 + (rng.next() * 255.0) as u8;
+        let bytes = fox_draco_variant(&glb, |_, bin| bin[at] ^= mask);
+        match parse(&bytes) {
+            Err(e) => {
+                assert!(e.to_string().contains("fox_draco.gltf"), "{e}");
+                errors += 1;
+            }
+            Ok(a) => {
+                // A flip the stream absorbs still gives a mesh of the declared counts.
+                assert_eq!(a.vertex_count(), 434);
+                assert_eq!(a.faces.len(), 576);
+                let v = a.evaluate(0.0).unwrap().vertices;
+                assert!(v.iter().flatten().all(|x| x.is_finite()));
+                decoded += 1;
+            }
+        }
+    }
+    let secs = start_time.elapsed().as_secs_f64();
+    eprintln!(
+        "fox_draco: {cuts} truncations refused; 300 byte flips: {errors} errors, {decoded} decoded; {secs:.1} s"
+    );
+    assert!(errors > 0);
 }
 
 /// For each point of `a`, the index of the nearest point of `b` (brute force).

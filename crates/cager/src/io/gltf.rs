@@ -151,11 +151,13 @@ impl GltfAnimation {
         let (storage, sources) = load_buffers(doc, blob, path, &fallback)?;
         let buffers = buffer_slices(&storage, &sources, blob);
         let views = compressed_views(&raw, &buffers, path)?;
-        let acc = Accessors {
+        let mut acc = Accessors {
             buffers: &buffers,
             views: &views,
+            decoded: Default::default(),
             path,
         };
+        acc.decoded = draco_accessors(&raw, doc, &acc)?;
 
         let nodes: Vec<NodeRest> = doc
             .nodes()
@@ -648,11 +650,14 @@ fn det3(m: &Mat4) -> f64 {
 }
 
 /// Extensions a file may require that cager reads: quantized attributes are read as the
-/// normalised / integer accessors they are; meshopt streams are decoded (feature `meshopt`).
+/// normalised / integer accessors they are; meshopt streams are decoded (feature `meshopt`),
+/// Draco-compressed primitives too (feature `draco`).
 const READ_EXTENSIONS: &[&str] = &[
     "KHR_mesh_quantization",
     #[cfg(feature = "meshopt")]
     super::meshopt::EXT,
+    #[cfg(feature = "draco")]
+    super::draco::EXT,
 ];
 
 /// Parses and validates the glTF JSON (every index in range, required fields present). The
@@ -778,9 +783,10 @@ fn split_glb(data: &[u8]) -> std::result::Result<(&[u8], Option<&[u8]>), String>
 /// The message refusing a required extension that cager cannot read, with how to convert.
 fn refused_extension(name: &str) -> Option<String> {
     match name {
+        #[cfg(not(feature = "draco"))]
         "KHR_draco_mesh_compression" => Some(
-            "the meshes are Draco-compressed (KHR_draco_mesh_compression), which cager does not decode: \
-             decompress first, e.g. `gltf-transform cp in.glb out.glb` (it decodes Draco and writes plain \
+            "the meshes are Draco-compressed (KHR_draco_mesh_compression) and this build of cager has \
+             no Draco decoder (feature `draco`): rebuild with it, or decompress first, e.g. `gltf-transform cp in.glb out.glb` (it decodes Draco and writes plain \
              accessors), `gltfpack -i in.glb -o out.glb -c` (meshopt, which cager reads) or a Blender \
              import and export without compression"
                 .into(),
@@ -812,6 +818,19 @@ fn compressed_views(
     #[cfg(feature = "meshopt")]
     return super::meshopt::decode_views(_json, _buffers, _path);
     #[cfg(not(feature = "meshopt"))]
+    Ok(std::collections::HashMap::new())
+}
+
+/// Accessors decoded from `KHR_draco_mesh_compression` streams, as packed bytes by accessor
+/// index (none without the `draco` feature).
+fn draco_accessors(
+    _json: &serde_json::Value,
+    _doc: &gltf::Document,
+    _acc: &Accessors,
+) -> Result<std::collections::HashMap<usize, Vec<u8>>> {
+    #[cfg(feature = "draco")]
+    return super::draco::decode_accessors(_json, _doc, _acc);
+    #[cfg(not(feature = "draco"))]
     Ok(std::collections::HashMap::new())
 }
 
@@ -995,15 +1014,18 @@ fn read_buffer_file(file: &Path, len: usize) -> Result<Vec<u8>> {
 }
 
 /// Reads accessors out of the loaded buffers, checking bounds and values.
-struct Accessors<'a> {
+pub(super) struct Accessors<'a> {
     buffers: &'a [&'a [u8]],
     /// Decoded bytes of compressed buffer views, by view index (they replace the view's bytes).
     views: &'a std::collections::HashMap<usize, Vec<u8>>,
+    /// Accessors decoded from a Draco stream, packed in their own type, by accessor index (they
+    /// replace the accessor's buffer view, which the extension leaves out).
+    decoded: std::collections::HashMap<usize, Vec<u8>>,
     path: &'a Path,
 }
 
 impl Accessors<'_> {
-    fn err(&self, m: String) -> Error {
+    pub(super) fn err(&self, m: String) -> Error {
         Error::file(self.path, m)
     }
 
@@ -1023,7 +1045,7 @@ impl Accessors<'_> {
     }
 
     /// The bytes of buffer view `view`: decoded when it was compressed.
-    fn view_bytes(&self, view: &gltf::buffer::View, what: &str) -> Result<&[u8]> {
+    pub(super) fn view_bytes(&self, view: &gltf::buffer::View, what: &str) -> Result<&[u8]> {
         if let Some(d) = self.views.get(&view.index()) {
             return Ok(d);
         }
@@ -1136,16 +1158,21 @@ impl Accessors<'_> {
             )));
         }
         let count = a.count();
-        let Some(view) = a.view() else {
-            // No buffer view: all zeros (count is bounded by the JSON's own number).
-            if count > 1 << 26 {
-                return Err(self.err(format!("{what}: {count} elements without data")));
-            }
-            return Ok(vec![0.0; count * comps]);
-        };
-        let view_data = self.view_bytes(&view, &what)?;
         let elem = comps * size;
-        let stride = view.stride().unwrap_or(elem);
+        let (view_data, stride, offset, source) = if let Some(d) = self.decoded.get(&a.index()) {
+            (d.as_slice(), elem, 0, "its Draco-decoded data".to_string())
+        } else {
+            let Some(view) = a.view() else {
+                // No buffer view: all zeros (count is bounded by the JSON's own number).
+                if count > 1 << 26 {
+                    return Err(self.err(format!("{what}: {count} elements without data")));
+                }
+                return Ok(vec![0.0; count * comps]);
+            };
+            let stride = view.stride().unwrap_or(elem);
+            let source = format!("buffer view {}", view.index());
+            (self.view_bytes(&view, &what)?, stride, a.offset(), source)
+        };
         if stride < elem {
             return Err(self.err(format!(
                 "{what}: byte stride {stride} is smaller than an element ({elem} bytes)"
@@ -1156,20 +1183,18 @@ impl Accessors<'_> {
         }
         let end = (count - 1)
             .checked_mul(stride)
-            .and_then(|x| x.checked_add(a.offset()))
+            .and_then(|x| x.checked_add(offset))
             .and_then(|x| x.checked_add(elem));
         if end.is_none_or(|e| e > view_data.len()) {
             return Err(self.err(format!(
-                "{what}: {count} elements of {elem} bytes (stride {stride}, offset {}) run past the end of buffer view {} ({} bytes)",
-                a.offset(),
-                view.index(),
+                "{what}: {count} elements of {elem} bytes (stride {stride}, offset {offset}) run past the end of {source} ({} bytes)",
                 view_data.len()
             )));
         }
         let norm = a.normalized();
         let mut out = Vec::with_capacity(count * comps);
         for i in 0..count {
-            let e = &view_data[a.offset() + i * stride..][..elem];
+            let e = &view_data[offset + i * stride..][..elem];
             for c in e.chunks_exact(size) {
                 let x = component(a.data_type(), norm, c);
                 if !x.is_finite() {

@@ -9,6 +9,8 @@
 
 mod alembic;
 mod atomic;
+#[cfg(feature = "draco")]
+mod draco;
 #[cfg(feature = "fbx")]
 mod fbx;
 mod frames;
