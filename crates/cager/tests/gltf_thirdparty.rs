@@ -123,6 +123,7 @@ fn fox_draco_is_refused_with_how_to_convert() {
 }
 
 /// Total area of the triangles `faces` of `v`.
+#[cfg(feature = "draco")]
 fn area(v: &[Point], faces: &[[usize; 3]]) -> f64 {
     faces
         .iter()
@@ -273,8 +274,9 @@ fn fox_draco_accessors_must_match_the_stream() {
     }
 }
 
-/// Truncated Draco streams are errors naming the file and the primitive; byte flips anywhere
-/// in the stream are errors or decode to a consistent mesh, never a panic or a hang.
+/// Truncated Draco streams are errors naming the file and the primitive; byte flips in the
+/// header and anywhere in the stream are errors or decode to a consistent mesh, never a panic,
+/// a hang or a huge allocation.
 #[cfg(feature = "draco")]
 #[test]
 fn fox_draco_corrupt_streams_are_errors_not_panics() {
@@ -312,9 +314,13 @@ fn fox_draco_corrupt_streams_are_errors_not_panics() {
     }
     let (mut errors, mut decoded) = (0, 0);
     let mut rng = common::Rng(7);
-    for k in 0..300 {
-        let at = start + (k * len) / 300;
-        let mask = 1 + (rng.next() * 255.0) as u8;
+    // Every header byte (the counts are varints there: 0x80 makes one run on, 0xff huge),
+    // then 300 random flips spread over the whole stream.
+    let header = (0..64).flat_map(|i| [(i, 0x80), (i, 0xff)]);
+    let spread = (0..300).map(|k| ((k * len) / 300, 1 + (rng.next() * 255.0) as u8));
+    let flips: Vec<(usize, u8)> = header.chain(spread).collect();
+    for &(at, mask) in &flips {
+        let at = start + at;
         let bytes = fox_draco_variant(&glb, |_, bin| bin[at] ^= mask);
         match parse(&bytes) {
             Err(e) => {
@@ -333,7 +339,8 @@ fn fox_draco_corrupt_streams_are_errors_not_panics() {
     }
     let secs = start_time.elapsed().as_secs_f64();
     eprintln!(
-        "fox_draco: {cuts} truncations refused; 300 byte flips: {errors} errors, {decoded} decoded; {secs:.1} s"
+        "fox_draco: {cuts} truncations refused; {} byte flips: {errors} errors, {decoded} decoded; {secs:.1} s",
+        flips.len()
     );
     assert!(errors > 0);
 }
