@@ -274,6 +274,42 @@ fn fox_draco_accessors_must_match_the_stream() {
     }
 }
 
+/// Two primitives on one Draco stream: decoded once, both read (the mesh twice over); the same
+/// accessor given two different Draco attributes is an error.
+#[cfg(feature = "draco")]
+#[test]
+fn fox_draco_primitives_sharing_a_stream() {
+    let Some(glb) = fox_draco_bytes() else { return };
+    let name = std::path::Path::new("fox_draco.gltf");
+    let twice = |position_id: u64| {
+        fox_draco_variant(&glb, |doc, _| {
+            let prims = &mut doc["meshes"][0]["primitives"];
+            let mut second = prims[0].clone();
+            second["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] =
+                position_id.into();
+            prims.as_array_mut().unwrap().push(second);
+        })
+    };
+    let a = GltfAnimation::parse(&twice(0), name, None).unwrap();
+    assert_eq!(a.vertex_count(), 2 * 434);
+    assert_eq!(a.faces.len(), 2 * 576);
+    let v = a.evaluate(0.0).unwrap().vertices;
+    assert_eq!(v[..434], v[434..]);
+    assert!(a.faces[576..]
+        .iter()
+        .zip(&a.faces[..576])
+        .all(|(f, g)| (0..3).all(|k| f[k] == g[k] + 434)));
+    let e = GltfAnimation::parse(&twice(1), name, None)
+        .unwrap_err()
+        .to_string();
+    for needle in [
+        "mesh 0 primitive 1 (KHR_draco_mesh_compression)",
+        "accessor 1 is decoded from Draco attribute 0 of buffer view 3 and from Draco attribute 1",
+    ] {
+        assert!(e.contains(needle), "{needle:?} not in {e}");
+    }
+}
+
 /// Truncated Draco streams are errors naming the file and the primitive; byte flips in the
 /// header and anywhere in the stream are errors or decode to a consistent mesh, never a panic,
 /// a hang or a huge allocation.

@@ -36,6 +36,14 @@ const SEMANTICS: [(&str, Semantic); 3] = [
 /// `None` for the indices).
 type Origin = (usize, Option<u64>);
 
+/// Names `origin` in errors.
+fn source(origin: &Origin) -> String {
+    match origin.1 {
+        Some(id) => format!("Draco attribute {id} of buffer view {}", origin.0),
+        None => format!("the triangles of buffer view {}", origin.0),
+    }
+}
+
 /// The bytes of every accessor that a Draco-compressed primitive takes from its stream, tightly
 /// packed in the accessor's own type and component type, by accessor index.
 ///
@@ -124,11 +132,11 @@ pub(super) fn decode_accessors(
                     Some(o) if *o == origin => continue,
                     Some(o) => {
                         return Err(err(format!(
-                            "accessor {} is also decoded from buffer view {} attribute {:?}: \
-                             an accessor of a Draco primitive has one source",
+                            "accessor {} is decoded from {} and from {}: an accessor of a \
+                             Draco primitive has one source",
                             a.index(),
-                            o.0,
-                            o.1
+                            source(o),
+                            source(&origin)
                         )))
                     }
                     None => {}
