@@ -79,6 +79,7 @@ fn fox_pack_reads() {
     check("thirdparty/gltf-optimised/fox_pack.glb", 434, 104, true);
 }
 
+#[cfg(feature = "meshopt")]
 #[test]
 fn fox_pack_c_reads() {
     check("thirdparty/gltf-optimised/fox_pack_c.glb", 434, 104, true);
@@ -412,6 +413,7 @@ fn agreement(test: &GltfAnimation, reference: &GltfAnimation, times: &[f64]) -> 
 
 /// gltfpack's quantised (`KHR_mesh_quantization`) and meshopt-compressed Fox play the
 /// original's animation: every vertex within the stated fraction of the diagonal at 20 times.
+#[cfg(feature = "meshopt")]
 #[test]
 fn quantized_and_meshopt_fox_agree_with_fox() {
     let (Some(fox), Some(pack), Some(packc)) = (
