@@ -55,6 +55,9 @@ pub const STAGE_DECREASE: f64 = 1e-4;
 /// Weight β of the dihedral-angle term against the edge-length term.
 pub const BENDING_WEIGHT: f64 = 1.0;
 
+/// One face along an edge: (the face runs the edge from its lower index, opposite vertex, face).
+type Side3 = (bool, usize, usize);
+
 /// An interior edge (i, j) with its two opposite vertices: triangle (i, j, k) and (j, i, l).
 #[derive(Clone, Copy, Debug)]
 struct Hinge {
@@ -107,7 +110,7 @@ impl ShellInterpolator {
         let diag = bounding_box_diagonal(rest);
 
         // Edges and the faces on each side: (i, j) of face f seen from f, opposite vertex.
-        let mut sides: HashMap<[usize; 2], Vec<(bool, usize, usize)>> = HashMap::new();
+        let mut sides: HashMap<[usize; 2], Vec<Side3>> = HashMap::new();
         for (f, t) in faces.iter().enumerate() {
             for c in 0..3 {
                 let (i, j, k) = (t[c], t[(c + 1) % 3], t[(c + 2) % 3]);
@@ -117,7 +120,7 @@ impl ShellInterpolator {
                     .push((i < j, k, f));
             }
         }
-        let mut keyed: Vec<([usize; 2], Vec<(bool, usize, usize)>)> = sides.into_iter().collect();
+        let mut keyed: Vec<([usize; 2], Vec<Side3>)> = sides.into_iter().collect();
         keyed.sort_unstable_by_key(|(e, _)| *e);
         let area = |t: &[usize; 3]| {
             0.5 * norm(cross(
@@ -129,7 +132,7 @@ impl ShellInterpolator {
         let mut hinges = Vec::new();
         for (e, s) in &keyed {
             let len = norm(sub(rest[e[1]], rest[e[0]]));
-            if !(len > 0.0) {
+            if len.is_nan() || len <= 0.0 {
                 return Err(Error::Invalid(format!(
                     "edge ({}, {}) has zero length in the rest pose",
                     e[0], e[1]
@@ -386,10 +389,10 @@ impl ShellInterpolator {
         let mut add = |r: f64, vs: &[usize], gs: &[Point]| {
             for (a, ga) in vs.iter().zip(gs) {
                 for (b, gb) in vs.iter().zip(gs) {
-                    for da in 0..3 {
-                        for db in 0..3 {
+                    for (da, x) in ga.iter().enumerate() {
+                        for (db, y) in gb.iter().enumerate() {
                             if 3 * a + da >= 3 * b + db {
-                                vals.push(ga[da] * gb[db]);
+                                vals.push(x * y);
                             }
                         }
                     }
