@@ -17,6 +17,17 @@ class CagerError(Exception):
     """An error of the cager library; the message names the file, the element and what was
     expected."""
 
+def harmonic_coordinates(
+    cage_v: ArrayLike, cage_f: ArrayLike, points: ArrayLike, resolution: int = 64
+) -> F64:
+    """Harmonic coordinates Φ (Joshi et al. 2007), a Laplace solve on a grid of `resolution`
+    cells along the cage's longest side.
+
+    cage_v  #CV by 3 float64, cage_f  #CF by 3 integer triangles of a closed cage, points  #P by 3
+    float64. Returns phi  #P by #CV float64 (rows sum to 1, phi >= 0; phi @ cage_v == points to
+    the grid's accuracy).
+    """
+
 def mean_value_coordinates(cage_v: ArrayLike, cage_f: ArrayLike, points: ArrayLike) -> F64:
     """Mean value coordinates Φ (Ju et al. 2005).
 

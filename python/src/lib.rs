@@ -127,6 +127,34 @@ fn mean_value_coordinates<'py>(
     to_array2(py, &phi)
 }
 
+/// Harmonic coordinates Φ of points with respect to a closed triangle cage (Joshi et al. 2007),
+/// solved on a grid.
+///
+/// Inputs:
+///   cage_v      #CV by 3 float64 cage vertex positions
+///   cage_f      #CF by 3 integer triangles of a closed cage
+///   points      #P by 3 float64 query positions (inside the cage)
+///   resolution  grid cells along the longest side of the cage's bounding box
+/// Outputs:
+///   phi         #P by #CV float64 (rows sum to 1, non-negative)
+#[pyfunction]
+#[pyo3(signature = (cage_v, cage_f, points, resolution=cager::coords::DEFAULT_RESOLUTION))]
+fn harmonic_coordinates<'py>(
+    py: Python<'py>,
+    cage_v: &Bound<'py, PyAny>,
+    cage_f: &Bound<'py, PyAny>,
+    points: &Bound<'py, PyAny>,
+    resolution: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let cv = points_arg(cage_v, "cage_v", "#CV")?.to_vec();
+    let cf = faces_arg(cage_f, "cage_f")?;
+    let p = points_arg(points, "points", "#P")?.to_vec();
+    let phi = interruptible(py, move |_| {
+        cager::coords::harmonic_coordinates(&cv, &cf, &p, resolution)
+    })?;
+    to_array2(py, &phi)
+}
+
 /// Picks handle rows of Φ by maxvol (square, or rectangular for k > #CV rows).
 ///
 /// Inputs:
@@ -838,7 +866,7 @@ fn compress<'py>(
     frames: Option<&Bound<'py, PyAny>>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let opts = options::compress_options(options)?;
+    let mut opts = options::compress_options(options)?;
     opts.validate().map_err(lib_err)?;
     let file = match fit.cast::<Fit>() {
         Ok(f) => f.get().to_file(),
@@ -850,6 +878,8 @@ fn compress<'py>(
         }
     };
     let header = file.header.clone();
+    // Φ as the fit made it: the file's own coordinates.
+    opts.coords = header.coords().map_err(lib_err)?;
     let cages: Vec<Vec<Point>> = (0..file.frame_count()).map(|k| file.cage_f64(k)).collect();
     let n = header.rest_mesh.vertices.len();
     enum Reference {
@@ -967,6 +997,7 @@ fn _cager(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CagerError", m.py().get_type::<CagerError>())?;
     m.add_class::<CageFit>()?;
     m.add_class::<Fit>()?;
+    m.add_function(wrap_pyfunction!(harmonic_coordinates, m)?)?;
     m.add_function(wrap_pyfunction!(mean_value_coordinates, m)?)?;
     m.add_function(wrap_pyfunction!(select_handles, m)?)?;
     m.add_function(wrap_pyfunction!(fit, m)?)?;

@@ -33,6 +33,8 @@ pub const SEQUENCE_KEYS: &[&str] = &[
     "cage_vertices",
     "cage_offset",
     "cage_full_offset",
+    "coords",
+    "coords_resolution",
 ];
 
 /// The parsed options of `fit`.
@@ -100,6 +102,7 @@ pub fn fit_options(kw: Option<&Bound<'_, PyDict>>, sequence: bool) -> PyResult<P
     let mut frames = FrameOptions::default();
     let (mut vertices, mut offset, mut full) = (None, None, false);
     let mut hard_split = false;
+    let (mut coords, mut resolution) = ("mvc".to_string(), None);
     for (k, v) in kw.into_iter().flat_map(|d| d.iter()) {
         let key: String = k.extract()?;
         if !allowed.contains(&key.as_str()) {
@@ -124,6 +127,8 @@ pub fn fit_options(kw: Option<&Bound<'_, PyDict>>, sequence: bool) -> PyResult<P
             "cage_vertices" => vertices = Some(get(&v, &key, "an int")?),
             "cage_offset" => offset = Some(get(&v, &key, "a float")?),
             "cage_full_offset" => full = get(&v, &key, "a bool")?,
+            "coords" => coords = get(&v, &key, "'mvc' or 'harmonic'")?,
+            "coords_resolution" => resolution = get(&v, &key, "an int or None")?,
             _ => return Err(unknown(&key, &allowed)),
         }
     }
@@ -131,6 +136,8 @@ pub fn fit_options(kw: Option<&Bound<'_, PyDict>>, sequence: bool) -> PyResult<P
     if hard_split {
         s.fit.prior_weight = None;
     }
+    s.coords = cager::coords::Coordinates::from_option(&coords, resolution)
+        .map_err(|e| PyValueError::new_err(format!("option coords: {e}")))?;
     Ok(Parsed {
         sequence: s,
         frames,
@@ -165,6 +172,8 @@ pub fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     d.set_item("cage_vertices", c.vertices)?;
     d.set_item("cage_offset", c.offset)?;
     d.set_item("cage_full_offset", c.min_clearance >= 1.0)?;
+    d.set_item("coords", "mvc")?;
+    d.set_item("coords_resolution", py.None())?;
     Ok(d)
 }
 

@@ -565,3 +565,113 @@ fn a_cage_for_a_sequence_is_built_for_its_motion_and_fit_auto_uses_it() {
         .fold(0.0, f64::max);
     assert!(worst < 1e-9, "{worst:e}");
 }
+
+#[test]
+fn harmonic_coordinates_are_chosen_stored_and_reused() {
+    let Some(d) = data() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let cage = d.join("cages/crane_f0_nestedcage_500.obj");
+    let frames: Vec<PathBuf> = (0..12)
+        .map(|k| d.join(format!("sequences/crane/mesh_{k:04}.obj.gz")))
+        .collect();
+    let harm: &[&str] = &["--coords", "harmonic", "--coords-resolution", "32"];
+
+    // `cager coords` for both: rows sum to 1; harmonic ones are non-negative and differ.
+    let mut phis = Vec::new();
+    for extra in [&[][..], harm] {
+        let npy = t.join(format!("phi{}.npy", phis.len()));
+        let mut args = vec!["coords", "--cage", s(&cage), "--points", s(&frames[0])];
+        args.extend(["-o", s(&npy)]);
+        args.extend(extra);
+        common::ok(&cager(&args));
+        let (rows, cols, phi) = cager::io::read_npy(&npy).unwrap();
+        assert_eq!((rows, cols), (10002, 252));
+        for r in [0, 5000, 10001] {
+            let sum: f64 = phi[r * cols..(r + 1) * cols].iter().sum();
+            assert!((sum - 1.0).abs() < 1e-10, "row {r} sums to {sum}");
+        }
+        phis.push(phi);
+    }
+    assert!(
+        phis[1].iter().all(|&w| w >= 0.0),
+        "harmonic Φ has a negative entry"
+    );
+    assert!(
+        phis[0].iter().any(|&w| w < 0.0),
+        "MVC Φ was expected to have negative entries"
+    );
+    let diff = phis[0]
+        .iter()
+        .zip(&phis[1])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(diff > 1e-3, "MVC and harmonic Φ agree to {diff:e}");
+    fails_with(
+        &cager(&[
+            "coords",
+            "--cage",
+            s(&cage),
+            "--points",
+            s(&frames[0]),
+            "-o",
+            s(&t.join("x.npy")),
+            "--coords-resolution",
+            "1000",
+        ]),
+        &["1000"],
+    );
+
+    // fit stores the choice; reconstruct rebuilds the same Φ.
+    let file = t.join("h.cager");
+    let mut args = vec!["fit", "--cage", s(&cage), "-o", s(&file), "--json"];
+    args.extend(harm);
+    args.push("--frames");
+    args.extend(frames.iter().map(|p| s(p)));
+    let r = json(&cager(&args));
+    assert!(r["error"]["rms"].as_f64().unwrap() < 1.0, "{}", r["error"]);
+    let f = cager::container::CagerFile::read(&file).unwrap();
+    assert_eq!(
+        f.header.coords().unwrap(),
+        cager::coords::Coordinates::Harmonic { resolution: 32 }
+    );
+    assert_eq!(
+        u32::from_le_bytes(std::fs::read(&file).unwrap()[8..12].try_into().unwrap()),
+        2
+    );
+    let recon = t.join("recon");
+    common::ok(&cager(&["reconstruct", s(&file), "-o", s(&recon)]));
+    let phi = f.header.rest_coordinates().unwrap();
+    let want = cager::pipeline::reconstruct_block(&phi, &[f.cage_f64(7)]).remove(0);
+    let got = cager::io::read_mesh(&recon.join("mesh_0007.obj")).unwrap();
+    let worst = got
+        .vertices
+        .iter()
+        .zip(&want)
+        .flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs()))
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-5,
+        "reconstruction differs from Φ_harmonic · cage by {worst:e}"
+    );
+
+    // compress keeps the file's coordinates (the decoder rebuilds them) and refuses others.
+    let cgz = t.join("h.cgz");
+    common::ok(&cager(&["compress", s(&file), "-o", s(&cgz)]));
+    let dec = cager::codec::Decoder::open(&cgz).unwrap();
+    assert_eq!(
+        dec.meta().coords().unwrap(),
+        cager::coords::Coordinates::Harmonic { resolution: 32 }
+    );
+    fails_with(
+        &cager(&[
+            "compress",
+            s(&file),
+            "-o",
+            s(&t.join("m.cgz")),
+            "--coords",
+            "mvc",
+        ]),
+        &["--coords cannot change them"],
+    );
+}

@@ -421,6 +421,7 @@ pub(crate) mod tests {
                 rest_cage: cube,
                 handles: vec![0, 1, 2, 3],
                 coordinates: "mvc".into(),
+                coordinate_params: serde_json::Value::Null,
                 params: serde_json::json!({}),
                 frame_names: vec!["a".into(), "b".into(), "c".into()],
                 source: None,

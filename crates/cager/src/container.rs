@@ -6,7 +6,7 @@
 //! ```text
 //! offset  size  field
 //!      0     8  magic "CAGER\0\r\n"        (the \r\n catches text-mode line-ending mangling)
-//!      8     4  u32 format version (1)
+//!      8     4  u32 format version (1, or 2 when META stores coordinate parameters)
 //!     12     4  u32 flags (0)
 //!     16     4  u32 section count S
 //!     20        S sections, each: 4-byte ASCII tag, u64 payload length, u32 CRC-32 of the payload,
@@ -30,8 +30,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::{Error, Point, Result, TriMesh};
 
-/// The container format version this code writes, and the newest it reads.
-pub const FORMAT_VERSION: u32 = 1;
+/// The newest container format version this code writes and reads. Version 2 adds
+/// `META.coordinate_params` (the parameters of coordinates other than MVC, e.g. the harmonic grid
+/// resolution); files without them are written as version 1, byte-identical to older writers.
+pub const FORMAT_VERSION: u32 = 2;
 
 /// The 8 magic bytes every `.cager` file starts with.
 const MAGIC: [u8; 8] = *b"CAGER\0\r\n";
@@ -60,8 +62,12 @@ pub struct CagerHeader {
     pub rest_cage: TriMesh,
     /// k distinct handle row indices into the rest mesh vertices (each < n).
     pub handles: Vec<usize>,
-    /// Name of the cage coordinates that define Φ (`"mvc"`: mean value coordinates).
+    /// Name of the cage coordinates that define Φ (`"mvc"`: mean value coordinates,
+    /// `"harmonic"`: harmonic coordinates).
     pub coordinates: String,
+    /// Parameters of those coordinates, JSON (`{"resolution": 64}` for harmonic); null for MVC,
+    /// which has none, and in version 1 files.
+    pub coordinate_params: serde_json::Value,
     /// Solver parameters, free-form JSON.
     pub params: serde_json::Value,
     /// One name per frame: F names for the F cages.
@@ -77,23 +83,50 @@ pub struct CagerHeader {
 }
 
 impl CagerHeader {
+    /// The coordinates (and parameters) the file names; errors for ones this build does not know.
+    pub fn coords(&self) -> Result<crate::coords::Coordinates> {
+        crate::coords::Coordinates::from_stored(&self.coordinates, &self.coordinate_params)
+            .map_err(|e| Error::Invalid(format!("the file's cage coordinates: {e}")))
+    }
+
+    /// Sets the coordinates' name and parameters.
+    pub fn set_coords(&mut self, coords: crate::coords::Coordinates) {
+        use crate::coords::CageCoordinates;
+        self.coordinates = coords.name().to_string();
+        self.coordinate_params = coordinate_params_of(coords);
+    }
+
     /// Φ of the rest mesh w.r.t. the rest cage (n × m), recomputed with the coordinates the file
     /// names: a file made with coordinates this build does not know is refused, not misread.
     pub fn rest_coordinates(&self) -> Result<faer::Mat<f64>> {
-        use crate::coords::{CageCoordinates, MeanValue};
+        use crate::coords::CageCoordinates;
         crate::parallel::fix_linear_algebra_parallelism();
-        if self.coordinates != MeanValue.name() {
-            return Err(Error::Invalid(format!(
-                "the file's cage coordinates are '{}'; this cager computes '{}' only",
-                self.coordinates,
-                MeanValue.name()
-            )));
-        }
-        MeanValue.compute(
+        self.coords()?.compute(
             &self.rest_cage.vertices,
             &self.rest_cage.faces,
             &self.rest_mesh.vertices,
         )
+    }
+}
+
+/// What `coordinate_params` stores for `coords`: null when they have no parameters (MVC), so
+/// that such files stay version 1.
+pub fn coordinate_params_of(coords: crate::coords::Coordinates) -> serde_json::Value {
+    let p = coords.params();
+    if p.as_object().is_some_and(|o| o.is_empty()) {
+        serde_json::Value::Null
+    } else {
+        p
+    }
+}
+
+/// The version a file with this header is written as: 2 when META stores coordinate
+/// parameters, else 1 (readable by every reader).
+fn version_for(h: &CagerHeader) -> u32 {
+    if h.coordinate_params.is_null() {
+        1
+    } else {
+        FORMAT_VERSION
     }
 }
 
@@ -129,7 +162,7 @@ impl CagerFile {
         let m = h.rest_cage.vertices.len();
         let frms_len = frms_payload_len(self.cages.len(), m).map_err(Error::Invalid)?;
         let mut out = Vec::new();
-        out.extend_from_slice(&file_header());
+        out.extend_from_slice(&file_header(version_for(h)));
         for (tag, payload) in [
             (TAG_MESH, mesh_payload(&h.rest_mesh)),
             (TAG_CAGE, mesh_payload(&h.rest_cage)),
@@ -211,6 +244,7 @@ pub struct CagerWriter {
     dest: PathBuf,
     tmp: TempFile,
     coordinates: String,
+    coordinate_params: serde_json::Value,
     params: serde_json::Value,
     frame_names: Vec<String>,
     source: Option<String>,
@@ -240,7 +274,7 @@ impl CagerWriter {
 
         let mut tmp = TempFile::create(path)?;
         let mut head = Vec::new();
-        head.extend_from_slice(&file_header());
+        head.extend_from_slice(&file_header(version_for(header)));
         push_section(&mut head, TAG_MESH, &mesh_payload(&header.rest_mesh));
         push_section(&mut head, TAG_CAGE, &mesh_payload(&header.rest_cage));
         push_section(&mut head, TAG_HNDL, &handles_payload(&header.handles));
@@ -259,6 +293,7 @@ impl CagerWriter {
             dest: path.to_path_buf(),
             tmp,
             coordinates: header.coordinates.clone(),
+            coordinate_params: header.coordinate_params.clone(),
             params: header.params.clone(),
             frame_names: header.frame_names.clone(),
             source: header.source.clone(),
@@ -321,6 +356,7 @@ impl CagerWriter {
         }
         let header = MetaOut {
             coordinates: &self.coordinates,
+            coordinate_params: &self.coordinate_params,
             params: &self.params,
             frame_names: &self.frame_names,
             source: self.source.as_deref(),
@@ -349,10 +385,10 @@ impl Drop for CagerWriter {
 // ---------------------------------------------------------------------------------------------
 // Encoding
 
-fn file_header() -> [u8; FILE_HEADER_LEN] {
+fn file_header(version: u32) -> [u8; FILE_HEADER_LEN] {
     let mut h = [0u8; FILE_HEADER_LEN];
     h[..8].copy_from_slice(&MAGIC);
-    h[8..12].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
+    h[8..12].copy_from_slice(&version.to_le_bytes());
     h[12..16].copy_from_slice(&0u32.to_le_bytes());
     h[16..20].copy_from_slice(&SECTION_COUNT.to_le_bytes());
     h
@@ -396,6 +432,8 @@ fn handles_payload(handles: &[usize]) -> Vec<u8> {
 #[derive(Serialize)]
 struct MetaOut<'a> {
     coordinates: &'a str,
+    #[serde(skip_serializing_if = "serde_json::Value::is_null")]
+    coordinate_params: &'a serde_json::Value,
     params: &'a serde_json::Value,
     frame_names: &'a [String],
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -410,6 +448,8 @@ struct MetaOut<'a> {
 struct MetaIn {
     coordinates: String,
     #[serde(default)]
+    coordinate_params: serde_json::Value,
+    #[serde(default)]
     params: serde_json::Value,
     frame_names: Vec<String>,
     #[serde(default)]
@@ -423,6 +463,7 @@ struct MetaIn {
 fn meta_payload(h: &CagerHeader, summary: &serde_json::Value) -> Result<Vec<u8>> {
     serde_json::to_vec(&MetaOut {
         coordinates: &h.coordinates,
+        coordinate_params: &h.coordinate_params,
         params: &h.params,
         frame_names: &h.frame_names,
         source: h.source.as_deref(),
@@ -802,6 +843,7 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
             rest_cage,
             handles,
             coordinates: meta.coordinates,
+            coordinate_params: meta.coordinate_params,
             params: meta.params,
             frame_names: meta.frame_names,
             source: meta.source,

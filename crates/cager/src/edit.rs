@@ -178,6 +178,7 @@ mod tests {
                 rest_cage: cage.clone(),
                 handles: vec![0],
                 coordinates: "mvc".into(),
+                coordinate_params: serde_json::Value::Null,
                 params: serde_json::Value::Null,
                 frame_names: vec!["a".into(), "b".into()],
                 source: None,

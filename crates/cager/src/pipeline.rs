@@ -3,7 +3,7 @@
 
 use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
 use crate::container::{CagerHeader, CagerWriter};
-use crate::coords::{CageCoordinates, MeanValue};
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::fit::{apply_cage, condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
 use crate::mesh::bounding_box_diagonal;
@@ -28,6 +28,10 @@ pub struct SequenceOptions {
     pub strict: bool,
     /// Frames read and solved together (bounded memory; larger blocks make faster products).
     pub block: usize,
+    /// The cage coordinates that define Φ. Stored in the `.cager` header's own fields, not in
+    /// `params`, so it is skipped here.
+    #[serde(skip)]
+    pub coords: Coordinates,
 }
 
 impl Default for SequenceOptions {
@@ -37,6 +41,7 @@ impl Default for SequenceOptions {
             rest: 0,
             strict: false,
             block: 16,
+            coords: Coordinates::MeanValue,
         }
     }
 }
@@ -144,7 +149,8 @@ pub fn prepare(
         warnings.push(msg);
     }
     let t1 = Instant::now();
-    let phi = MeanValue
+    let phi = options
+        .coords
         .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
         .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
     let t2 = Instant::now();
@@ -233,17 +239,20 @@ pub fn cager_header(
     source: &FrameSource,
     options: &SequenceOptions,
 ) -> Result<CagerHeader> {
-    Ok(CagerHeader {
+    let mut header = CagerHeader {
         rest_mesh: fitted.rest_mesh.clone(),
         rest_cage: fitted.rest_cage.clone(),
         handles: fitted.solver.handles().to_vec(),
-        coordinates: MeanValue.name().to_string(),
+        coordinates: String::new(),
+        coordinate_params: serde_json::Value::Null,
         params: serde_json::to_value(options)
             .map_err(|e| Error::Invalid(format!("cannot encode the options: {e}")))?,
         frame_names: (0..source.len()).map(|k| source.frame_name(k)).collect(),
         source: source.origin().map(|p| p.display().to_string()),
         frame_times: source.times(),
-    })
+    };
+    header.set_coords(options.coords);
+    Ok(header)
 }
 
 /// [`prepare`] on the rest frame of `source`, timing its reading too.

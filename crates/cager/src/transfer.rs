@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::cage::{vertices_outside, OutsideReport};
 use crate::container::CagerFile;
-use crate::coords::mean_value_coordinates;
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::fit::apply_cage;
 use crate::io::write_mesh;
 use crate::mesh::{bounding_box, bounding_box_diagonal, norm, sub};
@@ -102,7 +102,8 @@ pub fn fit_bounding_box(source: &[Point], reference: &[Point]) -> Result<Similar
 pub struct Transfer {
     /// The target as driven: #T vertices (after alignment, if any) and its own faces.
     pub mesh: TriMesh,
-    /// Φ_T, #T by m mean value coordinates w.r.t. the rest cage (Φ_T · C_rest = `mesh.vertices`).
+    /// Φ_T, #T by m cage coordinates w.r.t. the rest cage (Φ_T · C_rest = `mesh.vertices` for
+    /// linearly precise coordinates).
     pub phi: Mat<f64>,
     /// The similarity applied to the target's file positions (`None` without `align`).
     pub alignment: Option<Similarity>,
@@ -111,7 +112,7 @@ pub struct Transfer {
 }
 
 impl Transfer {
-    /// Places `target` in the rest cage and computes its coordinates.
+    /// Places `target` in the rest cage and computes its mean value coordinates.
     ///
     /// * `rest_mesh`  the rest mesh of the sequence (only its bounding box is used, for `align`)
     /// * `rest_cage`  closed, outward rest cage, m vertices
@@ -122,8 +123,26 @@ impl Transfer {
     pub fn new(
         rest_mesh: &TriMesh,
         rest_cage: &TriMesh,
+        target: TriMesh,
+        options: &TransferOptions,
+    ) -> Result<Transfer> {
+        Transfer::with_coords(
+            rest_mesh,
+            rest_cage,
+            target,
+            options,
+            Coordinates::MeanValue,
+        )
+    }
+
+    /// As [`Transfer::new`] with the cage coordinates `coords` (those of the `.cager` file whose
+    /// cages will drive the target).
+    pub fn with_coords(
+        rest_mesh: &TriMesh,
+        rest_cage: &TriMesh,
         mut target: TriMesh,
         options: &TransferOptions,
+        coords: Coordinates,
     ) -> Result<Transfer> {
         if target.vertices.is_empty() {
             return Err(Error::Invalid(
@@ -158,7 +177,7 @@ impl Transfer {
                 }
             )));
         }
-        let phi = mean_value_coordinates(&rest_cage.vertices, &rest_cage.faces, &target.vertices)?;
+        let phi = coords.compute(&rest_cage.vertices, &rest_cage.faces, &target.vertices)?;
         Ok(Transfer {
             mesh: target,
             phi,
@@ -311,7 +330,8 @@ pub fn transfer_to_dir(
     check_extension(ext)?;
     let h = &file.header;
     let t0 = Instant::now();
-    let transfer = Transfer::new(&h.rest_mesh, &h.rest_cage, target, options)?;
+    let coords = h.coords()?;
+    let transfer = Transfer::with_coords(&h.rest_mesh, &h.rest_cage, target, options, coords)?;
     let seconds_coordinates = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;

@@ -52,6 +52,7 @@ fn sample() -> CagerFile {
             rest_cage: cage,
             handles: vec![7, 0, 3],
             coordinates: "mean_value".to_string(),
+            coordinate_params: serde_json::Value::Null,
             params: json!({"lambda": 0.25, "handles": 3, "solver": {"name": "tikhonov"}}),
             frame_names,
             source: None,
@@ -209,9 +210,10 @@ fn layout_matches_the_documentation() {
     assert_eq!(&bytes[..8], b"CAGER\0\r\n");
     assert_eq!(
         u32::from_le_bytes(bytes[8..12].try_into().unwrap()),
-        FORMAT_VERSION
+        1,
+        "a file without coordinate parameters is version 1"
     );
-    assert_eq!(FORMAT_VERSION, 1);
+    assert_eq!(FORMAT_VERSION, 2);
     assert_eq!(
         u32::from_le_bytes(bytes[12..16].try_into().unwrap()),
         0,
@@ -485,10 +487,10 @@ fn text_mode_mangling_is_recognised() {
 #[test]
 fn newer_version_is_refused() {
     let mut b = sample_bytes();
-    b[8..12].copy_from_slice(&2u32.to_le_bytes());
+    b[8..12].copy_from_slice(&3u32.to_le_bytes());
     assert_has(
         &read_err(&b, "future.cager"),
-        &["written by a newer cager: format version 2, this reader knows 1"],
+        &["written by a newer cager: format version 3, this reader knows 2"],
     );
     b[8..12].copy_from_slice(&0u32.to_le_bytes());
     assert_has(&read_err(&b, "zero.cager"), &["format version 0"]);
@@ -927,9 +929,12 @@ fn unknown_coordinates_are_refused_not_misread() {
     f.header.coordinates = "mvc".into();
     let phi = f.header.rest_coordinates().unwrap();
     assert_eq!((phi.nrows(), phi.ncols()), (9, 4));
-    f.header.coordinates = "harmonic".into();
+    f.header.coordinates = "green".into();
     let e = f.header.rest_coordinates().unwrap_err().to_string();
-    assert!(e.contains("harmonic") && e.contains("mvc"), "{e}");
+    assert!(
+        e.contains("'green'") && e.contains("mvc") && e.contains("harmonic"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -963,4 +968,60 @@ fn source_is_optional_and_round_trips() {
     }
     w.finish(&with.summary).expect("finish");
     assert_eq!(std::fs::read(&path).expect("read"), bytes);
+}
+
+#[test]
+fn coordinates_choice_round_trips_as_version_2_and_mvc_stays_version_1() {
+    use cager::coords::{CageCoordinates, Coordinates};
+    let version = |b: &[u8]| u32::from_le_bytes(b[8..12].try_into().unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    let mut f = sample();
+    f.header
+        .set_coords(Coordinates::Harmonic { resolution: 48 });
+    assert_eq!(f.header.coordinates, "harmonic");
+    let bytes = f.to_bytes().unwrap();
+    assert_eq!(version(&bytes), 2);
+    let back = CagerFile::from_bytes(&bytes, Path::new("h.cager")).unwrap();
+    assert_eq!(back, f);
+    assert_eq!(
+        back.header.coords().unwrap(),
+        Coordinates::Harmonic { resolution: 48 }
+    );
+    // The streaming writer stores the same bytes.
+    let path = dir.path().join("h.cager");
+    let mut w = CagerWriter::create(&path, &f.header).unwrap();
+    for k in 0..f.frame_count() {
+        w.push_cage(&cage_points(&f, k)).unwrap();
+    }
+    w.finish(&f.summary).unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), bytes);
+    // Φ is rebuilt with the stored choice: harmonic differs from MVC on this mesh.
+    let harm = back.header.rest_coordinates().unwrap();
+    let expect = Coordinates::Harmonic { resolution: 48 }
+        .compute(
+            &f.header.rest_cage.vertices,
+            &f.header.rest_cage.faces,
+            &f.header.rest_mesh.vertices,
+        )
+        .unwrap();
+    assert_eq!(harm, expect);
+
+    // MVC has no parameters: version 1, as older writers made it, and no new META key.
+    f.header.set_coords(Coordinates::MeanValue);
+    let v1 = f.to_bytes().unwrap();
+    assert_eq!(version(&v1), 1);
+    assert!(!String::from_utf8_lossy(&v1).contains("coordinate_params"));
+    let old = CagerFile::from_bytes(&v1, Path::new("old.cager")).unwrap();
+    assert_eq!(old.header.coords().unwrap(), Coordinates::MeanValue);
+    let mvc = old.header.rest_coordinates().unwrap();
+    assert!(
+        (0..mvc.nrows())
+            .any(|i| (0..mvc.ncols()).any(|j| (mvc[(i, j)] - harm[(i, j)]).abs() > 1e-3)),
+        "MVC and harmonic Φ should differ"
+    );
+    // A name this build does not know is refused when Φ is needed, naming it.
+    let mut unknown = sample();
+    unknown.header.coordinates = "green".into();
+    let e = unknown.header.rest_coordinates().unwrap_err().to_string();
+    assert!(e.contains("'green'"), "{e}");
 }

@@ -4,12 +4,13 @@
 //! Speed: `cargo test --release -p cager --test coords -- --ignored --nocapture`.
 
 mod common;
+mod props;
 
 use cager::coords::{
     mean_value_coordinates, mean_value_coordinates_row, CageCoordinates, MeanValue, MeanValueCage,
 };
 use cager::{Point, TriMesh};
-use common::{bbox, diagonal, l_prism, mesh_arrays, unit, vadd, vcross, vnorm, vscale, vsub, Rng};
+use common::{bbox, diagonal, l_prism, mesh_arrays, unit, vadd, vcross, vscale, vsub, Rng};
 use faer::Mat;
 
 // ---------------------------------------------------------------- helpers
@@ -59,22 +60,7 @@ fn tetra() -> (Vec<Point>, Vec<[usize; 3]>) {
 
 /// (max |Σ_j Φ_ij − 1|, max |Φ_i · CV − x_i| / diag) over the rows.
 fn pou_lp(phi: &Mat<f64>, cv: &[Point], pts: &[Point]) -> (f64, f64) {
-    let diag = diagonal(cv);
-    let mut pou = 0.0f64;
-    let mut lp = 0.0f64;
-    for (i, x) in pts.iter().enumerate() {
-        let mut s = 0.0;
-        let mut y = [0.0; 3];
-        for (j, p) in cv.iter().enumerate() {
-            let w = phi[(i, j)];
-            s += w;
-            for k in 0..3 {
-                y[k] += w * p[k];
-            }
-        }
-        pou = pou.max((s - 1.0).abs());
-        lp = lp.max(vnorm(vsub(y, *x)) / diag);
-    }
+    let (pou, _, lp) = props::phi_properties(phi, cv, pts);
     (pou, lp)
 }
 

@@ -8,6 +8,7 @@ use cager::codec::{
     Decoder, ErrorKind, ResidualFrame,
 };
 use cager::container::CagerFile;
+use cager::coords::Coordinates;
 use cager::io::{read_mesh, FrameSource, OutputKind};
 use cager::pipeline::{fit_sequence, reconstruct_block};
 use cager::{Point, TriMesh};
@@ -83,13 +84,14 @@ pub struct DecompressArgs {
     pub json: bool,
 }
 
-/// Rest mesh, rest cage, cages, reference frames, names.
+/// Rest mesh, rest cage, cages, reference frames, names, the coordinates of Φ.
 type Loaded = (
     TriMesh,
     TriMesh,
     Vec<Vec<Point>>,
     Vec<Vec<Point>>,
     Vec<String>,
+    Coordinates,
 );
 
 fn read_frames(a: &CompressArgs, n: usize, count: usize) -> Result<Vec<Vec<Point>>> {
@@ -137,6 +139,7 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
         }
         let f = CagerFile::read(input)?;
         let h = f.header.clone();
+        let coords = a.solver.coords.of_file(&h, input)?;
         let cages: Vec<Vec<Point>> = (0..f.frame_count()).map(|k| f.cage_f64(k)).collect();
         let stored = h.source.as_ref().filter(|_| a.frames.is_empty()).map(|s| {
             let path = PathBuf::from(s);
@@ -171,7 +174,14 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
         } else {
             read_frames(a, h.rest_mesh.vertices.len(), cages.len())?
         };
-        return Ok((h.rest_mesh, h.rest_cage, cages, frames, h.frame_names));
+        return Ok((
+            h.rest_mesh,
+            h.rest_cage,
+            cages,
+            frames,
+            h.frame_names,
+            coords,
+        ));
     }
     let Some(cage) = &a.cage else {
         bail!("no input: give a .cager file, or --frames DIR with --cage CAGE.obj");
@@ -205,11 +215,18 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
     }
     let frames = read_frames(a, fitted.rest_mesh.vertices.len(), cages.len())?;
     let names = (0..source.len()).map(|k| source.frame_name(k)).collect();
-    Ok((fitted.rest_mesh, fitted.rest_cage, cages, frames, names))
+    Ok((
+        fitted.rest_mesh,
+        fitted.rest_cage,
+        cages,
+        frames,
+        names,
+        a.solver.coords.coordinates(),
+    ))
 }
 
 pub fn compress(a: CompressArgs) -> Result<()> {
-    let options = CompressOptions {
+    let mut options = CompressOptions {
         bits: a.bits,
         rest_bits: a.rest_bits,
         max_error: a.max_error,
@@ -218,6 +235,7 @@ pub fn compress(a: CompressArgs) -> Result<()> {
         residual_frame: a.residual_frame,
         max_rank: a.max_rank,
         level: a.level,
+        coords: Coordinates::MeanValue,
     };
     options.validate()?;
     let mut inputs = a.frames.clone();
@@ -226,7 +244,8 @@ pub fn compress(a: CompressArgs) -> Result<()> {
         inputs.extend(super::cager_inputs(input, &CagerFile::read(input)?));
     }
     super::check_output(&a.output, OutputKind::File, &inputs)?;
-    let (mesh, cage, cages, frames, names) = load(&a)?;
+    let (mesh, cage, cages, frames, names, coords) = load(&a)?;
+    options.coords = coords;
     let input = CodecInput {
         rest_mesh: &mesh,
         rest_cage: &cage,

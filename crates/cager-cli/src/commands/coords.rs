@@ -2,7 +2,7 @@
 
 use anyhow::Result;
 use cager::cage::prepare_cage;
-use cager::coords::{CageCoordinates, MeanValue};
+use cager::coords::CageCoordinates;
 use cager::io::{read_mesh, write_npy};
 use clap::Args;
 use std::path::PathBuf;
@@ -18,6 +18,8 @@ pub struct CoordsArgs {
     /// The .npy file to write (n × m, f64, C order).
     #[arg(short, long)]
     pub output: PathBuf,
+    #[command(flatten)]
+    pub coords: super::CoordinatesArgs,
 }
 
 pub fn run(a: CoordsArgs) -> Result<()> {
@@ -34,7 +36,9 @@ pub fn run(a: CoordsArgs) -> Result<()> {
         );
     }
     let points = read_mesh(&a.points)?.vertices;
-    let phi = MeanValue
+    let phi = a
+        .coords
+        .coordinates()
         .compute(&cage.vertices, &cage.faces, &points)
         .map_err(|e| {
             e.context(format!(

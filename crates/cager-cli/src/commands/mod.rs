@@ -16,6 +16,7 @@ pub mod transfer;
 pub mod view;
 
 use anyhow::{Context, Result};
+use cager::coords::Coordinates;
 use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
 use cager::io::{
     is_animation_file, rest_mesh_path, FolderOutput, FrameOptions, FrameSource, OutputKind,
@@ -64,6 +65,57 @@ pub struct SolverArgs {
     /// Make rest-mesh vertices outside the cage an error instead of a warning.
     #[arg(long)]
     pub strict: bool,
+    #[command(flatten)]
+    pub coords: CoordinatesArgs,
+}
+
+/// The cage coordinates of Φ, taken by every command that computes Φ from a cage.
+#[derive(Args, Clone, Debug, Default)]
+pub struct CoordinatesArgs {
+    /// Cage coordinates of Φ: mvc (mean value; smooth, linearly precise, also outside the cage)
+    /// or harmonic (non-negative and interior-local; a Laplace solve on a grid) [default: mvc].
+    #[arg(long = "coords", value_name = "KIND", value_parser = ["mvc", "harmonic"])]
+    pub coords: Option<String>,
+    /// Harmonic coordinates: grid cells along the longest side of the cage's bounding box.
+    #[arg(
+        long = "coords-resolution",
+        value_name = "CELLS",
+        value_parser = clap::value_parser!(u64).range(
+            cager::coords::MIN_RESOLUTION as u64..=cager::coords::MAX_RESOLUTION as u64
+        ),
+        default_value_t = cager::coords::DEFAULT_RESOLUTION as u64,
+    )]
+    pub resolution: u64,
+}
+
+impl CoordinatesArgs {
+    /// The coordinates the options name (MVC when `--coords` is not given).
+    pub fn coordinates(&self) -> Coordinates {
+        match self.coords.as_deref() {
+            Some("harmonic") => Coordinates::Harmonic {
+                resolution: self.resolution as usize,
+            },
+            _ => Coordinates::MeanValue,
+        }
+    }
+
+    /// The coordinates of a `.cager` file, refusing a `--coords` that names others: its cages
+    /// were fitted for its own Φ.
+    pub fn of_file(
+        &self,
+        header: &cager::container::CagerHeader,
+        file: &Path,
+    ) -> Result<Coordinates> {
+        let stored = header.coords()?;
+        if self.coords.is_some() && self.coordinates() != stored {
+            anyhow::bail!(
+                "{} was fitted with {:?} coordinates; --coords cannot change them (refit instead)",
+                file.display(),
+                stored
+            );
+        }
+        Ok(stored)
+    }
 }
 
 impl SolverArgs {
@@ -80,6 +132,7 @@ impl SolverArgs {
             },
             rest: self.rest,
             strict: self.strict,
+            coords: self.coords.coordinates(),
             ..SequenceOptions::default()
         }
     }

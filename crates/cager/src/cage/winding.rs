@@ -80,9 +80,9 @@ pub fn winding_numbers(
         .collect()
 }
 
-/// Closest point to p on the segment [a, b] (a point for a = b).
+/// Closest point to p on the segment [a, b] (a point for a = b) and its parameter t in [0, 1].
 #[inline]
-fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
+fn closest_on_segment(p: Point, a: Point, b: Point) -> (Point, f64) {
     let ab = sub(b, a);
     let l2 = dot(ab, ab);
     let t = if l2 > 0.0 {
@@ -90,31 +90,40 @@ fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
     } else {
         0.0
     };
-    [a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]]
+    ([a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]], t)
 }
 
 /// Closest point to p on the closed triangle (a, b, c) (Ericson, Real-Time Collision Detection,
 /// 5.1.5), falling back to the three edges for a degenerate triangle.
 pub(crate) fn closest_point_on_triangle(p: Point, a: Point, b: Point, c: Point) -> Point {
-    let q = ericson(p, a, b, c);
-    if q.iter().all(|x| x.is_finite()) {
-        return q;
+    closest_on_triangle(p, a, b, c).0
+}
+
+/// [`closest_point_on_triangle`] and the barycentric coordinates of that point w.r.t.
+/// (a, b, c): three non-negative weights that sum to 1.
+pub(crate) fn closest_on_triangle(p: Point, a: Point, b: Point, c: Point) -> (Point, [f64; 3]) {
+    let (q, w) = ericson(p, a, b, c);
+    if q.iter().all(|x| x.is_finite()) && w.iter().all(|x| x.is_finite()) {
+        return (q, w);
     }
-    let mut best = a;
+    let mut best = (a, [1.0, 0.0, 0.0]);
     let mut bd = f64::INFINITY;
-    for (u, v) in [(a, b), (b, c), (c, a)] {
-        let s = closest_on_segment(p, u, v);
-        let d = dot(sub(p, s), sub(p, s));
+    for (s, (u, v)) in [(a, b), (b, c), (c, a)].into_iter().enumerate() {
+        let (q, t) = closest_on_segment(p, u, v);
+        let d = dot(sub(p, q), sub(p, q));
         if d < bd {
             bd = d;
-            best = s;
+            let mut w = [0.0; 3];
+            w[s] = 1.0 - t;
+            w[(s + 1) % 3] = t;
+            best = (q, w);
         }
     }
     best
 }
 
 #[inline]
-fn ericson(p: Point, a: Point, b: Point, c: Point) -> Point {
+fn ericson(p: Point, a: Point, b: Point, c: Point) -> (Point, [f64; 3]) {
     let at = |o: Point, d: Point, t: f64| [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
     let ab = sub(b, a);
     let ac = sub(c, a);
@@ -122,40 +131,49 @@ fn ericson(p: Point, a: Point, b: Point, c: Point) -> Point {
     let d1 = dot(ab, ap);
     let d2 = dot(ac, ap);
     if d1 <= 0.0 && d2 <= 0.0 {
-        return a; // vertex region a
+        return (a, [1.0, 0.0, 0.0]); // vertex region a
     }
     let bp = sub(p, b);
     let d3 = dot(ab, bp);
     let d4 = dot(ac, bp);
     if d3 >= 0.0 && d4 <= d3 {
-        return b; // vertex region b
+        return (b, [0.0, 1.0, 0.0]); // vertex region b
     }
     let vc = d1 * d4 - d3 * d2;
     if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return at(a, ab, d1 / (d1 - d3)); // edge ab
+        let t = d1 / (d1 - d3);
+        return (at(a, ab, t), [1.0 - t, t, 0.0]); // edge ab
     }
     let cp = sub(p, c);
     let d5 = dot(ab, cp);
     let d6 = dot(ac, cp);
     if d6 >= 0.0 && d5 <= d6 {
-        return c; // vertex region c
+        return (c, [0.0, 0.0, 1.0]); // vertex region c
     }
     let vb = d5 * d2 - d1 * d6;
     if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return at(a, ac, d2 / (d2 - d6)); // edge ac
+        let t = d2 / (d2 - d6);
+        return (at(a, ac, t), [1.0 - t, 0.0, t]); // edge ac
     }
     let va = d3 * d6 - d5 * d4;
     if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        return at(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))); // edge bc
+        let t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return (at(b, sub(c, b), t), [0.0, 1.0 - t, t]); // edge bc
     }
     let denom = 1.0 / (va + vb + vc);
     let v = vb * denom;
     let w = vc * denom;
-    [
-        a[0] + ab[0] * v + ac[0] * w,
-        a[1] + ab[1] * v + ac[1] * w,
-        a[2] + ab[2] * v + ac[2] * w,
-    ]
+    // Rounding can leave a weight a hair below 0 near an edge: clamp, then renormalise.
+    let bary = [va.max(0.0), vb.max(0.0), vc.max(0.0)];
+    let s = bary[0] + bary[1] + bary[2];
+    (
+        [
+            a[0] + ab[0] * v + ac[0] * w,
+            a[1] + ab[1] * v + ac[1] * w,
+            a[2] + ab[2] * v + ac[2] * w,
+        ],
+        [bary[0] / s, bary[1] / s, bary[2] / s],
+    )
 }
 
 /// Exact Euclidean distance from p to the closed triangle (a, b, c) (degenerate triangles too).

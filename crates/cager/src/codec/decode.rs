@@ -6,7 +6,7 @@ use super::format::{
 };
 use super::payload::{decode_cage, decode_mesh, decode_resi, decode_traj, Residual};
 use super::{local, CgzMeta, ResidualFrame};
-use crate::coords::{CageCoordinates, MeanValue};
+use crate::coords::CageCoordinates;
 use crate::pipeline::reconstruct_block;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
@@ -119,7 +119,11 @@ impl Decoder {
     /// As [`Decoder::open`] on bytes held in memory; `name` only names them in errors.
     pub fn from_bytes(data: &[u8], name: &Path) -> Result<Decoder> {
         let parsed = parse(data).map_err(|msg| Error::file(name, msg))?;
-        let phi = MeanValue
+        let coords = parsed
+            .meta
+            .coords()
+            .map_err(|e| Error::file(name, e.to_string()))?;
+        let phi = coords
             .compute(
                 &parsed.rest_cage.vertices,
                 &parsed.rest_cage.faces,

@@ -4,7 +4,7 @@ use super::decode::{parse, Decoder, BLOCK};
 use super::format::{file_header, push_section, TAG_CAGE, TAG_MESH, TAG_META, TAG_RESI, TAG_TRAJ};
 use super::payload::{encode_cage, encode_mesh, encode_resi, encode_traj, Component};
 use super::{local, CgzMeta, CompressOptions, ErrorKind, ResidualFrame};
-use crate::coords::{CageCoordinates, MeanValue};
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::io::atomic_write_bytes;
 use crate::mesh::bounding_box_diagonal;
 use crate::metrics::{compression, Compression, ErrorAccumulator, FrameError, SequenceError};
@@ -275,7 +275,7 @@ pub fn compress(
     let (mesh_raw, rest_decoded) = encode_mesh(input.rest_mesh, options.rest_bits);
     let cage_raw = encode_cage(input.rest_cage);
     let t1 = Instant::now();
-    let mut phi = MeanValue.compute(
+    let mut phi = options.coords.compute(
         &input.rest_cage.vertices,
         &input.rest_cage.faces,
         &rest_decoded.vertices,
@@ -371,11 +371,16 @@ pub fn compress(
             residual_bits: options.residual_bits,
             worst_rms: 0.0,
             worst_max: 0.0,
+            coordinates: (options.coords != Coordinates::MeanValue)
+                .then(|| options.coords.name().to_string()),
+            coordinate_params: (options.coords != Coordinates::MeanValue)
+                .then(|| options.coords.params()),
         };
         let assemble = |meta: &CgzMeta| -> Result<(Vec<u8>, SectionBytes)> {
             let meta_raw = serde_json::to_vec(meta)
                 .map_err(|e| Error::Invalid(format!("cannot encode META: {e}")))?;
-            let mut out = file_header(5);
+            let version = if meta.coordinates.is_some() { 2 } else { 1 };
+            let mut out = file_header(version, 5);
             let mut sizes = SectionBytes::default();
             for (tag, raw, slot) in [
                 (TAG_MESH, &mesh_raw, &mut sizes.mesh),

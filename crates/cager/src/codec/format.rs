@@ -3,8 +3,10 @@
 
 use super::bits::Msg;
 
-/// The `.cgz` format version this code writes, and the newest it reads.
-pub const CGZ_VERSION: u32 = 1;
+/// The newest `.cgz` format version this code writes and reads. Version 2 adds the META keys
+/// `coordinates` and `coordinate_params` (coordinates other than MVC); files without them are
+/// written as version 1, byte-identical to older writers.
+pub const CGZ_VERSION: u32 = 2;
 
 /// The 8 magic bytes of a `.cgz` file: `"CGZ\0\r\n\x1a\n"` (the PNG trick: `\0` stops text tools,
 /// `\r\n` and `\n` catch line-ending conversion, `\x1a` stops DOS `type`).
@@ -33,11 +35,11 @@ pub(crate) fn max_raw_len(stored_len: u64) -> u64 {
     stored_len.saturating_mul(4096).saturating_add(1 << 16)
 }
 
-/// The 20-byte file header for `sections` sections.
-pub(crate) fn file_header(sections: u32) -> Vec<u8> {
+/// The 20-byte file header of a `version` file with `sections` sections.
+pub(crate) fn file_header(version: u32, sections: u32) -> Vec<u8> {
     let mut h = Vec::with_capacity(FILE_HEADER_LEN);
     h.extend_from_slice(&CGZ_MAGIC);
-    h.extend_from_slice(&CGZ_VERSION.to_le_bytes());
+    h.extend_from_slice(&version.to_le_bytes());
     h.extend_from_slice(&0u32.to_le_bytes());
     h.extend_from_slice(&sections.to_le_bytes());
     h

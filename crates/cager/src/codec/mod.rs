@@ -116,6 +116,10 @@ pub struct CompressOptions {
     pub max_rank: Option<usize>,
     /// zstd level (1 to 22).
     pub level: i32,
+    /// The cage coordinates of Φ (those of the `.cager` file being compressed); stored in the
+    /// file's META when not MVC, so that the decoder rebuilds the same Φ.
+    #[serde(default)]
+    pub coords: crate::coords::Coordinates,
 }
 
 impl Default for CompressOptions {
@@ -129,6 +133,7 @@ impl Default for CompressOptions {
             residual_frame: ResidualFrame::Local,
             max_rank: None,
             level: 19,
+            coords: crate::coords::Coordinates::MeanValue,
         }
     }
 }
@@ -202,4 +207,25 @@ pub struct CgzMeta {
     /// decoder's output, % of the diagonal.
     pub worst_rms: f64,
     pub worst_max: f64,
+    /// The cage coordinates of Φ and their parameters when not MVC (version 2); absent means
+    /// MVC, as in every version 1 file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordinates: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordinate_params: Option<serde_json::Value>,
+}
+
+impl CgzMeta {
+    /// The coordinates the file names (MVC when it names none).
+    pub fn coords(&self) -> Result<crate::coords::Coordinates> {
+        match &self.coordinates {
+            None => Ok(crate::coords::Coordinates::MeanValue),
+            Some(name) => crate::coords::Coordinates::from_stored(
+                name,
+                self.coordinate_params
+                    .as_ref()
+                    .unwrap_or(&serde_json::Value::Null),
+            ),
+        }
+    }
 }

@@ -1,16 +1,21 @@
 //! Cage coordinates Φ: each point of a mesh as a fixed linear combination of cage vertices,
 //! `x_i = Σ_j Φ_ij CV_j`, so that moving the cage moves the mesh by `Φ · CV'`.
 //!
-//! [`CageCoordinates`] is the interface every kind of linear cage coordinates implements;
-//! [`MeanValue`] (Ju, Schaefer, Warren 2005) is the one CageR uses. Harmonic or Green coordinates
-//! can be added as further implementations.
+//! [`CageCoordinates`] is the interface every kind of linear cage coordinates implements:
+//! [`MeanValue`] (Ju, Schaefer, Warren 2005), the one CageR uses by default, and [`Harmonic`]
+//! (Joshi et al. 2007), non-negative and interior-local, solved on a grid. [`Coordinates`] names
+//! one of them with its parameters, as stored in `.cager` and `.cgz` files.
 
 mod dd;
+mod harmonic;
 mod mvc;
 
+pub use harmonic::{
+    harmonic_coordinates, Harmonic, DEFAULT_RESOLUTION, MAX_RESOLUTION, MIN_RESOLUTION,
+};
 pub use mvc::{mean_value_coordinates, mean_value_coordinates_row, MeanValue, MeanValueCage};
 
-use crate::{Point, Result};
+use crate::{Error, Point, Result};
 
 /// Linear cage coordinates of points with respect to a closed triangle cage.
 pub trait CageCoordinates: Sync {
@@ -32,4 +37,170 @@ pub trait CageCoordinates: Sync {
         cage_faces: &[[usize; 3]],
         points: &[Point],
     ) -> Result<faer::Mat<f64>>;
+}
+
+/// Which cage coordinates define Φ, with their parameters: what `--coords` selects and what
+/// `.cager` and `.cgz` files store (name and parameters), so that every reader rebuilds the
+/// same Φ.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "name", rename_all = "lowercase")]
+pub enum Coordinates {
+    /// Mean value coordinates ([`MeanValue`]), no parameters.
+    #[default]
+    #[serde(rename = "mvc")]
+    MeanValue,
+    /// Harmonic coordinates ([`Harmonic`]) on a grid of `resolution` cells along the cage's
+    /// longest side.
+    Harmonic { resolution: usize },
+}
+
+impl Coordinates {
+    /// Harmonic coordinates at the default resolution.
+    pub fn harmonic() -> Self {
+        Coordinates::Harmonic {
+            resolution: DEFAULT_RESOLUTION,
+        }
+    }
+
+    /// The parameters as stored in files: `{}` for MVC, `{"resolution": r}` for harmonic.
+    pub fn params(&self) -> serde_json::Value {
+        match self {
+            Coordinates::MeanValue => serde_json::json!({}),
+            Coordinates::Harmonic { resolution } => serde_json::json!({ "resolution": resolution }),
+        }
+    }
+
+    /// The coordinates a file names: `name` as [`CageCoordinates::name`] writes it and the
+    /// stored `params` (null or absent in files older than the choice: MVC has none, harmonic
+    /// then takes the default resolution). Errors name what is unknown or invalid.
+    pub fn from_stored(name: &str, params: &serde_json::Value) -> Result<Self> {
+        match name {
+            "mvc" => Ok(Coordinates::MeanValue),
+            "harmonic" => {
+                let resolution = match params.get("resolution") {
+                    None => DEFAULT_RESOLUTION,
+                    Some(r) => r
+                        .as_u64()
+                        .and_then(|r| usize::try_from(r).ok())
+                        .filter(|r| (MIN_RESOLUTION..=MAX_RESOLUTION).contains(r))
+                        .ok_or_else(|| {
+                            Error::Invalid(format!(
+                                "harmonic coordinates: stored resolution {r} is not an integer in \
+                                 {MIN_RESOLUTION}..={MAX_RESOLUTION}"
+                            ))
+                        })?,
+                };
+                Ok(Coordinates::Harmonic { resolution })
+            }
+            other => Err(Error::Invalid(format!(
+                "cage coordinates '{other}' are unknown to this cager (it computes 'mvc' and \
+                 'harmonic')"
+            ))),
+        }
+    }
+
+    /// The coordinates a command line names: `mvc` or `harmonic`, with `resolution` (harmonic
+    /// only; `None` for the default).
+    pub fn from_option(name: &str, resolution: Option<usize>) -> Result<Self> {
+        let c = match (name, resolution) {
+            ("mvc", None) => Coordinates::MeanValue,
+            ("mvc", Some(_)) => {
+                return Err(Error::Invalid(
+                    "a coordinates resolution applies to harmonic coordinates only".into(),
+                ))
+            }
+            ("harmonic", r) => Coordinates::Harmonic {
+                resolution: r.unwrap_or(DEFAULT_RESOLUTION),
+            },
+            (other, _) => {
+                return Err(Error::Invalid(format!(
+                    "unknown cage coordinates '{other}': expected mvc or harmonic"
+                )))
+            }
+        };
+        if let Coordinates::Harmonic { resolution } = c {
+            if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution) {
+                return Err(Error::Invalid(format!(
+                    "coordinates resolution {resolution} is outside \
+                     {MIN_RESOLUTION}..={MAX_RESOLUTION}"
+                )));
+            }
+        }
+        Ok(c)
+    }
+}
+
+impl CageCoordinates for Coordinates {
+    fn name(&self) -> &'static str {
+        match self {
+            Coordinates::MeanValue => MeanValue.name(),
+            Coordinates::Harmonic { resolution } => Harmonic {
+                resolution: *resolution,
+            }
+            .name(),
+        }
+    }
+
+    fn compute(
+        &self,
+        cage_vertices: &[Point],
+        cage_faces: &[[usize; 3]],
+        points: &[Point],
+    ) -> Result<faer::Mat<f64>> {
+        match self {
+            Coordinates::MeanValue => MeanValue.compute(cage_vertices, cage_faces, points),
+            Coordinates::Harmonic { resolution } => {
+                harmonic_coordinates(cage_vertices, cage_faces, points, *resolution)
+            }
+        }
+    }
+}
+
+/// Errors (naming the element, prefixed by `what`) for an empty cage, a face index out of range
+/// or a non-finite vertex coordinate.
+pub(crate) fn check_cage(
+    what: &str,
+    cage_vertices: &[Point],
+    cage_faces: &[[usize; 3]],
+) -> Result<()> {
+    let m = cage_vertices.len();
+    if m == 0 {
+        return Err(Error::Invalid(format!("{what}: the cage has no vertices")));
+    }
+    if cage_faces.is_empty() {
+        return Err(Error::Invalid(format!("{what}: the cage has no faces")));
+    }
+    if let Some((i, v)) = cage_vertices
+        .iter()
+        .enumerate()
+        .find(|(_, v)| !v.iter().all(|c| c.is_finite()))
+    {
+        return Err(Error::Invalid(format!(
+            "{what}: cage vertex {i} has a non-finite coordinate {v:?}"
+        )));
+    }
+    if let Some((f, t)) = cage_faces
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t.iter().any(|&i| i >= m))
+    {
+        return Err(Error::Invalid(format!(
+            "{what}: cage face {f} {t:?} refers to a vertex beyond the {m} cage vertices"
+        )));
+    }
+    Ok(())
+}
+
+/// Errors (naming the point, prefixed by `what`) for a non-finite query coordinate.
+pub(crate) fn check_points(what: &str, points: &[Point]) -> Result<()> {
+    if let Some((i, p)) = points
+        .iter()
+        .enumerate()
+        .find(|(_, p)| !p.iter().all(|c| c.is_finite()))
+    {
+        return Err(Error::Invalid(format!(
+            "{what}: point {i} has a non-finite coordinate {p:?}"
+        )));
+    }
+    Ok(())
 }

@@ -33,7 +33,7 @@
 //! that tolerance) and that does not contain it contributes nothing.
 
 use super::dd::{cross3, diff3, dot3, Dd, Dd3};
-use super::CageCoordinates;
+use super::{check_points, CageCoordinates};
 use crate::mesh::{bounding_box_diagonal, cross, dot, sub, Point};
 use crate::{Error, Result};
 use faer::Mat;
@@ -193,35 +193,7 @@ impl MeanValueCage {
     /// Errors (naming the element) for an empty cage, an index out of range, a non-finite
     /// coordinate. Zero-area faces are accepted and contribute nothing, as in the exact formula.
     pub fn new(cage_vertices: &[Point], cage_faces: &[[usize; 3]]) -> Result<Self> {
-        let m = cage_vertices.len();
-        if m == 0 {
-            return Err(Error::Invalid(
-                "mean value coordinates: the cage has no vertices".into(),
-            ));
-        }
-        if cage_faces.is_empty() {
-            return Err(Error::Invalid(
-                "mean value coordinates: the cage has no faces".into(),
-            ));
-        }
-        if let Some((i, v)) = cage_vertices
-            .iter()
-            .enumerate()
-            .find(|(_, v)| !v.iter().all(|c| c.is_finite()))
-        {
-            return Err(Error::Invalid(format!(
-                "mean value coordinates: cage vertex {i} has a non-finite coordinate {v:?}"
-            )));
-        }
-        if let Some((f, t)) = cage_faces
-            .iter()
-            .enumerate()
-            .find(|(_, t)| t.iter().any(|&i| i >= m))
-        {
-            return Err(Error::Invalid(format!(
-                "mean value coordinates: cage face {f} {t:?} refers to a vertex beyond the {m} cage vertices"
-            )));
-        }
+        super::check_cage("mean value coordinates", cage_vertices, cage_faces)?;
 
         // Undirected edge table: sort (low, high, face slot) triples, one id per distinct pair.
         let mut keyed: Vec<(usize, usize, usize)> = Vec::with_capacity(3 * cage_faces.len());
@@ -288,7 +260,7 @@ impl MeanValueCage {
     /// Input: `points`  #P by 3 positions. Output: Φ, #P by #CV.
     /// Bit-for-bit the same result for any number of threads (rows are independent).
     pub fn coordinates(&self, points: &[Point]) -> Result<Mat<f64>> {
-        check_points(points)?;
+        check_points("mean value coordinates", points)?;
         let m = self.vertices.len();
         let mut phi = Mat::<f64>::zeros(points.len(), m);
         // Each work item: CHUNK rows into a row-major buffer, then copied column by column into
@@ -319,7 +291,7 @@ impl MeanValueCage {
     ///
     /// Input: `x` the position. Output: `row`, #CV coordinates (overwritten; must have length #CV).
     pub fn row(&self, x: Point, row: &mut [f64]) -> Result<()> {
-        check_points(&[x])?;
+        check_points("mean value coordinates", &[x])?;
         if row.len() != self.vertices.len() {
             return Err(Error::Invalid(format!(
                 "mean value coordinates: row has length {}, the cage has {} vertices",
@@ -603,19 +575,6 @@ fn select(c: bool, a: Point, b: Point) -> Point {
 fn select1(c: bool, a: f64, b: f64) -> f64 {
     let m = (c as u64).wrapping_neg();
     f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
-}
-
-fn check_points(points: &[Point]) -> Result<()> {
-    if let Some((i, p)) = points
-        .iter()
-        .enumerate()
-        .find(|(_, p)| !p.iter().all(|c| c.is_finite()))
-    {
-        return Err(Error::Invalid(format!(
-            "mean value coordinates: point {i} has a non-finite coordinate {p:?}"
-        )));
-    }
-    Ok(())
 }
 
 /// atan2(y, x) in [0, π] for y >= 0: Cephes' atan (range reduction to |z| <= tan(π/8) ~ 0.41 and

@@ -113,6 +113,7 @@ pub fn translated_cager(f: usize) -> CagerFile {
             rest_cage: cage,
             handles: vec![0, 1, 2],
             coordinates: "mvc".into(),
+            coordinate_params: serde_json::Value::Null,
             params: serde_json::json!({}),
             frame_names: (0..f).map(|k| format!("f{k:06}")).collect(),
             source: None,
