@@ -62,44 +62,92 @@ fn max_diff(a: &Mat<f64>, b: &Mat<f64>) -> f64 {
 }
 
 #[test]
-fn cube_partition_of_unity_non_negative_and_linear_to_the_grid() {
+fn cube_partition_of_unity_non_negative_and_linear_precision() {
     let (cv, cf) = cube();
     let mut rng = Rng(7);
     let pts: Vec<Point> = (0..300)
         .map(|_| [rng.next(), rng.next(), rng.next()])
         .collect();
-    let mut lps = Vec::new();
     for res in [8, 16, 32] {
         let phi = harmonic_coordinates(&cv, &cf, &pts, res).unwrap();
         let (pou, min, lp) = properties(&phi, &cv, &pts);
         assert!(pou < 1e-12, "res {res}: partition of unity off by {pou:e}");
         assert!(min >= -1e-14, "res {res}: a coordinate is {min:e} < 0");
-        // The Dirichlet value of a node outside the cage is taken at its closest cage point, at
-        // most one cell h away: linear functions are reproduced to O(h).
-        let h = 1.0 / res as f64;
+        // The cube's faces lie on grid planes: every cell is inside or on the surface, and the
+        // boundary values are taken exactly where the grid meets the cage.
+        assert!(lp < 1e-12, "res {res}: linear reproduction error {lp:e}");
+    }
+    // The triangulated cube is symmetric under the reflection through its centre, which maps
+    // vertex j to 7 − j: the centre sees both alike.
+    let phi = harmonic_coordinates(&cv, &cf, &[[0.5, 0.5, 0.5]], 16).unwrap();
+    for j in 0..8 {
+        let (a, b) = (phi[(0, j)], phi[(0, 7 - j)]);
+        assert!(
+            (a - b).abs() < 1e-9 && a > 0.05,
+            "vertices {j}, {}: {a} {b}",
+            7 - j
+        );
+    }
+}
+
+/// The L prism turned about a skew axis and moved, so that no face lies on a grid plane.
+fn turned_l() -> (Vec<Point>, Vec<[usize; 3]>, impl Fn(Point) -> Point) {
+    let (cv, cf) = l_prism();
+    let (c, s) = (0.83f64.cos(), 0.83f64.sin());
+    let (c2, s2) = (0.37f64.cos(), 0.37f64.sin());
+    let turn = move |p: Point| -> Point {
+        let q = [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]];
+        [
+            q[0] + 0.11,
+            c2 * q[1] - s2 * q[2] - 0.07,
+            s2 * q[1] + c2 * q[2] + 0.03,
+        ]
+    };
+    (cv.into_iter().map(turn).collect(), cf, turn)
+}
+
+#[test]
+fn linear_precision_to_the_grid_near_the_cage_and_exact_inside() {
+    let (cv, cf, turn) = turned_l();
+    let pts: Vec<Point> = inside_l(300, 9).into_iter().map(&turn).collect();
+    let cage = cager::TriMesh::new(cv.clone(), cf.clone());
+    let mut lps = Vec::new();
+    for res in [12, 24, 48] {
+        let phi = harmonic_coordinates(&cv, &cf, &pts, res).unwrap();
+        let (pou, min, lp) = properties(&phi, &cv, &pts);
+        assert!(
+            pou < 1e-12 && min >= -1e-14,
+            "res {res}: pou {pou:e}, min {min:e}"
+        );
+        let longest = 2.0f64.sqrt() * 2.0; // an upper bound of the turned box's longest side
+        let h = longest / res as f64;
         assert!(
             lp * diagonal(&cv) < h,
             "res {res}: linear reproduction error {lp:e} × diag exceeds h = {h}"
         );
         lps.push(lp);
+        // Points more than two cells from the cage sit in cells of inside nodes only, where
+        // linear functions are reproduced exactly but for the nodes within MIN_THETA = 10⁻³
+        // cells of the cage, which take the hat values of the crossing (the O(h) method this
+        // replaced left 10⁻² here).
+        let deep: Vec<Point> = pts
+            .iter()
+            .copied()
+            .filter(|&p| common::dist_to_mesh(&cage, p) > 2.0 * h)
+            .collect();
+        if !deep.is_empty() {
+            let phi = harmonic_coordinates(&cv, &cf, &deep, res).unwrap();
+            let (_, _, lp) = properties(&phi, &cv, &deep);
+            assert!(
+                lp < 1e-6,
+                "res {res}: {} deep points, error {lp:e}",
+                deep.len()
+            );
+        }
     }
     assert!(
         lps[2] < 0.6 * lps[0],
         "linear reproduction does not improve with the grid: {lps:?}"
-    );
-    // The triangulated cube is symmetric under the reflection through its centre, which maps
-    // vertex j to 7 − j: the centre sees both alike, to the grid's accuracy.
-    // (Nodes exactly on a face count as inside on the low side only: a first-order asymmetry.)
-    let asym = |res: usize| {
-        let phi = harmonic_coordinates(&cv, &cf, &[[0.5, 0.5, 0.5]], res).unwrap();
-        (0..8)
-            .map(|j| (phi[(0, j)] - phi[(0, 7 - j)]).abs())
-            .fold(0.0, f64::max)
-    };
-    let (a16, a32) = (asym(16), asym(32));
-    assert!(
-        a16 < 1.0 / 16.0 && a32 < 1.0 / 32.0 && a32 < 0.7 * a16,
-        "{a16} {a32}"
     );
 }
 

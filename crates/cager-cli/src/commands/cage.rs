@@ -3,7 +3,7 @@
 use super::{open_frames_with, print_json, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::cage::{
-    cage_quality, generate_cage_for_animation, motion_frame_indices, CageOptions, CageQuality,
+    cage_quality_with, generate_cage_for_animation, motion_frame_indices, CageOptions, CageQuality,
 };
 use cager::io::FrameSource;
 use cager::io::{read_mesh, write_mesh};
@@ -49,6 +49,9 @@ pub struct CageArgs {
     /// Print the measurements as JSON.
     #[arg(long)]
     pub json: bool,
+    /// With --measure: the cage coordinates whose smallest Φ column is measured.
+    #[command(flatten)]
+    pub coords: super::CoordinatesArgs,
 }
 
 #[derive(Serialize)]
@@ -98,7 +101,7 @@ pub fn run(a: CageArgs) -> Result<()> {
     let (quality, cage_name, failures) = match &a.measure {
         Some(path) => {
             let cage = read_mesh(path)?;
-            let q = cage_quality(&mesh, &cage)?;
+            let q = cage_quality_with(&mesh, &cage, a.coords.coordinates())?;
             let f = q.failures(&options);
             (q, path.display().to_string(), f)
         }

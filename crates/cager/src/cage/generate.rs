@@ -16,7 +16,7 @@ use super::voxel_hull::{
     starts_at_finest_grid, HullOutcome, HullParams, PLANE_LIFT_CELLS,
 };
 use super::winding::winding_numbers;
-use crate::coords::mean_value_coordinates;
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::mesh::{bounding_box, norm, sub};
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
@@ -554,7 +554,7 @@ fn build_cage(
             HullOutcome::Handles => return Ok(Made::Handles),
             HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
         };
-        let (mut quality, phi) = measure_cage(mesh, &cage)?;
+        let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
         quality.method = if closing.radius == 0.0 {
@@ -710,7 +710,7 @@ fn build_cage(
             .len()
             .saturating_sub(cage.vertices.len());
         if dropped > 0 {
-            let (mut quality, phi) = measure_cage(mesh, &cage)?;
+            let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
             if quality.failures(options).len() < built.quality.failures(options).len() {
                 quality.requested_vertices = options.vertices;
                 quality.offset = options.offset;
@@ -732,7 +732,7 @@ fn build_cage(
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
     if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
         if let Some(b) = offset_box(mesh, options.offset) {
-            let (mut q, phi) = measure_cage(mesh, &b)?;
+            let (mut q, phi) = measure_cage(mesh, &b, Coordinates::MeanValue)?;
             q.requested_vertices = options.vertices;
             q.offset = options.offset;
             q.method = "offset box".into();
@@ -879,12 +879,25 @@ pub fn motion_frame_indices(frame_count: usize) -> Vec<usize> {
 ///   A cage that is not a closed manifold is measured as far as that makes sense (its Φ column
 ///   ratio is then 0).
 pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
-    Ok(measure_cage(mesh, cage)?.0)
+    cage_quality_with(mesh, cage, Coordinates::MeanValue)
+}
+
+/// [`cage_quality`] with Φ's smallest column measured for the cage coordinates `coords`.
+pub fn cage_quality_with(
+    mesh: &TriMesh,
+    cage: &TriMesh,
+    coords: Coordinates,
+) -> Result<CageQuality> {
+    Ok(measure_cage(mesh, cage, coords)?.0)
 }
 
 /// [`cage_quality`], and Φ of the mesh's vertices when the cage is a closed manifold (the
 /// column check computes it; the generator's trial fits use it again).
-fn measure_cage(mesh: &TriMesh, cage: &TriMesh) -> Result<(CageQuality, Option<Mat<f64>>)> {
+fn measure_cage(
+    mesh: &TriMesh,
+    cage: &TriMesh,
+    coords: Coordinates,
+) -> Result<(CageQuality, Option<Mat<f64>>)> {
     let t0 = Instant::now();
     mesh.validate_indices("mesh")?;
     cage.validate_indices("cage")?;
@@ -933,11 +946,7 @@ fn measure_cage(mesh: &TriMesh, cage: &TriMesh) -> Result<(CageQuality, Option<M
         (is_closed(mesh) && mesh_volume > 1e-9 * diag.powi(3)).then(|| cage_volume / mesh_volume);
 
     let phi = if closed_manifold {
-        Some(mean_value_coordinates(
-            &cage.vertices,
-            &cage.faces,
-            &mesh.vertices,
-        )?)
+        Some(coords.compute(&cage.vertices, &cage.faces, &mesh.vertices)?)
     } else {
         None
     };

@@ -14,8 +14,8 @@ mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
 pub use generate::{
-    cage_quality, generate_cage, generate_cage_for_animation, motion_frame_indices, CageOptions,
-    CageQuality, MOTION_FRAMES,
+    cage_quality, cage_quality_with, generate_cage, generate_cage_for_animation,
+    motion_frame_indices, CageOptions, CageQuality, MOTION_FRAMES,
 };
 pub use offset_box::offset_box;
 pub use voxel_hull::voxel_hull;

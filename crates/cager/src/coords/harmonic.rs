@@ -4,20 +4,24 @@
 //!
 //! Discretisation: a regular grid of cubic cells over the cage's bounding box (`resolution`
 //! cells along its longest side, one cell of margin). A node is inside when the winding number
-//! of the cage around it, counted exactly along its z column, is not zero. Nodes outside the
-//! cage next to an inside node (26-neighbourhood) hold Dirichlet values: the hat functions at
-//! their closest cage point. The 7-point Laplacian on the inside nodes is symmetric positive
-//! definite (an M-matrix), factorised once by faer's sparse Cholesky; the m right-hand sides are
-//! solved in blocks of fixed width and sampled trilinearly at the query points right away, so
-//! memory holds the factor, one block of solutions per thread and Φ, never all m grid
-//! solutions.
+//! of the cage around it, counted exactly along its z column, is not zero. The 7-point
+//! Laplacian on the inside nodes meets the cage where each grid edge from an inside node to an
+//! outside one crosses it, at θ h from the inside node, with the hat functions of that crossing
+//! point as boundary value: the symmetric ghost-node treatment of Gibou, Fedkiw, Cheng, Kang
+//! ("A second-order-accurate symmetric discretization of the Poisson equation on irregular
+//! domains", JCP 2002) only adds 1/θ − 1 to the diagonal, so the matrix stays symmetric positive
+//! definite (an M-matrix). It is factorised once by faer's sparse Cholesky; the m right-hand
+//! sides are solved in blocks of fixed width and sampled trilinearly at the query points right
+//! away, so memory holds the factor, one block of solutions per thread and Φ, never all m grid
+//! solutions. Outside corners of the cells that hold query points take the hat functions of
+//! their closest cage point.
 //!
 //! Properties: Σ_j Φ_ij = 1 and Φ ≥ 0 exactly as in the continuous case (the discrete maximum
-//! principle of the 7-point stencil, trilinear weights are convex); linear functions are
-//! reproduced to O(h) (the Dirichlet value of a node outside the cage is taken at its closest
-//! cage point, at most one cell away). Points on the cage surface get the hat functions exactly
-//! (so Φ interpolates the cage vertices); points beyond the grid get the hat functions of their
-//! closest cage point (harmonic coordinates are defined inside the cage only).
+//! principle of an M-matrix with non-negative right-hand sides, trilinear weights are convex);
+//! linear functions are reproduced exactly at the inside nodes and to O(h) in the cells that
+//! straddle the cage (their outside corners). Points on the cage surface get the hat functions
+//! exactly (so Φ interpolates the cage vertices); points beyond the grid get the hat functions
+//! of their closest cage point (harmonic coordinates are defined inside the cage only).
 
 use faer::linalg::solvers::SolveCore;
 use faer::sparse::linalg::solvers::Llt;
@@ -131,12 +135,26 @@ struct Domain<'a> {
 /// The domain, its boundary links and the factorised Laplacian.
 struct HarmonicGrid<'a> {
     dom: Domain<'a>,
-    /// (unknown, Dirichlet slot) for every grid edge from an inside to an outside node.
-    links: Vec<(u32, u32)>,
+    /// Every grid edge from an inside to an outside node.
+    links: Vec<Link>,
     llt: Llt<usize, f64>,
 }
 
 const NONE: u32 = u32::MAX;
+
+/// Smallest fraction of a cell between an inside node and the cage crossing of its edge: a node
+/// nearer to the cage becomes a boundary node with the crossing's hat values (an error below
+/// MIN_THETA h), so the diagonal of the Laplacian stays below 6 + 6 / MIN_THETA.
+const MIN_THETA: f64 = 1e-3;
+
+/// A grid edge from inside node `u` to an outside node that crosses the cage at `theta` h from
+/// `u`, where the hat functions are `hat`.
+#[derive(Clone, Copy, Debug)]
+struct Link {
+    u: u32,
+    theta: f64,
+    hat: Hat,
+}
 
 /// The hat functions at a point of the cage: three vertices and their weights (sum 1).
 #[derive(Clone, Copy, Debug)]
@@ -268,13 +286,6 @@ impl<'a> Domain<'a> {
             unknown[idx] = nodes.len() as u32;
             nodes.push(idx);
         }
-        if nodes.is_empty() {
-            return Err(Error::Invalid(format!(
-                "harmonic coordinates: no node of the {}x{}x{} grid lies inside the cage (flat or \
-                 thinner than a cell of {:.3e}): raise the resolution",
-                grid.n[0], grid.n[1], grid.n[2], grid.h
-            )));
-        }
         let mut dom = Domain {
             cv,
             cf,
@@ -284,18 +295,56 @@ impl<'a> Domain<'a> {
             slot: vec![NONE; grid.len()],
             hats: Vec::new(),
         };
-        // Dirichlet nodes: outside nodes in the 26-neighbourhood of an inside node, i.e. every
-        // outside corner of a cell that has an inside corner.
+        dom.check_not_empty()?;
+        dom.add_neighbour_dirichlet();
+        Ok(dom)
+    }
+
+    fn check_not_empty(&self) -> Result<()> {
+        if self.nodes.is_empty() {
+            let g = self.grid;
+            return Err(Error::Invalid(format!(
+                "harmonic coordinates: no node of the {}x{}x{} grid lies inside the cage (flat or \
+                 thinner than a cell of {:.3e}): raise the resolution",
+                g.n[0], g.n[1], g.n[2], g.h
+            )));
+        }
+        Ok(())
+    }
+
+    /// Dirichlet nodes: outside nodes in the 26-neighbourhood of an inside node, i.e. every
+    /// outside corner of a cell that has an inside corner.
+    fn add_neighbour_dirichlet(&mut self) {
         let mut dirichlet = Vec::new();
-        for &idx in &dom.nodes {
-            grid.for_neighbours26(idx, |nb| {
-                if dom.unknown[nb] == NONE {
+        for &idx in &self.nodes {
+            self.grid.for_neighbours26(idx, |nb| {
+                if self.unknown[nb] == NONE {
                     dirichlet.push(nb);
                 }
             });
         }
-        dom.add_dirichlet(dirichlet);
-        Ok(dom)
+        self.add_dirichlet(dirichlet);
+    }
+
+    /// Turns the inside nodes `on_surface` (unknown indices, within MIN_THETA h of the cage)
+    /// into Dirichlet nodes with their hat values at the crossing, and renumbers the unknowns.
+    fn demote(&mut self, on_surface: &[(u32, Hat)]) -> Result<()> {
+        for &(u, hat) in on_surface {
+            let idx = self.nodes[u as usize];
+            if self.unknown[idx] == NONE {
+                continue;
+            }
+            self.unknown[idx] = NONE;
+            self.slot[idx] = self.hats.len() as u32;
+            self.hats.push(hat);
+        }
+        self.nodes.retain(|&idx| self.unknown[idx] != NONE);
+        for (u, &idx) in self.nodes.iter().enumerate() {
+            self.unknown[idx] = u as u32;
+        }
+        self.check_not_empty()?;
+        self.add_neighbour_dirichlet();
+        Ok(())
     }
 
     /// Gives the outside nodes `new` (any order, repeats allowed) Dirichlet slots and hat values.
@@ -323,25 +372,78 @@ impl<'a> Domain<'a> {
         }
     }
 
-    /// (unknown, Dirichlet slot) for every grid edge from an inside node to an outside one.
-    fn boundary_links(&self) -> Vec<(u32, u32)> {
-        let mut links = Vec::new();
+    /// Every grid edge from an inside node to an outside one, with where it crosses the cage.
+    ///
+    /// The crossing is looked up on the grid line of the edge ([`line_crossings`]); when the
+    /// line's crossings disagree with the inside flags (rounding at a nearly tangent face) the
+    /// outside node's closest cage point stands in, at the full edge length.
+    fn boundary_links(&self) -> Vec<Link> {
+        let g = self.grid;
+        // Edges grouped by grid line: (axis, line id, unknown, outside node).
+        let mut edges: Vec<(usize, usize, u32, usize)> = Vec::new();
         for (u, &idx) in self.nodes.iter().enumerate() {
-            for nb in self.grid.neighbours6(idx) {
+            let ijk = g.ijk(idx);
+            for nb in g.neighbours6(idx) {
                 if self.unknown[nb] == NONE {
-                    links.push((u as u32, self.slot[nb]));
+                    let nijk = g.ijk(nb);
+                    let axis = (0..3).find(|&a| ijk[a] != nijk[a]).unwrap_or(0);
+                    let mut key = ijk;
+                    key[axis] = 0;
+                    edges.push((axis, g.index(key[0], key[1], key[2]), u as u32, nb));
                 }
             }
         }
+        edges.sort_unstable();
+        let mut lines: Vec<(usize, usize)> = edges.iter().map(|e| (e.0, e.1)).collect();
+        lines.dedup();
+        let crossings: Vec<Vec<Crossing>> = lines
+            .par_iter()
+            .map(|&(axis, key)| {
+                line_crossings(self.cv, self.cf, axis, line_point(&g, axis, g.ijk(key)))
+            })
+            .collect();
+        let mut links = Vec::with_capacity(edges.len());
+        let mut line = 0;
+        for &(axis, key, u, nb) in &edges {
+            while lines[line] != (axis, key) {
+                line += 1;
+            }
+            let tu = g.position(g.ijk(self.nodes[u as usize]))[axis];
+            let tn = g.position(g.ijk(nb))[axis];
+            let (lo, hi) = (tu.min(tn), tu.max(tn));
+            let nearest = crossings[line]
+                .iter()
+                .filter(|c| (lo..=hi).contains(&c.t))
+                .min_by(|a, b| (a.t - tu).abs().total_cmp(&(b.t - tu).abs()));
+            links.push(match nearest {
+                Some(c) => Link {
+                    u,
+                    theta: ((c.t - tu).abs() / g.h).clamp(MIN_THETA, 1.0),
+                    hat: c.hat,
+                },
+                None => Link {
+                    u,
+                    theta: 1.0,
+                    hat: self.hats[self.slot[nb] as usize],
+                },
+            });
+        }
+        links.sort_by_key(|l| l.u);
         links
     }
 
-    /// Lower triangle of the 7-point Laplacian on the inside nodes (6 on the diagonal, −1 per
-    /// inside neighbour).
-    fn laplacian(&self) -> Vec<Triplet<usize, usize, f64>> {
+    /// Lower triangle of the 7-point Laplacian on the inside nodes: −1 per inside neighbour,
+    /// 6 + Σ (1/θ − 1) on the diagonal over the node's boundary links (Gibou et al. 2002: the
+    /// outside neighbour's value is extrapolated linearly from the node and the crossing at
+    /// θ h, which keeps the matrix symmetric).
+    fn laplacian(&self, links: &[Link]) -> Vec<Triplet<usize, usize, f64>> {
+        let mut diag = vec![6.0; self.nodes.len()];
+        for l in links {
+            diag[l.u as usize] += 1.0 / l.theta - 1.0;
+        }
         let mut t = Vec::with_capacity(4 * self.nodes.len());
         for (u, &idx) in self.nodes.iter().enumerate() {
-            t.push(Triplet::new(u, u, 6.0));
+            t.push(Triplet::new(u, u, diag[u]));
             for nb in self.grid.neighbours6(idx) {
                 let v = self.unknown[nb];
                 if v != NONE && (v as usize) < u {
@@ -413,10 +515,21 @@ impl<'a> Domain<'a> {
 
 impl<'a> HarmonicGrid<'a> {
     fn new(cv: &'a [Point], cf: &'a [[usize; 3]], resolution: usize) -> Result<Self> {
-        let dom = Domain::new(cv, cf, resolution)?;
-        let links = dom.boundary_links();
+        let mut dom = Domain::new(cv, cf, resolution)?;
+        let mut links = dom.boundary_links();
+        // Inside nodes on the cage (to MIN_THETA h) take its hat values: the ghost-node stencil
+        // would divide by θ ≈ 0 there.
+        let on_surface: Vec<(u32, Hat)> = links
+            .iter()
+            .filter(|l| l.theta <= MIN_THETA)
+            .map(|l| (l.u, l.hat))
+            .collect();
+        if !on_surface.is_empty() {
+            dom.demote(&on_surface)?;
+            links = dom.boundary_links();
+        }
         check_every_vertex_seen(&dom, &links)?;
-        let llt = factorize(dom.nodes.len(), &dom.laplacian())?;
+        let llt = factorize(dom.nodes.len(), &dom.laplacian(&links))?;
         Ok(HarmonicGrid { dom, links, llt })
     }
 
@@ -444,9 +557,9 @@ impl<'a> HarmonicGrid<'a> {
         let w = j1 - j0;
         let hats = &self.dom.hats;
         let mut x = Mat::<f64>::zeros(self.dom.nodes.len(), w);
-        for &(u, s) in &self.links {
-            for (c, wt) in hats[s as usize].in_block(j0, j1) {
-                x[(u as usize, c)] += wt;
+        for l in &self.links {
+            for (c, wt) in l.hat.in_block(j0, j1) {
+                x[(l.u as usize, c)] += wt / l.theta;
             }
         }
         self.llt.solve_in_place_with_conj(Conj::No, x.as_mut());
@@ -482,12 +595,11 @@ impl<'a> HarmonicGrid<'a> {
 
 /// Errors if some cage vertex has no weight in any Dirichlet value next to an inside node: its
 /// coordinate would be zero everywhere inside and the fit could not move it.
-fn check_every_vertex_seen(dom: &Domain, links: &[(u32, u32)]) -> Result<()> {
+fn check_every_vertex_seen(dom: &Domain, links: &[Link]) -> Result<()> {
     let m = dom.cv.len();
     let mut seen = vec![false; m];
-    for &(_, s) in links {
-        let hat = dom.hats[s as usize];
-        for (&v, w) in hat.vertices.iter().zip(hat.weights) {
+    for l in links {
+        for (&v, w) in l.hat.vertices.iter().zip(l.hat.weights) {
             seen[v] |= w > 0.0;
         }
     }
@@ -575,12 +687,69 @@ fn closest_hat(cv: &[Point], cf: &[[usize; 3]], p: Point) -> (f64, Hat) {
     (best.sqrt(), hat)
 }
 
-/// Inside flags of every grid node: the winding number of the cage around the node is not zero.
+/// Where a grid line crosses the cage: coordinate along the line, +1 or −1 by the face's
+/// orientation seen along the line, and the hat functions at the crossing.
+#[derive(Clone, Copy, Debug)]
+struct Crossing {
+    t: f64,
+    sign: i32,
+    hat: Hat,
+}
+
+/// The crossings of the line along `axis` through the point whose other two coordinates are `p`
+/// (in the order of `axes`, the axes other than `axis`, cyclically), sorted by `t`.
 ///
-/// Each z column is a ray; the faces it crosses are found with 2D orientation tests in the xy
-/// plane, each computed on the edge's canonical direction (lower vertex index first) and broken
-/// by symbolic perturbation of the column's position on ties, so that the two faces of an edge
-/// always agree and a ray through an edge or a vertex is counted exactly once.
+/// Faces are found with 2D orientation tests in the plane of `axes`, each computed on the edge's
+/// canonical direction (lower vertex index first) and broken by symbolic perturbation of `p` on
+/// ties, so that the two faces of an edge always agree and a line through an edge or a vertex
+/// crosses it exactly once.
+fn line_crossings(cv: &[Point], cf: &[[usize; 3]], axis: usize, p: [f64; 2]) -> Vec<Crossing> {
+    let axes = [(axis + 1) % 3, (axis + 2) % 3];
+    let mut out = Vec::new();
+    for t in cf {
+        let (a, b, c) = (cv[t[0]], cv[t[1]], cv[t[2]]);
+        if (0..2).any(|k| {
+            let x = axes[k];
+            p[k] < a[x].min(b[x]).min(c[x]) || p[k] > a[x].max(b[x]).max(c[x])
+        }) {
+            continue;
+        }
+        let s0 = left_of(cv, t[1], t[2], p, axes);
+        let s1 = left_of(cv, t[2], t[0], p, axes);
+        let s2 = left_of(cv, t[0], t[1], p, axes);
+        if s0.0 != s1.0 || s1.0 != s2.0 {
+            continue;
+        }
+        // Barycentric weights from the (unperturbed) orientations.
+        let w = [s0.1.abs(), s1.1.abs(), s2.1.abs()];
+        let sum = w[0] + w[1] + w[2];
+        let weights = if sum > 0.0 {
+            [w[0] / sum, w[1] / sum, w[2] / sum]
+        } else {
+            [1.0 / 3.0; 3]
+        };
+        let t_at = weights[0] * a[axis] + weights[1] * b[axis] + weights[2] * c[axis];
+        out.push(Crossing {
+            t: t_at,
+            sign: if s0.0 { 1 } else { -1 },
+            hat: Hat {
+                vertices: *t,
+                weights,
+            },
+        });
+    }
+    out.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.sign.cmp(&y.sign)));
+    out
+}
+
+/// The two coordinates other than `axis` (cyclically) of the grid line through node `ijk`.
+fn line_point(g: &Grid, axis: usize, ijk: [usize; 3]) -> [f64; 2] {
+    let q = g.position(ijk);
+    [q[(axis + 1) % 3], q[(axis + 2) % 3]]
+}
+
+/// Inside flags of every grid node: the winding number of the cage around the node, counted
+/// along its z column ([`line_crossings`]), is not zero. Either orientation of the cage works.
 fn inside_nodes(g: &Grid, cv: &[Point], cf: &[[usize; 3]]) -> Vec<bool> {
     let mut inside = vec![false; g.len()];
     let nz = g.n[2];
@@ -590,43 +759,15 @@ fn inside_nodes(g: &Grid, cv: &[Point], cf: &[[usize; 3]]) -> Vec<bool> {
         .with_min_len(8)
         .for_each(|(col, out)| {
             let (i, j) = (col / g.n[1], col % g.n[1]);
-            let p = [g.origin[0] + g.h * i as f64, g.origin[1] + g.h * j as f64];
-            // (z of the crossing, +1 or −1 by the face's orientation in xy)
-            let mut crossings: Vec<(f64, i32)> = Vec::new();
-            for t in cf {
-                let (a, b, c) = (cv[t[0]], cv[t[1]], cv[t[2]]);
-                if p[0] < a[0].min(b[0]).min(c[0])
-                    || p[0] > a[0].max(b[0]).max(c[0])
-                    || p[1] < a[1].min(b[1]).min(c[1])
-                    || p[1] > a[1].max(b[1]).max(c[1])
-                {
-                    continue;
-                }
-                let s0 = left_of(cv, t[1], t[2], p);
-                let s1 = left_of(cv, t[2], t[0], p);
-                let s2 = left_of(cv, t[0], t[1], p);
-                if s0.0 != s1.0 || s1.0 != s2.0 {
-                    continue;
-                }
-                // Barycentric weights from the (unperturbed) orientations.
-                let (w0, w1, w2) = (s0.1.abs(), s1.1.abs(), s2.1.abs());
-                let sum = w0 + w1 + w2;
-                let z = if sum > 0.0 {
-                    (w0 * a[2] + w1 * b[2] + w2 * c[2]) / sum
-                } else {
-                    (a[2] + b[2] + c[2]) / 3.0
-                };
-                crossings.push((z, if s0.0 { 1 } else { -1 }));
-            }
-            crossings.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let crossings = line_crossings(cv, cf, 2, line_point(g, 2, [i, j, 0]));
             // Sweep from the top: winding(z) = Σ of the signs of the crossings above z.
             let mut w = 0i32;
             let mut next = crossings.len();
             for k in (0..nz).rev() {
                 let z = g.origin[2] + g.h * k as f64;
-                while next > 0 && crossings[next - 1].0 > z {
+                while next > 0 && crossings[next - 1].t > z {
                     next -= 1;
-                    w += crossings[next].1;
+                    w += crossings[next].sign;
                 }
                 out[k] = w != 0;
             }
@@ -634,25 +775,26 @@ fn inside_nodes(g: &Grid, cv: &[Point], cf: &[[usize; 3]]) -> Vec<bool> {
     inside
 }
 
-/// Whether `p` lies left of the directed xy edge `ia → ib` (after a symbolic perturbation of `p`
-/// by (ε, ε²), so never exactly on it), and the orientation determinant. The determinant is
-/// computed on the canonical direction (lower index first) and negated for the other, so the two
-/// faces of an edge get exactly opposite answers.
-fn left_of(cv: &[Point], ia: usize, ib: usize, p: [f64; 2]) -> (bool, f64) {
+/// Whether `p` lies left of the directed edge `ia → ib` projected on the plane of `axes` (after
+/// a symbolic perturbation of `p` by (ε, ε²), so never exactly on it), and the orientation
+/// determinant. The determinant is computed on the canonical direction (lower index first) and
+/// negated for the other, so the two faces of an edge get exactly opposite answers.
+fn left_of(cv: &[Point], ia: usize, ib: usize, p: [f64; 2], axes: [usize; 2]) -> (bool, f64) {
     let (lo, hi, flip) = if ia < ib {
         (ia, ib, false)
     } else {
         (ib, ia, true)
     };
+    let (u, v) = (axes[0], axes[1]);
     let (a, b) = (cv[lo], cv[hi]);
-    let d = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    let d = (b[u] - a[u]) * (p[1] - a[v]) - (b[v] - a[v]) * (p[0] - a[u]);
     let left = if d != 0.0 {
         d > 0.0
-    } else if b[1] != a[1] {
-        // d(p + (ε, ε²)) = d − (b_y − a_y) ε + (b_x − a_x) ε²
-        a[1] > b[1]
+    } else if b[v] != a[v] {
+        // d(p + (ε, ε²)) = d − (b_v − a_v) ε + (b_u − a_u) ε²
+        a[v] > b[v]
     } else {
-        b[0] > a[0]
+        b[u] > a[u]
     };
     if flip {
         (!left, -d)
