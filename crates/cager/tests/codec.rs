@@ -336,8 +336,8 @@ fn corrupt_and_truncated_files_give_clear_errors() {
     magic[0] = b'X';
     assert!(open_err(&magic).contains("not a .cgz file"));
     let mut version = bytes.clone();
-    version[8] = 2;
-    assert!(open_err(&version).contains("unsupported .cgz version 2"));
+    version[8] = 3;
+    assert!(open_err(&version).contains("unsupported .cgz version 3"));
     let mut trailing = bytes.clone();
     trailing.push(0);
     assert!(open_err(&trailing).contains("unexpected bytes"));

@@ -23,8 +23,9 @@
 //! exactly (so Φ interpolates the cage vertices); points beyond the grid get the hat functions
 //! of their closest cage point (harmonic coordinates are defined inside the cage only).
 
-use faer::linalg::solvers::SolveCore;
-use faer::sparse::linalg::solvers::Llt;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Conj, Mat, Side};
 use rayon::prelude::*;
@@ -137,8 +138,18 @@ struct HarmonicGrid<'a> {
     dom: Domain<'a>,
     /// Every grid edge from an inside to an outside node.
     links: Vec<Link>,
-    llt: Llt<usize, f64>,
+    factor: Factor,
 }
+
+/// The sparse Cholesky factor L of the grid Laplacian: its structure and its values.
+struct Factor {
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+}
+
+/// The largest Cholesky factor accepted, in bytes: finer grids are refused before the numeric
+/// factorisation allocates (the factor's fill grows faster than resolution³).
+pub const MAX_FACTOR_BYTES: usize = 4 << 30;
 
 const NONE: u32 = u32::MAX;
 
@@ -529,8 +540,8 @@ impl<'a> HarmonicGrid<'a> {
             links = dom.boundary_links();
         }
         check_every_vertex_seen(&dom, &links)?;
-        let llt = factorize(dom.nodes.len(), &dom.laplacian(&links))?;
-        Ok(HarmonicGrid { dom, links, llt })
+        let factor = factorize(dom.nodes.len(), &dom.laplacian(&links), resolution)?;
+        Ok(HarmonicGrid { dom, links, factor })
     }
 
     fn coordinates(mut self, points: &[Point]) -> Result<Mat<f64>> {
@@ -562,7 +573,15 @@ impl<'a> HarmonicGrid<'a> {
                 x[(l.u as usize, c)] += wt / l.theta;
             }
         }
-        self.llt.solve_in_place_with_conj(Conj::No, x.as_mut());
+        let par = faer::get_global_parallelism();
+        let f = &self.factor;
+        let mut buf = MemBuffer::new(f.symbolic.solve_in_place_scratch::<f64>(w, par));
+        LltRef::new(&f.symbolic, &f.values).solve_in_place_with_conj(
+            Conj::No,
+            x.as_mut(),
+            par,
+            MemStack::new(&mut buf),
+        );
         let mut out = Mat::<f64>::zeros(samples.len(), w);
         for (i, s) in samples.iter().enumerate() {
             match s {
@@ -618,15 +637,57 @@ fn check_every_vertex_seen(dom: &Domain, links: &[Link]) -> Result<()> {
     Ok(())
 }
 
-/// Sparse Cholesky of the n × n symmetric matrix whose lower triangle is `triplets`.
-fn factorize(n: usize, triplets: &[Triplet<usize, usize, f64>]) -> Result<Llt<usize, f64>> {
+/// Sparse Cholesky of the n × n symmetric matrix whose lower triangle is `triplets` (AMD
+/// ordering, supernodal). Errors, before allocating the factor, when it would exceed
+/// [`MAX_FACTOR_BYTES`].
+fn factorize(
+    n: usize,
+    triplets: &[Triplet<usize, usize, f64>],
+    resolution: usize,
+) -> Result<Factor> {
+    let what = format!("harmonic coordinates: the {n}-node grid Laplacian");
     let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, triplets)
-        .map_err(|e| Error::Numerical(format!("harmonic coordinates: grid Laplacian: {e:?}")))?;
-    a.sp_cholesky(Side::Lower).map_err(|e| {
-        Error::Numerical(format!(
-            "harmonic coordinates: sparse Cholesky of the {n}-node grid Laplacian failed: {e:?}"
-        ))
-    })
+        .map_err(|e| Error::Numerical(format!("{what}: {e:?}")))?;
+    let symbolic = factorize_symbolic_cholesky(
+        a.symbolic(),
+        Side::Lower,
+        Default::default(),
+        Default::default(),
+    )
+    .map_err(|e| Error::Numerical(format!("{what}: symbolic Cholesky failed: {e:?}")))?;
+    let len = symbolic.len_val();
+    let bytes = len.saturating_mul(std::mem::size_of::<f64>());
+    if bytes > MAX_FACTOR_BYTES {
+        return Err(Error::Invalid(format!(
+            "{what} at resolution {resolution} needs a Cholesky factor of {:.1} GiB, more than \
+             the {} GiB allowed: lower the resolution",
+            bytes as f64 / (1u64 << 30) as f64,
+            MAX_FACTOR_BYTES >> 30
+        )));
+    }
+    let mut values = Vec::new();
+    values
+        .try_reserve_exact(len)
+        .map_err(|_| Error::Numerical(format!("{what}: out of memory for {len} factor values")))?;
+    values.resize(len, 0.0);
+    let par = faer::get_global_parallelism();
+    let mut buf =
+        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
+            .map_err(|_| {
+                Error::Numerical(format!("{what}: out of memory for the factorisation"))
+            })?;
+    symbolic
+        .factorize_numeric_llt::<f64>(
+            &mut values,
+            a.as_ref(),
+            Side::Lower,
+            LltRegularization::default(),
+            par,
+            MemStack::new(&mut buf),
+            Default::default(),
+        )
+        .map_err(|e| Error::Numerical(format!("{what}: sparse Cholesky failed: {e:?}")))?;
+    Ok(Factor { symbolic, values })
 }
 
 /// The grid over the cage's bounding box: `resolution` cells along its longest side, cubic cells,
