@@ -14,11 +14,12 @@ mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
 pub use generate::{
-    cage_quality, generate_cage, generate_cage_for_animation, motion_frame_indices, CageOptions,
-    CageQuality, MOTION_FRAMES,
+    cage_quality, cage_quality_with, generate_cage, generate_cage_for_animation,
+    motion_frame_indices, CageOptions, CageQuality, MOTION_FRAMES,
 };
 pub use offset_box::offset_box;
 pub use voxel_hull::voxel_hull;
+pub(crate) use winding::closest_on_triangle;
 pub use winding::{
     point_triangle_distance, vertices_outside, winding_number, winding_numbers, OutsideReport,
 };
