@@ -355,6 +355,11 @@ impl RigidInterpolator {
         })
     }
 
+    /// Key pose `k` as given (#V by 3).
+    pub(crate) fn key(&self, k: usize) -> &[Point] {
+        &self.key_positions[k]
+    }
+
     /// Number of key poses K.
     pub fn key_count(&self) -> usize {
         self.keys.len()

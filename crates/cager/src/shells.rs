@@ -89,9 +89,8 @@ pub struct ShellInterpolator {
     /// K by E lengths, K by H angles (unwrapped around key 0's).
     lengths: Vec<Vec<f64>>,
     angles: Vec<Vec<f64>>,
+    /// The rotation-aware blend (placement of each result) and the K key poses it holds.
     rigid: RigidInterpolator,
-    /// K key poses, #V by 3 each (where the continuation starts).
-    keys: Vec<Vec<Point>>,
     /// JᵀJ's lower triangle: the structure, the order of its values, and its symbolic factor.
     symbolic: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
@@ -209,7 +208,6 @@ impl ShellInterpolator {
             lengths,
             angles,
             rigid,
-            keys: keys.iter().map(|k| k.to_vec()).collect(),
             symbolic,
             argsort,
             llt,
@@ -244,7 +242,7 @@ impl ShellInterpolator {
             .map(|(k, w)| (w - f64::from(u8::from(k == start))).abs())
             .sum();
         let stages = ((STAGES_PER_UNIT * distance).ceil() as usize).max(1);
-        let mut x = self.keys[start].clone();
+        let mut x = self.rigid.key(start).to_vec();
         let mut iterations = 0;
         let mut energy = [0.0; 2];
         for stage in 1..=stages {
