@@ -13,6 +13,11 @@
 # FUZZ_SANITIZER=address for AddressSanitizer (slower to build and run; the default, none, is what
 # CI uses: the readers are safe Rust, and panics, overflow checks and debug assertions are on
 # either way). FUZZ_JOBS=N runs N libFuzzer processes per target.
+# FUZZ_SHARED_TARGET=1 (what CI uses) builds with cargo itself into the main target/ folder and
+# dev profile, instrumenting only cager, cager-view and the targets (per-package profile
+# rustflags), so the dependencies `cargo test --workspace` built are reused: the workspace-hack
+# crate gives both builds the same features. cargo fuzz sets RUSTFLAGS for every crate, which
+# rebuilds them all (a second full build of faer, gltf, ufbx...). Sanitizer none only.
 # The stable toolchain is enough: RUSTC_BOOTSTRAP=1 lets it take the -Z flags cargo fuzz passes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,21 +33,58 @@ limit=(-max_total_time="$secs")
 [ -z "${FUZZ_SEED:-}" ] || limit+=(-seed="$FUZZ_SEED")
 CARGO_FUZZ_VERSION=0.13.2
 
-if ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
+shared=${FUZZ_SHARED_TARGET:-}
+if [ -n "$shared" ] && [ "$sanitizer" != none ]; then
+  echo "FUZZ_SHARED_TARGET builds without a sanitizer; FUZZ_SANITIZER=$sanitizer needs cargo fuzz" >&2
+  exit 2
+fi
+if [ -z "$shared" ] && ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
   cargo install --locked cargo-fuzz --version "$CARGO_FUZZ_VERSION"
 fi
 export RUSTC_BOOTSTRAP=1
+root=$PWD
+bin_dir=${CARGO_TARGET_DIR:-$root/target}/debug
+
+# The flags cargo fuzz 0.13 passes (sanitizer none), as a TOML list for profile rustflags.
+instrument='["-Cpasses=sancov-module", "-Cllvm-args=-sanitizer-coverage-level=4",
+  "-Cllvm-args=-sanitizer-coverage-inline-8bit-counters", "-Cllvm-args=-sanitizer-coverage-pc-table",
+  "-Cllvm-args=-sanitizer-coverage-trace-compares", "-Cllvm-args=-sanitizer-coverage-stack-depth",
+  "-Cllvm-args=-simplifycfg-branch-fold-threshold=0", "--cfg", "fuzzing", "-Cdebug-assertions"]'
+build_shared() {
+  local config=()
+  for p in cager cager-view cager-fuzz; do
+    config+=(--config "profile.dev.package.$p.rustflags=$instrument")
+  done
+  CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$root/target} \
+    cargo -Zprofile-rustflags "${config[@]}" build --locked --bins --manifest-path "$root/fuzz/Cargo.toml"
+}
+# run_target TARGET LIBFUZZER-ARGS...: one target on its corpus, artifacts in artifacts/TARGET/.
+run_target() {
+  local t=$1
+  shift
+  if [ -n "$shared" ]; then
+    mkdir -p "artifacts/$t"
+    [ "${FUZZ_JOBS:-1}" -le 1 ] || set -- "-fork=$FUZZ_JOBS" "$@"
+    "$bin_dir/$t" -artifact_prefix="artifacts/$t/" "$@" "corpus/$t"
+  else
+    cargo fuzz run "${profile[@]}" --sanitizer "$sanitizer" "${parallel[@]}" "$t" "corpus/$t" -- "$@"
+  fi
+}
 
 cd fuzz
 if [ $# -gt 0 ]; then
   targets=("$@")
 else
-  mapfile -t targets < <(cargo fuzz list)
+  mapfile -t targets < <(sed -n 's/^name = "\(.*\)"$/\1/p' Cargo.toml | grep -v '^cager-fuzz$')
 fi
 [ -d corpus ] || ./seed.sh
 
 start=$(date +%s)
-cargo fuzz build "${profile[@]}" --sanitizer "$sanitizer"
+if [ -n "$shared" ]; then
+  build_shared
+else
+  cargo fuzz build "${profile[@]}" --sanitizer "$sanitizer"
+fi
 echo "fuzz build: $(($(date +%s) - start)) s"
 
 mkdir -p logs
@@ -50,8 +92,7 @@ failed=()
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"
   set +e
-  cargo fuzz run "${profile[@]}" --sanitizer "$sanitizer" "${parallel[@]}" "$t" "corpus/$t" -- \
-    "${limit[@]}" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
+  run_target "$t" "${limit[@]}" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
     -print_final_stats=1 >"logs/$t.log" 2>&1
   rc=$?
   set -e

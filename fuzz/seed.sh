@@ -125,7 +125,7 @@ seed md2 tiny.md2 "$DATA"/md2/*.md2
 seed pc2 mesh.pc2 cage.pc2 "$DATA"/thirdparty/*/*.pc2
 seed mdd mesh.mdd cage.mdd "$DATA"/thirdparty/*/*.mdd
 seed gltf mesh.glb cage.glb mesh.gltf cage.gltf "$DATA"/thirdparty/gltf*/*.gl*
-seed cager tiny.cager
+seed cager_file tiny.cager
 seed cgz tiny.cgz tiny_bounded.cgz tiny_frames.cgz
 seed view_save save_tet.bin
 for d in "$CORPUS"/*/; do
