@@ -28,6 +28,7 @@ fn demo_runs_the_embedded_example() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fit_reconstruct_export_info_and_coords_on_crane() {
     let Some(d) = data() else { return };
     let tmp = tempfile::tempdir().unwrap();
@@ -107,6 +108,7 @@ fn fit_reconstruct_export_info_and_coords_on_crane() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn bad_inputs_fail_cleanly() {
     let Some(d) = data() else { return };
     let tmp = tempfile::tempdir().unwrap();
@@ -186,6 +188,7 @@ fn bad_inputs_fail_cleanly() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn outside_vertices_warn_and_strict_refuses_and_fits_are_deterministic() {
     let Some(d) = data() else { return };
     let tmp = tempfile::tempdir().unwrap();
@@ -353,6 +356,7 @@ fn the_application_commands_run_end_to_end_on_the_demo() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn the_command_line_defaults_are_the_library_defaults() {
     // On a loose cage, where the prior matters: the cages `cager fit` stores equal (to f32) those
     // of CageFit with FitOptions::default().
@@ -595,6 +599,7 @@ fn a_cage_for_a_sequence_is_built_for_its_motion_and_fit_auto_uses_it() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn harmonic_coordinates_are_chosen_stored_and_reused() {
     let Some(d) = data() else { return };
     let tmp = tempfile::tempdir().unwrap();

@@ -99,11 +99,12 @@ fn the_colour_scale_spreads_the_bulk_of_the_error_and_names_the_max() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn on_a_tight_cage_the_error_colours_are_not_all_the_dark_end() {
     // The crane with its Nested Cages cage: a max error near 2 %, most vertices at 0.1-0.3 %.
     // With the bar up to the single worst vertex nearly every pixel would be viridis' dark
     // purple end (red above green); with the 99th percentile most of the mesh is past it.
-    let d = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
+    let d = PathBuf::from(env!("CAGER_SHARED_DATA_DIR"));
     if !d.exists() {
         return eprintln!("skipping: {} not found", d.display());
     }

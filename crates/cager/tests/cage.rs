@@ -309,6 +309,7 @@ fn two_components_and_non_manifold_vertex() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn all_shared_cages_pass() {
     let dir = common::required_data("");
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir.join("cages"))
@@ -372,6 +373,7 @@ fn winding_number_of_a_cube() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn winding_number_of_a_real_cage() {
     let cage = common::mesh("cages/crane_f0_nestedcage_500.obj");
     let mesh = crane0();
@@ -451,6 +453,7 @@ fn point_triangle_distance_regions() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn vertices_outside_of_the_crane_cage() {
     let cage = common::mesh("cages/crane_f0_nestedcage_500.obj");
     let (cage, _) = prepare_cage(cage, "nestedcage_500").unwrap();
@@ -566,6 +569,7 @@ fn voxel_hull_of_an_ellipsoid() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn voxel_hull_of_md2_characters() {
     for name in ["faerie", "sydney"] {
         let m = md2_frame0(&format!("md2/{name}.md2"));
@@ -595,6 +599,7 @@ fn voxel_hull_joins_separate_pieces() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn voxel_hull_of_crane_frame_0() {
     let m = crane0();
     check_hull(&m, 100, 0.03, "crane");
@@ -620,6 +625,7 @@ fn voxel_hull_rejects_bad_arguments() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn voxel_hull_of_shared_static_meshes() {
     // Thin parts, handles (trap has genus 4 at this size), large flat areas.
     for n in ["trap", "spring", "umbrella"] {
@@ -629,6 +635,7 @@ fn voxel_hull_of_shared_static_meshes() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn voxel_hull_extreme_arguments() {
     let m = md2_frame0("md2/faerie.md2");
     let diag = bounding_box_diagonal(&m.vertices);

@@ -1,6 +1,6 @@
 //! Tests of the checked cage generator (`generate_cage`) and of the measurements it reports
 //! (`cage_quality`): each check against an independent computation, the bad inputs, and cages
-//! that must fail a check. Real data from ../shared/data is skipped (with a note) if missing.
+//! that must fail a check. Tests on real data from ../shared/data are ignored when it is missing.
 
 mod common;
 
@@ -245,6 +245,7 @@ fn a_tight_cage_is_the_same_for_one_and_two_threads() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn open_meshes_with_holes_and_pieces() {
     let Some(d) = data_dir() else { return };
     for name in ["faerie", "sydney"] {
@@ -262,6 +263,7 @@ fn open_meshes_with_holes_and_pieces() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_250_cage_is_within_the_bar_of_nested_cages() {
     let Some(d) = data_dir() else { return };
     let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));
@@ -319,6 +321,7 @@ fn capture_motion(name: &str) -> Option<(std::path::PathBuf, TriMesh, Vec<Vec<Po
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
     // Crane at 250 vertices and offset 0.0005, against the shared Nested Cages cage of that
     // size (252 vertices). Measured over all 175 frames (`cager fit` RMS): 0.202 for the
@@ -353,6 +356,7 @@ fn a_cage_for_the_crane_animation_fits_it_better_than_one_for_its_rest_frame() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
     // Samba at 500 vertices and offset 0.0015 needs a closing for the handles between its legs
     // and its dress; on the default grid its legs stay bridged. The finer grid keeps them apart
@@ -380,6 +384,7 @@ fn a_tight_samba_cage_with_handles_is_also_tried_on_a_finer_grid() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_500_vertex_crane_cage_holds_the_motion_as_well_as_nested_cages() {
     // The two bars on one cage, on the generator's 12 frames: our 500-vertex cage of
     // frame 0 at offset 0.0005 against the shared Nested Cages cage of the same size. Measured:
@@ -422,6 +427,7 @@ fn assert_both_bars(
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_500_vertex_samba_cage_for_its_animation_meets_both_bars() {
     // Samba at 500 vertices and offset 0.0007: the voxel offset keeps handles between the legs
     // and the dress up to a closing of 16 offsets (two voxels), and the cage built for the
@@ -500,6 +506,7 @@ fn motion_frames_are_evenly_spaced_and_include_both_ends() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_closing_removes_the_handles_between_arms_and_body() {
     // Samba frame 0 at offset 0.004: the plain voxel offset keeps the gaps between the arms and
     // the dress as handles (genus 1, refused); the morphological closing fills them.
@@ -511,6 +518,7 @@ fn a_closing_removes_the_handles_between_arms_and_body() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_reopened_closing_that_stops_above_the_target_gives_way_to_the_whole_one() {
     // Camel at 200 vertices and offset 0.005 needs a closing of 4 offsets. Opened again, the
     // gaps it gives back need more vertices than asked for (its decimation stopped at 214, mean
@@ -612,6 +620,7 @@ fn legs_nearer_than_twice_the_offset_keep_their_own_branches() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_legs_get_their_own_branches_at_four_percent() {
     // The crane's legs are 7.5-9.7 % of the diagonal apart below 0.15 of its height: a plain
     // 4 % offset merges them. Its 250-vertex cage keeps them apart there.
@@ -633,6 +642,7 @@ fn crane_legs_get_their_own_branches_at_four_percent() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
     // Sydney frame 0, 300 vertices at offset 0.15: the decimated cage has a vertex whose column
     // of Φ is 0.042 of the median (under the 0.05 check; the cage was refused before). The
@@ -655,6 +665,7 @@ fn a_vertex_the_mesh_barely_sees_is_collapsed_away() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn barely_seen_vertices_are_collapsed_away_instead_of_refusing_the_cage() {
     // Armadillo (meshes/) at 300 vertices and offset 0.005, asked for a smallest column of Φ of
     // 0.12 of the median: its decimated cage has a vertex in a crease at 0.099 (measured), so it
@@ -687,6 +698,7 @@ fn barely_seen_vertices_are_collapsed_away_instead_of_refusing_the_cage() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn eight_vertex_requests_on_spiky_shapes_get_a_box() {
     // The hand-made cages of these pairs have 8 vertices; decimation alone stops at 11-19.
     let Some(d) = data_dir() else { return };
@@ -803,6 +815,7 @@ fn quality_flags_bad_cages() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn quality_flags_a_vertex_the_mesh_barely_sees() {
     let Some(d) = data_dir() else { return };
     let m = read(&d.join("sequences/crane/mesh_0000.obj.gz"));

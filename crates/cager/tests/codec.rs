@@ -526,6 +526,7 @@ fn fit_real(seq: &str, cage: &str) -> Option<Real> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_bounds_hold_on_every_frame() {
     let Some((mesh, cage, cages, frames, names)) = fit_real("crane", "crane_f0_nestedcage_500.obj")
     else {

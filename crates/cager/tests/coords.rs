@@ -79,6 +79,7 @@ fn assert_finite(phi: &Mat<f64>) {
 // ---------------------------------------------------------------- real data
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_partition_of_unity_and_linear_precision() {
     let (mesh, _) = mesh_arrays("sequences/crane/mesh_0000.obj.gz");
     assert_eq!(mesh.len(), 10002);
@@ -97,6 +98,7 @@ fn crane_partition_of_unity_and_linear_precision() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn results_are_bit_identical_for_one_and_two_threads() {
     let (mesh, _) = mesh_arrays("sequences/crane/mesh_0000.obj.gz");
     let (cv, cf) = mesh_arrays("cages/crane_f0_loose_raw_49.obj");
@@ -306,6 +308,7 @@ fn points_very_near_the_surface_and_far_away() {
 // ---------------------------------------------------------------- global properties
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn random_points_inside_and_outside_have_unit_sum_and_linear_precision() {
     for (name, (cv, cf)) in [
         ("L", l_prism()),
@@ -330,6 +333,7 @@ fn random_points_inside_and_outside_have_unit_sum_and_linear_precision() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn permuting_the_cage_permutes_the_columns() {
     let (cv, cf) = mesh_arrays("cages/crane_f0_loose_44.obj");
     let m = cv.len();

@@ -572,6 +572,7 @@ fn compare(name: &str, cv: &[Point], cf: &[[usize; 3]], per_case: usize, inside:
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn mean_value_coordinates_match_256_bit_reference() {
     let (lv, lf) = l_prism();
     let (sv, sf) = star();

@@ -24,6 +24,7 @@ fn canonical(faces: &[[usize; 3]]) -> Vec<[usize; 3]> {
 /// same control points in the same order, same triangles, positions within 0.4 % of the
 /// bounding-box diagonal.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn cesium_fbx_matches_blenders_point_cache_and_obj() {
     let Some(fbx) = common::data("thirdparty/blender/cesium.fbx") else {
         return;
@@ -73,6 +74,7 @@ fn cesium_fbx_matches_blenders_point_cache_and_obj() {
 
 /// `--fps` resamples the stack; an animation index past the stacks is refused.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fbx_options_resample_and_refuse_missing_stacks() {
     let Some(fbx) = common::data("thirdparty/blender/cesium.fbx") else {
         return;
@@ -94,6 +96,7 @@ fn fbx_options_resample_and_refuse_missing_stacks() {
 
 /// Truncated and corrupted copies of a real FBX give an error naming the file, never a panic.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn damaged_fbx_files_give_errors_naming_the_file() {
     let Some(fbx) = common::data("thirdparty/blender/cesium.fbx") else {
         return;
@@ -123,6 +126,7 @@ fn damaged_fbx_files_give_errors_naming_the_file() {
 /// The FBX and the GLB it was exported from agree in the same frame (Y up, metres) at the same
 /// times, vertices matched by nearest rest position (Blender keeps the 3273 vertices).
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn cesium_fbx_matches_the_glb_it_came_from() {
     let (Some(fbx), Some(glb)) = (
         common::data("thirdparty/blender/cesium.fbx"),

@@ -40,6 +40,7 @@ fn moved_cage(c0: &[Point], t: f64, amp: f64) -> Vec<Point> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn synthetic_cage_motions_are_recovered_exactly() {
     let Some((_, cage, phi, diag)) = crane("crane_f0_nestedcage_500") else {
         return;
@@ -77,6 +78,7 @@ fn synthetic_cage_motions_are_recovered_exactly() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn block_solve_equals_frame_by_frame_solve_with_a_temporal_term() {
     let Some((_, cage, phi, diag)) = crane("crane_f0_looser_108") else {
         return;
@@ -105,6 +107,7 @@ fn block_solve_equals_frame_by_frame_solve_with_a_temporal_term() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn the_rest_frame_gives_the_rest_cage_even_when_regularised() {
     let Some((mesh, cage, phi, diag)) = crane("crane_f0_loose_raw_175") else {
         return;
@@ -133,6 +136,7 @@ fn the_rest_frame_gives_the_rest_cage_even_when_regularised() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn regularisation_bounds_the_cage_where_plain_inversion_explodes() {
     // Noise in the frame is amplified by 1/σ_min through the plain inverse; the regularised
     // fit keeps the cage near the data-fixed subspace.
@@ -177,6 +181,7 @@ fn regularisation_bounds_the_cage_where_plain_inversion_explodes() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn bad_options_are_errors() {
     let Some((_, cage, phi, _)) = crane("crane_f0_semiloose_47") else {
         return;
@@ -212,6 +217,7 @@ fn bad_options_are_errors() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn the_rotated_prior_follows_a_rigid_motion_exactly() {
     // A rigidly moved rest pose: every local rotation is the same R, so the rotated Laplacian
     // coordinates are those of R C₀ + t and the cage follows exactly; the linear prior cannot.
@@ -248,6 +254,7 @@ fn the_rotated_prior_follows_a_rigid_motion_exactly() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn the_soft_split_interpolates_between_data_and_prior() {
     // A weak prior approaches least squares on the regularised directions, a strong one the
     // hard split.

@@ -35,57 +35,68 @@ fn check(rel: &str, vertices: usize, frames: usize, moves: bool) {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn animated_morph_cube_reads() {
     check("thirdparty/gltf/AnimatedMorphCube.glb", 24, 127, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn animated_morph_sphere_reads() {
     check("thirdparty/gltf/AnimatedMorphSphere.glb", 1876, 217, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn box_animated_reads() {
     check("thirdparty/gltf/BoxAnimated.glb", 320, 4, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn cesium_man_reads() {
     check("thirdparty/gltf/CesiumMan.glb", 3273, 49, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_reads() {
     check("thirdparty/gltf/Fox.glb", 1728, 83, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn morph_stress_test_reads() {
     check("thirdparty/gltf/MorphStressTest.gltf", 1528, 225, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn rigged_figure_reads() {
     check("thirdparty/gltf/RiggedFigure.glb", 370, 2, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn rigged_simple_reads() {
     check("thirdparty/gltf/RiggedSimple.glb", 96, 3, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_pack_reads() {
     check("thirdparty/gltf-optimised/fox_pack.glb", 434, 104, true);
 }
 
 #[cfg(feature = "meshopt")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_pack_c_reads() {
     check("thirdparty/gltf-optimised/fox_pack_c.glb", 434, 104, true);
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn morphsphere_pack_reads() {
     check(
         "thirdparty/gltf-optimised/morphsphere_pack.glb",
@@ -96,6 +107,7 @@ fn morphsphere_pack_reads() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn morphsphere_sparse_reads() {
     check(
         "thirdparty/gltf-optimised/morphsphere_sparse.glb",
@@ -108,6 +120,7 @@ fn morphsphere_sparse_reads() {
 /// Without the `draco` feature the Draco Fox is refused, saying how to convert it.
 #[cfg(not(feature = "draco"))]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_draco_is_refused_with_how_to_convert() {
     let Some(p) = common::data("thirdparty/gltf-optimised/fox_draco.glb") else {
         return;
@@ -149,6 +162,7 @@ fn area(v: &[Point], faces: &[[usize; 3]]) -> f64 {
 /// quantisation, vertices matched by nearest rest position (both ways at rest).
 #[cfg(feature = "draco")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_draco_decodes_to_fox() {
     let (Some(fox), Some(draco)) = (
         read("thirdparty/gltf/Fox.glb"),
@@ -218,6 +232,7 @@ fn fox_draco_variant(
 /// buffer view) is an error naming the primitive, the accessor and both sides.
 #[cfg(feature = "draco")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_draco_accessors_must_match_the_stream() {
     let Some(glb) = fox_draco_bytes() else { return };
     type Edit = fn(&mut serde_json::Value);
@@ -279,6 +294,7 @@ fn fox_draco_accessors_must_match_the_stream() {
 /// accessor given two different Draco attributes is an error.
 #[cfg(feature = "draco")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_draco_primitives_sharing_a_stream() {
     let Some(glb) = fox_draco_bytes() else { return };
     let name = std::path::Path::new("fox_draco.gltf");
@@ -316,6 +332,7 @@ fn fox_draco_primitives_sharing_a_stream() {
 /// a hang or a huge allocation.
 #[cfg(feature = "draco")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn fox_draco_corrupt_streams_are_errors_not_panics() {
     let Some(glb) = fox_draco_bytes() else { return };
     let name = std::path::Path::new("fox_draco.gltf");
@@ -415,6 +432,7 @@ fn agreement(test: &GltfAnimation, reference: &GltfAnimation, times: &[f64]) -> 
 /// original's animation: every vertex within the stated fraction of the diagonal at 20 times.
 #[cfg(feature = "meshopt")]
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn quantized_and_meshopt_fox_agree_with_fox() {
     let (Some(fox), Some(pack), Some(packc)) = (
         read("thirdparty/gltf/Fox.glb"),
@@ -446,6 +464,7 @@ fn quantized_and_meshopt_fox_agree_with_fox() {
 /// Sparse morph targets without a buffer view and gltfpack's quantised morph targets play
 /// AnimatedMorphSphere's animation.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn sparse_and_packed_morph_spheres_agree_with_the_original() {
     let (Some(orig), Some(sparse), Some(pack)) = (
         read("thirdparty/gltf/AnimatedMorphSphere.glb"),
@@ -471,6 +490,7 @@ fn sparse_and_packed_morph_spheres_agree_with_the_original() {
 /// CesiumMan (2018) has skin weights that do not sum to 1: normalised, with a warning, its
 /// walk matches Blender's own PC2 export of the same file.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn cesium_man_weights_are_normalised_and_match_blender() {
     let (Some(glb), Some(pc2)) = (
         read("thirdparty/gltf/CesiumMan.glb"),

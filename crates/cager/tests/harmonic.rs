@@ -283,6 +283,7 @@ fn errors_name_the_problem() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_tight_cage_properties() {
     if common::data("cages/crane_f0_nestedcage_500.obj").is_none() {
         return;

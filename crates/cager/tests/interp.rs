@@ -83,6 +83,7 @@ fn three_keys_blend_rotation_angles_and_stretch_linearly() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn each_key_weight_returns_its_key_on_the_crane_cage() {
     let Some(file) = crane() else { return };
     let keys = [0usize, 5, 11];
@@ -102,6 +103,7 @@ fn each_key_weight_returns_its_key_on_the_crane_cage() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn cage_space_rigid_interpolation_is_close_to_mesh_space() {
     let Some(file) = crane() else { return };
     let h = &file.header;
@@ -154,6 +156,7 @@ fn cage_space_rigid_interpolation_is_close_to_mesh_space() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn inbetweens_are_written_and_end_on_the_keys() {
     let Some(file) = crane() else { return };
     let space = PoseSpace::new(file, &[0, 3], InterpMethod::Linear).unwrap();
@@ -201,7 +204,11 @@ fn bad_arguments_are_clear_errors() {
     assert!(e.contains("key pose 1 has 5 vertices"), "{e}");
     let r = RigidInterpolator::new(&v, &f, &[&v]).unwrap();
     assert!(r.pose(&[0.5, 0.5]).is_err());
+}
 
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
+fn an_unknown_key_frame_is_a_clear_error() {
     let Some(file) = crane() else { return };
     let e = PoseSpace::new(file, &[0, 99], InterpMethod::Rigid)
         .err()
@@ -210,7 +217,7 @@ fn bad_arguments_are_clear_errors() {
     assert!(e.contains("unknown key frame 99"), "{e}");
 }
 
-/// Timings for `benchmarks/apps.md` (printed, never asserted). Run with
+/// Timings for BENCHMARKS.md, Applications (printed, never asserted). Run with
 /// `CAGER_BENCH_FILE=crane.cager cargo test --release -p cager --test interp -- --ignored --nocapture`
 /// (without the variable: the 22-frame fixture).
 #[test]

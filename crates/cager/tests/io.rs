@@ -767,6 +767,7 @@ fn list_frame_files_filters_and_sorts() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn crane_sequence() {
     let Some(data) = data_dir() else { return };
     let dir = data.join("sequences/crane");
@@ -820,6 +821,7 @@ fn crane_sequence() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn real_meshes_read() {
     let Some(data) = data_dir() else { return };
     let m = read_mesh(&data.join("meshes/armadillo.off")).unwrap();
@@ -852,6 +854,7 @@ fn signed_volume(v: &[[f64; 3]], faces: &[[usize; 3]]) -> f64 {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn md2_files() {
     assert_sync::<FrameSource>();
     let Some(data) = data_dir() else { return };

@@ -51,6 +51,7 @@ fn fit_all(frames: &[Vec<Point>], cage: &str) -> Fitted {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn tight_cages_meet_the_reference_accuracy() {
     let Some(crane) = frames("crane") else { return };
     assert_eq!(crane.len(), 175);
@@ -74,6 +75,7 @@ fn tight_cages_meet_the_reference_accuracy() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn loose_cages_are_stable_at_maxvol_accuracy() {
     let Some(crane) = frames("crane") else { return };
     let cages = [

@@ -50,6 +50,7 @@ fn subdivide(m: &TriMesh) -> (TriMesh, Vec<Vec<(usize, f64)>>) {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn transfer_to_the_rest_mesh_reproduces_the_reconstruction_exactly() {
     let Some(fx) = fixture() else { return };
     let h = &fx.file.header;
@@ -81,6 +82,7 @@ fn transfer_to_the_rest_mesh_reproduces_the_reconstruction_exactly() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn a_subdivided_copy_follows_the_original_motion() {
     let Some(fx) = fixture() else { return };
     let h = &fx.file.header;
@@ -137,6 +139,7 @@ fn a_subdivided_copy_follows_the_original_motion() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn an_aligned_static_mesh_gives_a_plausible_sequence() {
     let Some(fx) = fixture() else { return };
     let Some(path) = common::data("meshes/hand.off") else {
@@ -196,6 +199,7 @@ fn stretch_of_a_uniform_scaling_is_its_factor() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn bad_targets_are_clear_errors() {
     let Some(fx) = fixture() else { return };
     let h = &fx.file.header;

@@ -12,9 +12,10 @@ pub fn cager(args: &[&str]) -> Output {
         .expect("run cager")
 }
 
-/// `../shared/data`, or `None` (the data tests skip) when it is not there.
+/// `../shared/data` (or `CAGER_SHARED_DATA`, see `build.rs`), or `None` (the data tests skip)
+/// when it is not there; without it they are listed as ignored.
 pub fn data() -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
+    let p = PathBuf::from(env!("CAGER_SHARED_DATA_DIR"));
     if p.exists() {
         Some(p)
     } else {

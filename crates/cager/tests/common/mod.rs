@@ -13,11 +13,13 @@ use cager::io::{read_mesh, FrameSource};
 use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager::{Point, TriMesh};
 
-/// The shared test data folder (meshes, cages, sequences, MD2 files), beside the project.
-pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
+/// The shared test data folder (meshes, cages, sequences, MD2 files): `../shared/data` beside
+/// the project, or `CAGER_SHARED_DATA` (found by `build.rs`, which sets `cfg(shared_data)` when it
+/// exists: tests on real data are `#[cfg_attr(not(shared_data), ignore = ...)]`).
+pub const DATA: &str = env!("CAGER_SHARED_DATA_DIR");
 
-/// The shared data folder, or `None` (noted on stderr) when it is missing: tests on real data
-/// then return early.
+/// The shared data folder, or `None` (noted on stderr) when it is missing: a test on real data
+/// that runs anyway (`--include-ignored`) then returns early.
 pub fn data_dir() -> Option<PathBuf> {
     data("")
 }
