@@ -2,6 +2,7 @@
 //! wireframe lines and dots, drawn into a supersampled canvas that is box-filtered down to an
 //! 8-bit image (the anti-aliasing). No GPU, no system library: reports render anywhere.
 
+use cager::geom::{add, cross, dot, scale, sub};
 use cager::mesh::bounding_box;
 use cager::{Error, Point, Result};
 
@@ -568,25 +569,6 @@ fn to_u8(x: f32) -> u8 {
     (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
-fn add(a: Point, b: Point) -> Point {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: Point, b: Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn scale(a: Point, s: f64) -> Point {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn dot(a: Point, b: Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: Point, b: Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 fn normalise(a: Point) -> Point {
     let n = dot(a, a).sqrt();
     if n > 0.0 {

@@ -26,8 +26,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::container::CagerFile;
 use crate::fit::apply_cage;
+use crate::geom::{cross, dot, inverse, mat_mul, mat_vec, norm, polar, sub, Mat3, Quat, IDENTITY};
 use crate::io::write_mesh;
-use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
+use crate::mesh::bounding_box_diagonal;
 use crate::shells::ShellInterpolator;
 use crate::transfer::check_extension;
 use crate::{Error, Point, Result, TriMesh};
@@ -127,9 +128,6 @@ pub fn blend_linear(keys: &[&[Point]], weights: &[f64]) -> Result<Vec<Point>> {
     }
     Ok(out)
 }
-
-type M3 = [[f64; 3]; 3];
-type Quat = [f64; 4]; // (w, x, y, z)
 
 /// One triangle of the energy: its vertices and rest edges e1 = v1 − v0, e2 = v2 − v0.
 #[derive(Clone, Debug)]
@@ -297,7 +295,7 @@ impl RigidInterpolator {
         };
 
         // Per key: rotations and stretches of every triangle.
-        let polar_of = |p: &[Point]| -> Vec<(M3, M3)> {
+        let polar_of = |p: &[Point]| -> Vec<(Mat3, Mat3)> {
             tris.par_iter()
                 .map(|t| {
                     let f = [p[t.v[0]], p[t.v[1]], p[t.v[2]]];
@@ -306,7 +304,7 @@ impl RigidInterpolator {
                 .collect()
         };
         let key0 = polar_of(keys[0]);
-        let q0: Vec<Quat> = key0.iter().map(|(r, _)| quat_from_matrix(r)).collect();
+        let q0: Vec<Quat> = key0.iter().map(|(r, _)| Quat::from_matrix(r)).collect();
         let ncomp = component_size.len();
         let mut key_grads = Vec::with_capacity(keys.len());
         for (k, p) in keys.iter().enumerate() {
@@ -314,7 +312,7 @@ impl RigidInterpolator {
             let log_rel = pk
                 .iter()
                 .zip(&q0)
-                .map(|((r, _), q)| quat_log(quat_mul(quat_conj(*q), quat_from_matrix(r))))
+                .map(|((r, _), q)| (q.conj() * Quat::from_matrix(r)).log())
                 .collect();
             let stretched = pk
                 .iter()
@@ -466,15 +464,15 @@ impl RigidInterpolator {
                 s[1][c] += w * sk[1][c];
             }
         }
-        let r = crate::rotation::matrix_from_quat(quat_mul(self.q0[t], quat_exp(l)));
+        let r = (self.q0[t] * Quat::exp(l)).to_matrix();
         [mat_vec(&r, s[0]), mat_vec(&r, s[1])]
     }
 }
 
 /// Deformation gradient of triangle `t` to positions `f`: E_f E_rest⁻¹, with the frames
 /// E = [e1, e2, n/√|n|] (n = e1 × e2), so that the third column scales like an edge.
-fn deformation_gradient(t: &Tri, f: [Point; 3]) -> M3 {
-    let frame = |e1: Point, e2: Point| -> M3 {
+fn deformation_gradient(t: &Tri, f: [Point; 3]) -> Mat3 {
+    let frame = |e1: Point, e2: Point| -> Mat3 {
         let n = cross(e1, e2);
         let l = norm(n).sqrt();
         let n = if l > 0.0 {
@@ -493,204 +491,6 @@ fn deformation_gradient(t: &Tri, f: [Point; 3]) -> M3 {
     let def = frame(sub(f[1], f[0]), sub(f[2], f[0]));
     let inv = inverse(&rest).unwrap_or(IDENTITY);
     mat_mul(&def, &inv)
-}
-
-const IDENTITY: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-
-fn det(a: &M3) -> f64 {
-    a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
-}
-
-fn inverse(a: &M3) -> Option<M3> {
-    let d = det(a);
-    let scale = frob(a);
-    if d.is_nan() || d.abs() <= 1e-14 * scale * scale * scale {
-        return None;
-    }
-    let mut r = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            let (i1, i2) = ((j + 1) % 3, (j + 2) % 3);
-            let (j1, j2) = ((i + 1) % 3, (i + 2) % 3);
-            r[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / d;
-        }
-    }
-    Some(r)
-}
-
-fn frob(a: &M3) -> f64 {
-    a.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
-}
-
-fn transpose(a: &M3) -> M3 {
-    let mut t = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            t[i][j] = a[j][i];
-        }
-    }
-    t
-}
-
-fn mat_mul(a: &M3, b: &M3) -> M3 {
-    let mut c = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            c[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn mat_vec(a: &M3, v: Point) -> Point {
-    [dot(a[0], v), dot(a[1], v), dot(a[2], v)]
-}
-
-/// Polar decomposition A = R S (R a rotation, S symmetric), by scaled Newton iteration
-/// (Higham), which converges quadratically for det A > 0 — always the case for gradients of
-/// non-degenerate triangles with the normal frame. A singular or inverted A (a collapsed key
-/// triangle) falls back to the SVD, with the sign fixed so that det R = +1.
-fn polar(a: M3) -> (M3, M3) {
-    let mut x = a;
-    let mut ok = det(&a) > 0.0;
-    if ok {
-        ok = false;
-        for _ in 0..40 {
-            let Some(xi) = inverse(&x) else { break };
-            let xit = transpose(&xi);
-            let g = (frob(&xi) / frob(&x)).sqrt();
-            let mut next = [[0.0; 3]; 3];
-            let mut diff = 0.0;
-            for i in 0..3 {
-                for j in 0..3 {
-                    next[i][j] = 0.5 * (g * x[i][j] + xit[i][j] / g);
-                    diff += (next[i][j] - x[i][j]).powi(2);
-                }
-            }
-            x = next;
-            if diff.sqrt() <= 1e-14 * 3f64.sqrt() {
-                ok = true;
-                break;
-            }
-        }
-    }
-    if !ok {
-        x = rotation_by_svd(&a);
-    }
-    let s = mat_mul(&transpose(&x), &a);
-    let mut sym = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            sym[i][j] = 0.5 * (s[i][j] + s[j][i]);
-        }
-    }
-    (x, sym)
-}
-
-fn rotation_by_svd(a: &M3) -> M3 {
-    let m = Mat::<f64>::from_fn(3, 3, |i, j| a[i][j]);
-    let Ok(svd) = m.svd() else { return IDENTITY };
-    let (u, v) = (svd.U(), svd.V());
-    let mut u = Mat::<f64>::from_fn(3, 3, |i, j| u[(i, j)]);
-    let r0 = &u * v.transpose();
-    let d = det(&[
-        [r0[(0, 0)], r0[(0, 1)], r0[(0, 2)]],
-        [r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]],
-        [r0[(2, 0)], r0[(2, 1)], r0[(2, 2)]],
-    ]);
-    if d < 0.0 {
-        for i in 0..3 {
-            u[(i, 2)] = -u[(i, 2)];
-        }
-    }
-    let r = &u * v.transpose();
-    let mut out = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            out[i][j] = r[(i, j)];
-        }
-    }
-    out
-}
-
-fn quat_from_matrix(r: &M3) -> Quat {
-    // Shepperd: pick the largest of the four squared components for stability.
-    let tr = r[0][0] + r[1][1] + r[2][2];
-    let q = if tr > r[0][0].max(r[1][1]).max(r[2][2]) {
-        let s = (1.0 + tr).sqrt() * 2.0;
-        [
-            0.25 * s,
-            (r[2][1] - r[1][2]) / s,
-            (r[0][2] - r[2][0]) / s,
-            (r[1][0] - r[0][1]) / s,
-        ]
-    } else if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] {
-        let s = (1.0 + r[0][0] - r[1][1] - r[2][2]).sqrt() * 2.0;
-        [
-            (r[2][1] - r[1][2]) / s,
-            0.25 * s,
-            (r[0][1] + r[1][0]) / s,
-            (r[0][2] + r[2][0]) / s,
-        ]
-    } else if r[1][1] >= r[2][2] {
-        let s = (1.0 + r[1][1] - r[0][0] - r[2][2]).sqrt() * 2.0;
-        [
-            (r[0][2] - r[2][0]) / s,
-            (r[0][1] + r[1][0]) / s,
-            0.25 * s,
-            (r[1][2] + r[2][1]) / s,
-        ]
-    } else {
-        let s = (1.0 + r[2][2] - r[0][0] - r[1][1]).sqrt() * 2.0;
-        [
-            (r[1][0] - r[0][1]) / s,
-            (r[0][2] + r[2][0]) / s,
-            (r[1][2] + r[2][1]) / s,
-            0.25 * s,
-        ]
-    };
-    let l = q.iter().map(|c| c * c).sum::<f64>().sqrt();
-    [q[0] / l, q[1] / l, q[2] / l, q[3] / l]
-}
-
-fn quat_mul(a: Quat, b: Quat) -> Quat {
-    [
-        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-    ]
-}
-
-fn quat_conj(q: Quat) -> Quat {
-    [q[0], -q[1], -q[2], -q[3]]
-}
-
-/// Log of a unit quaternion on the short arc (w ≥ 0): axis × half angle.
-fn quat_log(q: Quat) -> Point {
-    let q = if q[0] < 0.0 {
-        [-q[0], -q[1], -q[2], -q[3]]
-    } else {
-        q
-    };
-    let v = [q[1], q[2], q[3]];
-    let s = norm(v);
-    if s < 1e-300 {
-        return [0.0; 3];
-    }
-    let half = s.atan2(q[0]);
-    [v[0] * half / s, v[1] * half / s, v[2] * half / s]
-}
-
-fn quat_exp(l: Point) -> Quat {
-    let half = norm(l);
-    if half < 1e-300 {
-        return [1.0, 0.0, 0.0, 0.0];
-    }
-    let k = half.sin() / half;
-    [half.cos(), l[0] * k, l[1] * k, l[2] * k]
 }
 
 /// Poses of a `.cager` sequence blended in shape space: key cages, their blend, and Φ.

@@ -1,6 +1,6 @@
 //! Laplacians of the cage: the geometric prior that fixes the directions the data cannot.
 
-use crate::mesh::{cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub};
 use crate::{Error, Point, Result};
 use faer::Mat;
 use serde::{Deserialize, Serialize};

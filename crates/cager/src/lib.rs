@@ -11,6 +11,7 @@ pub mod coords;
 pub mod edit;
 pub mod error;
 pub mod fit;
+pub mod geom;
 pub mod interp;
 pub mod io;
 pub mod laplacian;

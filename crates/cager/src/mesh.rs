@@ -1,5 +1,6 @@
 //! Triangle meshes as plain arrays, and the geometric checks every input goes through.
 
+use crate::geom::Aabb;
 use crate::{Error, Result};
 
 /// A point in 3D.
@@ -50,38 +51,10 @@ impl TriMesh {
 
 /// Axis-aligned bounding box of `points` as (min, max); `None` for no points.
 pub fn bounding_box(points: &[Point]) -> Option<(Point, Point)> {
-    let first = *points.first()?;
-    Some(points.iter().fold((first, first), |(mut lo, mut hi), p| {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-        (lo, hi)
-    }))
+    Aabb::of(points.iter().copied()).map(|b| (b.min, b.max))
 }
 
 /// Length of the bounding-box diagonal of `points` (0 for no points): the unit of every error.
 pub fn bounding_box_diagonal(points: &[Point]) -> f64 {
-    bounding_box(points).map_or(0.0, |(lo, hi)| norm(sub(hi, lo)))
-}
-
-#[inline]
-pub(crate) fn sub(a: Point, b: Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-#[inline]
-pub(crate) fn dot(a: Point, b: Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-#[inline]
-pub(crate) fn cross(a: Point, b: Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-#[inline]
-pub(crate) fn norm(a: Point) -> f64 {
-    dot(a, a).sqrt()
+    Aabb::of(points.iter().copied()).map_or(0.0, |b| b.diagonal())
 }

@@ -36,9 +36,9 @@ use faer::{Mat, Side};
 use rayon::prelude::*;
 use std::collections::HashMap;
 
+use crate::geom::{closest_rotation, cross, dot, norm, sub};
 use crate::interp::{check_weights, RigidInterpolator};
-use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
-use crate::rotation::closest_rotation;
+use crate::mesh::bounding_box_diagonal;
 use crate::{Error, Point, Result};
 
 /// Gauss-Newton iterations at most (each success or failed try counts).

@@ -15,8 +15,9 @@ use crate::cage::{vertices_outside, OutsideReport};
 use crate::container::CagerFile;
 use crate::coords::{CageCoordinates, Coordinates};
 use crate::fit::apply_cage;
+use crate::geom::{norm, sub};
 use crate::io::write_mesh;
-use crate::mesh::{bounding_box, bounding_box_diagonal, norm, sub};
+use crate::mesh::{bounding_box, bounding_box_diagonal};
 use crate::{Error, Point, Result, TriMesh};
 
 /// How the target is placed and checked.

@@ -196,12 +196,7 @@ pub fn open_frames_with(paths: &[PathBuf], options: &FrameOptions) -> Result<Fra
 }
 
 fn is_mesh_file(p: &std::path::Path) -> bool {
-    let name = p
-        .file_name()
-        .map(|s| s.to_string_lossy().to_lowercase())
-        .unwrap_or_default();
-    let name = name.strip_suffix(".gz").unwrap_or(&name);
-    [".obj", ".off", ".ply"].iter().any(|e| name.ends_with(e))
+    cager::io::MeshFormat::from_path(p).is_some()
 }
 
 /// The inputs a command that reads the .cager file `path` never overwrites: the file and the

@@ -7,7 +7,7 @@
 
 use super::decimate::bbox_of;
 use super::winding::closest_point_on_triangle;
-use crate::mesh::{dot, sub};
+use crate::geom::{dot, sub};
 use crate::{Point, TriMesh};
 
 /// Triangles per leaf: small leaves prune best, the closest-point test is cheap.

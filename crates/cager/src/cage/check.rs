@@ -4,7 +4,8 @@ use std::collections::HashMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::mesh::{bounding_box_diagonal, cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub};
+use crate::mesh::bounding_box_diagonal;
 use crate::{Error, Point, Result, TriMesh};
 
 /// What [`prepare_cage`] found out about a cage that passed every check.

@@ -13,7 +13,8 @@ use std::collections::{BinaryHeap, HashMap};
 
 use super::check::min_angle;
 use super::winding::{closest_point_on_triangle, solid_angle_sum};
-use crate::mesh::{bounding_box, cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub, Aabb};
+use crate::mesh::bounding_box;
 use crate::{Point, TriMesh};
 
 /// Smallest interior angle a collapse may create.
@@ -361,15 +362,9 @@ fn tri_normal(p: &[Point; 3]) -> Point {
 
 /// Bounding box (lo, hi) of the points (lo = +∞, hi = −∞ for none).
 pub(crate) fn bbox_of(points: impl IntoIterator<Item = Point>) -> (Point, Point) {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in points {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    (lo, hi)
+    Aabb::of(points).map_or(([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]), |b| {
+        (b.min, b.max)
+    })
 }
 
 fn boxes_overlap(a: &(Point, Point), b: &(Point, Point)) -> bool {

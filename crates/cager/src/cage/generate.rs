@@ -17,7 +17,8 @@ use super::voxel_hull::{
 };
 use super::winding::winding_numbers;
 use crate::coords::{CageCoordinates, Coordinates};
-use crate::mesh::{bounding_box, norm, sub};
+use crate::geom::{norm, sub};
+use crate::mesh::bounding_box;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
 

@@ -6,7 +6,8 @@
 
 use faer::Mat;
 
-use crate::mesh::{bounding_box, norm, sub};
+use crate::geom::{norm, sub};
+use crate::mesh::bounding_box;
 use crate::{Point, TriMesh};
 
 /// Corner order: bit 0 → +axis 0, bit 1 → +axis 1, bit 2 → +axis 2.

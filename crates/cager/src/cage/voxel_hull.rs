@@ -12,7 +12,8 @@ use super::decimate::{collapse_vertices, decimate_and_tighten, PointGrid, Tighte
 use super::generate::column_ratio;
 use super::winding::winding_numbers;
 use crate::coords::mean_value_coordinates;
-use crate::mesh::{bounding_box, cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub};
+use crate::mesh::bounding_box;
 use crate::{Error, Point, Result, TriMesh};
 
 const HALF_CELL_DIAGONAL: f64 = 0.866_025_403_784_438_6; // √3 / 2

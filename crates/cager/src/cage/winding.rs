@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::mesh::{cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub};
 use crate::{Point, TriMesh};
 
 const FOUR_PI: f64 = 4.0 * std::f64::consts::PI;

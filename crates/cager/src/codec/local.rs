@@ -6,6 +6,7 @@
 //! t the direction to a fixed neighbour projected onto the tangent plane, b = n × t. Encoder and
 //! decoder compute it with the same code from the same base positions, so both agree exactly.
 
+use crate::geom::{cross, dot, scale, sub, IDENTITY};
 use crate::Point;
 
 /// No neighbour: the vertex is in no triangle.
@@ -26,59 +27,41 @@ pub(crate) fn tangent_neighbours(n: usize, faces: &[[usize; 3]]) -> Vec<u32> {
     nb
 }
 
-fn sub(a: &Point, b: &Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: &Point, b: &Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: &Point, b: &Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn scale(a: &Point, s: f64) -> Point {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
 /// The frames of every vertex of the mesh `pos` (n points) with triangles `faces`; rows are
 /// (t, b, n). A vertex without a usable normal or tangent gets the world axes.
 pub(crate) fn frames(pos: &[Point], faces: &[[usize; 3]], nb: &[u32]) -> Vec<[Point; 3]> {
     let mut normal = vec![[0.0; 3]; pos.len()];
     for f in faces {
-        let c = cross(&sub(&pos[f[1]], &pos[f[0]]), &sub(&pos[f[2]], &pos[f[0]]));
+        let c = cross(sub(pos[f[1]], pos[f[0]]), sub(pos[f[2]], pos[f[0]]));
         for &v in f {
             for k in 0..3 {
                 normal[v][k] += c[k];
             }
         }
     }
-    const IDENTITY: [Point; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     pos.iter()
         .enumerate()
         .map(|(i, p)| {
-            let len = dot(&normal[i], &normal[i]).sqrt();
+            let len = dot(normal[i], normal[i]).sqrt();
             if nb[i] == NONE || len.is_nan() || len <= f64::MIN_POSITIVE {
                 return IDENTITY;
             }
-            let n = scale(&normal[i], 1.0 / len);
-            let e = sub(&pos[nb[i] as usize], p);
-            let t = sub(&e, &scale(&n, dot(&e, &n)));
-            let tl = dot(&t, &t).sqrt();
-            if tl.is_nan() || tl <= 1e-12 * dot(&e, &e).sqrt() || tl <= f64::MIN_POSITIVE {
+            let n = scale(normal[i], 1.0 / len);
+            let e = sub(pos[nb[i] as usize], *p);
+            let t = sub(e, scale(n, dot(e, n)));
+            let tl = dot(t, t).sqrt();
+            if tl.is_nan() || tl <= 1e-12 * dot(e, e).sqrt() || tl <= f64::MIN_POSITIVE {
                 return IDENTITY;
             }
-            let t = scale(&t, 1.0 / tl);
-            [t, cross(&n, &t), n]
+            let t = scale(t, 1.0 / tl);
+            [t, cross(n, t), n]
         })
         .collect()
 }
 
 /// World vector `d` in the frame `r` (rows t, b, n).
 pub(crate) fn to_local(r: &[Point; 3], d: &Point) -> Point {
-    [dot(&r[0], d), dot(&r[1], d), dot(&r[2], d)]
+    [dot(r[0], *d), dot(r[1], *d), dot(r[2], *d)]
 }
 
 /// Local vector `l` back to world coordinates.

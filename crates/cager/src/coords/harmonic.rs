@@ -32,7 +32,8 @@ use rayon::prelude::*;
 
 use super::{check_cage, check_points, CageCoordinates};
 use crate::cage::closest_on_triangle;
-use crate::mesh::{dot, sub, Point};
+use crate::geom::{dot, sub};
+use crate::mesh::Point;
 use crate::{Error, Result};
 
 /// The default number of grid cells along the longest side of the cage's bounding box, chosen by

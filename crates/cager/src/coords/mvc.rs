@@ -34,7 +34,8 @@
 
 use super::dd::{cross3, diff3, dot3, Dd, Dd3};
 use super::{check_points, CageCoordinates};
-use crate::mesh::{bounding_box_diagonal, cross, dot, sub, Point};
+use crate::geom::{cross, dot, sub};
+use crate::mesh::{bounding_box_diagonal, Point};
 use crate::{Error, Result};
 use faer::Mat;
 use rayon::prelude::*;

@@ -126,12 +126,7 @@ impl GltfAnimation {
     /// bad GLB chunks, accessors outside their buffers, indices out of range, non-finite numbers,
     /// count mismatches, unsupported features (sparse accessors, non-triangle primitives).
     pub fn read(path: &Path, animation: Option<usize>) -> Result<GltfAnimation> {
-        let raw = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-        let data = if raw.starts_with(&[0x1f, 0x8b]) {
-            super::gunzip(&raw, path)?
-        } else {
-            raw
-        };
+        let data = super::read_maybe_gzipped(path)?;
         Self::parse(&data, path, animation)
     }
 
@@ -1381,7 +1376,7 @@ pub(super) fn transform(m: &Mat4, p: Point) -> Point {
 /// T · R · S for a translation, a unit quaternion (x, y, z, w) and a scale.
 fn trs(t: [f64; 3], q: [f64; 4], s: [f64; 3]) -> Mat4 {
     // glTF stores (x, y, z, w).
-    let r = crate::rotation::matrix_from_quat([q[3], q[0], q[1], q[2]]);
+    let r = crate::geom::Quat([q[3], q[0], q[1], q[2]]).to_matrix();
     let mut m = IDENTITY;
     for i in 0..3 {
         for j in 0..3 {

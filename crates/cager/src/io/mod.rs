@@ -131,12 +131,7 @@ pub fn read_mesh(path: &Path) -> Result<TriMesh> {
             "unknown mesh extension: expected .obj, .off or .ply, optionally followed by .gz",
         )
     })?;
-    let raw = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let data = if raw.starts_with(&[0x1f, 0x8b]) {
-        gunzip(&raw, path)?
-    } else {
-        raw
-    };
+    let data = read_maybe_gzipped(path)?;
     parse_mesh(&data, format, path)
 }
 
@@ -188,6 +183,22 @@ pub(crate) fn env_limit(var: &str, default: u64) -> Result<u64> {
                 ))
             }),
         Err(e) => Err(Error::Invalid(format!("environment variable {var}: {e}"))),
+    }
+}
+
+/// Whether `bytes` start with the gzip magic number (1f 8b): how every reader tells a
+/// compressed file, whatever its name.
+pub(crate) fn is_gzip(bytes: &[u8]) -> bool {
+    bytes.starts_with(&[0x1f, 0x8b])
+}
+
+/// The bytes of the file at `path`, gunzipped when [`is_gzip`] (within [`gunzip`]'s limits).
+pub(crate) fn read_maybe_gzipped(path: &Path) -> Result<Vec<u8>> {
+    let raw = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    if is_gzip(&raw) {
+        gunzip(&raw, path)
+    } else {
+        Ok(raw)
     }
 }
 

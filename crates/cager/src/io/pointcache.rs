@@ -115,7 +115,7 @@ impl PointCache {
         let mut file = File::open(path).map_err(|e| Error::io(path, e))?;
         let mut magic = [0u8; 2];
         let n = read_up_to(&mut file, &mut magic).map_err(|e| Error::io(path, e))?;
-        let data = if n == 2 && magic == [0x1f, 0x8b] {
+        let data = if super::is_gzip(&magic[..n]) {
             let raw = std::fs::read(path).map_err(|e| Error::io(path, e))?;
             Data::Memory(super::gunzip(&raw, path)?)
         } else {

@@ -13,7 +13,7 @@ use self::parse::{error_at, is_float_type, parse_layer, Attr, Layer, Prim, Speci
 use super::frames::BakedAnimation;
 use super::gltf::{mul, slerp, transform, Mat4, IDENTITY};
 use super::AtomicFile;
-use crate::rotation::matrix_from_quat;
+use crate::geom::Quat;
 use crate::{Error, Point, Result, TriMesh};
 
 /// Most positions (frames × vertices) a file may expand to: a small file whose transforms have
@@ -225,7 +225,7 @@ fn rotate(axis: usize, degrees: f64) -> Mat {
 /// Rotation of the quaternion (w, x, y, z), normalised.
 fn quat(q: &[f64]) -> Mat {
     let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
-    let r = matrix_from_quat(std::array::from_fn(|i| q[i] / n));
+    let r = Quat(std::array::from_fn(|i| q[i] / n)).to_matrix();
     let mut m = IDENTITY;
     (0..3).for_each(|i| m[i][..3].copy_from_slice(&r[i]));
     m
