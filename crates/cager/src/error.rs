@@ -30,6 +30,22 @@ pub enum Error {
     /// A numerical failure that the input causes (e.g. a cage vertex that influences nothing).
     #[error("{0}")]
     Numerical(String),
+    /// A generated cage refused by its checks: its measurements and every check it fails, so a
+    /// caller can show the quality table or try other options.
+    #[error(
+        "the generated cage ({} vertices, offset {offset}) fails {} check(s): {}",
+        .quality.vertices,
+        .failures.len(),
+        .failures.join("; ")
+    )]
+    CageRefused {
+        /// The measurements of the cage that was built.
+        quality: Box<crate::cage::CageQuality>,
+        /// The offset asked for, as a fraction of the mesh's bounding-box diagonal.
+        offset: f64,
+        /// One line per failed check ([`crate::cage::CageQuality::failures`]).
+        failures: Vec<String>,
+    },
 }
 
 /// Result alias used throughout the library.

@@ -193,6 +193,49 @@ fn check_generated_with(
 // ---------------------------------------------------------------- generated cages
 
 #[test]
+fn a_refused_cage_carries_its_measurements_and_failed_checks() {
+    // No cage of a sphere has all angles near 90°: the check must refuse it, with the table.
+    let m = ellipsoid(2, [1.0, 0.6, 0.4], [0.0; 3]);
+    let options = CageOptions {
+        vertices: 40,
+        offset: 0.05,
+        min_angle_deg: 89.0,
+        ..CageOptions::default()
+    };
+    match generate_cage(&m, &options) {
+        Err(e @ Error::CageRefused { .. }) => {
+            let msg = e.to_string();
+            let Error::CageRefused {
+                quality,
+                offset,
+                failures,
+            } = e
+            else {
+                unreachable!()
+            };
+            assert_eq!(offset, 0.05);
+            assert_eq!(failures, quality.failures(&options));
+            assert!(
+                quality.vertices > 0 && quality.min_angle_deg < 89.0,
+                "{quality:?}"
+            );
+            assert!(
+                failures.iter().any(|f| f.starts_with("smallest angle")),
+                "{failures:?}"
+            );
+            assert!(
+                msg.contains(&format!(
+                    "({} vertices, offset 0.05) fails",
+                    quality.vertices
+                )),
+                "{msg}"
+            );
+        }
+        other => panic!("expected a refused cage, got {other:?}"),
+    }
+}
+
+#[test]
 fn ellipsoid_cage_passes_every_check() {
     let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
     let (cage, q) = check_generated(&m, 60, 0.05, "ellipsoid");

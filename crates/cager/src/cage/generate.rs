@@ -189,8 +189,9 @@ impl CageQuality {
 ///   cage     #C by 3 vertices and triangles
 ///   quality  every measurement of [`cage_quality`]
 /// Errors: [`Error::Invalid`] for an empty mesh, non-finite coordinates, bad indices, a vertex
-///   count below 4 or above the mesh's, a non-positive or non-finite offset; [`Error::Numerical`]
-///   naming every failed check if the cage built does not pass them.
+///   count below 4 or above the mesh's, a non-positive or non-finite offset;
+///   [`Error::CageRefused`] with the cage's measurements and every failed check if the cage built
+///   does not pass them.
 ///
 /// Method (why: robust for any input, open or not, with no numerical optimisation that can
 /// stall): a voxel offset of the mesh with voxels half the offset, outside flood fill (the inside
@@ -799,13 +800,11 @@ fn accept(
 ) -> Result<(TriMesh, CageQuality)> {
     let failures = quality.failures(options);
     if !failures.is_empty() {
-        return Err(Error::Numerical(format!(
-            "the generated cage ({} vertices, offset {}) fails {} check(s): {}",
-            quality.vertices,
-            options.offset,
-            failures.len(),
-            failures.join("; ")
-        )));
+        return Err(Error::CageRefused {
+            quality: Box::new(quality),
+            offset: options.offset,
+            failures,
+        });
     }
     Ok((cage, quality))
 }
