@@ -5,6 +5,9 @@
 //! Each function keeps one fixed order of floating-point operations, so that every caller gets
 //! the same bits.
 
+// 3 × 3 index loops read as the formulas they compute.
+#![allow(clippy::needless_range_loop)]
+
 use crate::mesh::Point;
 use faer::Mat;
 
