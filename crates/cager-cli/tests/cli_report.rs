@@ -60,6 +60,26 @@ fn fit_with_report_then_report_again_from_the_stored_source() {
         "{names:?}"
     );
 
+    // `cager report FILE` draws the same images and page as `fit --report` did from memory.
+    let again = dir.path().join("again");
+    let mut args = vec!["report", s(&file), "-o", s(&again)];
+    args.extend(SMALL);
+    let out = cager(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for n in names
+        .iter()
+        .filter(|n| n.ends_with(".png") || n.as_str() == "index.html")
+    {
+        assert!(
+            std::fs::read(first.join(n)).unwrap() == std::fs::read(again.join(n)).unwrap(),
+            "{n} differs between fit --report and report"
+        );
+    }
+
     // No --frames: the report finds them through the path stored in the file.
     let second = dir.path().join("second");
     let mut args = vec![
@@ -69,11 +89,26 @@ fn fit_with_report_then_report_again_from_the_stored_source() {
         s(&second),
         "--show-frames",
         "3,150",
+        "--no-cage-overlay",
+        "--max-error",
+        "0.5%",
+        "--max-error-kind",
+        "max",
         "--json",
     ];
     args.extend(SMALL);
     let r = json(&cager(&args));
     assert_eq!(r["with_input"], true);
+    assert!(
+        r["frames_over_bound"].is_array(),
+        "{}",
+        r["frames_over_bound"]
+    );
+    let svg = std::fs::read_to_string(second.join("error.svg")).unwrap();
+    assert!(
+        svg.contains(r#"data-value="5e-1" data-axis="right""#),
+        "bound line on the max axis"
+    );
     assert_eq!(r["shown_frames"], serde_json::json!([3, 150]));
     let names = files(&r);
     for n in [

@@ -33,6 +33,12 @@ pub(crate) struct Page<'a> {
     pub error_max: f64,
     /// σ(Φ), σ(Φ□), τ.
     pub spectrum: (&'a [f64], &'a [f64], Option<f64>),
+    /// The camera and how it was chosen.
+    pub view: &'a crate::ViewChoice,
+    /// Whether the frame images show the fitted cage.
+    pub cage_overlay: bool,
+    /// The error bound asked for and the frames above it.
+    pub bound: Option<(crate::ErrorBound, &'a [usize])>,
 }
 
 const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1240px;\
@@ -84,10 +90,17 @@ pub(crate) fn index_html(p: &Page) -> String {
     }
     o.push_str("</table>\n");
 
-    o.push_str(
+    let _ = writeln!(
+        o,
         "<h2>Rest pose</h2>\n<figure><img src=\"rest.png\" alt=\"rest mesh, cage and handles\">\
          <figcaption>The rest mesh (grey), its cage (orange wireframe: hidden edges faint) and \
-         the handle vertices chosen by maxvol (red dots).</figcaption></figure>\n",
+         the handle vertices chosen by maxvol (red dots), from the front (left, the camera of \
+         every image: azimuth {:.0}°, elevation {:.0}°; {}) and from the side (right, azimuth \
+         {:.0}°).</figcaption></figure>",
+        p.view.azimuth_deg,
+        p.view.elevation_deg,
+        esc(&p.view.rule),
+        p.view.side_azimuth_deg
     );
 
     o.push_str("<h2>Frames</h2>\n");
@@ -99,10 +112,16 @@ pub(crate) fn index_html(p: &Page) -> String {
              the rest bounding-box diagonal. The colour bar, the same for every frame, runs \
              from 0 to {:.3} %, the {:.0}th percentile of the shown vertex errors, so that \
              the bulk of the error spans the colours; the largest, {:.3} %, and every error \
-             above the top share its colour.</p>",
+             above the top share its colour.{}</p>",
             p.colour_bar_max,
             crate::COLOUR_BAR_PERCENTILE,
-            p.error_max
+            p.error_max,
+            if p.cage_overlay {
+                " The fitted cage of the frame is drawn over the reconstruction (orange: \
+                 edges faint where hidden, vertices as dots)."
+            } else {
+                ""
+            }
         );
     }
     for f in p.frames {
@@ -128,6 +147,10 @@ pub(crate) fn index_html(p: &Page) -> String {
     o.push_str("<h2>Plots</h2>\n");
     for plot in p.plots {
         let caption = match plot.as_str() {
+            "error.svg" if p.bound.is_some() => {
+                "RMS and max vertex error per frame, % of the rest diagonal; dashed: the \
+                 error bound asked for."
+            }
             "error.svg" => "RMS and max vertex error per frame, % of the rest diagonal.",
             "jitter.svg" => {
                 "Jitter per frame: the mean norm of the second temporal difference \
@@ -177,6 +200,25 @@ pub(crate) fn index_html(p: &Page) -> String {
             "<tr><th>RMS / max error of these cages, measured by the report</th>\
              <td class=\"n\">{:.4} / {:.4}</td></tr>",
             m.rms, m.max
+        );
+    }
+    if let Some((b, over)) = &p.bound {
+        let what = match b.kind {
+            cager::codec::ErrorKind::Rms => "RMS",
+            cager::codec::ErrorKind::Max => "max",
+        };
+        let list = if over.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", cager::edit::index_ranges(over))
+        };
+        let _ = writeln!(
+            o,
+            "<tr><th>frames over the {what} bound of {} %</th><td class=\"n\">{} of {}{}</td></tr>",
+            b.percent,
+            over.len(),
+            p.file.frame_count(),
+            esc(&list)
         );
     }
     o.push_str("</table>\n");

@@ -2,10 +2,12 @@
 //!
 //! [`write_report`] writes into one folder:
 //!
-//! * `rest.png`: the rest mesh, its cage as a wireframe, the handle vertices (maxvol rows) as dots
+//! * `rest.png`: the rest mesh, its cage as a wireframe, the handle vertices (maxvol rows) as dots,
+//!   from the front and from the side
 //! * `frame_NNNN.png` per shown frame: the input beside the reconstruction, coloured by
-//!   per-vertex error in % of the rest bounding-box diagonal, with a colour bar (reconstruction
-//!   only, neutral grey, when the input frames are not available)
+//!   per-vertex error in % of the rest bounding-box diagonal, with a colour bar and the fitted
+//!   cage drawn over it (reconstruction only, neutral grey, when the input frames are not
+//!   available)
 //! * `error.svg` (RMS and max error per frame), `jitter.svg` (cage and mesh jitter per frame),
 //!   `spectrum.svg` (singular values of Φ and Φ□ with the regularisation cut-off τ·σ₁)
 //! * `index.html`: an offline page with the summary table and every image
@@ -17,14 +19,18 @@ mod html;
 pub mod plots;
 pub mod render;
 
+use cager::codec::ErrorKind;
 use cager::container::CagerFile;
 use cager::fit::{apply_cage, gather_rows, singular_values};
 use cager::io::{atomic_write_bytes, FrameSource};
 use cager::mesh::bounding_box_diagonal;
 use cager::metrics::{frame_error, ErrorAccumulator, FrameError, MotionAccumulator, SequenceError};
-use cager::pipeline::reconstruct_block;
+use cager::pipeline::{reconstruct_block, FitReport};
 use cager::{Error, Point, Result};
-use render::{draw_mesh, draw_wireframe, Camera, Canvas, Image, Rgb, View};
+use render::{
+    draw_mesh, draw_wireframe, draw_wireframe_styled, Camera, Canvas, FrontRule, Image, LineStyle,
+    Rgb, View, THREE_QUARTER_DEG,
+};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -37,15 +43,28 @@ pub struct ReportOptions {
     pub panel_height: usize,
     /// Samples per pixel along each axis (anti-aliasing); 1 disables it.
     pub supersample: usize,
-    /// Camera direction; `None`: [`View::auto`] on the rest mesh.
-    pub view: Option<View>,
+    /// The world axis drawn upward (0 = x, 1 = y, 2 = z); `None`: the rest mesh's longest side.
+    pub up_axis: Option<usize>,
+    /// Camera angle around the up axis, degrees; `None`: a three-quarter view of the front
+    /// that [`View::facing`] reads from the data.
+    pub azimuth_deg: Option<f64>,
+    /// Camera angle above the horizontal, degrees.
+    pub elevation_deg: f64,
     /// Frames to render; `None`: the worst-RMS frame and two others (see [`ReportSummary`]).
     pub show_frames: Option<Vec<usize>>,
-    /// Take the per-frame errors and the mesh's jitter from the file's stored summary instead of
-    /// reading and measuring every input frame (only the shown frames are read). Right only
-    /// when the file was just fitted to these frames (`cager fit --report`); an edited file's
-    /// summary is stale. Falls back to measuring when the summary lacks them.
-    pub use_stored_errors: bool,
+    /// Draw each frame's fitted cage (thin edges, faint where hidden, and its vertices as dots)
+    /// over the reconstruction, so that the reader sees which cage made it.
+    pub cage_overlay: bool,
+    /// An error bound to mark on the error plot (and count the frames above it).
+    pub error_bound: Option<ErrorBound>,
+}
+
+/// A per-frame error bound, % of the rest bounding-box diagonal, on the RMS or the max vertex
+/// distance (as `cager compress --max-error` takes it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorBound {
+    pub percent: f64,
+    pub kind: ErrorKind,
 }
 
 impl Default for ReportOptions {
@@ -54,9 +73,12 @@ impl Default for ReportOptions {
             panel_width: 480,
             panel_height: 560,
             supersample: 3,
-            view: None,
+            up_axis: None,
+            azimuth_deg: None,
+            elevation_deg: 15.0,
             show_frames: None,
-            use_stored_errors: false,
+            cage_overlay: true,
+            error_bound: None,
         }
     }
 }
@@ -84,12 +106,28 @@ pub struct ReportSummary {
     /// Sequence RMS and max error measured against the input (None without input).
     pub rms: Option<f64>,
     pub max: Option<f64>,
+    /// The camera of the images and how its direction was chosen.
+    pub view: ViewChoice,
+    /// With [`ReportOptions::error_bound`] and per-frame errors: the frames above the bound.
+    pub frames_over_bound: Option<Vec<usize>>,
     /// Things the reader should know (e.g. that the input frames were missing).
     pub notes: Vec<String>,
     /// Seconds taken in all.
     pub seconds: f64,
     /// Seconds per stage.
     pub times: ReportTimes,
+}
+
+/// The camera of a report: the main (three-quarter) view and the side view of `rest.png`.
+#[derive(Clone, Debug, Serialize)]
+pub struct ViewChoice {
+    pub up_axis: usize,
+    pub azimuth_deg: f64,
+    pub elevation_deg: f64,
+    /// Azimuth of the side view in `rest.png`: 90° from the front.
+    pub side_azimuth_deg: f64,
+    /// The rule that chose the azimuth (see [`View::facing`]), or that it was asked.
+    pub rule: String,
 }
 
 /// Seconds spent in each stage of a report.
@@ -131,11 +169,53 @@ pub fn write_report(
     write_report_with_progress(file, frames, options, out_dir, &|_, _, _| {})
 }
 
+/// The report of a fit just made, from memory (`cager fit --report`): `file` and `fit` as
+/// [`cager::pipeline::fit_to_file_kept`] returns them. The per-frame errors and the mesh's
+/// jitter are the fit's own, so only the shown frames of `frames` are read; the images and the
+/// page are those [`write_report`] makes of the same file and frames.
+///
+/// Errors as [`write_report`], and if `fit` does not describe `file` (frame counts differ).
+pub fn write_fit_report(
+    file: &CagerFile,
+    fit: &FitReport,
+    frames: &FrameSource,
+    options: &ReportOptions,
+    out_dir: &Path,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+) -> Result<ReportSummary> {
+    let f = file.frame_count();
+    if fit.per_frame.len() != f || fit.mesh_jitter_per_frame.len() != f.saturating_sub(2) {
+        return Err(Error::Invalid(format!(
+            "the fit measured {} frames ({} jitter values) but the file has {f} frames",
+            fit.per_frame.len(),
+            fit.mesh_jitter_per_frame.len()
+        )));
+    }
+    let known = Measured {
+        per_frame: fit.per_frame.clone(),
+        total: fit.error,
+        mesh_jitter: fit.mesh_jitter_per_frame.clone(),
+    };
+    report(file, Some(frames), Some(known), options, out_dir, progress)
+}
+
 /// [`write_report`], calling `progress(stage, done, total)` as frames are measured
 /// ([`STAGE_MEASURE`]) and rendered ([`STAGE_RENDER`]).
 pub fn write_report_with_progress(
     file: &CagerFile,
     frames: Option<&FrameSource>,
+    options: &ReportOptions,
+    out_dir: &Path,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+) -> Result<ReportSummary> {
+    report(file, frames, None, options, out_dir, progress)
+}
+
+/// The report; `known`: the fit's own measurements of `frames`, used instead of measuring.
+fn report(
+    file: &CagerFile,
+    frames: Option<&FrameSource>,
+    known: Option<Measured>,
     options: &ReportOptions,
     out_dir: &Path,
     progress: &(dyn Fn(&str, usize, usize) + Sync),
@@ -181,13 +261,8 @@ pub fn write_report_with_progress(
     let cages: Vec<Vec<Point>> = (0..f).map(|k| file.cage_f64(k)).collect();
 
     let mut notes = Vec::new();
-    let stored = if options.use_stored_errors && frames.is_some() {
-        stored_measurements(&file.summary, f)
-    } else {
-        None
-    };
     let measured = match frames {
-        Some(_) if stored.is_some() => stored,
+        Some(_) if known.is_some() => known,
         Some(src) => Some(measure(src, &phi, &cages, n, diag, progress)?),
         None => {
             notes.push(
@@ -217,9 +292,7 @@ pub fn write_report_with_progress(
         shown_frames(file, per_frame.as_deref(), options)?
             .into_iter()
             .unzip();
-    let view = options
-        .view
-        .unwrap_or_else(|| View::auto(&h.rest_mesh.vertices));
+    let views = choose_view(file, &phi, &cages, options);
     let mut files = Vec::new();
     let write = |name: &str, bytes: &[u8], files: &mut Vec<String>| -> Result<()> {
         atomic_write_bytes(&out_dir.join(name), bytes)?;
@@ -229,13 +302,14 @@ pub fn write_report_with_progress(
 
     // The rest pose with its cage and handles.
     progress(STAGE_RENDER, 0, shown.len() + 1);
-    let rest = render_rest(file, &view, options)?;
+    let rest = render_rest(file, &views, options)?;
     write("rest.png", &rest.encode_png()?, &mut files)?;
 
     // The shown frames: input and reconstruction, read again (a few frames) for the images.
-    let shown_images = render_shown_frames(file, frames, &phi, &shown, &view, options, &|i| {
-        progress(STAGE_RENDER, i + 2, shown.len() + 1)
-    })?;
+    let shown_images =
+        render_shown_frames(file, frames, &phi, &shown, &views.main, options, &|i| {
+            progress(STAGE_RENDER, i + 2, shown.len() + 1)
+        })?;
     let (bar_max, error_max) = (shown_images.bar_max, shown_images.error_max);
     let mut frame_files = Vec::new();
     for ((mut image, png), why) in shown_images
@@ -263,8 +337,15 @@ pub fn write_report_with_progress(
         notes.push("The file's parameters give no τ: the spectrum has no cut-off marked.".into());
     }
     let mut plot_files = Vec::new();
+    let mut error_plot = per_frame.as_deref().map(plots::error_plot);
+    let over_bound = options.error_bound.and_then(|b| {
+        let plot = error_plot.as_mut()?;
+        plots::mark_bound(plot, &b);
+        let pf = per_frame.as_deref()?;
+        Some(frames_over(pf, &b))
+    });
     for (name, plot) in [
-        ("error.svg", per_frame.as_deref().map(plots::error_plot)),
+        ("error.svg", error_plot),
         ("jitter.svg", Some(jitter)),
         (
             "spectrum.svg",
@@ -286,6 +367,9 @@ pub fn write_report_with_progress(
         colour_bar_max: bar_max,
         error_max,
         spectrum: (&sigma_phi, &sigma_handles, tau),
+        view: &views.choice,
+        cage_overlay: options.cage_overlay,
+        bound: options.error_bound.zip(over_bound.as_deref()),
     });
     write("index.html", page.as_bytes(), &mut files)?;
     let total = measured.as_ref().map(|m| m.total);
@@ -299,6 +383,8 @@ pub fn write_report_with_progress(
         shown_error_max: error_max,
         rms: total.map(|t| t.rms),
         max: total.map(|t| t.max),
+        view: views.choice,
+        frames_over_bound: over_bound,
         notes,
         seconds: t0.elapsed().as_secs_f64(),
         times,
@@ -392,20 +478,6 @@ struct Measured {
     mesh_jitter: Vec<f64>,
 }
 
-/// [`Measured`] from a fit's stored summary (`per_frame`, `error`, `mesh_jitter_per_frame`),
-/// or `None` if any is missing or has the wrong length.
-fn stored_measurements(summary: &serde_json::Value, f: usize) -> Option<Measured> {
-    let per_frame = stored_per_frame(summary, f)?;
-    let total: SequenceError = serde_json::from_value(summary.get("error")?.clone()).ok()?;
-    let mesh_jitter: Vec<f64> =
-        serde_json::from_value(summary.get("mesh_jitter_per_frame")?.clone()).ok()?;
-    (mesh_jitter.len() == f.saturating_sub(2)).then_some(Measured {
-        per_frame,
-        total,
-        mesh_jitter,
-    })
-}
-
 /// Reads every frame (in parallel blocks, memory bounded by the block), reconstructs it from
 /// its cage and accumulates errors and the mesh's motion.
 fn measure(
@@ -479,6 +551,85 @@ pub fn percentile(sorted: &[f64], p: f64) -> f64 {
     }
     let rank = (p / 100.0 * sorted.len() as f64).ceil() as usize;
     sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+/// The main and side views of a report and how they were chosen.
+struct Views {
+    main: View,
+    side: View,
+    choice: ViewChoice,
+}
+
+/// Poses [`View::facing`] reads the front from: the reconstructions of this many frames,
+/// evenly spaced.
+const FACING_POSES: usize = 16;
+
+/// The report's camera: as asked, or a three-quarter view of the front [`View::facing`] reads
+/// from the rest mesh and reconstructions of a few frames; the side view is 90° from the front.
+///
+/// * `phi`    n by m coordinates of the rest mesh, `cages` F fitted cages
+fn choose_view(
+    file: &CagerFile,
+    phi: &faer::Mat<f64>,
+    cages: &[Vec<Point>],
+    options: &ReportOptions,
+) -> Views {
+    let rest = &file.header.rest_mesh;
+    let up_axis = options
+        .up_axis
+        .unwrap_or_else(|| View::auto(&rest.vertices).up_axis)
+        .min(2);
+    let (azimuth, front, rule) = match options.azimuth_deg {
+        Some(a) => (a, a, "asked (--azimuth)".to_string()),
+        None => {
+            let f = cages.len();
+            let picks: Vec<Vec<Point>> = (0..FACING_POSES.min(f))
+                .map(|i| cages[i * f / FACING_POSES.min(f)].clone())
+                .collect();
+            let poses = reconstruct_block(phi, &picks);
+            let (v, rule) = View::facing(&rest.vertices, &rest.faces, &poses, up_axis);
+            let front = v.azimuth_deg - THREE_QUARTER_DEG;
+            let why = match rule {
+                FrontRule::Default => rule.describe().to_string(),
+                _ => format!("front: {}", rule.describe()),
+            };
+            (v.azimuth_deg, front, why)
+        }
+    };
+    let main = View {
+        up_axis,
+        azimuth_deg: azimuth,
+        elevation_deg: options.elevation_deg,
+    };
+    let side = View {
+        azimuth_deg: front + 90.0,
+        ..main
+    };
+    Views {
+        main,
+        side,
+        choice: ViewChoice {
+            up_axis,
+            azimuth_deg: main.azimuth_deg,
+            elevation_deg: main.elevation_deg,
+            side_azimuth_deg: side.azimuth_deg,
+            rule,
+        },
+    }
+}
+
+/// The frames whose error (RMS or max, as the bound says) exceeds `bound`.
+fn frames_over(per_frame: &[FrameError], bound: &ErrorBound) -> Vec<usize> {
+    (0..per_frame.len())
+        .filter(|&k| {
+            let e = &per_frame[k];
+            let v = match bound.kind {
+                ErrorKind::Rms => e.rms,
+                ErrorKind::Max => e.max,
+            };
+            v > bound.percent
+        })
+        .collect()
 }
 
 /// The frames to render with why each was chosen, in frame order: as asked (checked against
@@ -586,10 +737,11 @@ fn render_panel(
     canvas.downsample(ss)
 }
 
-/// `rest.png`: the rest mesh, the rest cage's wireframe and the handles.
-fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result<Image> {
+/// `rest.png`: the rest mesh, the rest cage's wireframe and the handles, from the front (the
+/// main view) and from the side.
+fn render_rest(file: &CagerFile, views: &Views, options: &ReportOptions) -> Result<Image> {
     let h = &file.header;
-    let (w, ht) = (options.panel_width * 3 / 2, options.panel_height * 3 / 2);
+    let (w, ht) = (options.panel_width, options.panel_height * 3 / 2);
     let scene: Vec<Point> = h
         .rest_mesh
         .vertices
@@ -597,32 +749,38 @@ fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result
         .chain(&h.rest_cage.vertices)
         .copied()
         .collect();
-    let camera = Camera::framing(&scene, view, w, ht, 0.04)?;
     let colours = vec![NEUTRAL; h.rest_mesh.vertices.len()];
     let ss = options.supersample as f64;
-    let panel = render_panel(
-        &camera,
-        options,
-        &h.rest_mesh.vertices,
-        &h.rest_mesh.faces,
-        &colours,
-        |canvas, cam| {
-            draw_wireframe(
-                canvas,
-                cam,
-                &h.rest_cage.vertices,
-                &h.rest_cage.faces,
-                1.6 * ss,
-                CAGE,
-            );
-            let bias = 0.004 * (cam.width.max(cam.height) as f64) / cam.pixels_per_unit();
-            for &r in &h.handles {
-                canvas.draw_dot(cam.project(h.rest_mesh.vertices[r]), 3.2 * ss, HANDLE, bias);
-            }
-        },
-    );
-    let mut img = Image::new(w, ht + TITLE + 24, [255, 255, 255]);
-    img.blit(&panel, 0, (TITLE + 24) as i64);
+    let mut img = Image::new(2 * w, ht + TITLE + 24, [255, 255, 255]);
+    for (i, view) in [views.main, views.side].iter().enumerate() {
+        let camera = Camera::framing(&scene, view, w, ht, 0.04)?;
+        let panel = render_panel(
+            &camera,
+            options,
+            &h.rest_mesh.vertices,
+            &h.rest_mesh.faces,
+            &colours,
+            |canvas, cam| {
+                draw_wireframe(
+                    canvas,
+                    cam,
+                    &h.rest_cage.vertices,
+                    &h.rest_cage.faces,
+                    1.6 * ss,
+                    CAGE,
+                );
+                let bias = 0.004 * (cam.width.max(cam.height) as f64) / cam.pixels_per_unit();
+                for &r in &h.handles {
+                    canvas.draw_dot(cam.project(h.rest_mesh.vertices[r]), 3.2 * ss, HANDLE, bias);
+                }
+            },
+        );
+        let x = (i * w) as i64;
+        img.blit(&panel, x, (TITLE + 24) as i64);
+        let label = if i == 0 { "front" } else { "side" };
+        img.draw_text(x + 10, (TITLE + 28) as i64, label, 2, INK);
+    }
+    img.fill_rect(w as i64, (TITLE + 24) as i64, 1, ht as i64, [200, 200, 200]);
     img.draw_text(10, 12, "rest mesh, cage and handles", 2, INK);
     img.draw_text(
         10,
@@ -637,6 +795,59 @@ fn render_rest(file: &CagerFile, view: &View, options: &ReportOptions) -> Result
         INK,
     );
     Ok(img)
+}
+
+/// Top of the mesh panels in `frame_NNNN.png` with input, in pixels (below the title lines).
+pub const FRAME_PANEL_TOP: usize = TITLE + 24;
+
+/// The camera of a frame image's panels (one for both, so that they compare pixel for pixel):
+/// it frames the input, the reconstruction and, when drawn, the cage.
+///
+/// * `input`  n by 3 input positions if known, `recon` n by 3 reconstruction Φ C_k
+/// * `cage`   m by 3 cage C_k when it is drawn over the reconstruction
+pub fn frame_camera(
+    input: Option<&[Point]>,
+    recon: &[Point],
+    cage: Option<&[Point]>,
+    view: &View,
+    options: &ReportOptions,
+) -> Result<Camera> {
+    let scene: Vec<Point> = input
+        .unwrap_or_default()
+        .iter()
+        .chain(recon)
+        .chain(cage.unwrap_or_default())
+        .copied()
+        .collect();
+    Camera::framing(
+        &scene,
+        view,
+        options.panel_width,
+        options.panel_height,
+        0.05,
+    )
+}
+
+/// Draws cage `vertices` (#C by 3, `faces` #G by 3) over a rendered mesh: thin edges, faint
+/// where hidden, and the vertices in front of the surface as dots.
+fn draw_cage_overlay(
+    canvas: &mut Canvas,
+    cam: &Camera,
+    vertices: &[Point],
+    faces: &[[usize; 3]],
+    ss: f64,
+) {
+    let style = LineStyle {
+        width: 1.1 * ss,
+        colour: CAGE,
+        hidden_alpha: 0.15,
+        visible_alpha: 0.8,
+    };
+    draw_wireframe_styled(canvas, cam, vertices, faces, &style);
+    let bias = 0.004 * (cam.width.max(cam.height) as f64) / cam.pixels_per_unit();
+    for &p in vertices {
+        canvas.draw_dot(cam.project(p), 1.9 * ss, CAGE, bias);
+    }
 }
 
 /// `frame_NNNN.png`: input and reconstruction side by side with the error colour bar, or the
@@ -657,14 +868,15 @@ fn render_frame(
 ) -> Result<Image> {
     let faces = &file.header.rest_mesh.faces;
     let (pw, ph) = (options.panel_width, options.panel_height);
-    let scene: Vec<Point> = input
-        .map_or(&[][..], |i| i.0)
-        .iter()
-        .chain(recon)
-        .copied()
-        .collect();
-    // One camera for both panels, so that they compare pixel for pixel.
-    let camera = Camera::framing(&scene, view, pw, ph, 0.05)?;
+    let cage = options.cage_overlay.then(|| file.cage_f64(k));
+    let camera = frame_camera(input.map(|i| i.0), recon, cage.as_deref(), view, options)?;
+    let cage_faces = &file.header.rest_cage.faces;
+    let ss = options.supersample as f64;
+    let overlay = |canvas: &mut Canvas, cam: &Camera| {
+        if let Some(c) = &cage {
+            draw_cage_overlay(canvas, cam, c, cage_faces, ss);
+        }
+    };
     let name = file.header.frame_names.get(k).map_or("", String::as_str);
     let (mut img, title) = match input {
         Some((x, e, fe)) => {
@@ -672,7 +884,7 @@ fn render_frame(
             let left = render_panel(&camera, options, x, faces, &neutral, |_, _| {});
             let (bar_max, error_max) = scale;
             let colours = colour::map_values(e, bar_max);
-            let right = render_panel(&camera, options, recon, faces, &colours, |_, _| {});
+            let right = render_panel(&camera, options, recon, faces, &colours, overlay);
             let mut img = Image::new(2 * pw + BAR, ph + TITLE + 24, [255, 255, 255]);
             img.blit(&left, 0, (TITLE + 24) as i64);
             img.blit(&right, pw as i64, (TITLE + 24) as i64);
@@ -710,7 +922,7 @@ fn render_frame(
         }
         None => {
             let neutral = vec![NEUTRAL; recon.len()];
-            let panel = render_panel(&camera, options, recon, faces, &neutral, |_, _| {});
+            let panel = render_panel(&camera, options, recon, faces, &neutral, overlay);
             let title = format!("frame {k} ({name}): reconstruction, no input");
             let w = pw.max(Image::text_width(&title, 2) as usize + 20);
             let mut img = Image::new(w, ph + TITLE, [255, 255, 255]);

@@ -23,12 +23,17 @@ pub struct Series {
     pub right_axis: bool,
 }
 
-/// A horizontal line across the plot at `value` (e.g. a cut-off), with a label.
+/// A horizontal line across the plot at `value` (e.g. a cut-off or an error bound), with a
+/// label at its end and, when `legend` is set, an entry in the legend row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Marker {
     pub value: f64,
     pub label: String,
     pub colour: String,
+    /// Measured on the right y axis (when the plot has one).
+    pub right_axis: bool,
+    /// Its entry in the legend row, if any.
+    pub legend: Option<String>,
 }
 
 /// A plot: axes, series and markers.
@@ -86,6 +91,25 @@ pub fn error_plot(errors: &[FrameError]) -> Plot {
         ],
         markers: Vec::new(),
     }
+}
+
+/// Adds the line of `bound` to an [`error_plot`]: on the RMS (left) axis or the max (right)
+/// axis, as the bound measures.
+pub fn mark_bound(plot: &mut Plot, bound: &crate::ErrorBound) {
+    let (what, right_axis) = match bound.kind {
+        cager::codec::ErrorKind::Rms => ("RMS", false),
+        cager::codec::ErrorKind::Max => ("max", true),
+    };
+    plot.markers.push(Marker {
+        value: bound.percent,
+        label: format!("{what} bound {} %", bound.percent),
+        colour: "#444444".into(),
+        right_axis,
+        legend: Some(format!(
+            "{what} bound ({} axis)",
+            if right_axis { "right" } else { "left" }
+        )),
+    });
 }
 
 /// Jitter per frame: mean over vertices of ‖x(k+1) − 2 x(k) + x(k−1)‖ (the second temporal
@@ -147,6 +171,8 @@ pub fn spectrum_plot(sigma_phi: &[f64], sigma_handles: &[f64], tau: Option<f64>)
                     value: tau * s1,
                     label: format!("cut-off τ·σ₁({name}) = {:.3e}", tau * s1),
                     colour: colour.into(),
+                    right_axis: false,
+                    legend: None,
                 });
             }
         }
@@ -236,7 +262,12 @@ pub fn plot_svg(plot: &Plot) -> String {
             .iter()
             .filter(|s| s.right_axis == right)
             .flat_map(|s| s.points.iter().map(|p| p.1))
-            .chain(plot.markers.iter().filter(|_| !right).map(|m| m.value));
+            .chain(
+                plot.markers
+                    .iter()
+                    .filter(|m| m.right_axis == right)
+                    .map(|m| m.value),
+            );
         YAxis::over(ys, plot.log_y)
     };
     let left = axis_of(false);
@@ -336,7 +367,11 @@ pub fn plot_svg(plot: &Plot) -> String {
         if !(m.value.is_finite() && usable(m.value)) {
             continue;
         }
-        let y = sy(&left, m.value);
+        let axis = match &right {
+            Some(r) if m.right_axis => r,
+            _ => &left,
+        };
+        let y = sy(axis, m.value);
         // Labels alternate between the right and left ends (two cut-offs close together do
         // not overprint), on a white halo so that no line strikes them through.
         let (lx, anchor) = if i % 2 == 0 {
@@ -346,8 +381,13 @@ pub fn plot_svg(plot: &Plot) -> String {
         };
         let _ = writeln!(
             s,
-            r#"<line class="marker" data-value="{:e}" x1="{LEFT}" y1="{y:.2}" x2="{:.1}" y2="{y:.2}" stroke="{}" stroke-dasharray="6 4" stroke-width="1.5"/>"#,
+            r#"<line class="marker" data-value="{:e}"{} x1="{LEFT}" y1="{y:.2}" x2="{:.1}" y2="{y:.2}" stroke="{}" stroke-dasharray="6 4" stroke-width="1.5"/>"#,
             m.value,
+            if m.right_axis {
+                r#" data-axis="right""#
+            } else {
+                ""
+            },
             LEFT + pw,
             esc(&m.colour),
         );
@@ -393,6 +433,25 @@ pub fn plot_svg(plot: &Plot) -> String {
             esc(&series.name)
         );
         legend_x += 24.0 + 7.0 * series.name.chars().count() as f64 + 24.0;
+    }
+    // Markers join the legend row as dashed lines, so that each is named outside the data.
+    for (m, name) in plot
+        .markers
+        .iter()
+        .filter_map(|m| Some((m, m.legend.as_ref()?)))
+    {
+        let ly = TOP - 12.0;
+        let _ = writeln!(
+            s,
+            r#"<g class="legend"><line x1="{legend_x:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{}" stroke-width="2" stroke-dasharray="6 4"/><text x="{:.1}" y="{ly:.1}">{}</text></g>"#,
+            ly - 4.0,
+            legend_x + 18.0,
+            ly - 4.0,
+            esc(&m.colour),
+            legend_x + 24.0,
+            esc(name)
+        );
+        legend_x += 24.0 + 7.0 * name.chars().count() as f64 + 24.0;
     }
     s.push_str("</svg>\n");
     s

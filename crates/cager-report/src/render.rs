@@ -2,7 +2,7 @@
 //! wireframe lines and dots, drawn into a supersampled canvas that is box-filtered down to an
 //! 8-bit image (the anti-aliasing). No GPU, no system library: reports render anywhere.
 
-use cager::mesh::bounding_box;
+use cager::mesh::{bounding_box, bounding_box_diagonal};
 use cager::{Error, Point, Result};
 
 /// Linear RGB colour, each channel in [0, 1].
@@ -35,6 +35,163 @@ impl View {
             elevation_deg: 15.0,
         }
     }
+}
+
+/// Which rule of [`View::facing`] chose the front.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrontRule {
+    /// An open surface whose faces mostly face one side: that side.
+    OpenSide,
+    /// The side toward which the moving vertices reach from the rest pose.
+    Motion,
+    /// Neither gave a direction: the fixed default azimuth.
+    Default,
+}
+
+impl FrontRule {
+    /// A short sentence for captions and JSON.
+    pub fn describe(self) -> &'static str {
+        match self {
+            FrontRule::OpenSide => "the side the rest mesh's faces mostly face (an open surface)",
+            FrontRule::Motion => {
+                "the side toward which the moving vertices reach from the rest pose"
+            }
+            FrontRule::Default => "no side stands out in the data: the default azimuth",
+        }
+    }
+}
+
+/// Degrees between the chosen front and the camera of the three-quarter view.
+pub const THREE_QUARTER_DEG: f64 = 30.0;
+
+impl View {
+    /// A three-quarter view of the subject's front, the front read from the data, first rule
+    /// that applies:
+    ///
+    /// 1. an open surface whose area-weighted face normals sum, in the horizontal plane, to over
+    ///    10 % of its area faces that way (a scan seen from one side);
+    /// 2. the side toward which the vertices move from the rest pose: per pose, the mean of the
+    ///    displacements (each pose's centroid motion removed) weighted by their length, averaged
+    ///    over the poses, when its horizontal part exceeds 0.1 % of the diagonal (knees, kicks
+    ///    and reaching arms move forward; a body's back barely moves);
+    /// 3. otherwise the default azimuth of [`View::auto`].
+    ///
+    /// * `vertices`  #V by 3 rest positions, `faces` #F by 3
+    /// * `poses`     P posed copies of `vertices` (P may be 0), e.g. reconstructed frames
+    /// * `up_axis`   the world axis drawn upward
+    ///
+    /// Returns the view (eye [`THREE_QUARTER_DEG`] around from the front, 15° up) and the rule.
+    pub fn facing(
+        vertices: &[Point],
+        faces: &[[usize; 3]],
+        poses: &[Vec<Point>],
+        up_axis: usize,
+    ) -> (View, FrontRule) {
+        let up_axis = up_axis.min(2);
+        let default = View {
+            up_axis,
+            azimuth_deg: THREE_QUARTER_DEG,
+            elevation_deg: 15.0,
+        };
+        let (front, rule) = match open_side(vertices, faces, up_axis) {
+            Some(d) => (d, FrontRule::OpenSide),
+            None => match reach_direction(vertices, poses, up_axis) {
+                Some(d) => (d, FrontRule::Motion),
+                None => return (default, FrontRule::Default),
+            },
+        };
+        let view = View {
+            azimuth_deg: azimuth_of(front, up_axis) + THREE_QUARTER_DEG,
+            ..default
+        };
+        (view, rule)
+    }
+
+    /// The eye direction (unit, from the scene toward the eye) this view looks from.
+    pub fn eye(&self) -> Point {
+        let (world_up, front, side) = horizontal_frame(self.up_axis.min(2));
+        let (az, el) = (
+            self.azimuth_deg.to_radians(),
+            self.elevation_deg.to_radians(),
+        );
+        normalise(add(
+            add(
+                scale(front, el.cos() * az.cos()),
+                scale(side, el.cos() * az.sin()),
+            ),
+            scale(world_up, el.sin()),
+        ))
+    }
+}
+
+/// The world up axis, the azimuth-0 direction and the azimuth-90° direction for `up_axis`.
+fn horizontal_frame(up_axis: usize) -> (Point, Point, Point) {
+    let mut world_up = [0.0; 3];
+    world_up[up_axis] = 1.0;
+    let mut front = [0.0; 3];
+    front[(up_axis + 1) % 3] = 1.0;
+    (world_up, front, cross(world_up, front))
+}
+
+/// Azimuth in degrees at which the eye lies along horizontal direction `d`.
+fn azimuth_of(d: Point, up_axis: usize) -> f64 {
+    let (_, front, side) = horizontal_frame(up_axis);
+    dot(d, side).atan2(dot(d, front)).to_degrees()
+}
+
+/// `v` without its component along `up_axis`.
+fn horizontal(mut v: Point, up_axis: usize) -> Point {
+    v[up_axis] = 0.0;
+    v
+}
+
+/// Rule 1 of [`View::facing`]: the horizontal sum of area-weighted normals, when it exceeds 10 %
+/// of the area (a closed surface sums to zero).
+fn open_side(vertices: &[Point], faces: &[[usize; 3]], up_axis: usize) -> Option<Point> {
+    let (mut sum, mut area) = ([0.0; 3], 0.0);
+    for t in faces
+        .iter()
+        .filter(|t| t.iter().all(|&i| i < vertices.len()))
+    {
+        let n = cross(
+            sub(vertices[t[1]], vertices[t[0]]),
+            sub(vertices[t[2]], vertices[t[0]]),
+        );
+        sum = add(sum, n);
+        area += dot(n, n).sqrt();
+    }
+    let h = horizontal(sum, up_axis);
+    (area > 0.0 && dot(h, h).sqrt() > 0.1 * area).then_some(h)
+}
+
+/// Rule 2 of [`View::facing`]: where the moving vertices reach, when it is over 0.1 % of the
+/// diagonal.
+fn reach_direction(vertices: &[Point], poses: &[Vec<Point>], up_axis: usize) -> Option<Point> {
+    let n = vertices.len();
+    let diag = bounding_box_diagonal(vertices);
+    let centroid = |p: &[Point]| scale(p.iter().fold([0.0; 3], |a, &b| add(a, b)), 1.0 / n as f64);
+    let rest_c = centroid(vertices);
+    let mut sum = [0.0; 3];
+    let mut counted = 0usize;
+    for pose in poses.iter().filter(|p| p.len() == n && n > 0) {
+        let c = centroid(pose);
+        let (mut acc, mut weight) = ([0.0; 3], 0.0);
+        for (p, r) in pose.iter().zip(vertices) {
+            let d = sub(sub(*p, c), sub(*r, rest_c));
+            let w = dot(d, d).sqrt();
+            acc = add(acc, scale(d, w));
+            weight += w;
+        }
+        if weight > 0.0 && weight.is_finite() {
+            sum = add(sum, scale(acc, 1.0 / weight));
+            counted += 1;
+        }
+    }
+    if counted == 0 || diag.is_nan() || diag <= 0.0 {
+        return None;
+    }
+    let h = horizontal(scale(sum, 1.0 / counted as f64), up_axis);
+    (dot(h, h).sqrt() > 1e-3 * diag).then_some(h)
 }
 
 /// Orthographic camera that maps world points to pixel coordinates and a depth.
@@ -80,22 +237,8 @@ impl Camera {
                 view.up_axis
             )));
         }
-        let mut world_up = [0.0; 3];
-        world_up[view.up_axis] = 1.0;
-        let mut front = [0.0; 3];
-        front[(view.up_axis + 1) % 3] = 1.0;
-        let side = cross(world_up, front);
-        let (az, el) = (
-            view.azimuth_deg.to_radians(),
-            view.elevation_deg.to_radians(),
-        );
-        let eye = normalise(add(
-            add(
-                scale(front, el.cos() * az.cos()),
-                scale(side, el.cos() * az.sin()),
-            ),
-            scale(world_up, el.sin()),
-        ));
+        let (world_up, _, _) = horizontal_frame(view.up_axis);
+        let eye = view.eye();
         let right = normalise(cross(world_up, eye));
         let up = cross(eye, right);
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -520,6 +663,34 @@ pub fn draw_wireframe(
     width: f64,
     colour: Rgb,
 ) {
+    let style = LineStyle {
+        width,
+        colour,
+        hidden_alpha: 0.18,
+        visible_alpha: 0.9,
+    };
+    draw_wireframe_styled(canvas, camera, vertices, faces, &style);
+}
+
+/// How [`draw_wireframe_styled`] draws a cage.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineStyle {
+    /// Width of the visible edges in canvas pixels (hidden ones are 0.7 times as wide).
+    pub width: f64,
+    pub colour: Rgb,
+    /// Opacity of the parts behind a surface (0: not drawn) and of the visible parts.
+    pub hidden_alpha: f32,
+    pub visible_alpha: f32,
+}
+
+/// [`draw_wireframe`] with the widths and opacities of `style`.
+pub fn draw_wireframe_styled(
+    canvas: &mut Canvas,
+    camera: &Camera,
+    vertices: &[Point],
+    faces: &[[usize; 3]],
+    style: &LineStyle,
+) {
     let projected: Vec<[f64; 3]> = vertices.iter().map(|&p| camera.project(p)).collect();
     let edges: Vec<[usize; 2]> = unique_edges(faces)
         .into_iter()
@@ -528,25 +699,16 @@ pub fn draw_wireframe(
     // A visible edge may sit slightly behind the surface it lies on: allow 0.3 % of the depth
     // range, in camera units.
     let bias = 0.003 * (canvas.width.max(canvas.height) as f64) / camera.pixels_per_unit();
-    for e in &edges {
-        canvas.draw_line(
-            projected[e[0]],
-            projected[e[1]],
-            width * 0.7,
-            colour,
-            0.18,
-            None,
-        );
+    let (w, c) = (style.width, style.colour);
+    if style.hidden_alpha > 0.0 {
+        for e in &edges {
+            let (a, b) = (projected[e[0]], projected[e[1]]);
+            canvas.draw_line(a, b, w * 0.7, c, style.hidden_alpha, None);
+        }
     }
     for e in &edges {
-        canvas.draw_line(
-            projected[e[0]],
-            projected[e[1]],
-            width,
-            colour,
-            0.9,
-            Some(bias),
-        );
+        let (a, b) = (projected[e[0]], projected[e[1]]);
+        canvas.draw_line(a, b, w, c, style.visible_alpha, Some(bias));
     }
 }
 

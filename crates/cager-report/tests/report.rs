@@ -1,15 +1,19 @@
 //! The visual report: rasteriser properties, colour map and bar, SVG plots, and whole reports of
 //! the embedded MD2 character (with and without its frames, and with frames that do not match).
 
+mod common;
+
 use cager::cage::{generate_cage, CageOptions};
+use cager::codec::ErrorKind;
 use cager::container::CagerFile;
 use cager::io::FrameSource;
 use cager::metrics::FrameError;
-use cager::pipeline::{fit_to_file, FitReport, SequenceOptions};
+use cager::pipeline::{fit_to_file, fit_to_file_kept, FitCallbacks, FitReport, SequenceOptions};
 use cager_report::colour::{draw_colour_bar, nice_ticks, to_rgb8, viridis, BarRect};
-use cager_report::plots::{error_plot, plot_svg, spectrum_plot};
-use cager_report::render::{Camera, Canvas, Image, View};
-use cager_report::{write_report, ReportOptions};
+use cager_report::plots::{error_plot, mark_bound, plot_svg, spectrum_plot};
+use cager_report::render::{Camera, Canvas, FrontRule, Image, View};
+use cager_report::{write_fit_report, write_report, ErrorBound, ReportOptions};
+use common::pixels;
 use std::path::{Path, PathBuf};
 
 const RED: [f32; 3] = [1.0, 0.0, 0.0];
@@ -440,7 +444,7 @@ fn frames_that_do_not_match_the_file_are_refused() {
 }
 
 #[test]
-fn a_fresh_fit_is_reported_from_its_stored_errors_reading_only_the_shown_frames() {
+fn a_fresh_fit_is_reported_from_memory_like_its_file_reading_only_the_shown_frames() {
     // Twenty faerie frames as OBJ files, fitted; then a frame that is not shown is broken.
     let dir = tempfile::tempdir().unwrap();
     let frames_dir = dir.path().join("frames");
@@ -452,26 +456,366 @@ fn a_fresh_fit_is_reported_from_its_stored_errors_reading_only_the_shown_frames(
     }
     let source = FrameSource::open(&frames_dir).unwrap();
     let path = dir.path().join("f.cager");
-    let fit = fit_generated(&source, 60, 0.05, &path);
+    let rest = source.read_frame(0).unwrap();
+    let cage_options = CageOptions {
+        vertices: 60,
+        offset: 0.05,
+        ..CageOptions::default()
+    };
+    let (cage, _) = generate_cage(&rest, &cage_options).unwrap();
+    let options = SequenceOptions::default();
+    let callbacks = FitCallbacks {
+        progress: &|_, _| {},
+        stage: &|_| {},
+    };
+    let (fit, kept) =
+        fit_to_file_kept(&source, (cage, "generated"), &options, &path, &callbacks).unwrap();
+    // The content kept in memory is the file's.
     let file = CagerFile::read(&path).unwrap();
-    std::fs::write(frames_dir.join("f_007.obj"), "v 1 2\n").unwrap();
+    assert_eq!(kept.cages, file.cages);
+    assert_eq!(kept.summary, file.summary);
+    assert_eq!(
+        kept.header.rest_mesh.vertices,
+        file.header.rest_mesh.vertices
+    );
 
+    // Same frames, same pictures and page: the report from memory and `cager report FILE`.
+    let a = dir.path().join("a");
+    let b = dir.path().join("b");
+    let from_memory = write_fit_report(&kept, &fit, &source, &small(), &a, &|_, _, _| {}).unwrap();
+    let from_file = write_report(&file, Some(&source), &small(), &b).unwrap();
+    assert_eq!(from_memory.shown_frames, from_file.shown_frames);
+    assert_eq!(from_memory.files, from_file.files);
+    for f in from_memory
+        .files
+        .iter()
+        .filter(|f| f.ends_with(".png") || f.as_str() == "index.html")
+    {
+        assert!(
+            std::fs::read(a.join(f)).unwrap() == std::fs::read(b.join(f)).unwrap(),
+            "{f} differs"
+        );
+    }
+    assert_eq!(from_memory.rms, Some(fit.error.rms));
+    assert_eq!(from_memory.max, Some(fit.error.max));
+    // The mesh's jitter comes from the fit too: the jitter plot has both series.
+    let jitter = std::fs::read_to_string(a.join("jitter.svg")).unwrap();
+    assert!(jitter.contains("input mesh"), "{jitter}");
+
+    std::fs::write(frames_dir.join("f_007.obj"), "v 1 2\n").unwrap();
     let shown = ReportOptions {
         show_frames: Some(vec![0, 3]),
         ..small()
     };
-    let stored = ReportOptions {
-        use_stored_errors: true,
-        ..shown.clone()
-    };
-    let summary = write_report(&file, Some(&source), &stored, &dir.path().join("a")).unwrap();
-    assert!(summary.with_input);
-    assert_eq!(summary.rms, Some(fit.error.rms));
-    assert_eq!(summary.max, Some(fit.error.max));
-    // The mesh's jitter comes from the summary too: the jitter plot has both series.
-    let jitter = std::fs::read_to_string(dir.path().join("a/jitter.svg")).unwrap();
-    assert!(jitter.contains("input mesh"), "{jitter}");
+    let c = dir.path().join("c");
+    write_fit_report(&kept, &fit, &source, &shown, &c, &|_, _, _| {}).unwrap();
     // Measuring every frame reads the broken one.
-    let err = write_report(&file, Some(&source), &shown, &dir.path().join("b")).unwrap_err();
+    let err = write_report(&file, Some(&source), &shown, &dir.path().join("d")).unwrap_err();
     assert!(err.to_string().contains("f_007.obj"), "{err}");
+    // A fit of other frames is refused.
+    let mut short = fit.clone();
+    short.per_frame.pop();
+    let err = write_fit_report(&kept, &short, &source, &shown, &c, &|_, _, _| {}).unwrap_err();
+    assert!(err.to_string().contains("19 frames"), "{err}");
+}
+
+/// The cage's orange (also blended over viridis and grey): red high, green and blue well below.
+fn is_cage_colour(p: [u8; 3]) -> bool {
+    let [r, g, b] = p.map(i32::from);
+    r > 140 && r - g > 70 && b < 90
+}
+
+/// Distance in pixels from `p` to the segment a-b.
+fn segment_distance(p: [f64; 2], a: [f64; 3], b: [f64; 3]) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let s = [p[0] - a[0], p[1] - a[1]];
+    let t = if len2 > 0.0 {
+        ((s[0] * d[0] + s[1] * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((s[0] - t * d[0]).powi(2) + (s[1] - t * d[1]).powi(2)).sqrt()
+}
+
+#[test]
+fn the_cage_overlay_draws_cage_coloured_pixels_along_the_projected_cage_edges_only_when_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, source) = fitted_faerie(dir.path());
+    let k = 40;
+    let options = |overlay: bool| ReportOptions {
+        show_frames: Some(vec![k]),
+        cage_overlay: overlay,
+        ..small()
+    };
+    let on = write_report(&file, Some(&source), &options(true), &dir.path().join("on")).unwrap();
+    write_report(
+        &file,
+        Some(&source),
+        &options(false),
+        &dir.path().join("off"),
+    )
+    .unwrap();
+    let name = format!("frame_{k:04}.png");
+    let (on_px, w) = pixels(&dir.path().join("on").join(&name));
+    let (off_px, _) = pixels(&dir.path().join("off").join(&name));
+    let (pw, ph) = (160, 180);
+    let top = cager_report::FRAME_PANEL_TOP;
+    // The reconstruction panel: the right one of the two.
+    let in_panel = |i: usize| {
+        let (x, y) = (i % w, i / w);
+        (pw..2 * pw).contains(&x) && (top..top + ph).contains(&y)
+    };
+    let cage_pixels = |px: &[[u8; 3]]| -> Vec<[f64; 2]> {
+        (0..px.len())
+            .filter(|&i| in_panel(i) && is_cage_colour(px[i]))
+            .map(|i| [(i % w - pw) as f64 + 0.5, (i / w - top) as f64 + 0.5])
+            .collect()
+    };
+    assert!(
+        cage_pixels(&off_px).is_empty(),
+        "no cage colour without the overlay"
+    );
+    let seen = cage_pixels(&on_px);
+    assert!(seen.len() > 200, "{} cage-coloured pixels", seen.len());
+
+    // Project the cage with the report's camera: the coloured pixels lie on its edges.
+    let v = &on.view;
+    let view = View {
+        up_axis: v.up_axis,
+        azimuth_deg: v.azimuth_deg,
+        elevation_deg: v.elevation_deg,
+    };
+    let phi = file.header.rest_coordinates().unwrap();
+    let cage = file.cage_f64(k);
+    let recon = cager::fit::apply_cage(phi.as_ref(), &cage);
+    let input = source.read_frame(k).unwrap().vertices;
+    let cam = cager_report::frame_camera(Some(&input), &recon, Some(&cage), &view, &options(true))
+        .unwrap();
+    let proj: Vec<[f64; 3]> = cage.iter().map(|&p| cam.project(p)).collect();
+    let edges = cager_report::render::unique_edges(&file.header.rest_cage.faces);
+    let near = seen
+        .iter()
+        .filter(|&&p| {
+            edges
+                .iter()
+                .any(|e| segment_distance(p, proj[e[0]], proj[e[1]]) < 3.5)
+        })
+        .count();
+    assert!(
+        near as f64 >= 0.97 * seen.len() as f64,
+        "{near} of {} cage-coloured pixels lie on projected cage edges",
+        seen.len()
+    );
+    // And the edges are covered: most projected edge midpoints inside the panel have a cage
+    // pixel within 2 pixels.
+    let mids: Vec<[f64; 2]> = edges
+        .iter()
+        .map(|e| {
+            let (a, b) = (proj[e[0]], proj[e[1]]);
+            [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
+        })
+        .collect();
+    let covered = mids
+        .iter()
+        .filter(|m| seen.iter().any(|p| (p[0] - m[0]).hypot(p[1] - m[1]) < 2.0))
+        .count();
+    assert!(
+        covered as f64 > 0.6 * mids.len() as f64,
+        "{covered} of {} edge midpoints drawn",
+        mids.len()
+    );
+}
+
+/// A closed axis-aligned box from `lo` to `hi` appended to `v` and `f`: per face 4 vertices
+/// of their own and 2 triangles wound outward.
+fn push_box(v: &mut Vec<[f64; 3]>, f: &mut Vec<[usize; 3]>, lo: [f64; 3], hi: [f64; 3]) {
+    for a in 0..3 {
+        // The face at lo[a] or hi[a], spanned by the two other axes in cyclic order, so that
+        // (b, c) turns counter-clockwise seen from +a.
+        let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+        for high in [false, true] {
+            let o = v.len();
+            for (s, t) in [(false, false), (true, false), (true, true), (false, true)] {
+                let mut p = lo;
+                if high {
+                    p[a] = hi[a];
+                }
+                if s {
+                    p[b] = hi[b];
+                }
+                if t {
+                    p[c] = hi[c];
+                }
+                v.push(p);
+            }
+            if high {
+                f.extend([[o, o + 1, o + 2], [o, o + 2, o + 3]]);
+            } else {
+                f.extend([[o, o + 2, o + 1], [o, o + 3, o + 2]]);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_front_view_faces_the_side_the_moving_leg_reaches_or_the_open_side() {
+    // A body (closed box, y up) and a leg box below it that swings forward along `dir`.
+    let (mut v, mut f) = (Vec::new(), Vec::new());
+    push_box(&mut v, &mut f, [-0.3, 0.8, -0.2], [0.3, 2.0, 0.2]);
+    push_box(&mut v, &mut f, [-0.1, 0.0, -0.1], [0.1, 0.8, 0.1]);
+    // The closed surface's normals sum to zero: no open side.
+    let total = f.iter().fold([0.0; 3], |acc, t| {
+        let (a, b, c) = (v[t[0]], v[t[1]], v[t[2]]);
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ];
+        [acc[0] + n[0], acc[1] + n[1], acc[2] + n[2]]
+    });
+    assert!(total.iter().all(|c| c.abs() < 1e-12), "{total:?}");
+    for dir in [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [-0.6, 0.0, 0.8]] {
+        let poses: Vec<Vec<[f64; 3]>> = (1..6)
+            .map(|t| {
+                let s = 0.08 * t as f64;
+                v.iter()
+                    .enumerate()
+                    .map(|(i, p)| {
+                        // The leg's lower end moves most: a kick.
+                        let lift = if i >= 24 { s * (0.8 - p[1]) } else { 0.0 };
+                        [p[0] + lift * dir[0], p[1], p[2] + lift * dir[2]]
+                    })
+                    .collect()
+            })
+            .collect();
+        let (view, rule) = View::facing(&v, &f, &poses, 1);
+        assert_eq!(rule, FrontRule::Motion);
+        let eye = view.eye();
+        let towards = eye[0] * dir[0] + eye[1] * dir[1] + eye[2] * dir[2];
+        // A three-quarter view (30° around, 15° up) of the front: cos 30° · cos 15° = 0.84.
+        assert!(towards > 0.8, "{dir:?}: eye {eye:?}");
+    }
+    // Without motion the default azimuth stays.
+    let (view, rule) = View::facing(&v, &f, &[v.clone()], 1);
+    assert_eq!((rule, view.azimuth_deg), (FrontRule::Default, 30.0));
+
+    // An open surface (a relief seen from −x, say a scanned face): its side, with no poses.
+    let (mut open_v, mut open_f) = (Vec::new(), Vec::new());
+    for i in 0..4 {
+        for j in 0..4 {
+            let bump = if (i, j) == (1, 2) { -0.2 } else { 0.0 };
+            open_v.push([bump, i as f64, j as f64]);
+        }
+    }
+    for i in 0..3 {
+        for j in 0..3 {
+            let a = i * 4 + j;
+            // Wound so that the normals point to −x.
+            open_f.push([a, a + 1, a + 4]);
+            open_f.push([a + 1, a + 5, a + 4]);
+        }
+    }
+    let (view, rule) = View::facing(&open_v, &open_f, &[], 1);
+    assert_eq!(rule, FrontRule::OpenSide);
+    assert!(view.eye()[0] < -0.8, "{:?}", view.eye());
+}
+
+#[test]
+fn an_error_bound_is_a_labelled_line_on_its_own_axis_and_counts_the_frames_over_it() {
+    let errors: Vec<FrameError> = (0..10)
+        .map(|k| FrameError {
+            rms: 0.1 + 0.02 * k as f64,
+            max: 1.0 + 0.3 * k as f64,
+            kg: 0.0,
+        })
+        .collect();
+    // A bound exactly at each curve's peak: the line passes through the peak of its curve.
+    for (kind, peak, series) in [
+        (ErrorKind::Rms, errors[9].rms, "RMS (left axis)"),
+        (ErrorKind::Max, errors[9].max, "max (right axis)"),
+    ] {
+        let mut plot = error_plot(&errors);
+        mark_bound(
+            &mut plot,
+            &ErrorBound {
+                percent: peak,
+                kind,
+            },
+        );
+        let svg = plot_svg(&plot);
+        let line = svg
+            .lines()
+            .find(|l| l.contains("class=\"marker\""))
+            .expect("bound line");
+        let y1: f64 = attr(line, "y1").parse().unwrap();
+        let poly = svg
+            .lines()
+            .find(|l| l.contains(&format!("data-name=\"{series}\"")))
+            .expect("series");
+        let top = attr(poly, "points")
+            .split(' ')
+            .map(|p| p.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (y1 - top).abs() < 0.02,
+            "{kind:?}: line at {y1}, peak at {top}"
+        );
+        // Named in the legend row above the data, and labelled at the line.
+        let legend = svg
+            .lines()
+            .filter(|l| l.contains("class=\"legend\""))
+            .collect::<Vec<_>>();
+        assert!(legend.iter().any(|l| l.contains("bound")), "{legend:?}");
+        assert!(svg.contains("class=\"marker-label\""));
+    }
+
+    // In a report: the frames above the bound are listed and counted on the page.
+    let dir = tempfile::tempdir().unwrap();
+    let (file, source) = fitted_faerie(dir.path());
+    let rms: Vec<f64> = file.summary["per_frame"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["rms"].as_f64().unwrap())
+        .collect();
+    let mut sorted = rms.clone();
+    sorted.sort_by(f64::total_cmp);
+    let bound = sorted[sorted.len() * 3 / 4];
+    let options = ReportOptions {
+        error_bound: Some(ErrorBound {
+            percent: bound,
+            kind: ErrorKind::Rms,
+        }),
+        ..small()
+    };
+    let out = dir.path().join("r");
+    let summary = write_report(&file, Some(&source), &options, &out).unwrap();
+    let over = summary.frames_over_bound.expect("counted");
+    // The report measures again (f32 cages): compare away from the bound.
+    for (k, &e) in rms.iter().enumerate() {
+        if (e - bound).abs() > 1e-6 * bound {
+            assert_eq!(over.contains(&k), e > bound, "frame {k}: {e} vs {bound}");
+        }
+    }
+    assert!(
+        !over.is_empty() && over.len() < rms.len() / 2,
+        "{}",
+        over.len()
+    );
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        html.contains(&format!("{} of {}", over.len(), rms.len())) && html.contains("RMS bound"),
+        "page counts the frames over the bound"
+    );
+}
+
+/// The value of attribute `name` in one SVG element's line.
+fn attr<'a>(line: &'a str, name: &str) -> &'a str {
+    let key = format!(" {name}=\"");
+    let start = line.find(&key).expect("attribute") + key.len();
+    let rest = &line[start..];
+    &rest[..rest.find('"').unwrap()]
 }

@@ -2,6 +2,8 @@
 //! visible under dark colours, frames chosen with a reason, the page's order and names, and
 //! what an edited file's page says. On the embedded MD2 character.
 
+mod common;
+
 use cager::cage::{generate_cage, CageOptions};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
@@ -9,6 +11,7 @@ use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager_report::colour::viridis;
 use cager_report::render::{shade_vertices, Camera, View};
 use cager_report::{percentile, vertex_errors, write_report, ReportOptions};
+use common::pixels;
 use std::path::{Path, PathBuf};
 
 fn faerie() -> PathBuf {
@@ -49,21 +52,6 @@ fn small() -> ReportOptions {
         supersample: 2,
         ..ReportOptions::default()
     }
-}
-
-/// RGB pixels of a PNG, with its width.
-fn pixels(path: &Path) -> (Vec<[u8; 3]>, usize) {
-    let bytes = std::fs::read(path).unwrap();
-    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
-        .read_info()
-        .unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    let px = buf[..info.buffer_size()]
-        .chunks_exact(3)
-        .map(|p| [p[0], p[1], p[2]])
-        .collect();
-    (px, info.width as usize)
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! on a block at a time, so memory does not grow with the number of frames.
 
 use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
-use crate::container::{CagerHeader, CagerWriter};
+use crate::container::{CagerFile, CagerHeader, CagerWriter};
 use crate::coords::{CageCoordinates, Coordinates};
 use crate::fit::{apply_cage, condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
@@ -297,14 +297,60 @@ pub fn fit_to_file_with_stages(
     progress: &(dyn Fn(usize, usize) + Sync),
     stage: &dyn Fn(Stage),
 ) -> Result<FitReport> {
+    let callbacks = FitCallbacks { progress, stage };
+    Ok(fit_to_file_inner(source, cage, cage_name, options, output, &callbacks, false)?.0)
+}
+
+/// [`fit_to_file_with_stages`], also returning the file's content in memory (the cages as the
+/// file stores them, f32), so that a caller such as the report need not read it back.
+pub fn fit_to_file_kept(
+    source: &FrameSource,
+    (cage, cage_name): (TriMesh, &str),
+    options: &SequenceOptions,
+    output: &Path,
+    callbacks: &FitCallbacks,
+) -> Result<(FitReport, CagerFile)> {
+    match fit_to_file_inner(source, cage, cage_name, options, output, callbacks, true)? {
+        (report, Some(file)) => Ok((report, file)),
+        (_, None) => Err(Error::Invalid("the fitted file was not kept".into())),
+    }
+}
+
+/// The two callbacks of a fit: `progress(frames done, frames)` and `stage(the stage started)`.
+pub struct FitCallbacks<'a> {
+    pub progress: &'a (dyn Fn(usize, usize) + Sync),
+    pub stage: &'a dyn Fn(Stage),
+}
+
+/// Fits and writes `output`; with `keep`, also the file's content in memory.
+fn fit_to_file_inner(
+    source: &FrameSource,
+    cage: TriMesh,
+    cage_name: &str,
+    options: &SequenceOptions,
+    output: &Path,
+    stages: &FitCallbacks,
+    keep: bool,
+) -> Result<(FitReport, Option<CagerFile>)> {
     let t0 = Instant::now();
-    let mut fitted = prepare_source(source, cage, cage_name, options, stage)?;
+    let mut fitted = prepare_source(source, cage, cage_name, options, stages.stage)?;
     let header = cager_header(&fitted, source, options)?;
     let mut writer = CagerWriter::create(output, &header)?;
-    stage(Stage::Frames);
-    let mut report = fit_frames(&mut fitted, source, options, progress, &mut |_, c| {
-        writer.push_cage(c)
-    })?;
+    let mut kept: Vec<Vec<[f32; 3]>> = Vec::new();
+    (stages.stage)(Stage::Frames);
+    let mut report = fit_frames(
+        &mut fitted,
+        source,
+        options,
+        stages.progress,
+        &mut |_, c| {
+            if keep {
+                // The f32 values the writer stores.
+                kept.push(c.iter().map(|p| p.map(|x| x as f32)).collect());
+            }
+            writer.push_cage(c)
+        },
+    )?;
     report.times.total = t0.elapsed().as_secs_f64();
     let mut summary = serde_json::to_value(&report)
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
@@ -314,7 +360,12 @@ pub fn fit_to_file_with_stages(
         map.remove("times");
     }
     writer.finish(&summary)?;
-    Ok(report)
+    let file = keep.then(|| CagerFile {
+        header,
+        cages: kept,
+        summary,
+    });
+    Ok((report, file))
 }
 
 /// What the `.cager` file of a fit stores besides the cages and the summary.

@@ -4,7 +4,7 @@ use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
 use crate::{progress, summary};
 use anyhow::{Context, Result};
 use cager::io::{read_mesh, write_mesh, OutputKind};
-use cager::pipeline::fit_to_file_with_stages;
+use cager::pipeline::{fit_to_file_kept, fit_to_file_with_stages, FitCallbacks};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -119,33 +119,38 @@ pub fn run(a: FitArgs) -> Result<()> {
         None => (read_mesh(&a.cage)?, a.cage.display().to_string()),
     };
     let options = a.solver.sequence_options();
-    let mut report = fit_to_file_with_stages(
-        &source,
-        cage,
-        &cage_name,
-        &options,
-        &a.output,
-        &|done, total| stages.steps(done, total),
-        &|s| stages.stage(&s.to_string()),
-    )
-    .with_context(|| format!("fit failed; {} was not written", a.output.display()))?;
+    let progress = |done, total| stages.steps(done, total);
+    let stage = |s: cager::pipeline::Stage| stages.stage(&s.to_string());
+    // With --report, the file's content is kept in memory for the report.
+    let fitted = if a.report.is_some() {
+        let callbacks = FitCallbacks {
+            progress: &progress,
+            stage: &stage,
+        };
+        fit_to_file_kept(&source, (cage, &cage_name), &options, &a.output, &callbacks)
+            .map(|(r, file)| (r, Some(file)))
+    } else {
+        fit_to_file_with_stages(
+            &source, cage, &cage_name, &options, &a.output, &progress, &stage,
+        )
+        .map(|r| (r, None))
+    };
+    let (mut report, file) =
+        fitted.with_context(|| format!("fit failed; {} was not written", a.output.display()))?;
     stages.finish();
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }
-    let visual = match &a.report {
-        Some(dir) => {
-            let file = cager::container::CagerFile::read(&a.output)?;
-            Some(super::report::make(
-                &file,
-                Some(&source),
-                &a.report_args,
-                dir,
-                a.json,
-                true,
-            )?)
-        }
-        None => None,
+    let visual = match (&a.report, &file) {
+        (Some(dir), Some(file)) => Some(super::report::make(
+            file,
+            Some(&source),
+            Some(&report),
+            &a.report_args,
+            dir,
+            a.json,
+        )?),
+        _ => None,
     };
     report.times.cage = cage_secs;
     report.times.total = start.elapsed().as_secs_f64();

@@ -3,18 +3,22 @@
 use super::{open_frames_with, print_json, FrameInputArgs};
 use crate::progress;
 use anyhow::{Context, Result};
+use cager::codec::{parse_percent, ErrorKind};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
-use cager_report::render::View;
-use cager_report::{write_report_with_progress, ReportOptions, ReportSummary, STAGE_MEASURE};
+use cager::pipeline::FitReport;
+use cager_report::{
+    write_fit_report, write_report_with_progress, ErrorBound, ReportOptions, ReportSummary,
+    STAGE_MEASURE,
+};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
 /// Drawing options shared by `cager report` and `cager fit --report`.
 #[derive(Args, Clone, Debug)]
 pub struct ReportArgs {
-    /// Frames to render, comma separated (default: the rest frame, the worst-RMS frame and the
-    /// middle frame).
+    /// Frames to render, comma separated (default: the worst-RMS frame, the worst single-vertex
+    /// frame and a median one).
     #[arg(long, value_delimiter = ',')]
     pub show_frames: Option<Vec<usize>>,
     /// Width of one mesh panel in pixels.
@@ -29,34 +33,53 @@ pub struct ReportArgs {
     /// The world axis drawn upward: x, y or z (default: the rest mesh's longest side).
     #[arg(long, value_parser = ["x", "y", "z"])]
     pub up: Option<String>,
-    /// Camera angle around the up axis, degrees.
-    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
-    pub azimuth: f64,
+    /// Camera angle around the up axis, degrees (default: 30° from the front read from the
+    /// data; see docs/report.md).
+    #[arg(long, allow_negative_numbers = true)]
+    pub azimuth: Option<f64>,
     /// Camera angle above the horizontal, degrees.
-    #[arg(long, default_value_t = 15.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = ReportOptions::default().elevation_deg, allow_negative_numbers = true)]
     pub elevation: f64,
+    /// Draw each frame's fitted cage over the reconstruction (the default).
+    #[arg(long, overrides_with = "no_cage_overlay")]
+    pub cage_overlay: bool,
+    /// Leave the cage out of the frame images.
+    #[arg(long, overrides_with = "cage_overlay")]
+    pub no_cage_overlay: bool,
+    /// An error bound to mark on the error plot, % of the rest bounding-box diagonal (e.g.
+    /// 0.5% or 0.5); the page counts the frames above it.
+    #[arg(long, value_name = "PCT", value_parser = parse_bound)]
+    pub max_error: Option<f64>,
+    /// What --max-error bounds per frame: rms or max vertex distance.
+    #[arg(long, default_value = "rms")]
+    pub max_error_kind: ErrorKind,
+}
+
+fn parse_bound(s: &str) -> std::result::Result<f64, String> {
+    parse_percent(s).map_err(|e| e.to_string())
 }
 
 impl ReportArgs {
-    fn options(&self, file: &CagerFile) -> ReportOptions {
-        let auto = View::auto(&file.header.rest_mesh.vertices);
+    fn options(&self) -> ReportOptions {
         let up_axis = match self.up.as_deref() {
-            Some("x") => 0,
-            Some("y") => 1,
-            Some("z") => 2,
-            _ => auto.up_axis,
+            Some("x") => Some(0),
+            Some("y") => Some(1),
+            Some("z") => Some(2),
+            _ => None,
         };
         ReportOptions {
             panel_width: self.panel_width,
             panel_height: self.panel_height,
             supersample: self.supersample,
-            view: Some(View {
-                up_axis,
-                azimuth_deg: self.azimuth,
-                elevation_deg: self.elevation,
-            }),
+            up_axis,
+            azimuth_deg: self.azimuth,
+            elevation_deg: self.elevation,
             show_frames: self.show_frames.clone(),
-            use_stored_errors: false,
+            cage_overlay: self.cage_overlay || !self.no_cage_overlay,
+            error_bound: self.max_error.map(|percent| ErrorBound {
+                percent,
+                kind: self.max_error_kind,
+            }),
         }
     }
 }
@@ -91,7 +114,7 @@ pub fn run(a: ReportCmdArgs) -> Result<()> {
     } else {
         Some(open_frames_with(&a.frames, &a.frame_input.options())?)
     };
-    let summary = make(&file, source.as_ref(), &a.report, &a.output, a.json, false)?;
+    let summary = make(&file, source.as_ref(), None, &a.report, &a.output, a.json)?;
     if a.json {
         print_json(&summary)
     } else {
@@ -128,40 +151,35 @@ fn stored_source(file: &CagerFile) -> Option<FrameSource> {
 }
 
 /// Writes the report of `file` into `out_dir`, with a progress bar unless `quiet`, and prints
-/// its notes on stderr.
-/// Writes the report; `fresh_fit`: the file was just fitted to `frames`, so its stored
-/// per-frame errors are used instead of measuring every frame again.
+/// its notes on stderr; `fit`: the fit that just made `file` from `frames`, whose errors are
+/// used instead of measuring every frame again.
 pub fn make(
     file: &CagerFile,
     frames: Option<&FrameSource>,
+    fit: Option<&FitReport>,
     args: &ReportArgs,
     out_dir: &Path,
     quiet: bool,
-    fresh_fit: bool,
 ) -> Result<ReportSummary> {
     let f = file.frame_count();
     let renders = args.show_frames.as_ref().map_or(3, Vec::len) + 1;
     let bar = progress::bar(f + renders, "report", quiet);
+    let options = args.options();
+    let progress = |stage: &str, done: usize, total: usize| {
+        // One bar: measuring every frame, then rendering the images.
+        if stage == STAGE_MEASURE {
+            bar.set_position(done as u64);
+        } else {
+            bar.set_length((f + total) as u64);
+            bar.set_position((f + done) as u64);
+        }
+        bar.set_message(stage.to_string());
+    };
     let mut summary = super::write_folder(out_dir, |work| {
-        Ok(write_report_with_progress(
-            file,
-            frames,
-            &ReportOptions {
-                use_stored_errors: fresh_fit,
-                ..args.options(file)
-            },
-            work,
-            &|stage, done, total| {
-                // One bar: measuring every frame, then rendering the images.
-                if stage == STAGE_MEASURE {
-                    bar.set_position(done as u64);
-                } else {
-                    bar.set_length((f + total) as u64);
-                    bar.set_position((f + done) as u64);
-                }
-                bar.set_message(stage.to_string());
-            },
-        )?)
+        Ok(match (fit, frames) {
+            (Some(fit), Some(src)) => write_fit_report(file, fit, src, &options, work, &progress)?,
+            _ => write_report_with_progress(file, frames, &options, work, &progress)?,
+        })
     })
     .with_context(|| format!("the report in {} could not be written", out_dir.display()))?;
     summary.out_dir = out_dir.to_path_buf();
