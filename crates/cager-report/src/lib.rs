@@ -29,7 +29,7 @@ use cager::pipeline::{reconstruct_block, FitReport};
 use cager::{Error, Point, Result};
 use render::{
     draw_mesh, draw_wireframe, draw_wireframe_styled, Camera, Canvas, FrontRule, Image, LineStyle,
-    Rgb, View, THREE_QUARTER_DEG,
+    Rgb, View,
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -124,7 +124,7 @@ pub struct ViewChoice {
     pub up_axis: usize,
     pub azimuth_deg: f64,
     pub elevation_deg: f64,
-    /// Azimuth of the side view in `rest.png`: 90° from the front.
+    /// Azimuth of the side view in `rest.png`: 90° around from the main view.
     pub side_azimuth_deg: f64,
     /// The rule that chose the azimuth (see [`View::facing`]), or that it was asked.
     pub rule: String,
@@ -565,7 +565,8 @@ struct Views {
 const FACING_POSES: usize = 16;
 
 /// The report's camera: as asked, or a three-quarter view of the front [`View::facing`] reads
-/// from the rest mesh and reconstructions of a few frames; the side view is 90° from the front.
+/// from the rest mesh and reconstructions of a few frames; the side view is 90° around from it
+/// (orthogonal to the main view, so that together they show depth).
 ///
 /// * `phi`    n by m coordinates of the rest mesh, `cages` F fitted cages
 fn choose_view(
@@ -579,8 +580,8 @@ fn choose_view(
         .up_axis
         .unwrap_or_else(|| View::auto(&rest.vertices).up_axis)
         .min(2);
-    let (azimuth, front, rule) = match options.azimuth_deg {
-        Some(a) => (a, a, "asked (--azimuth)".to_string()),
+    let (azimuth, rule) = match options.azimuth_deg {
+        Some(a) => (a, "asked (--azimuth)".to_string()),
         None => {
             let f = cages.len();
             let picks: Vec<Vec<Point>> = (0..FACING_POSES.min(f))
@@ -588,12 +589,11 @@ fn choose_view(
                 .collect();
             let poses = reconstruct_block(phi, &picks);
             let (v, rule) = View::facing(&rest.vertices, &rest.faces, &poses, up_axis);
-            let front = v.azimuth_deg - THREE_QUARTER_DEG;
             let why = match rule {
                 FrontRule::Default => rule.describe().to_string(),
                 _ => format!("front: {}", rule.describe()),
             };
-            (v.azimuth_deg, front, why)
+            (v.azimuth_deg, why)
         }
     };
     let main = View {
@@ -602,7 +602,7 @@ fn choose_view(
         elevation_deg: options.elevation_deg,
     };
     let side = View {
-        azimuth_deg: front + 90.0,
+        azimuth_deg: azimuth + 90.0,
         ..main
     };
     Views {

@@ -106,7 +106,13 @@ fn on_a_tight_cage_the_error_colours_are_not_all_the_dark_end() {
     fit_to_file(&source, cage, "crane", &options, &path, &|_, _| {}).unwrap();
     let file = CagerFile::read(&path).unwrap();
     let out = dir.path().join("r");
-    let summary = write_report(&file, Some(&source), &small(), &out).unwrap();
+    // The mesh's colours alone: no cage drawn over them, the camera these counts were made with.
+    let options = ReportOptions {
+        cage_overlay: false,
+        azimuth_deg: Some(30.0),
+        ..small()
+    };
+    let summary = write_report(&file, Some(&source), &options, &out).unwrap();
     assert!(
         summary.shown_error_max > 2.0 * summary.colour_bar_max,
         "{summary:?}"
