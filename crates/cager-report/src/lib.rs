@@ -930,6 +930,12 @@ fn render_frame(
             (img, title)
         }
     };
-    img.draw_text(10, 12, &title, 2, INK);
+    // Half size when the title would not fit (small panels).
+    let size = if Image::text_width(&title, 2) + 20 > img.width as i64 {
+        1
+    } else {
+        2
+    };
+    img.draw_text(10, 12, &title, size, INK);
     Ok(img)
 }

@@ -360,7 +360,7 @@ fn fit_to_file_inner(
         map.remove("times");
     }
     writer.finish(&summary)?;
-    let file = keep.then(|| CagerFile {
+    let file = keep.then_some(CagerFile {
         header,
         cages: kept,
         summary,
