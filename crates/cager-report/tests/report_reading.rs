@@ -2,6 +2,8 @@
 //! visible under dark colours, frames chosen with a reason, the page's order and names, and
 //! what an edited file's page says. On the embedded MD2 character.
 
+mod common;
+
 use cager::cage::{generate_cage, CageOptions};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
@@ -9,6 +11,7 @@ use cager::pipeline::{fit_to_file, SequenceOptions};
 use cager_report::colour::viridis;
 use cager_report::render::{shade_vertices, Camera, View};
 use cager_report::{percentile, vertex_errors, write_report, ReportOptions};
+use common::pixels;
 use std::path::{Path, PathBuf};
 
 fn faerie() -> PathBuf {
@@ -49,21 +52,6 @@ fn small() -> ReportOptions {
         supersample: 2,
         ..ReportOptions::default()
     }
-}
-
-/// RGB pixels of a PNG, with its width.
-fn pixels(path: &Path) -> (Vec<[u8; 3]>, usize) {
-    let bytes = std::fs::read(path).unwrap();
-    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
-        .read_info()
-        .unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    let px = buf[..info.buffer_size()]
-        .chunks_exact(3)
-        .map(|p| [p[0], p[1], p[2]])
-        .collect();
-    (px, info.width as usize)
 }
 
 #[test]
@@ -119,7 +107,13 @@ fn on_a_tight_cage_the_error_colours_are_not_all_the_dark_end() {
     fit_to_file(&source, cage, "crane", &options, &path, &|_, _| {}).unwrap();
     let file = CagerFile::read(&path).unwrap();
     let out = dir.path().join("r");
-    let summary = write_report(&file, Some(&source), &small(), &out).unwrap();
+    // The mesh's colours alone: no cage drawn over them, the camera these counts were made with.
+    let options = ReportOptions {
+        cage_overlay: false,
+        azimuth_deg: Some(30.0),
+        ..small()
+    };
+    let summary = write_report(&file, Some(&source), &options, &out).unwrap();
     assert!(
         summary.shown_error_max > 2.0 * summary.colour_bar_max,
         "{summary:?}"
