@@ -6,6 +6,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { applyCage, applyCageDelta, errorPercent, propagate, RAMP, rampColour, rampGradient } from './cage.js';
 import { deformStandard, deformUniforms, distanceMaterial, phiTexture, setCage } from './gpu.js';
+import { BLEND_METHODS, blendBody, parseKeys, weightsOf } from './blend.js';
 
 const $ = (id) => document.getElementById(id);
 /** Pixels within which a click picks a cage vertex. */
@@ -178,10 +179,12 @@ async function main() {
     $('phi-mode').textContent = state.gpu ? 'Φ·C on the GPU' : 'Φ·C in JavaScript';
     $('phi-mode').title = `WebGL: ${glRenderer}${softwareGl ? ' (software: Φ·C in JavaScript is faster here)' : ''}; ?phi=gpu or ?phi=cpu in the URL to choose`;
   }
+  // The blend shown instead of the frame's cage (null: none), and its request's state.
+  const blend = { on: false, cage: null, keys: [], sliders: [], inflight: false, again: false, drawn: null, last: null };
   const frameCache = new Map();
   const reconPos = reconGeom.getAttribute('position').array;
   const errors = new Float32Array(n);
-  const timings = { load_ms: 0, drag_updates_ms: [] };
+  const timings = { load_ms: 0, drag_updates_ms: [], blend_updates: [] };
   // Per-frame error of the current cages (% of the diagonal): the server's measure of the
   // file's cages, re-measured here for every frame an edit changes.
   const frameRms = Float64Array.from(meta.frame_errors?.rms ?? []);
@@ -233,7 +236,7 @@ async function main() {
     const gap = state.side ? 0.6 * Math.max(size.x, 0.5 * size.z, 1e-9) : 0;
     recon.position.set(gap - centre.x, -centre.y, -centre.z);
     input.position.set(-gap - centre.x, -centre.y, -centre.z);
-    input.visible = meta.has_frames;
+    input.visible = meta.has_frames && !blend.on;
     inputMesh.material = state.side ? inputSolid : inputWire;
     $('mode-side').classList.toggle('on', state.side);
     $('mode-overlay').classList.toggle('on', !state.side);
@@ -265,16 +268,16 @@ async function main() {
    */
   function updateRecon(moved) {
     const t0 = performance.now();
-    const k = state.frame;
-    if (state.gpu) setCage(uniforms, cageOf(k));
+    const shown = blend.cage ?? cageOf(state.frame);
+    if (state.gpu) setCage(uniforms, shown);
     else {
       if (moved) applyCageDelta(phi, n, m, moved.base, moved.cols, moved.delta, reconPos);
-      else applyCage(phi, n, m, cageOf(k), reconPos);
+      else applyCage(phi, n, m, shown, reconPos);
       reconGeom.getAttribute('position').needsUpdate = true;
       reconGeom.computeVertexNormals();
     }
     const cagePos = cageGeom.getAttribute('position');
-    cagePos.array.set(cageOf(k));
+    cagePos.array.set(shown);
     cagePos.needsUpdate = true;
     cageGeom.computeBoundingSphere();
     pointGeom.computeBoundingSphere();
@@ -295,7 +298,8 @@ async function main() {
 
   function colourRecon() {
     const col = reconGeom.getAttribute('color');
-    const inputPos = frameCache.get(state.frame);
+    // A blend is no input frame: nothing to measure it against.
+    const inputPos = blend.cage ? undefined : frameCache.get(state.frame);
     if (state.gpu) {
       // The shader colours; the numbers are the frame's measure (the server's, or the page's
       // after an edit).
@@ -366,6 +370,7 @@ async function main() {
       $('range-a').value = String(Math.max(0, state.frame - 10));
       $('range-b').value = String(Math.min(F - 1, state.frame + 10));
     }
+    $('blend-store').textContent = `Store pose in frame ${state.frame}`;
     updateRecon();
     drawStrip();
     if (meta.has_frames) {
@@ -508,7 +513,7 @@ async function main() {
   }
   /** The nearest cage vertex within PICK_RADIUS px of (x, y) that the mesh does not hide, or -1. */
   function pick(x, y) {
-    if (!cagePoints.visible) return -1;
+    if (!cagePoints.visible || blend.cage) return -1;
     const near = [];
     for (let j = 0; j < m; j++) {
       const [sx, sy, sz] = screenOf(j);
@@ -675,6 +680,95 @@ async function main() {
     }
   });
 
+  // --- blending key frames --------------------------------------------------------------------
+  /** Rebuilds one row per key: the first shows its derived weight, the others a slider each. */
+  function blendRows() {
+    const box = $('blend-sliders');
+    box.textContent = '';
+    blend.keys.forEach((key, i) => {
+      const row = document.createElement('div');
+      row.className = 'blend-row';
+      const label = document.createElement('span');
+      label.id = `blend-w${i}`;
+      row.append(label);
+      if (i > 0) {
+        const s = document.createElement('input');
+        Object.assign(s, { type: 'range', min: '-0.5', max: '1.5', step: '0.01', id: `blend-s${i}`, title: `weight of frame ${key} (negative, or past 1: extrapolation)` });
+        s.value = String(blend.sliders[i - 1]);
+        s.addEventListener('input', () => { blend.sliders[i - 1] = +s.value; blendLabels(); requestBlend(); });
+        row.append(s);
+      }
+      box.append(row);
+    });
+    blendLabels();
+  }
+  function blendLabels() {
+    weightsOf(blend.sliders).forEach((w, i) => { $(`blend-w${i}`).textContent = `frame ${blend.keys[i]}: ${w.toFixed(2)}`; });
+  }
+  /** Reads the keys field; on a change of keys, evenly weighted sliders. False (and says why) if invalid. */
+  function readKeys() {
+    let keys;
+    try { keys = parseKeys($('blend-keys').value, F); } catch (e) { status(e.message, 'err'); return false; }
+    if (keys.join() !== blend.keys.join()) {
+      blend.keys = keys;
+      blend.sliders = keys.slice(1).map(() => 1 / keys.length);
+      blendRows();
+    }
+    return true;
+  }
+  /**
+   * Asks the server for the pose of the current keys, weights and method (the key cages as
+   * edited here). One request at a time: changes meanwhile send one more, with the latest values.
+   */
+  async function requestBlend() {
+    if (!blend.on) return;
+    if (blend.inflight) { blend.again = true; return; }
+    blend.inflight = true; blend.again = false;
+    const method = $('blend-method').value, weights = weightsOf(blend.sliders), keys = blend.keys.slice();
+    const t0 = performance.now();
+    try {
+      const body = blendBody(BLEND_METHODS[method], weights, keys.map((k) => cageOf(k)));
+      const r = await fetchOk('/api/blend', { method: 'POST', body, headers: { 'Content-Type': 'application/octet-stream', 'X-Cager-Token': TOKEN } });
+      const j = await r.json();
+      const t1 = performance.now();
+      if (blend.on) {
+        blend.cage = Float32Array.from(j.cage);
+        blend.last = { method, keys, weights, cage: j.cage, iterations: j.iterations, energy: j.energy, solve_ms: j.solve_ms, setup_ms: j.setup_ms, cached: j.cached };
+        updateRecon();
+        // The loop below completes the timing once this pose is drawn.
+        blend.drawn = { t0, reply_ms: t1 - t0, server_ms: j.solve_ms + j.setup_ms, info: blend.last };
+        const e = j.energy ? `, E ${j.energy[1].toPrecision(3)}, ${j.iterations} iterations` : '';
+        $('blend-info').textContent = `${method}${e}: server ${(j.solve_ms + j.setup_ms).toFixed(1)} ms${j.cached ? '' : ` (setup ${j.setup_ms.toFixed(1)} ms)`}, reply ${(t1 - t0).toFixed(1)} ms`;
+      }
+    } catch (e) {
+      status(String(e), 'err');
+    } finally {
+      blend.inflight = false;
+      if (blend.again) requestBlend();
+    }
+  }
+  function setBlend(on) {
+    if (on && !readKeys()) { $('blend-on').checked = false; return; }
+    blend.on = on;
+    $('blend-on').checked = on;
+    if (on) { setPlaying(false); requestBlend(); } else { blend.cage = null; blend.last = null; updateRecon(); colourRecon(); $('blend-info').textContent = ''; }
+    $('blend-store').disabled = !on;
+    layout();
+  }
+  $('blend-keys').value = `0, ${Math.floor(F / 2)}`;
+  readKeys();
+  $('blend-store').disabled = true;
+  $('blend-on').addEventListener('change', () => setBlend($('blend-on').checked));
+  $('blend-keys').addEventListener('change', () => { if (readKeys()) requestBlend(); });
+  $('blend-method').addEventListener('change', () => requestBlend());
+  $('blend-store').addEventListener('click', () => {
+    if (!blend.cage) return;
+    const before = cages.slice(), k = state.frame;
+    cages.set(blend.cage, k * m * 3);
+    record(before);
+    status(`blended pose (${blend.last.method}, frames ${blend.last.keys.join(', ')}, weights ${blend.last.weights.map((w) => w.toFixed(2)).join(', ')}) stored in frame ${k}: Save writes it`, 'ok');
+  });
+
   /** Keeps the "input" / "reconstruction" captions above each mesh. */
   function placeLabels() {
     const r = renderer.domElement.getBoundingClientRect();
@@ -705,6 +799,7 @@ async function main() {
 
   // --- loop --------------------------------------------------------------------------------
   let last = performance.now();
+  const blendPixel = new Uint8Array(4);
   renderer.setAnimationLoop((now) => {
     const dt = (now - last) / 1000; last = now;
     if (state.playing) {
@@ -716,6 +811,13 @@ async function main() {
     }
     controls.update();
     renderer.render(scene, camera);
+    if (blend.drawn) {
+      // Request sent to this pose drawn (the draw is queued to the GPU; one pixel read waits for it).
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, blendPixel);
+      const d = blend.drawn;
+      timings.blend_updates.push({ method: d.info.method, cached: d.info.cached, server_ms: d.server_ms, reply_ms: d.reply_ms, drawn_ms: performance.now() - d.t0 });
+      blend.drawn = null;
+    }
     placeLabels();
   });
 
@@ -733,6 +835,10 @@ async function main() {
     meta, timings, lastSave: null,
     frame: () => state.frame,
     playing: () => state.playing,
+    /** The blend: on, keys, slider weights, and the last pose the server sent (method, keys, weights, cage). */
+    blend: () => ({ on: blend.on, keys: blend.keys, weights: weightsOf(blend.sliders), busy: blend.inflight || blend.again || Boolean(blend.drawn), last: blend.last }),
+    /** The reconstruction's positions shown (Φ·C in JavaScript), n × 3 flat. */
+    reconPositions: () => Array.from(reconPos),
     setFrame: (k) => { setPlaying(false); setFrame(k); },
     screenOf: (j) => screenOf(j),
     screenPositions: () => Array.from({ length: m }, (_, j) => screenOf(j)),

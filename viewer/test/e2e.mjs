@@ -8,9 +8,9 @@
 // frame range, saves, and keeps screenshots (ARTIFACT_DIR/viewer.png, viewer-overlay.png). Prints one JSON line:
 // what was edited (frame, vertex, range, positions before and after), the save answer, and the
 // page's timings; the caller checks the saved file. Exits non-zero on any failure.
-import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
+import { launch } from './browser.mjs';
 
 const [url, artifacts, mode] = process.argv.slice(2);
 if (!url || !artifacts) {
@@ -20,12 +20,7 @@ if (!url || !artifacts) {
 mkdirSync(artifacts, { recursive: true });
 const fail = (msg) => { throw new Error(msg); };
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  // CI runs as root (no sandbox there); WebGL through the software renderer.
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
+const browser = await launch();
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const pageErrors = [];

@@ -3,20 +3,16 @@
 // Loads the page (headless Chromium, software WebGL, 1280 × 800), shows FRAME and saves the
 // screenshot. PAGE_DIR (index.html and viewer.js of another version, e.g. from `git show`)
 // replaces the served page, to picture an older viewer against the same server.
-import { chromium } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { launch } from './browser.mjs';
 
 const [url, out, frame, pageDir] = process.argv.slice(2);
 if (!url || !out || frame === undefined) {
   console.error('usage: node test/shot.mjs URL OUT.png FRAME [PAGE_DIR]');
   process.exit(2);
 }
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
+const browser = await launch();
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   if (pageDir) {

@@ -98,30 +98,10 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
     let input = demo_fit(dir.path());
     let input_bytes = std::fs::read(&input).unwrap();
 
-    let mut child = cager()
-        .args([
-            "view",
-            s(&input),
-            "--frames",
-            FAERIE,
-            "--port",
-            "0",
-            "--no-open",
-            "--exit-after-save",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .unwrap();
-    let mut stdout = BufReader::new(child.stdout.take().unwrap());
-    let mut server = Server(child);
-    let mut first = String::new();
-    stdout.read_line(&mut first).unwrap();
-    let url = first
-        .trim()
-        .strip_prefix("cager view: ")
-        .unwrap_or_else(|| panic!("first line is not the URL: {first:?}"))
-        .to_string();
+    let (mut server, url) = spawn_view(
+        &[s(&input), "--frames", FAERIE, "--exit-after-save"],
+        Stdio::inherit(),
+    );
     assert!(
         url.starts_with("http://127.0.0.1:") && url.ends_with('/'),
         "{url}"
@@ -270,10 +250,18 @@ fn view_refuses_bad_input_cleanly() {
 
 /// Starts `cager view FILE --no-open` and returns the server and its URL.
 fn start_view(file: &Path) -> (Server, String) {
+    spawn_view(&[s(file)], Stdio::null())
+}
+
+/// Starts `cager view ARGS --no-open --port 0` and returns the server and its URL (the first
+/// line of its stdout).
+fn spawn_view(args: &[&str], stderr: Stdio) -> (Server, String) {
     let mut child = cager()
-        .args(["view", s(file), "--no-open", "--port", "0"])
+        .arg("view")
+        .args(args)
+        .args(["--no-open", "--port", "0"])
         .stdout(Stdio::piped())
-        .stderr(Stdio::null())
+        .stderr(stderr)
         .spawn()
         .unwrap();
     let mut stdout = BufReader::new(child.stdout.take().unwrap());
@@ -355,5 +343,132 @@ fn without_frames_the_stored_ones_are_used_or_the_page_says_why() {
             String::from_utf8_lossy(&e2e.stdout),
             String::from_utf8_lossy(&e2e.stderr)
         );
+    }
+}
+
+/// The numbers of a JSON array.
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn browser_blends_key_frames_and_the_pose_is_the_library_pose() {
+    let Some(browser) = chromium() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let input = demo_fit(dir.path());
+    let (mut server, url) = spawn_view(&[s(&input), "--exit-after-save"], Stdio::null());
+    let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
+    let run = Command::new("node")
+        .args(["test/blend.mjs", &url, s(&artifacts)])
+        .env("CHROMIUM", &browser)
+        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer"))
+        .output()
+        .expect("run node (the browser test needs Node.js)");
+    let out = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "blend.mjs failed:\n{out}\n{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    eprintln!("blend: {}", report["timings"]);
+    let t0 = Instant::now();
+    while server.0.try_wait().unwrap().is_none() {
+        assert!(t0.elapsed() < Duration::from_secs(30), "no stop after save");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+
+    // Every pose the page showed is the library's Blender pose of the file's key cages, for
+    // the same method and weights (the server runs the same code: equal to 1e-12 of the
+    // diagonal, which only a different computation would exceed).
+    let file = CagerFile::read(&input).unwrap();
+    let h = &file.header;
+    let diag = cager::mesh::bounding_box_diagonal(&h.rest_cage.vertices);
+    let poses = report["poses"].as_array().unwrap();
+    let mut methods = std::collections::BTreeSet::new();
+    let mut extrapolated = false;
+    let mut library_poses = Vec::new();
+    for p in poses {
+        let method: cager::interp::InterpMethod = p["method"].as_str().unwrap().parse().unwrap();
+        let keys: Vec<usize> = numbers(&p["keys"]).iter().map(|&k| k as usize).collect();
+        let weights = numbers(&p["weights"]);
+        let cages: Vec<Vec<cager::Point>> = keys.iter().map(|&k| file.cage_f64(k)).collect();
+        let refs: Vec<&[cager::Point]> = cages.iter().map(Vec::as_slice).collect();
+        let want =
+            cager::interp::Blender::new(&h.rest_cage.vertices, &h.rest_cage.faces, &refs, method)
+                .unwrap()
+                .pose(&weights)
+                .unwrap();
+        let got = numbers(&p["cage"]);
+        let worst = want
+            .positions
+            .iter()
+            .flatten()
+            .zip(&got)
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+        assert!(
+            worst <= 1e-12 * diag,
+            "{}: {method:?} {keys:?} {weights:?}: off by {worst}",
+            p["what"]
+        );
+        // A pose that is no key: it moved away from every key cage.
+        for c in &cages {
+            let d = c
+                .iter()
+                .flatten()
+                .zip(&got)
+                .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+            assert!(d > 1e-4 * diag, "{}: the pose is a key", p["what"]);
+        }
+        methods.insert(format!("{method:?}"));
+        extrapolated |= weights.iter().any(|&w| w < 0.0);
+        library_poses.push(want.positions);
+    }
+    assert_eq!(
+        methods.len(),
+        3,
+        "linear, rigid and shells shown: {methods:?}"
+    );
+    assert!(
+        extrapolated
+            && poses
+                .iter()
+                .any(|p| p["keys"].as_array().unwrap().len() == 3)
+    );
+    // The shown mesh of the first in-between is Φ·C of the library's pose (f32 in the page).
+    let phi = h.rest_coordinates().unwrap();
+    let at = poses
+        .iter()
+        .position(|p| p["what"] == "in-between")
+        .unwrap();
+    let want = cager::fit::apply_cage(phi.as_ref(), &library_poses[at]);
+    let shown = numbers(&report["mesh"]);
+    assert_eq!(shown.len(), 3 * want.len());
+    let worst = want
+        .iter()
+        .flatten()
+        .zip(&shown)
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    assert!(worst <= 1e-5 * diag, "the shown mesh is off by {worst}");
+
+    // The last pose was stored in one frame and saved; nothing else changed.
+    let saved = CagerFile::read(Path::new(report["saved"]["path"].as_str().unwrap())).unwrap();
+    let frame = report["frame"].as_u64().unwrap() as usize;
+    let last = library_poses.last().unwrap();
+    for t in 0..file.frame_count() {
+        for (i, p) in saved.cages[t].iter().enumerate() {
+            let want = if t == frame {
+                last[i].map(|c| c as f32)
+            } else {
+                file.cages[t][i]
+            };
+            assert_eq!(*p, want, "frame {t}, cage vertex {i}");
+        }
     }
 }

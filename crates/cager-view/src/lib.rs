@@ -11,7 +11,10 @@
 mod api;
 mod server;
 
-pub use api::{decode_cages, default_save_path, edited_file, encode_f32, EditStats};
+pub use api::{
+    blend_body_max, decode_blend, decode_cages, default_save_path, edited_file, encode_f32,
+    BlendRequest, EditStats, MAX_BLEND_KEYS, MAX_BLEND_WEIGHT,
+};
 pub use server::{
     host_allowed, origin_allowed, ViewServer, MAX_CONNECTIONS, MAX_HEAD_BYTES, REQUEST_TIMEOUT,
     SAVE_CONTENT_TYPE, TOKEN_HEADER, WRITE_TIMEOUT,
@@ -19,8 +22,11 @@ pub use server::{
 
 use std::borrow::Cow;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
 
 use cager::container::CagerFile;
+use cager::interp::{Blender, InterpMethod};
 use cager::io::{FrameSource, OutputKind};
 use cager::mesh::bounding_box_diagonal;
 use cager::metrics::{frame_error, FrameError};
@@ -34,6 +40,9 @@ const INDEX_HTML: &str = include_str!("../../../viewer/index.html");
 /// The bundled front-end (viewer/src/*.js and three.js), committed so that building needs no
 /// Node: `npm --prefix viewer run build` remakes it, `viewer/check-bundle.sh` checks it.
 const VIEWER_JS: &str = include_str!("../assets/viewer.js");
+/// Prepared blends kept (method and key cages each): a page going back and forth between a few
+/// key sets pays each setup once; the oldest is dropped first.
+pub const BLEND_CACHE: usize = 4;
 
 /// What [`Viewer::new`] and [`serve`] need besides the data.
 #[derive(Clone, Debug)]
@@ -95,6 +104,7 @@ enum Page<'a> {
     Phi,
     Cages,
     Save,
+    Blend,
     /// `/api/frame/K`, with K unparsed.
     Frame(&'a str),
 }
@@ -117,6 +127,15 @@ pub struct Viewer {
     token: String,
     /// The page with the token.
     index: String,
+    /// Prepared blends, most recently used last (at most [`BLEND_CACHE`]).
+    blends: Mutex<Vec<CachedBlend>>,
+}
+
+/// A prepared blend and what it was prepared for: the method and the key cages' bytes.
+struct CachedBlend {
+    method: InterpMethod,
+    cage_bytes: Vec<u8>,
+    blender: Arc<Blender>,
 }
 
 impl Viewer {
@@ -237,6 +256,7 @@ impl Viewer {
             frames,
             save_to,
             input: options.input.clone(),
+            blends: Mutex::new(Vec::new()),
         })
     }
 
@@ -262,6 +282,7 @@ impl Viewer {
             "/api/phi" => (Page::Phi, false),
             "/api/cages" => (Page::Cages, false),
             "/api/save" => (Page::Save, true),
+            "/api/blend" => (Page::Blend, true),
             _ => match route.strip_prefix("/api/frame/") {
                 Some(k) => (Page::Frame(k), false),
                 None => return Reply::error(404, format!("no such page: {route}")),
@@ -283,6 +304,7 @@ impl Viewer {
             Page::Phi => Reply::bytes("application/octet-stream", &self.phi),
             Page::Cages => Reply::bytes("application/octet-stream", &self.cages),
             Page::Save => self.save(body),
+            Page::Blend => self.blend(body),
             Page::Frame(k) => self.frame(k),
         }
     }
@@ -290,6 +312,98 @@ impl Viewer {
     /// The body length `/api/save` expects: F × m × 3 f32.
     pub fn save_body_len(&self) -> usize {
         self.cages.len()
+    }
+
+    /// The longest body the route of `path` takes (a query string is ignored): the save's
+    /// length, the largest blend's, 0 for every other route.
+    pub fn body_limit(&self, path: &str) -> usize {
+        match path.split(['?', '#']).next().unwrap_or("") {
+            "/api/save" => self.save_body_len(),
+            "/api/blend" => blend_body_max(self.file.header.rest_cage.vertices.len()),
+            _ => 0,
+        }
+    }
+
+    /// `/api/blend`: the cage blended from the posted key cages and weights ([`decode_blend`]),
+    /// by a [`Blender`] prepared once per method and key cages (cached). Answers JSON: `cage`
+    /// (m × 3 numbers, flat), `iterations`, `energy` ([start, end] or null), `solve_ms`,
+    /// `setup_ms` (0 when cached), `cached`.
+    fn blend(&self, body: &[u8]) -> Reply<'static> {
+        let h = &self.file.header;
+        let m = h.rest_cage.vertices.len();
+        let req = match decode_blend(body, m) {
+            Ok(r) => r,
+            Err(e) => {
+                let status = if body.len() > blend_body_max(m) {
+                    413
+                } else {
+                    400
+                };
+                return Reply::error(status, e.to_string());
+            }
+        };
+        let t = Instant::now();
+        let (blender, cached) = match self.blender(&req) {
+            Ok(b) => b,
+            Err(e) => return Reply::error(status_of(&e), format!("cannot prepare the blend: {e}")),
+        };
+        let setup_ms = if cached { 0.0 } else { ms(t) };
+        let t = Instant::now();
+        match blender.pose(&req.weights) {
+            Ok(p) => Reply::json(
+                200,
+                &serde_json::json!({
+                    "cage": p.positions.iter().flatten().collect::<Vec<_>>(),
+                    "iterations": p.iterations,
+                    "energy": p.energy,
+                    "solve_ms": ms(t),
+                    "setup_ms": setup_ms,
+                    "cached": cached,
+                }),
+            ),
+            Err(e) => Reply::error(status_of(&e), format!("cannot blend: {e}")),
+        }
+    }
+
+    /// The prepared blend of `req`'s method and key cages, from the cache or made (and cached);
+    /// true when cached. The lock is not held while a blend is prepared.
+    fn blender(&self, req: &BlendRequest) -> Result<(Arc<Blender>, bool)> {
+        let lock = || self.blends.lock().unwrap_or_else(|p| p.into_inner());
+        {
+            let mut cache = lock();
+            if let Some(i) = cache
+                .iter()
+                .position(|c| c.method == req.method && c.cage_bytes == req.cage_bytes)
+            {
+                let hit = cache.remove(i);
+                let blender = Arc::clone(&hit.blender);
+                cache.push(hit);
+                return Ok((blender, true));
+            }
+        }
+        let h = &self.file.header;
+        let keys: Vec<Vec<cager::Point>> = req
+            .cages
+            .iter()
+            .map(|c| c.iter().map(|p| p.map(f64::from)).collect())
+            .collect();
+        let refs: Vec<&[cager::Point]> = keys.iter().map(Vec::as_slice).collect();
+        let blender = Arc::new(Blender::new(
+            &h.rest_cage.vertices,
+            &h.rest_cage.faces,
+            &refs,
+            req.method,
+        )?);
+        let mut cache = lock();
+        if cache.len() >= BLEND_CACHE {
+            cache.remove(0);
+        }
+        cache.push(CachedBlend {
+            method: req.method,
+            cage_bytes: req.cage_bytes.clone(),
+            blender: Arc::clone(&blender),
+        });
+        Ok((blender, false))
     }
 
     /// `/api/frame/K`: input frame K's positions, n × 3 f32.
@@ -367,6 +481,20 @@ impl Viewer {
             }
             Err(e) => Reply::error(500, e.to_string()),
         }
+    }
+}
+
+/// Milliseconds since `t`.
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// 400 for input the blend refuses (weights that do not sum to 1, a degenerate cage), 500 for
+/// a numerical failure.
+fn status_of(e: &Error) -> u16 {
+    match e {
+        Error::Invalid(_) => 400,
+        _ => 500,
     }
 }
 
@@ -741,6 +869,139 @@ pub(crate) mod tests {
                 );
             }
         }
+    }
+
+    /// A `/api/blend` body: method code, weights, key cages (frames `keys` of the fixture).
+    pub(crate) fn blend_body(method: u32, weights: &[f64], keys: &[usize]) -> Vec<u8> {
+        let f = fixture();
+        let mut b = method.to_le_bytes().to_vec();
+        b.extend_from_slice(&(weights.len() as u32).to_le_bytes());
+        for w in weights {
+            b.extend_from_slice(&w.to_le_bytes());
+        }
+        for &k in keys {
+            b.extend(encode_f32(f.cages[k].iter().flatten().copied()));
+        }
+        b
+    }
+
+    fn blend_json(v: &Viewer, body: &[u8]) -> (u16, serde_json::Value) {
+        let r = v.handle("POST", "/api/blend", body);
+        (r.status, serde_json::from_slice(&r.body).unwrap())
+    }
+
+    fn cage_of(answer: &serde_json::Value) -> Vec<cager::Point> {
+        let flat: Vec<f64> = answer["cage"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+    }
+
+    #[test]
+    fn blend_answers_the_library_pose_for_each_method_and_caches() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = viewer(dir.path());
+        let f = fixture();
+        let (rest, faces) = (&f.header.rest_cage.vertices, &f.header.rest_cage.faces);
+        // Cage k is the rest cage moved by 0.1·k in x: the linear blend of 0 and 2 at
+        // (−0.25, 1.25) is moved by 0.25 (extrapolated past key 2).
+        let (status, lin) = blend_json(&v, &blend_body(0, &[-0.25, 1.25], &[0, 2]));
+        assert_eq!(status, 200, "{lin}");
+        for (p, q) in cage_of(&lin).iter().zip(rest) {
+            assert!((p[0] - q[0] - 0.25).abs() < 1e-6 && p[1] == q[1] && p[2] == q[2]);
+        }
+        assert_eq!(lin["energy"], serde_json::Value::Null);
+        for (code, method) in [(1, InterpMethod::Rigid), (2, InterpMethod::Shells)] {
+            let w = [0.3, 0.2, 0.5];
+            let keys: Vec<Vec<cager::Point>> = [0, 1, 2].iter().map(|&k| f.cage_f64(k)).collect();
+            let refs: Vec<&[cager::Point]> = keys.iter().map(Vec::as_slice).collect();
+            let want = Blender::new(rest, faces, &refs, method)
+                .unwrap()
+                .pose(&w)
+                .unwrap();
+            let body = blend_body(code, &w, &[0, 1, 2]);
+            let (status, first) = blend_json(&v, &body);
+            assert_eq!(status, 200, "{first}");
+            assert_eq!(
+                cage_of(&first),
+                want.positions,
+                "{method:?}: the library's pose"
+            );
+            assert_eq!(first["cached"], false);
+            assert_eq!(first["iterations"], want.iterations);
+            let (_, again) = blend_json(&v, &body);
+            assert_eq!(
+                again["cached"], true,
+                "the same keys and method: prepared once"
+            );
+            assert_eq!(again["setup_ms"], 0.0);
+            assert_eq!(cage_of(&again), want.positions);
+        }
+        // Other keys, another method: prepared anew; the cache keeps the last BLEND_CACHE.
+        let bodies: Vec<Vec<u8>> = (0..BLEND_CACHE + 1)
+            .map(|i| blend_body(2, &[0.5, 0.5], &[i % 3, (i + 1 + i / 3) % 3]))
+            .collect();
+        for b in &bodies {
+            assert_eq!(blend_json(&v, b).0, 200);
+        }
+        assert!(v.blends.lock().unwrap().len() <= BLEND_CACHE);
+    }
+
+    #[test]
+    fn bad_blends_are_refused_with_the_reason() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = viewer(dir.path());
+        let good = blend_body(2, &[0.5, 0.5], &[0, 1]);
+        assert_eq!(v.handle("POST", "/api/blend", &good).status, 200);
+        assert_eq!(v.handle("GET", "/api/blend", b"").status, 405);
+        let refused = |body: &[u8], status: u16, says: &str| {
+            let (got, answer) = blend_json(&v, body);
+            let msg = answer["error"].as_str().unwrap_or_default().to_string();
+            assert_eq!(got, status, "{msg}");
+            assert!(msg.contains(says), "{msg:?} does not say {says:?}");
+        };
+        let mut method = good.clone();
+        method[0] = 7;
+        refused(&method, 400, "method 7 is unknown");
+        refused(&blend_body(2, &[1.0], &[0]), 400, "1 key frames; 2 to 4");
+        // Longer than any blend: 413, and why.
+        refused(
+            &blend_body(2, &[0.2; 5], &[0, 1, 2, 0, 1]),
+            413,
+            "5 key frames",
+        );
+        refused(&blend_body(2, &[0.6, 0.6], &[0, 1]), 400, "sum to 1.2");
+        refused(
+            &blend_body(2, &[-4.5, 5.5], &[0, 1]),
+            400,
+            "weight 0 is -4.5",
+        );
+        refused(
+            &blend_body(2, &[f64::NAN, 0.5], &[0, 1]),
+            400,
+            "weight 0 is NaN",
+        );
+        refused(&good[..good.len() - 1], 400, "expected 216");
+        refused(&good[..5], 400, "head");
+        let mut nan = good.clone();
+        let at = 8 + 16 + (8 + 3) * 12 + 4; // key 1, vertex 3, y
+        nan[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+        refused(
+            &nan,
+            400,
+            "blend: key 1, vertex 3 has a non-finite coordinate",
+        );
+        let mut long = blend_body(2, &[0.25; 4], &[0, 1, 2, 0]);
+        long.push(0);
+        assert_eq!(long.len(), v.body_limit("/api/blend?x") + 1);
+        refused(&long, 413, "bytes");
+        assert!(
+            v.blends.lock().unwrap().len() == 1,
+            "only the good blend was prepared"
+        );
     }
 
     #[test]

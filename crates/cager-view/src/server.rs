@@ -249,7 +249,11 @@ fn read_request(
         ));
     }
     let len = head.content_length.unwrap_or(0);
-    let limit = if write { viewer.save_body_len() } else { 0 };
+    let limit = if write {
+        viewer.body_limit(&head.path)
+    } else {
+        0
+    };
     if len > limit as u64 {
         return Err(Reply::error(
             413,
@@ -643,6 +647,49 @@ mod tests {
                 .cages,
             fixture().cages
         );
+    }
+
+    /// A blend is a write: the same guards as a save; its body limit is the largest blend's.
+    #[test]
+    fn blends_need_the_page_credentials_and_a_bounded_body() {
+        let (port, token, _dir) = start(REQUEST_TIMEOUT);
+        let host = format!("127.0.0.1:{port}");
+        let body = crate::tests::blend_body(2, &[0.5, 0.5], &[0, 2]);
+        let post = |extra: &str, body: &[u8]| {
+            let mut raw = format!(
+                "POST /api/blend HTTP/1.1\r\nHost: {host}\r\nContent-Length: {}\r\n{extra}\r\n",
+                body.len()
+            )
+            .into_bytes();
+            raw.extend_from_slice(body);
+            ask(port, &raw)
+        };
+        let bin = format!("Content-Type: {SAVE_CONTENT_TYPE}\r\n");
+        let tok = format!("{TOKEN_HEADER}: {token}\r\n");
+        assert!(post(&bin, &body).starts_with("HTTP/1.1 403"), "no token");
+        assert!(
+            post(&format!("Origin: http://evil.example\r\n{bin}{tok}"), &body)
+                .starts_with("HTTP/1.1 403")
+        );
+        assert!(post("Content-Type: text/plain\r\n", &body).starts_with("HTTP/1.1 403"));
+        assert!(
+            post(&format!("{tok}Content-Type: text/plain\r\n"), &body).starts_with("HTTP/1.1 415")
+        );
+        let answer = post(&format!("Origin: http://{host}\r\n{bin}{tok}"), &body);
+        assert!(answer.starts_with("HTTP/1.1 200"), "{answer}");
+        assert!(answer.contains("\"cage\":["), "{answer}");
+        // Longer than the largest blend (4 keys): refused unread.
+        let huge = format!(
+            "POST /api/blend HTTP/1.1\r\nHost: {host}\r\nContent-Length: {}\r\n{bin}{tok}\r\n",
+            crate::blend_body_max(8) + 1
+        );
+        assert!(ask(port, huge.as_bytes()).starts_with("HTTP/1.1 413"));
+        // A write to a route that takes no body.
+        let other = format!(
+            "POST /api/meta HTTP/1.1\r\nHost: {host}\r\nContent-Length: 1\r\n{bin}{tok}\r\nx"
+        );
+        assert!(ask(port, other.as_bytes()).starts_with("HTTP/1.1 413"));
+        assert!(get_meta(port).starts_with("HTTP/1.1 200"));
     }
 
     /// Pages, a foreign Host, a too-long body, then a good save that ends the server.

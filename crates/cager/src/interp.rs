@@ -693,6 +693,98 @@ fn quat_exp(l: Point) -> Quat {
     [half.cos(), l[0] * k, l[1] * k, l[2] * k]
 }
 
+/// A pose of a [`Blender`]: positions and, for the shells method, how the solver got there.
+#[derive(Clone, Debug)]
+pub struct BlendedPose {
+    /// #V by 3 positions.
+    pub positions: Vec<Point>,
+    /// Gauss-Newton iterations (0 for the linear and rigid methods).
+    pub iterations: usize,
+    /// E at the start and at the end of the solve (shells only).
+    pub energy: Option<[f64; 2]>,
+}
+
+/// K key poses of one mesh, prepared once for blending by one method (the rigid and shells
+/// methods factor their systems here, so each pose costs only its solve).
+pub struct Blender {
+    method: InterpMethod,
+    keys: Vec<Vec<Point>>,
+    rigid: Option<RigidInterpolator>,
+    shells: Option<ShellInterpolator>,
+}
+
+impl Blender {
+    /// Prepares blending of `keys` (K ≥ 1 poses, #V by 3 each) of the mesh (`rest` #V by 3,
+    /// `faces` #F by 3) by `method`.
+    ///
+    /// Errors on no keys, a key of another vertex count, or what the interpolator refuses.
+    pub fn new(
+        rest: &[Point],
+        faces: &[[usize; 3]],
+        keys: &[&[Point]],
+        method: InterpMethod,
+    ) -> Result<Self> {
+        if keys.is_empty() {
+            return Err(Error::Invalid("no key poses given".into()));
+        }
+        if let Some((k, p)) = keys.iter().enumerate().find(|(_, p)| p.len() != rest.len()) {
+            return Err(Error::Invalid(format!(
+                "key pose {k} has {} vertices, the rest pose has {}",
+                p.len(),
+                rest.len()
+            )));
+        }
+        let rigid = match method {
+            InterpMethod::Rigid => Some(RigidInterpolator::new(rest, faces, keys)?),
+            _ => None,
+        };
+        let shells = match method {
+            InterpMethod::Shells => Some(ShellInterpolator::new(rest, faces, keys)?),
+            _ => None,
+        };
+        Ok(Blender {
+            method,
+            keys: keys.iter().map(|p| p.to_vec()).collect(),
+            rigid,
+            shells,
+        })
+    }
+
+    /// The method poses are blended with.
+    pub fn method(&self) -> InterpMethod {
+        self.method
+    }
+
+    /// Number of key poses K.
+    pub fn key_count(&self) -> usize {
+        self.keys.len()
+    }
+
+    /// The pose for `weights` (one per key, summing to 1; negative extrapolates).
+    pub fn pose(&self, weights: &[f64]) -> Result<BlendedPose> {
+        if let Some(s) = &self.shells {
+            let p = s.pose(weights)?;
+            return Ok(BlendedPose {
+                positions: p.positions,
+                iterations: p.iterations,
+                energy: Some(p.energy),
+            });
+        }
+        let positions = match &self.rigid {
+            Some(r) => r.pose(weights)?,
+            None => {
+                let refs: Vec<&[Point]> = self.keys.iter().map(Vec::as_slice).collect();
+                blend_linear(&refs, weights)?
+            }
+        };
+        Ok(BlendedPose {
+            positions,
+            iterations: 0,
+            energy: None,
+        })
+    }
+}
+
 /// Poses of a `.cager` sequence blended in shape space: key cages, their blend, and Φ.
 pub struct PoseSpace {
     /// Frame indices of the keys.
@@ -702,9 +794,7 @@ pub struct PoseSpace {
     pub phi: Mat<f64>,
     /// Rest mesh faces (the output connectivity).
     pub faces: Vec<[usize; 3]>,
-    key_cages: Vec<Vec<Point>>,
-    rigid: Option<RigidInterpolator>,
-    shells: Option<ShellInterpolator>,
+    blender: Blender,
 }
 
 impl PoseSpace {
@@ -737,37 +827,18 @@ impl PoseSpace {
         let key_cages: Vec<Vec<Point>> = keys.iter().map(|&k| file.cage_f64(k)).collect();
         let refs: Vec<&[Point]> = key_cages.iter().map(Vec::as_slice).collect();
         let (rest, faces) = (&h.rest_cage.vertices, &h.rest_cage.faces);
-        let rigid = match method {
-            InterpMethod::Rigid => Some(RigidInterpolator::new(rest, faces, &refs)?),
-            _ => None,
-        };
-        let shells = match method {
-            InterpMethod::Shells => Some(ShellInterpolator::new(rest, faces, &refs)?),
-            _ => None,
-        };
         Ok(PoseSpace {
             keys: keys.to_vec(),
             method,
             phi,
             faces: h.rest_mesh.faces.clone(),
-            key_cages,
-            rigid,
-            shells,
+            blender: Blender::new(rest, faces, &refs, method)?,
         })
     }
 
     /// The blended cage for `weights` (one per key, summing to 1): m by 3.
     pub fn cage(&self, weights: &[f64]) -> Result<Vec<Point>> {
-        if let Some(s) = &self.shells {
-            return Ok(s.pose(weights)?.positions);
-        }
-        match &self.rigid {
-            Some(r) => r.pose(weights),
-            None => {
-                let refs: Vec<&[Point]> = self.key_cages.iter().map(Vec::as_slice).collect();
-                blend_linear(&refs, weights)
-            }
-        }
+        Ok(self.blender.pose(weights)?.positions)
     }
 
     /// The blended mesh: Φ · [`PoseSpace::cage`] (n vertices, the rest mesh's faces).
