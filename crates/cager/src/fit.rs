@@ -14,6 +14,7 @@
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::rotation::{closest_rotation, Mat3};
+use crate::smooth::FixedLag;
 use crate::{Error, Point, Result, TriMesh};
 use faer::{Mat, MatRef};
 use serde::{Deserialize, Serialize};
@@ -83,6 +84,22 @@ pub struct FitOptions {
     /// lets the prior alone fix them (the hard sub-spectral split).
     #[serde(default)]
     pub prior_weight: Option<f64>,
+    /// Temporal smoothing of the regularised directions over the sequence (soft split only):
+    /// the cages minimise the fit's own energy plus λ Σ_t ‖C_{t+1} − 2 C_t + C_{t−1}‖² with
+    /// λ = smoothing · σ₁²; 0 disables it. See [`crate::smooth`].
+    #[serde(default)]
+    pub smoothing: f64,
+    /// Frames of look-ahead of the streaming smoother: a cage is final once this many later
+    /// frames have been solved.
+    #[serde(default = "default_smoothing_lag")]
+    pub smoothing_lag: usize,
+}
+
+/// The default look-ahead of the temporal smoother, in frames.
+pub const DEFAULT_SMOOTHING_LAG: usize = 16;
+
+fn default_smoothing_lag() -> usize {
+    DEFAULT_SMOOTHING_LAG
 }
 
 impl Default for FitOptions {
@@ -96,6 +113,8 @@ impl Default for FitOptions {
             maxvol_delta: 0.01,
             rotation_iterations: 0,
             prior_weight: Some(DEFAULT_PRIOR_WEIGHT),
+            smoothing: 0.0,
+            smoothing_lag: DEFAULT_SMOOTHING_LAG,
         }
     }
 }
@@ -143,6 +162,17 @@ pub struct CageFit {
     prior: Option<Prior>,
     rest_cage: Vec<Point>,
     spectrum: FitSpectrum,
+    /// The temporal smoother's directions, when smoothing is on and some are regularised.
+    smooth: Option<SmoothBasis>,
+}
+
+/// The regularised directions in the eigenbasis of the soft split's normal matrix, where the
+/// whole-sequence problem separates into one 1-D smoother per direction.
+struct SmoothBasis {
+    /// m × m: orthonormal directions W = [V_s, V_u P].
+    w: Mat<f64>,
+    /// Whittaker strength λ / Λ_j of each direction.
+    strength: Vec<f64>,
 }
 
 impl CageFit {
@@ -169,6 +199,12 @@ impl CageFit {
             return Err(Error::Invalid(format!(
                 "tau must be in [0, 1], got {}",
                 options.tau
+            )));
+        }
+        if !(options.smoothing >= 0.0 && options.smoothing.is_finite()) {
+            return Err(Error::Invalid(format!(
+                "the smoothing strength must be finite and >= 0, got {}",
+                options.smoothing
             )));
         }
         if !(options.temporal >= 0.0 && options.temporal.is_finite()) {
@@ -229,6 +265,7 @@ impl CageFit {
         }
         let stable = sigma.iter().filter(|&&s| s >= options.tau * s1).count();
         let c0 = Mat::<f64>::from_fn(m, 3, |i, j| rest_cage.vertices[i][j]);
+        let mut smooth = None;
         let (k, d, e, prior) = if stable == m {
             let k = svd.pseudoinverse();
             (k, Mat::<f64>::zeros(m, 3), None, None)
@@ -296,6 +333,39 @@ impl CageFit {
                     });
                     let rhs = &su_ut - (vu.transpose() * &q * vs * &ka) * faer::Scale(mu);
                     let k = vs * &ka + vu * blu.solve(&rhs);
+                    if options.smoothing > 0.0 {
+                        // The per-frame energy in b is (b − b*)ᵀ A (b − b*) with A = Σ_u² + μN;
+                        // in A's eigenbasis the temporal term λ‖Δ²b‖² (isotropic) separates.
+                        let mut amat = (vu.transpose() * &q * vu) * faer::Scale(mu);
+                        for i in 0..m - stable {
+                            let su = sigma[stable + i];
+                            amat[(i, i)] += su * su;
+                        }
+                        let eig = amat.self_adjoint_eigen(faer::Side::Lower).map_err(|e| {
+                            Error::Numerical(format!(
+                                "eigendecomposition of the regularised block failed: {e:?}"
+                            ))
+                        })?;
+                        // The data-fixed directions a = Σ_s⁻¹U_sᵀM carry energy σ_i²(a_i − a_i*)²:
+                        // they are smoothed too (weakly: λ/σ_i²), since on a loose cage part of
+                        // the jitter is theirs. The coupling of b* to a is left out.
+                        let lam_t = options.smoothing * s1 * s1;
+                        let strength = (0..stable)
+                            .map(|i| lam_t / (sigma[i] * sigma[i]))
+                            .chain(
+                                (0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)),
+                            )
+                            .collect();
+                        let wu = vu * eig.U();
+                        let w = Mat::<f64>::from_fn(m, m, |i, j| {
+                            if j < stable {
+                                vs[(i, j)]
+                            } else {
+                                wu[(i, j - stable)]
+                            }
+                        });
+                        smooth = Some(SmoothBasis { w, strength });
+                    }
                     let h = vu * blu.solve(vu.transpose()) * faer::Scale(mu);
                     (k, h)
                 }
@@ -339,7 +409,67 @@ impl CageFit {
                 sigma_handles,
                 stable,
             },
+            smooth,
         })
+    }
+
+    /// A fresh streaming smoother for one sequence, when temporal smoothing is on and some
+    /// direction is regularised (`None`: the per-frame cages are final).
+    pub fn smoother(&self) -> Option<FixedLag> {
+        self.smooth
+            .as_ref()
+            .map(|s| FixedLag::new(s.strength.clone(), self.options.smoothing_lag))
+    }
+
+    /// The smoother's coordinates of a cage (m by 3): Wᵀ C.
+    pub fn smoothed_coordinates(&self, cage: &[Point]) -> Vec<Point> {
+        let Some(s) = &self.smooth else {
+            return Vec::new();
+        };
+        (0..s.w.ncols())
+            .map(|j| {
+                let col = s.w.col(j);
+                let mut o = [0.0; 3];
+                for (i, c) in cage.iter().enumerate() {
+                    o[0] += col[i] * c[0];
+                    o[1] += col[i] * c[1];
+                    o[2] += col[i] * c[2];
+                }
+                o
+            })
+            .collect()
+    }
+
+    /// Replaces a per-frame cage's smoothed coordinates `raw` (from
+    /// [`CageFit::smoothed_coordinates`]) by `smoothed`: C += W (smoothed − raw).
+    pub fn apply_smoothed(&self, cage: &mut [Point], raw: &[Point], smoothed: &[Point]) {
+        let Some(s) = &self.smooth else {
+            return;
+        };
+        for (j, (r, z)) in raw.iter().zip(smoothed).enumerate() {
+            let col = s.w.col(j);
+            let d = [z[0] - r[0], z[1] - r[1], z[2] - r[2]];
+            for (i, c) in cage.iter_mut().enumerate() {
+                c[0] += col[i] * d[0];
+                c[1] += col[i] * d[1];
+                c[2] += col[i] * d[2];
+            }
+        }
+    }
+
+    /// Cages of a whole sequence with the exact whole-sequence smoother (no lag limit): the
+    /// per-frame cages of `frames`, then one banded solve over time per regularised direction.
+    pub fn solve_sequence(&self, frames: &[&[Point]]) -> Vec<Vec<Point>> {
+        let mut cages = self.solve_block(frames, None);
+        if let Some(s) = &self.smooth {
+            let raw: Vec<Vec<Point>> = cages.iter().map(|c| self.smoothed_coordinates(c)).collect();
+            let mut z = raw.clone();
+            crate::smooth::smooth_sequence(&mut z, &s.strength);
+            for ((c, r), z) in cages.iter_mut().zip(&raw).zip(&z) {
+                self.apply_smoothed(c, r, z);
+            }
+        }
+        cages
     }
 
     /// The cage of one frame.

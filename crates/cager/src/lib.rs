@@ -22,6 +22,7 @@ pub mod pipeline;
 pub mod rotation;
 pub mod shells;
 pub mod simd;
+pub mod smooth;
 pub mod transfer;
 
 pub use error::{Error, Result};

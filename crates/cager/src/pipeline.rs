@@ -11,9 +11,11 @@ use crate::metrics::{
     compression, jitter_ratio, Compression, ErrorAccumulator, FrameError, MotionAccumulator,
     SequenceError,
 };
+use crate::smooth::FixedLag;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 use std::path::Path;
 use std::time::Instant;
 
@@ -382,9 +384,11 @@ pub fn fit_frames(
     let n = fitted.rest_mesh.vertices.len();
     let m = fitted.rest_cage.vertices.len();
     let diag = bounding_box_diagonal(&fitted.rest_mesh.vertices);
-    let mut track = Tracker::new(diag);
+    let mut track = Tracker::new(diag, &fitted.solver);
     let block = options.block.max(1);
     let mut start = 0;
+    // Frames handed to `sink` so far (the smoother makes them trail the frames solved).
+    let mut emitted = 0;
     while start < frames {
         let end = (start + block).min(frames);
         let meshes: Vec<Vec<Point>> = crate::par_map_in_order(start..end, |k| {
@@ -398,13 +402,18 @@ pub fn fit_frames(
             }
             Ok(mesh.vertices)
         })?;
-        let cages = track.step(&fitted.solver, &fitted.phi, &meshes);
-        for (i, k) in (start..end).enumerate() {
-            sink(k, &cages[i])?;
+        for cage in track.step(&fitted.solver, &fitted.phi, &meshes) {
+            sink(emitted, &cage)?;
+            emitted += 1;
         }
         start = end;
         progress(end, frames);
     }
+    for cage in track.finish(&fitted.solver, &fitted.phi) {
+        sink(emitted, &cage)?;
+        emitted += 1;
+    }
+    debug_assert_eq!(emitted, frames);
     fitted.times.frames = t1.elapsed().as_secs_f64();
     fitted.times.total = fitted.times.read_rest
         + fitted.times.checks
@@ -482,10 +491,11 @@ pub fn evaluate(
     rest_cage: &[Point],
     diag: f64,
 ) -> Evaluation {
-    let mut track = Tracker::new(diag);
+    let mut track = Tracker::new(diag, solver);
     for chunk in frames.chunks(SequenceOptions::default().block) {
         track.step(solver, phi, chunk);
     }
+    track.finish(solver, phi);
     Evaluation {
         error: track.errors.total(),
         jitter_ratio: jitter_ratio(track.cage_motion.jitter(), track.mesh_motion.jitter()),
@@ -493,35 +503,93 @@ pub fn evaluate(
     }
 }
 
-/// The running state of a sequence fit: the previous cage and the measures so far.
+/// The running state of a sequence fit: the previous cage, the frames the temporal smoother
+/// still holds, and the measures so far.
 struct Tracker {
     errors: ErrorAccumulator,
     mesh_motion: MotionAccumulator,
     cage_motion: MotionAccumulator,
+    /// The previous per-frame (unsmoothed) cage, for the temporal pull.
     prev: Option<Vec<Point>>,
+    smoother: Option<FixedLag>,
+    /// Frames solved but not yet final: (mesh, per-frame cage, its smoothed coordinates).
+    pending: VecDeque<(Vec<Point>, Vec<Point>, Vec<Point>)>,
 }
 
 impl Tracker {
-    fn new(diag: f64) -> Self {
+    fn new(diag: f64, solver: &CageFit) -> Self {
         Tracker {
             errors: ErrorAccumulator::new(diag),
             mesh_motion: MotionAccumulator::new(),
             cage_motion: MotionAccumulator::new(),
             prev: None,
+            smoother: solver.smoother(),
+            pending: VecDeque::new(),
         }
     }
 
-    /// Solves the next consecutive frames in one product, measures them, returns their cages.
+    /// Solves the next consecutive frames in one product; measures and returns the cages that
+    /// became final (all of them without smoothing; with it, those `lag` frames behind).
     fn step(&mut self, solver: &CageFit, phi: &Mat<f64>, meshes: &[Vec<Point>]) -> Vec<Vec<Point>> {
         let refs: Vec<&[Point]> = meshes.iter().map(Vec::as_slice).collect();
         let cages = solver.solve_block(&refs, self.prev.as_deref());
-        let recon = reconstruct_block(phi, &cages);
-        for ((mesh, rec), cage) in meshes.iter().zip(&recon).zip(&cages) {
+        self.prev = cages.last().cloned();
+        let Some(smoother) = self.smoother.as_mut() else {
+            self.measure(phi, meshes, &cages);
+            return cages;
+        };
+        let mut done = Vec::new();
+        for (mesh, cage) in meshes.iter().zip(cages) {
+            let z = solver.smoothed_coordinates(&cage);
+            self.pending.push_back((mesh.clone(), cage, z.clone()));
+            if let Some(zs) = smoother.push(z) {
+                done.push(zs);
+            }
+        }
+        self.release(solver, phi, done)
+    }
+
+    /// Measures and returns the frames the smoother still holds (call once, at the end).
+    fn finish(&mut self, solver: &CageFit, phi: &Mat<f64>) -> Vec<Vec<Point>> {
+        let done = self
+            .smoother
+            .as_mut()
+            .map(FixedLag::finish)
+            .unwrap_or_default();
+        self.release(solver, phi, done)
+    }
+
+    /// Applies the smoothed coordinates of the oldest pending frames and measures them.
+    fn release(
+        &mut self,
+        solver: &CageFit,
+        phi: &Mat<f64>,
+        done: Vec<Vec<Point>>,
+    ) -> Vec<Vec<Point>> {
+        let mut meshes = Vec::with_capacity(done.len());
+        let mut cages = Vec::with_capacity(done.len());
+        for zs in done {
+            let (mesh, mut cage, z) = self
+                .pending
+                .pop_front()
+                .expect("the smoother emits only frames it was given");
+            solver.apply_smoothed(&mut cage, &z, &zs);
+            meshes.push(mesh);
+            cages.push(cage);
+        }
+        self.measure(phi, &meshes, &cages);
+        cages
+    }
+
+    fn measure(&mut self, phi: &Mat<f64>, meshes: &[Vec<Point>], cages: &[Vec<Point>]) {
+        if cages.is_empty() {
+            return;
+        }
+        let recon = reconstruct_block(phi, cages);
+        for ((mesh, rec), cage) in meshes.iter().zip(&recon).zip(cages) {
             self.errors.push(mesh, rec);
             self.mesh_motion.push(mesh);
             self.cage_motion.push(cage);
         }
-        self.prev = cages.last().cloned();
-        cages
     }
 }

@@ -328,3 +328,105 @@ fn apply_cage_is_the_product_on_any_layout_and_thread_count() {
     assert_eq!(on(1), on(3));
     assert_eq!(on(1), got);
 }
+
+/// Frames of a smooth cage motion seen through Φ, with per-frame noise that the data sees
+/// only weakly: F meshes of n points.
+fn noisy_motion(phi: &Mat<f64>, c0: &[Point], diag: f64, frames: usize) -> Vec<Vec<Point>> {
+    (0..frames)
+        .map(|k| {
+            let t = k as f64 * 0.05;
+            let mesh = apply_cage(phi.as_ref(), &moved_cage(c0, t, 0.01 * diag));
+            mesh.iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    let h = (((i * 31 + k * 7919) as f64 * 12.9898).sin() * 43758.5453).fract();
+                    [p[0] + 2e-3 * diag * (h - 0.5), p[1], p[2] - 1e-3 * diag * h]
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn smoothing_leaves_a_tight_cage_at_least_squares() {
+    let Some((_, cage, phi, diag)) = crane("crane_f0_nestedcage_500") else {
+        return;
+    };
+    let frames = noisy_motion(&phi, &cage.vertices, diag, 12);
+    let refs: Vec<&[Point]> = frames.iter().map(Vec::as_slice).collect();
+    let smooth = CageFit::new(
+        phi.as_ref(),
+        &cage,
+        &FitOptions {
+            smoothing: 1.0,
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    let ls = CageFit::new(
+        phi.as_ref(),
+        &cage,
+        &FitOptions {
+            tau: 0.0,
+            smoothing: 0.0,
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(smooth.regularised(), 0);
+    assert!(smooth.smoother().is_none());
+    let a = smooth.solve_sequence(&refs);
+    let b = ls.solve_block(&refs, None);
+    for (x, y) in a.iter().zip(&b) {
+        assert!(max_dist(x, y) < 1e-12 * diag);
+    }
+}
+
+#[test]
+fn smoothing_removes_weakly_seen_noise_and_the_streamed_form_matches_the_whole() {
+    let Some((_, cage, phi, diag)) = crane("crane_f0_loose_raw_175") else {
+        return;
+    };
+    let frames = noisy_motion(&phi, &cage.vertices, diag, 40);
+    let refs: Vec<&[Point]> = frames.iter().map(Vec::as_slice).collect();
+    let opts = |smoothing: f64, lag: usize| FitOptions {
+        smoothing,
+        smoothing_lag: lag,
+        temporal: 0.0,
+        ..FitOptions::default()
+    };
+    let jitter = |cages: &[Vec<Point>]| -> f64 {
+        let mut m = cager::metrics::MotionAccumulator::new();
+        cages.iter().for_each(|c| m.push(c));
+        m.jitter()
+    };
+    let raw = CageFit::new(phi.as_ref(), &cage, &opts(0.0, 16)).unwrap();
+    let raw_cages = raw.solve_block(&refs, None);
+    let fit = CageFit::new(phi.as_ref(), &cage, &opts(0.1, 100)).unwrap();
+    assert!(fit.regularised() > 0);
+    let whole = fit.solve_sequence(&refs);
+    assert!(
+        jitter(&whole) < 0.5 * jitter(&raw_cages),
+        "smoothed jitter {:e}, per-frame {:e}",
+        jitter(&whole),
+        jitter(&raw_cages)
+    );
+    // A lag longer than the sequence makes the streamed smoother the whole-sequence one.
+    let mut s = fit.smoother().unwrap();
+    let mut streamed = Vec::new();
+    let mut pending = Vec::new();
+    for c in fit.solve_block(&refs, None) {
+        let z = fit.smoothed_coordinates(&c);
+        pending.push((c, z.clone()));
+        streamed.extend(s.push(z));
+    }
+    assert!(streamed.is_empty());
+    streamed.extend(s.finish());
+    for ((k, zs), (mut c, z)) in streamed.into_iter().enumerate().zip(pending) {
+        fit.apply_smoothed(&mut c, &z, &zs);
+        assert!(max_dist(&c, &whole[k]) < 1e-9 * diag, "frame {k}");
+    }
+    // The rest frame's cage stays the rest cage's neighbour: smoothing moves it little.
+    let moved = max_dist(&whole[0], &raw_cages[0]) / diag;
+    assert!(moved < 0.05, "frame 0 moved {moved}");
+}

@@ -55,6 +55,13 @@ pub struct SolverArgs {
     /// at the cut).
     #[arg(long, default_value_t = DEFAULT_PRIOR_WEIGHT)]
     pub prior_weight: f64,
+    /// Temporal smoothing of the regularised directions over the whole sequence (0: off):
+    /// larger gives a steadier cage for a little more error (a banded solve per direction).
+    #[arg(long, default_value_t = FitOptions::default().smoothing)]
+    pub smoothing: f64,
+    /// Frames of look-ahead of the temporal smoother (a cage is final this many frames later).
+    #[arg(long, default_value_t = FitOptions::default().smoothing_lag)]
+    pub smoothing_lag: usize,
     /// The paper's hard split: the prior alone fixes the regularised directions (ignores
     /// --prior-weight).
     #[arg(long)]
@@ -133,6 +140,8 @@ impl SolverArgs {
                 maxvol_delta: self.maxvol_delta,
                 rotation_iterations: self.rotation_iterations,
                 prior_weight: (!self.hard_split).then_some(self.prior_weight),
+                smoothing: self.smoothing,
+                smoothing_lag: self.smoothing_lag,
             },
             rest: self.rest,
             strict: self.strict,
