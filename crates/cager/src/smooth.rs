@@ -18,20 +18,24 @@ pub fn whittaker(y: &mut [[f64; 3]], s: f64) {
     if n < 3 || s <= 0.0 {
         return;
     }
-    // The three bands of I + s DᵀD: diagonal a, first off-diagonal b, second off-diagonal c.
+    // The three bands of I + s DᵀD. Row r of D has 1, −2, 1 at columns r, r + 1, r + 2
+    // (r = 0 ..= n − 3): diagonal a, first off-diagonal b, second off-diagonal c.
+    let row = |r: isize| r >= 0 && r <= n as isize - 3;
     let a = |i: usize| {
-        let d = match (i, n - 1 - i) {
-            (0, _) | (_, 0) => 1.0,
-            (1, _) | (_, 1) => 5.0,
-            _ => 6.0,
-        };
+        let i = i as isize;
+        let d: f64 = [(i - 2, 1.0), (i - 1, 4.0), (i, 1.0)]
+            .iter()
+            .filter(|(r, _)| row(*r))
+            .map(|(_, w)| w)
+            .sum();
         1.0 + s * d
     };
+    // entry (i, i + 1): rows i − 1 and i, −2 each
     let b = |i: usize| {
-        // entry (i, i + 1)
-        s * if i == 0 || i + 2 == n { -2.0 } else { -4.0 }
+        let i = i as isize;
+        -2.0 * s * [i - 1, i].iter().filter(|r| row(**r)).count() as f64
     };
-    let c = s; // entry (i, i + 2)
+    let c = s; // entry (i, i + 2): row i
                // LDLᵀ with unit lower L of bandwidth 2: l1[i] = L(i+1, i), l2[i] = L(i+2, i).
     let mut d = vec![0.0; n];
     let mut l1 = vec![0.0; n];
