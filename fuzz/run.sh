@@ -14,11 +14,12 @@
 # CI uses: the readers are safe Rust, and panics, overflow checks and debug assertions are on
 # either way). FUZZ_JOBS=N runs N libFuzzer processes per target.
 # FUZZ_SHARED_TARGET=1 (what CI uses) builds with cargo itself into the main target/ folder and
-# dev profile, instrumenting only cager, cager-view and the targets (per-package profile
-# rustflags), so the dependencies `cargo test --workspace` built are reused: the workspace-hack
-# crate gives both builds the same features. cargo fuzz sets RUSTFLAGS for every crate, which
+# dev profile, instrumenting only cager, cager-view and the targets (fuzz/rustc-sancov.sh), so
+# the dependencies `cargo test --workspace` built are reused: the workspace-hack crate gives
+# both builds the same features. cargo fuzz sets RUSTFLAGS for every crate, which
 # rebuilds them all (a second full build of faer, gltf, ufbx...). Sanitizer none only.
-# The stable toolchain is enough: RUSTC_BOOTSTRAP=1 lets it take the -Z flags cargo fuzz passes.
+# The stable toolchain is enough: RUSTC_BOOTSTRAP=1 lets it take the -Z flags cargo fuzz passes
+# (FUZZ_SHARED_TARGET passes stable flags only).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:?usage: fuzz/run.sh SECONDS [TARGET...]}
@@ -41,22 +42,15 @@ fi
 if [ -z "$shared" ] && ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
   cargo install --locked cargo-fuzz --version "$CARGO_FUZZ_VERSION"
 fi
-export RUSTC_BOOTSTRAP=1
+# cargo fuzz's -Z flags need RUSTC_BOOTSTRAP; the shared build must not set it, since build
+# scripts that read it (proc-macro2's) would rerun and rebuild everything above them.
+[ -n "$shared" ] || export RUSTC_BOOTSTRAP=1
 root=$PWD
 bin_dir=${CARGO_TARGET_DIR:-$root/target}/debug
 
-# The flags cargo fuzz 0.13 passes (sanitizer none), as a TOML list for profile rustflags.
-instrument='["-Cpasses=sancov-module", "-Cllvm-args=-sanitizer-coverage-level=4",
-  "-Cllvm-args=-sanitizer-coverage-inline-8bit-counters", "-Cllvm-args=-sanitizer-coverage-pc-table",
-  "-Cllvm-args=-sanitizer-coverage-trace-compares", "-Cllvm-args=-sanitizer-coverage-stack-depth",
-  "-Cllvm-args=-simplifycfg-branch-fold-threshold=0", "--cfg", "fuzzing", "-Cdebug-assertions"]'
 build_shared() {
-  local config=()
-  for p in cager cager-view cager-fuzz; do
-    config+=(--config "profile.dev.package.$p.rustflags=$instrument")
-  done
-  CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$root/target} \
-    cargo -Zprofile-rustflags "${config[@]}" build --locked --bins --manifest-path "$root/fuzz/Cargo.toml"
+  RUSTC_WRAPPER="$root/fuzz/rustc-sancov.sh" CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$root/target} \
+    cargo build --locked --bins --manifest-path "$root/fuzz/Cargo.toml"
 }
 # run_target TARGET LIBFUZZER-ARGS...: one target on its corpus, artifacts in artifacts/TARGET/.
 run_target() {

@@ -113,3 +113,30 @@ fn gltf_channel_target_is_validated() {
     let e = err_text(GltfAnimation::parse(bad_node.as_bytes(), p, None));
     assert!(e.contains("animations[0].channels[0].target.node"), "{e}");
 }
+
+/// A `.cgz` mutated by the `cgz` fuzz target (one bit, CRCs recomputed) that decoded to
+/// non-finite vertices: either an error at open or finite frames.
+#[test]
+fn a_cgz_that_decoded_to_nan_is_refused_or_finite() {
+    let data = std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fuzz_cgz_nan.cgz"),
+    )
+    .unwrap();
+    // The fixture holds the bytes with their CRCs recomputed, as the fuzz target ran them.
+    if let Ok(dec) = cager::codec::Decoder::from_bytes(&data, Path::new("x.cgz")) {
+        for p in dec
+            .rest_mesh()
+            .vertices
+            .iter()
+            .chain(&dec.rest_cage().vertices)
+        {
+            assert!(p.iter().all(|c| c.is_finite()), "rest point {p:?}");
+        }
+        for k in 0..dec.frame_count() {
+            match dec.frame(k) {
+                Ok(f) => assert!(f.iter().flatten().all(|c| c.is_finite()), "frame {k}"),
+                Err(e) => assert!(e.to_string().contains("x.cgz"), "{e}"),
+            }
+        }
+    }
+}

@@ -130,6 +130,16 @@ impl Decoder {
                 &parsed.rest_mesh.vertices,
             )
             .map_err(|e| Error::file(name, format!("cannot compute the coordinates: {e}")))?;
+        // A mutated rest cage can be closed and oriented yet so degenerate that Φ is not finite;
+        // every frame would then decode to NaN.
+        if let Some(i) =
+            (0..phi.nrows()).find(|&i| (0..phi.ncols()).any(|j| !phi[(i, j)].is_finite()))
+        {
+            return Err(Error::file(
+                name,
+                format!("the rest cage gives non-finite coordinates at mesh vertex {i} (a degenerate cage)"),
+            ));
+        }
         Ok(Decoder::with_phi(parsed, phi, name))
     }
 
