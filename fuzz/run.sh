@@ -104,7 +104,11 @@ for t in "${targets[@]}"; do
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then
-  echo "fuzzing found crashes in: ${failed[*]} (reproduce: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --sanitizer $sanitizer TARGET ARTIFACT)"
+  if [ -n "$shared" ]; then
+    echo "fuzzing found crashes in: ${failed[*]} (reproduce: $bin_dir/TARGET fuzz/ARTIFACT)"
+  else
+    echo "fuzzing found crashes in: ${failed[*]} (reproduce: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run --sanitizer $sanitizer TARGET ARTIFACT)"
+  fi
   exit 1
 fi
 echo "fuzzing: ${#targets[@]} targets, ${FUZZ_RUNS:+$FUZZ_RUNS runs}${FUZZ_RUNS:-$secs s} each, no crash"
