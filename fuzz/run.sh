@@ -12,7 +12,9 @@
 # the same run every time.
 # FUZZ_SANITIZER=address for AddressSanitizer (slower to build and run; the default, none, is what
 # CI uses: the readers are safe Rust, and panics, overflow checks and debug assertions are on
-# either way). FUZZ_JOBS=N runs N libFuzzer processes per target.
+# either way). FUZZ_JOBS=N runs N libFuzzer processes per target. FUZZ_PARALLEL=N runs N targets
+# at once (default: one per core, `nproc`); each is one single-threaded libFuzzer process, and the
+# summaries are printed in target order.
 # FUZZ_SHARED_TARGET=1 (what CI uses) builds with cargo itself into the main target/ folder and
 # dev profile, instrumenting only cager, cager-view and the targets (fuzz/rustc-sancov.sh), so
 # the dependencies `cargo test --workspace` built are reused: the workspace-hack crate gives
@@ -82,14 +84,31 @@ fi
 echo "fuzz build: $(($(date +%s) - start)) s"
 
 mkdir -p logs
+# One target, its exit status in logs/TARGET.rc.
+fuzz_one() {
+  local t=$1 rc=0
+  mkdir -p "corpus/$t"
+  run_target "$t" "${limit[@]}" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
+    -print_final_stats=1 >"logs/$t.log" 2>&1 || rc=$?
+  echo "$rc" >"logs/$t.rc"
+}
+at_once=${FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 1)}
+runs_start=$(date +%s)
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$at_once" ]; then
+    wait -n
+    running=$((running - 1))
+  fi
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+wait
+echo "fuzz runs: $(($(date +%s) - runs_start)) s, $at_once targets at once"
+
 failed=()
 for t in "${targets[@]}"; do
-  mkdir -p "corpus/$t"
-  set +e
-  run_target "$t" "${limit[@]}" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
-    -print_final_stats=1 >"logs/$t.log" 2>&1
-  rc=$?
-  set -e
+  rc=$(cat "logs/$t.rc" 2>/dev/null || echo 1)
   summary=$(grep -E '^#[0-9]+' "logs/$t.log" | tail -n 1 || true)
   execs=$( (grep -E '^stat::number_of_executed_units' "logs/$t.log" || true) | awk '{ s += $2 } END { print s + 0 }')
   echo "$t: rc $rc, $execs executions; ${summary:-no libFuzzer status line}"
