@@ -12,6 +12,8 @@
 //! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
 
 use crate::laplacian::{cage_laplacian, LaplacianKind};
+use crate::linalg::thin_svd;
+pub use crate::linalg::{apply_cage, gather_rows, singular_values};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::rotation::{closest_rotation, Mat3};
 use crate::smooth::FixedLag;
@@ -213,6 +215,16 @@ impl CageFit {
                 options.temporal
             )));
         }
+        crate::linalg::dense(|| Self::precompute(phi, rest_cage, options))
+    }
+
+    /// The precompute of [`CageFit::new`] on checked inputs (one block of linear algebra).
+    fn precompute(
+        phi: MatRef<'_, f64>,
+        rest_cage: &TriMesh,
+        options: &FitOptions,
+    ) -> Result<CageFit> {
+        let (n, m) = (phi.nrows(), phi.ncols());
         let mv = MaxvolOptions {
             delta: options.maxvol_delta,
             ..MaxvolOptions::default()
@@ -222,7 +234,7 @@ impl CageFit {
                 // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
                 // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
                 // goes through select_handles, whose error names the cage vertex at fault.
-                let svd = thin_svd(phi)?;
+                let svd = thin_svd(phi, "the fitted rows")?;
                 let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
                 let handles = if sm > 1e-10 * s1 {
                     square_maxvol(svd.U(), &mv)?.rows
@@ -233,7 +245,7 @@ impl CageFit {
             }
             FitRows::Handles => {
                 let handles = select_handles(phi, None, &mv)?.rows;
-                let svd = thin_svd(gather_rows(phi, &handles).as_ref())?;
+                let svd = thin_svd(gather_rows(phi, &handles).as_ref(), "the fitted rows")?;
                 (handles.clone(), handles, svd)
             }
             FitRows::Rectangular(k) => {
@@ -244,7 +256,7 @@ impl CageFit {
                 }
                 let handles = select_handles(phi, None, &mv)?.rows;
                 let rows = select_handles(phi, Some(k), &mv)?.rows;
-                let svd = thin_svd(gather_rows(phi, &rows).as_ref())?;
+                let svd = thin_svd(gather_rows(phi, &rows).as_ref(), "the fitted rows")?;
                 (rows, handles, svd)
             }
         };
@@ -295,12 +307,7 @@ impl CageFit {
                     let g = &ninv_vut * &q; // (m−r) × m
                     let w = vs - vu * (&g * vs); // m × r
                     let a = &phi_s * &w; // |S| × r
-                    let apinv = a
-                        .thin_svd()
-                        .map_err(|e| {
-                            Error::Numerical(format!("SVD of the stable fit failed: {e:?}"))
-                        })?
-                        .pseudoinverse(); // r × |S|
+                    let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
                     let k = &w * &apinv; // m × |S|
                                          // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage,
                                          // after the data term has absorbed what it sees of it.
@@ -393,7 +400,6 @@ impl CageFit {
             };
             (k, d, e, Some(prior))
         };
-        crate::simd::clear_upper_vector_state();
         Ok(CageFit {
             options: options.clone(),
             mesh_len: n,
@@ -538,7 +544,7 @@ impl CageFit {
         let ms = Mat::<f64>::from_fn(self.rows.len(), 3 * b, |s, c| {
             frames[c / 3][self.rows[s]][c % 3]
         });
-        let y = &self.k * &ms; // m × 3b
+        let y = crate::linalg::product(&self.k, &ms); // m × 3b
         let m = self.cage_len();
         let mut cages: Vec<Vec<Point>> = Vec::with_capacity(b);
         for f in 0..b {
@@ -552,7 +558,6 @@ impl CageFit {
             let c = self.finish(yf, last);
             cages.push(c);
         }
-        crate::simd::clear_upper_vector_state();
         cages
     }
 
@@ -672,23 +677,6 @@ fn one_rings(m: usize, faces: &[[usize; 3]]) -> Vec<Vec<usize>> {
     ring
 }
 
-/// Rows `rows` of `a`, in that order.
-pub fn gather_rows(a: MatRef<'_, f64>, rows: &[usize]) -> Mat<f64> {
-    Mat::from_fn(rows.len(), a.ncols(), |i, j| a[(rows[i], j)])
-}
-
-/// Thin SVD of `a` (errors instead of panics if it does not converge).
-fn thin_svd(a: MatRef<'_, f64>) -> Result<faer::linalg::solvers::Svd<f64>> {
-    a.thin_svd()
-        .map_err(|e| Error::Numerical(format!("SVD of the fitted rows failed: {e:?}")))
-}
-
-/// Singular values of `a`, largest first.
-pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
-    a.singular_values()
-        .map_err(|e| Error::Numerical(format!("singular values did not converge: {e:?}")))
-}
-
 /// 2-norm condition number σ_max / σ_min (infinite for a singular matrix).
 ///
 /// ```
@@ -700,19 +688,4 @@ pub fn condition_number(sigma: &[f64]) -> f64 {
         (Some(&hi), Some(&lo)) if lo > 0.0 => hi / lo,
         _ => f64::INFINITY,
     }
-}
-
-/// Cage → mesh: the positions Φ C.
-///
-/// * `phi`   n by m coordinates
-/// * `cage`  m by 3 cage positions
-///
-/// Returns n by 3 mesh positions.
-pub fn apply_cage(phi: MatRef<'_, f64>, cage: &[Point]) -> Vec<Point> {
-    let c = Mat::<f64>::from_fn(cage.len(), 3, |i, j| cage[i][j]);
-    let x = phi * &c;
-    crate::simd::clear_upper_vector_state();
-    (0..phi.nrows())
-        .map(|i| [x[(i, 0)], x[(i, 1)], x[(i, 2)]])
-        .collect()
 }

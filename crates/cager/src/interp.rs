@@ -17,10 +17,9 @@
 
 use std::path::Path;
 
-use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::Llt;
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Mat, Side};
+use faer::Mat;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -287,9 +286,10 @@ impl RigidInterpolator {
         let llt = if free > 0 {
             let a = SparseColMat::<usize, f64>::try_new_from_triplets(free, free, &triplets)
                 .map_err(|e| Error::Numerical(format!("cannot build the Poisson matrix: {e:?}")))?;
-            Some(a.sp_cholesky(Side::Lower).map_err(|e| {
-                Error::Numerical(format!("cannot factor the Poisson matrix: {e:?}"))
-            })?)
+            Some(crate::linalg::sparse_cholesky(
+                a.as_ref(),
+                "the Poisson matrix",
+            )?)
         } else {
             None
         };
@@ -404,7 +404,7 @@ impl RigidInterpolator {
             }
         }
         if let Some(llt) = &self.llt {
-            llt.solve_in_place(rhs.as_mut());
+            crate::linalg::cholesky_solve_in_place(llt, rhs.as_mut());
         }
         let mut x = vec![[0.0; 3]; self.n];
         let ncomp = self.component_size.len();

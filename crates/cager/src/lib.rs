@@ -15,6 +15,7 @@ pub mod geom;
 pub mod interp;
 pub mod io;
 pub mod laplacian;
+mod linalg;
 pub mod maxvol;
 pub mod mesh;
 pub mod metrics;

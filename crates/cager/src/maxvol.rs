@@ -339,6 +339,7 @@ fn lu_pivot_rows(a: MatRef<f64>, what: &str) -> Result<Vec<usize>> {
 /// Errors: Invalid for a bad shape, a non-finite entry or a bad delta; Numerical when A is
 /// (numerically) rank deficient.
 pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> {
+    let _block = crate::linalg::block();
     check_options(opts)?;
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
@@ -359,6 +360,7 @@ pub fn square_maxvol_from(
     start: &[usize],
     opts: &MaxvolOptions,
 ) -> Result<Selection> {
+    let _block = crate::linalg::block();
     check_options(opts)?;
     check_shape(a, "square_maxvol_from")?;
     check_finite(a, "square_maxvol_from")?;
@@ -477,6 +479,7 @@ fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<
 ///   first), max_coefficient = largest row 2-norm of A A\[rows\]⁺, converged = the square
 ///   phase's
 pub fn rect_maxvol(a: MatRef<f64>, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
+    let _block = crate::linalg::block();
     check_options(opts)?;
     check_shape(a, "rect_maxvol")?;
     let (n, r) = a.shape();
@@ -736,6 +739,7 @@ pub fn select_handles(
     k: Option<usize>,
     opts: &MaxvolOptions,
 ) -> Result<Selection> {
+    let _block = crate::linalg::block();
     check_options(opts)?;
     let (n, m) = phi.shape();
     if m == 0 {
@@ -785,6 +789,7 @@ pub fn select_handles(
 ///
 /// Panics if rows has fewer than r entries or an index out of range.
 pub fn volume_log(a: MatRef<f64>, rows: &[usize]) -> f64 {
+    let _block = crate::linalg::block();
     let r = a.ncols();
     assert!(
         rows.len() >= r,

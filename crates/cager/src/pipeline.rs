@@ -4,8 +4,9 @@
 use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
 use crate::container::{CagerFile, CagerHeader, CagerWriter};
 use crate::coords::{CageCoordinates, Coordinates};
-use crate::fit::{apply_cage, condition_number, singular_values, CageFit, FitOptions};
+use crate::fit::{condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
+pub use crate::linalg::reconstruct_block;
 use crate::mesh::bounding_box_diagonal;
 use crate::metrics::{
     compression, jitter_ratio, Compression, ErrorAccumulator, FrameError, MotionAccumulator,
@@ -229,9 +230,7 @@ pub fn prepare_with_stages(
     let cond_phi = if solver.fitted_rows().len() == phi.nrows() {
         condition_number(&solver.spectrum().sigma_fitted)
     } else {
-        let c = condition_number(&singular_values(phi.as_ref())?);
-        crate::simd::clear_upper_vector_state();
-        c
+        condition_number(&singular_values(phi.as_ref())?)
     };
     let t3 = Instant::now();
     Ok(Fitted {
@@ -497,29 +496,6 @@ pub fn fit_frames(
         cage_source: fitted.cage_name.clone(),
         times: fitted.times.clone(),
     })
-}
-
-/// Meshes Φ C_k of several cages in one product.
-///
-/// * `phi`    n by m coordinates
-/// * `cages`  B cages, m by 3 each
-///
-/// Returns B meshes, n by 3 each.
-pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
-    if cages.len() == 1 {
-        return vec![apply_cage(phi.as_ref(), &cages[0])];
-    }
-    let m = phi.ncols();
-    let c = Mat::<f64>::from_fn(m, 3 * cages.len(), |i, j| cages[j / 3][i][j % 3]);
-    let x = phi * &c;
-    crate::simd::clear_upper_vector_state();
-    (0..cages.len())
-        .map(|f| {
-            (0..phi.nrows())
-                .map(|i| [x[(i, 3 * f)], x[(i, 3 * f + 1)], x[(i, 3 * f + 2)]])
-                .collect()
-        })
-        .collect()
 }
 
 /// What a fit achieves on frames held in memory: the numbers of the quality bars.

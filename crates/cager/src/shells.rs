@@ -29,10 +29,9 @@
 //!
 //! The sparsity of JᵀJ is fixed by the mesh, so its symbolic Cholesky factor is computed once.
 
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
+use faer::sparse::linalg::solvers::SymbolicLlt;
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
-use faer::{Mat, Side};
+use faer::Side;
 use rayon::prelude::*;
 use std::collections::HashMap;
 
@@ -264,7 +263,6 @@ impl ShellInterpolator {
         }
         // E does not see rigid motions: place the result as the rotation-aware blend is placed.
         let placed = align(&x, &self.rigid.pose(weights)?);
-        crate::simd::clear_upper_vector_state();
         Ok(ShellPose {
             positions: placed,
             iterations,
@@ -415,11 +413,7 @@ impl ShellInterpolator {
     fn solve(&self, vals: &[f64], rhs: &[f64]) -> Result<Vec<f64>> {
         let a = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, vals)
             .map_err(|e| Error::Numerical(format!("cannot assemble JᵀJ: {e:?}")))?;
-        let llt = Llt::try_new_with_symbolic(self.llt.clone(), a.as_ref(), Side::Lower)
-            .map_err(|e| Error::Numerical(format!("cannot factor JᵀJ: {e:?}")))?;
-        let mut x = Mat::<f64>::from_fn(rhs.len(), 1, |i, _| rhs[i]);
-        llt.solve_in_place(x.as_mut());
-        Ok((0..rhs.len()).map(|i| x[(i, 0)]).collect())
+        crate::linalg::sparse_solve(self.llt.clone(), a.as_ref(), rhs, "JᵀJ")
     }
 }
 

@@ -1,0 +1,201 @@
+//! The crate's dense (and sparse Cholesky) linear algebra in one place: thin SVD, singular
+//! values, products, Φ·C, sparse solves, each restoring the AVX upper vector state once.
+//!
+//! Why the reset: faer's kernels leave the upper halves of the AVX registers dirty, and scalar
+//! SSE code run afterwards (atan2, parsing, metrics) then pays a transition penalty (`simd`).
+//!
+//! Every function here, and every block run by [`dense`], ends with that reset; nested blocks
+//! reset once, when the outermost one on the thread ends. Inside a [`dense`] block (the
+//! precompute of [`crate::fit::CageFit`], maxvol) faer's operators are used directly.
+
+use crate::{Error, Point, Result};
+use faer::linalg::solvers::Svd;
+use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
+use faer::sparse::SparseColMatRef;
+use faer::{Mat, MatMut, MatRef, Side};
+use std::cell::Cell;
+
+thread_local! {
+    /// How many [`dense`] blocks are open on this thread.
+    static DEPTH: Cell<usize> = const { Cell::new(0) };
+}
+
+/// An open block of linear algebra (see [`block`]); closing it restores the vector state when
+/// it is the outermost on this thread, also when it unwinds.
+pub(crate) struct Block;
+
+impl Drop for Block {
+    fn drop(&mut self) {
+        let depth = DEPTH.with(|d| {
+            let v = d.get() - 1;
+            d.set(v);
+            v
+        });
+        if depth == 0 {
+            crate::simd::clear_upper_vector_state();
+        }
+    }
+}
+
+/// Opens a block of linear algebra that lasts as long as the returned guard (for functions with
+/// early returns: `let _block = linalg::block();`).
+pub(crate) fn block() -> Block {
+    DEPTH.with(|d| d.set(d.get() + 1));
+    Block
+}
+
+/// Runs `f`, a block of linear algebra, and restores the vector state when the outermost block
+/// on this thread ends.
+pub(crate) fn dense<T>(f: impl FnOnce() -> T) -> T {
+    let _block = block();
+    f()
+}
+
+/// Thin SVD of `a` (#rows by #cols); `what` names the matrix in the error if it does not
+/// converge.
+pub(crate) fn thin_svd(a: MatRef<'_, f64>, what: &str) -> Result<Svd<f64>> {
+    dense(|| {
+        a.thin_svd()
+            .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))
+    })
+}
+
+/// Singular values of `a`, largest first.
+pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
+    dense(|| {
+        a.singular_values()
+            .map_err(|e| Error::Numerical(format!("singular values did not converge: {e:?}")))
+    })
+}
+
+/// Rows `rows` of `a`, in that order (#rows by a's #cols).
+pub fn gather_rows(a: MatRef<'_, f64>, rows: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), a.ncols(), |i, j| a[(rows[i], j)])
+}
+
+/// The product A B (A #r by #k, B #k by #c).
+pub(crate) fn product(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
+    dense(|| a * b)
+}
+
+/// Cage → mesh: the positions Φ C.
+///
+/// * `phi`   n by m coordinates
+/// * `cage`  m by 3 cage positions
+///
+/// Returns n by 3 mesh positions.
+pub fn apply_cage(phi: MatRef<'_, f64>, cage: &[Point]) -> Vec<Point> {
+    let c = Mat::<f64>::from_fn(cage.len(), 3, |i, j| cage[i][j]);
+    let x = dense(|| phi * &c);
+    (0..phi.nrows())
+        .map(|i| [x[(i, 0)], x[(i, 1)], x[(i, 2)]])
+        .collect()
+}
+
+/// Meshes Φ C_k of several cages in one product.
+///
+/// * `phi`    n by m coordinates
+/// * `cages`  B cages, m by 3 each
+///
+/// Returns B meshes, n by 3 each.
+pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
+    if cages.len() == 1 {
+        return vec![apply_cage(phi.as_ref(), &cages[0])];
+    }
+    let m = phi.ncols();
+    let c = Mat::<f64>::from_fn(m, 3 * cages.len(), |i, j| cages[j / 3][i][j % 3]);
+    let x = product(phi, &c);
+    (0..cages.len())
+        .map(|f| {
+            (0..phi.nrows())
+                .map(|i| [x[(i, 3 * f)], x[(i, 3 * f + 1)], x[(i, 3 * f + 2)]])
+                .collect()
+        })
+        .collect()
+}
+
+/// Sparse Cholesky factor of the symmetric positive definite `a` (its lower triangle is read);
+/// `what` names the matrix in the error.
+pub(crate) fn sparse_cholesky(
+    a: SparseColMatRef<'_, usize, f64>,
+    what: &str,
+) -> Result<Llt<usize, f64>> {
+    dense(|| {
+        a.sp_cholesky(Side::Lower)
+            .map_err(|e| Error::Numerical(format!("cannot factor {what}: {e:?}")))
+    })
+}
+
+/// Solves L Lᵀ X = B in place (`rhs` B #n by #k, overwritten by X).
+pub(crate) fn cholesky_solve_in_place(llt: &Llt<usize, f64>, rhs: MatMut<'_, f64>) {
+    use faer::linalg::solvers::Solve;
+    dense(|| llt.solve_in_place(rhs))
+}
+
+/// Factors `a` (lower triangle read) with its symbolic analysis and solves A x = b (#n); `what`
+/// names the matrix in the error.
+pub(crate) fn sparse_solve(
+    symbolic: SymbolicLlt<usize>,
+    a: SparseColMatRef<'_, usize, f64>,
+    b: &[f64],
+    what: &str,
+) -> Result<Vec<f64>> {
+    dense(|| {
+        use faer::linalg::solvers::Solve;
+        let llt = Llt::try_new_with_symbolic(symbolic, a, Side::Lower)
+            .map_err(|e| Error::Numerical(format!("cannot factor {what}: {e:?}")))?;
+        let mut x = Mat::<f64>::from_fn(b.len(), 1, |i, _| b[i]);
+        llt.solve_in_place(x.as_mut());
+        Ok((0..b.len()).map(|i| x[(i, 0)]).collect())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn depth() -> usize {
+        DEPTH.with(Cell::get)
+    }
+
+    #[test]
+    fn blocks_nest_and_close_also_on_unwind() {
+        assert_eq!(depth(), 0);
+        let inner = dense(|| {
+            let d = dense(depth);
+            (depth(), d)
+        });
+        assert_eq!(inner, (1, 2));
+        assert_eq!(depth(), 0);
+        let caught = std::panic::catch_unwind(|| dense(|| panic!("inside a block")));
+        assert!(caught.is_err());
+        assert_eq!(depth(), 0, "an unwinding block still closes");
+    }
+
+    #[test]
+    fn phi_c_of_a_block_is_phi_c_of_each_cage() {
+        let (n, m) = (7, 4);
+        let phi = Mat::<f64>::from_fn(n, m, |i, j| ((i * m + j) as f64 * 0.37).sin());
+        let cages: Vec<Vec<Point>> = (0..3)
+            .map(|f| {
+                (0..m)
+                    .map(|i| [i as f64 + f as f64, (i * f) as f64 * 0.5, 1.0 - i as f64])
+                    .collect()
+            })
+            .collect();
+        let block = reconstruct_block(&phi, &cages);
+        assert_eq!(block.len(), 3);
+        for (mesh, cage) in block.iter().zip(&cages) {
+            let one = apply_cage(phi.as_ref(), cage);
+            assert_eq!(mesh.len(), n);
+            for (i, (a, b)) in mesh.iter().zip(&one).enumerate() {
+                // By hand: row i of Φ times the cage.
+                let want: Point =
+                    std::array::from_fn(|c| (0..m).map(|j| phi[(i, j)] * cage[j][c]).sum());
+                for c in 0..3 {
+                    assert!((a[c] - b[c]).abs() < 1e-12 && (a[c] - want[c]).abs() < 1e-12);
+                }
+            }
+        }
+    }
+}
