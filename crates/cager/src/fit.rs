@@ -18,6 +18,7 @@ use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::rotation::{closest_rotation, Mat3};
 use crate::smooth::FixedLag;
 use crate::{Error, Point, Result, TriMesh};
+use faer::linalg::solvers::Svd;
 use faer::{Mat, MatRef};
 use serde::{Deserialize, Serialize};
 
@@ -218,48 +219,16 @@ impl CageFit {
         crate::linalg::dense(|| Self::precompute(phi, rest_cage, options))
     }
 
-    /// The precompute of [`CageFit::new`] on checked inputs (one block of linear algebra).
+    /// The precompute of [`CageFit::new`] on checked inputs, in named steps (one block of linear
+    /// algebra: the vector state is restored once, at the end).
     fn precompute(
         phi: MatRef<'_, f64>,
         rest_cage: &TriMesh,
         options: &FitOptions,
     ) -> Result<CageFit> {
         let (n, m) = (phi.nrows(), phi.ncols());
-        let mv = MaxvolOptions {
-            delta: options.maxvol_delta,
-            ..MaxvolOptions::default()
-        };
-        let (rows, handles, svd) = match options.rows {
-            FitRows::AllVertices => {
-                // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
-                // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
-                // goes through select_handles, whose error names the cage vertex at fault.
-                let svd = thin_svd(phi, "the fitted rows")?;
-                let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
-                let handles = if sm > 1e-10 * s1 {
-                    square_maxvol(svd.U(), &mv)?.rows
-                } else {
-                    select_handles(phi, None, &mv)?.rows
-                };
-                ((0..n).collect(), handles, svd)
-            }
-            FitRows::Handles => {
-                let handles = select_handles(phi, None, &mv)?.rows;
-                let svd = thin_svd(gather_rows(phi, &handles).as_ref(), "the fitted rows")?;
-                (handles.clone(), handles, svd)
-            }
-            FitRows::Rectangular(k) => {
-                if k < m || k > n {
-                    return Err(Error::Invalid(format!(
-                        "rectangular maxvol needs between m = {m} and n = {n} rows, got {k}"
-                    )));
-                }
-                let handles = select_handles(phi, None, &mv)?.rows;
-                let rows = select_handles(phi, Some(k), &mv)?.rows;
-                let svd = thin_svd(gather_rows(phi, &rows).as_ref(), "the fitted rows")?;
-                (rows, handles, svd)
-            }
-        };
+        // 1. Select rows: the handles, the fitted rows S and the SVD Φ_S = U Σ Vᵀ.
+        let Selected { rows, handles, svd } = select_rows(phi, options)?;
         let sigma_handles = if options.rows == FitRows::Handles {
             (0..m).map(|i| svd.S()[i]).collect()
         } else {
@@ -270,135 +239,21 @@ impl CageFit {
         } else {
             gather_rows(phi, &rows)
         };
-        let sigma: Vec<f64> = (0..m).map(|i| svd.S()[i]).collect();
-        let s1 = sigma[0];
-        if s1.is_nan() || s1 <= 0.0 {
-            return Err(Error::Numerical("Φ is zero".into()));
-        }
-        let stable = sigma.iter().filter(|&&s| s >= options.tau * s1).count();
-        let c0 = Mat::<f64>::from_fn(m, 3, |i, j| rest_cage.vertices[i][j]);
-        let mut smooth = None;
-        let (k, d, e, prior) = if stable == m {
-            let k = svd.pseudoinverse();
-            (k, Mat::<f64>::zeros(m, 3), None, None)
+        // 2. Split into seen (σ_i >= τ σ₁) and weakly seen directions.
+        let (sigma, stable) = split_directions(&svd, options.tau)?;
+        // 3-6. The affine map C = K M_S + D + E C_prev: the pseudo-inverse when every direction is
+        //    seen, otherwise the prior's solve (soft or hard), its offset and the temporal term.
+        let (k, d, e, prior, smooth) = if stable == m {
+            (
+                svd.pseudoinverse(),
+                Mat::<f64>::zeros(m, 3),
+                None,
+                None,
+                None,
+            )
         } else {
-            let l = cage_laplacian(&rest_cage.vertices, &rest_cage.faces, options.laplacian)?;
-            let mut q = l.transpose() * &l;
-            let scale = (0..m).map(|i| q[(i, i)]).sum::<f64>() / m as f64;
-            // A whisper of ‖C − C₀‖² keeps the prior definite when an unstable direction lies in
-            // the Laplacian's null space (a translation).
-            let eps = 1e-8 * scale;
-            for i in 0..m {
-                q[(i, i)] += eps;
-            }
-            let v = svd.V();
-            let vs = v.subcols(0, stable);
-            let vu = v.subcols(stable, m - stable);
-            let lambda = options.temporal * scale;
-            use faer::linalg::solvers::Solve;
-            let (k, h) = match options.prior_weight {
-                None => {
-                    // Hard split: b = argmin prior given a, a = argmin data given b(a).
-                    let mut nmat = vu.transpose() * &q * vu;
-                    for i in 0..m - stable {
-                        nmat[(i, i)] += lambda;
-                    }
-                    let ninv_vut = nmat.partial_piv_lu().solve(vu.transpose()); // (m−r) × m
-                    let g = &ninv_vut * &q; // (m−r) × m
-                    let w = vs - vu * (&g * vs); // m × r
-                    let a = &phi_s * &w; // |S| × r
-                    let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
-                    let k = &w * &apinv; // m × |S|
-                                         // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage,
-                                         // after the data term has absorbed what it sees of it.
-                    let vn = vu * &ninv_vut; // m × m
-                    let h = &vn - &k * (&phi_s * &vn);
-                    (k, h)
-                }
-                Some(wgt) => {
-                    if !(wgt.is_finite() && wgt > 0.0) {
-                        return Err(Error::Invalid(format!(
-                            "the prior weight must be finite and > 0, got {wgt}"
-                        )));
-                    }
-                    // Soft split: a from the data alone (a = Σ_s⁻¹ U_sᵀ M), b from data and prior
-                    // together: (Σ_u² + μ N + λ) b = Σ_u U_uᵀ M + μ V_uᵀ (Lᵀδ + εC₀ − Q V_s a) + λ V_uᵀ C_prev.
-                    let cut = options.tau * s1;
-                    let mu = wgt * cut * cut / scale;
-                    let u = svd.U();
-                    let us = u.subcols(0, stable);
-                    let uu = u.subcols(stable, m - stable);
-                    let ka = Mat::<f64>::from_fn(stable, rows.len(), |i, j| us[(j, i)] / sigma[i]);
-                    let mut bmat = (vu.transpose() * &q * vu) * faer::Scale(mu);
-                    for i in 0..m - stable {
-                        let su = sigma[stable + i];
-                        bmat[(i, i)] += su * su + lambda;
-                    }
-                    let blu = bmat.partial_piv_lu();
-                    let su_ut = Mat::<f64>::from_fn(m - stable, rows.len(), |i, j| {
-                        sigma[stable + i] * uu[(j, i)]
-                    });
-                    let rhs = &su_ut - (vu.transpose() * &q * vs * &ka) * faer::Scale(mu);
-                    let k = vs * &ka + vu * blu.solve(&rhs);
-                    if options.smoothing > 0.0 {
-                        // The per-frame energy in b is (b − b*)ᵀ A (b − b*) with A = Σ_u² + μN;
-                        // in A's eigenbasis the temporal term λ‖Δ²b‖² (isotropic) separates.
-                        let mut amat = (vu.transpose() * &q * vu) * faer::Scale(mu);
-                        for i in 0..m - stable {
-                            let su = sigma[stable + i];
-                            amat[(i, i)] += su * su;
-                        }
-                        let eig = amat.self_adjoint_eigen(faer::Side::Lower).map_err(|e| {
-                            Error::Numerical(format!(
-                                "eigendecomposition of the regularised block failed: {e:?}"
-                            ))
-                        })?;
-                        // The data-fixed directions a = Σ_s⁻¹U_sᵀM carry energy σ_i²(a_i − a_i*)²:
-                        // they are smoothed too (weakly: λ/σ_i²), since on a loose cage part of
-                        // the jitter is theirs. The coupling of b* to a is left out.
-                        let lam_t = options.smoothing * s1 * s1;
-                        let strength = (0..stable)
-                            .map(|i| lam_t / (sigma[i] * sigma[i]))
-                            .chain(
-                                (0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)),
-                            )
-                            .collect();
-                        let wu = vu * eig.U();
-                        let w = Mat::<f64>::from_fn(m, m, |i, j| {
-                            if j < stable {
-                                vs[(i, j)]
-                            } else {
-                                wu[(i, j - stable)]
-                            }
-                        });
-                        smooth = Some(SmoothBasis { w, strength });
-                    }
-                    let h = vu * blu.solve(vu.transpose()) * faer::Scale(mu);
-                    (k, h)
-                }
-            };
-            let hlt = &h * l.transpose();
-            let ridge = &h * (&c0 * faer::Scale(eps));
-            let delta0m = &l * &c0;
-            let d = &hlt * &delta0m + &ridge;
-            // The temporal pull enters like the prior's right-hand side, scaled by λ/μ in the soft
-            // split (H carries μ there) and by λ in the hard one.
-            let e = (lambda > 0.0).then(|| match options.prior_weight {
-                None => &h * faer::Scale(lambda),
-                Some(wgt) => {
-                    let cut = options.tau * s1;
-                    &h * faer::Scale(lambda / (wgt * cut * cut / scale))
-                }
-            });
-            let prior = Prior {
-                hlt,
-                ridge,
-                delta0: (0..m)
-                    .map(|i| [delta0m[(i, 0)], delta0m[(i, 1)], delta0m[(i, 2)]])
-                    .collect(),
-                ring: one_rings(m, &rest_cage.faces),
-            };
-            (k, d, e, Some(prior))
+            let reg = regularise(&phi_s, &svd, &sigma, stable, rest_cage, options)?;
+            (reg.k, reg.d, reg.e, Some(reg.prior), reg.smooth)
         };
         Ok(CageFit {
             options: options.clone(),
@@ -607,6 +462,305 @@ impl CageFit {
     pub fn regularised(&self) -> usize {
         self.cage_len() - self.spectrum.stable
     }
+}
+
+/// The rows the data term fits and the SVD of Φ at those rows.
+struct Selected {
+    /// S: the fitted mesh vertices, #S entries (every vertex, the handles, or k rows).
+    rows: Vec<usize>,
+    /// The m square-maxvol handle rows.
+    handles: Vec<usize>,
+    /// Thin SVD of Φ_S (#S by m): U #S by m, Σ m, V m by m.
+    svd: Svd<f64>,
+}
+
+/// Step 1, select rows: the handles and fitted rows of `phi` (n by m) for `options.rows`, and
+/// the SVD of Φ at the fitted rows.
+fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
+    let (n, m) = (phi.nrows(), phi.ncols());
+    let mv = MaxvolOptions {
+        delta: options.maxvol_delta,
+        ..MaxvolOptions::default()
+    };
+    let (rows, handles, svd) = match options.rows {
+        FitRows::AllVertices => {
+            // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
+            // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
+            // goes through select_handles, whose error names the cage vertex at fault.
+            let svd = thin_svd(phi, "the fitted rows")?;
+            let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
+            let handles = if sm > 1e-10 * s1 {
+                square_maxvol(svd.U(), &mv)?.rows
+            } else {
+                select_handles(phi, None, &mv)?.rows
+            };
+            ((0..n).collect(), handles, svd)
+        }
+        FitRows::Handles => {
+            let handles = select_handles(phi, None, &mv)?.rows;
+            let svd = thin_svd(gather_rows(phi, &handles).as_ref(), "the fitted rows")?;
+            (handles.clone(), handles, svd)
+        }
+        FitRows::Rectangular(k) => {
+            if k < m || k > n {
+                return Err(Error::Invalid(format!(
+                    "rectangular maxvol needs between m = {m} and n = {n} rows, got {k}"
+                )));
+            }
+            let handles = select_handles(phi, None, &mv)?.rows;
+            let rows = select_handles(phi, Some(k), &mv)?.rows;
+            let svd = thin_svd(gather_rows(phi, &rows).as_ref(), "the fitted rows")?;
+            (rows, handles, svd)
+        }
+    };
+    Ok(Selected { rows, handles, svd })
+}
+
+/// Step 2, split: the singular values σ (m, largest first) of the fitted rows and how many are
+/// seen by the data, σ_i >= τ σ₁.
+fn split_directions(svd: &Svd<f64>, tau: f64) -> Result<(Vec<f64>, usize)> {
+    let m = svd.S().dim();
+    let sigma: Vec<f64> = (0..m).map(|i| svd.S()[i]).collect();
+    let s1 = sigma[0];
+    if s1.is_nan() || s1 <= 0.0 {
+        return Err(Error::Numerical("Φ is zero".into()));
+    }
+    let stable = sigma.iter().filter(|&&s| s >= tau * s1).count();
+    Ok((sigma, stable))
+}
+
+/// The regularised part of the affine map, when some directions are weakly seen.
+struct Regularised {
+    /// m by #S
+    k: Mat<f64>,
+    /// m by 3: the prior's offset for the rest cage's Laplacian coordinates.
+    d: Mat<f64>,
+    /// m by m: the temporal pull, when its weight is > 0.
+    e: Option<Mat<f64>>,
+    prior: Prior,
+    smooth: Option<SmoothBasis>,
+}
+
+/// The normal matrix of the Laplacian prior ‖L (C − C₀)‖² + ε ‖C − C₀‖².
+struct PriorNormal {
+    /// L, m by m.
+    l: Mat<f64>,
+    /// Q = Lᵀ L + ε I, m by m.
+    q: Mat<f64>,
+    /// The mean diagonal of Lᵀ L: the prior's scale.
+    scale: f64,
+    /// ε = 1e-8 scale.
+    eps: f64,
+}
+
+/// Step 3, prior: the cage Laplacian of `rest_cage` (m vertices) and its normal matrix.
+fn prior_normal(rest_cage: &TriMesh, kind: LaplacianKind) -> Result<PriorNormal> {
+    let m = rest_cage.vertices.len();
+    let l = cage_laplacian(&rest_cage.vertices, &rest_cage.faces, kind)?;
+    let mut q = l.transpose() * &l;
+    let scale = (0..m).map(|i| q[(i, i)]).sum::<f64>() / m as f64;
+    // A whisper of ‖C − C₀‖² keeps the prior definite when an unstable direction lies in
+    // the Laplacian's null space (a translation).
+    let eps = 1e-8 * scale;
+    for i in 0..m {
+        q[(i, i)] += eps;
+    }
+    Ok(PriorNormal { l, q, scale, eps })
+}
+
+/// The data term's map K and the prior's H, from one of the two splits.
+struct Split {
+    /// m by #S
+    k: Mat<f64>,
+    /// m by m: the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage.
+    h: Mat<f64>,
+    /// What H is multiplied by to give the temporal term E (λ hard, λ / μ soft).
+    temporal_scale: f64,
+    smooth: Option<SmoothBasis>,
+}
+
+/// Steps 3 to 5 when some direction is weakly seen: the prior, the soft or hard split, the
+/// prior's offset and the temporal term.
+///
+/// * `phi_s`   #S by m fitted rows of Φ, `svd` their SVD, `sigma` its m singular values
+/// * `stable`  r, the number of seen directions (< m)
+fn regularise(
+    phi_s: &Mat<f64>,
+    svd: &Svd<f64>,
+    sigma: &[f64],
+    stable: usize,
+    rest_cage: &TriMesh,
+    options: &FitOptions,
+) -> Result<Regularised> {
+    let m = sigma.len();
+    let prior = prior_normal(rest_cage, options.laplacian)?;
+    let lambda = options.temporal * prior.scale;
+    let split = match options.prior_weight {
+        None => hard_split(phi_s, svd.V(), stable, &prior.q, lambda)?,
+        Some(wgt) => soft_split(svd, sigma, stable, &prior, lambda, wgt, options)?,
+    };
+    let h = &split.h;
+    // Step 5, prior offset: D = H (Lᵀ L C₀ + ε C₀), kept as H Lᵀ and H ε C₀ for the
+    // rotation-aware prior.
+    let c0 = Mat::<f64>::from_fn(m, 3, |i, j| rest_cage.vertices[i][j]);
+    let hlt = h * prior.l.transpose();
+    let ridge = h * (&c0 * faer::Scale(prior.eps));
+    let delta0m = &prior.l * &c0;
+    let d = &hlt * &delta0m + &ridge;
+    // Step 6, temporal term: the pull enters like the prior's right-hand side, scaled by λ/μ in
+    // the soft split (H carries μ there) and by λ in the hard one.
+    let e = (lambda > 0.0).then(|| h * faer::Scale(split.temporal_scale));
+    Ok(Regularised {
+        k: split.k,
+        d,
+        e,
+        prior: Prior {
+            hlt,
+            ridge,
+            delta0: (0..m)
+                .map(|i| [delta0m[(i, 0)], delta0m[(i, 1)], delta0m[(i, 2)]])
+                .collect(),
+            ring: one_rings(m, &rest_cage.faces),
+        },
+        smooth: split.smooth,
+    })
+}
+
+/// Step 4, hard split: b = argmin prior given a, a = argmin data given b(a).
+///
+/// * `phi_s`   #S by m fitted rows; `v` m by m right singular vectors, the first `stable` seen
+/// * `q`       m by m prior normal matrix; `lambda` the temporal weight
+fn hard_split(
+    phi_s: &Mat<f64>,
+    v: MatRef<'_, f64>,
+    stable: usize,
+    q: &Mat<f64>,
+    lambda: f64,
+) -> Result<Split> {
+    use faer::linalg::solvers::Solve;
+    let m = v.ncols();
+    let vs = v.subcols(0, stable);
+    let vu = v.subcols(stable, m - stable);
+    let mut nmat = vu.transpose() * q * vu;
+    for i in 0..m - stable {
+        nmat[(i, i)] += lambda;
+    }
+    let ninv_vut = nmat.partial_piv_lu().solve(vu.transpose()); // (m−r) × m
+    let g = &ninv_vut * q; // (m−r) × m
+    let w = vs - vu * (&g * vs); // m × r
+    let a = phi_s * &w; // |S| × r
+    let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
+    let k = &w * &apinv; // m × |S|
+                         // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage, after the data
+                         // term has absorbed what it sees of it.
+    let vn = vu * &ninv_vut; // m × m
+    let h = &vn - &k * (phi_s * &vn);
+    Ok(Split {
+        k,
+        h,
+        temporal_scale: lambda,
+        smooth: None,
+    })
+}
+
+/// Step 4, soft split: a from the data alone (a = Σ_s⁻¹ U_sᵀ M), b from data and prior together:
+/// (Σ_u² + μ N + λ) b = Σ_u U_uᵀ M + μ V_uᵀ (Lᵀδ + εC₀ − Q V_s a) + λ V_uᵀ C_prev, with μ from the
+/// prior weight `wgt`; also the smoother's basis when smoothing is on.
+///
+/// * `svd` of the #S by m fitted rows, `sigma` its m singular values, the first `stable` seen
+fn soft_split(
+    svd: &Svd<f64>,
+    sigma: &[f64],
+    stable: usize,
+    prior: &PriorNormal,
+    lambda: f64,
+    wgt: f64,
+    options: &FitOptions,
+) -> Result<Split> {
+    use faer::linalg::solvers::Solve;
+    if !(wgt.is_finite() && wgt > 0.0) {
+        return Err(Error::Invalid(format!(
+            "the prior weight must be finite and > 0, got {wgt}"
+        )));
+    }
+    let m = sigma.len();
+    let q = &prior.q;
+    let v = svd.V();
+    let vs = v.subcols(0, stable);
+    let vu = v.subcols(stable, m - stable);
+    let cut = options.tau * sigma[0];
+    let mu = wgt * cut * cut / prior.scale;
+    let u = svd.U();
+    let fitted = u.nrows();
+    let us = u.subcols(0, stable);
+    let uu = u.subcols(stable, m - stable);
+    let ka = Mat::<f64>::from_fn(stable, fitted, |i, j| us[(j, i)] / sigma[i]);
+    let mut bmat = (vu.transpose() * q * vu) * faer::Scale(mu);
+    for i in 0..m - stable {
+        let su = sigma[stable + i];
+        bmat[(i, i)] += su * su + lambda;
+    }
+    let blu = bmat.partial_piv_lu();
+    let su_ut = Mat::<f64>::from_fn(m - stable, fitted, |i, j| sigma[stable + i] * uu[(j, i)]);
+    let rhs = &su_ut - (vu.transpose() * q * vs * &ka) * faer::Scale(mu);
+    let k = vs * &ka + vu * blu.solve(&rhs);
+    let smooth = if options.smoothing > 0.0 {
+        Some(smooth_basis(vs, vu, q, mu, sigma, options.smoothing)?)
+    } else {
+        None
+    };
+    let h = vu * blu.solve(vu.transpose()) * faer::Scale(mu);
+    Ok(Split {
+        k,
+        h,
+        temporal_scale: lambda / mu,
+        smooth,
+    })
+}
+
+/// The temporal smoother's directions for the soft split: the per-frame energy in b is
+/// (b − b*)ᵀ A (b − b*) with A = Σ_u² + μN; in A's eigenbasis the temporal term λ‖Δ²b‖²
+/// (isotropic) separates.
+///
+/// * `vs` m by r seen and `vu` m by (m − r) weakly seen directions, `q` the m by m prior
+///   normal matrix, `sigma` the m singular values
+fn smooth_basis(
+    vs: MatRef<'_, f64>,
+    vu: MatRef<'_, f64>,
+    q: &Mat<f64>,
+    mu: f64,
+    sigma: &[f64],
+    smoothing: f64,
+) -> Result<SmoothBasis> {
+    let (m, stable) = (sigma.len(), vs.ncols());
+    let mut amat = (vu.transpose() * q * vu) * faer::Scale(mu);
+    for i in 0..m - stable {
+        let su = sigma[stable + i];
+        amat[(i, i)] += su * su;
+    }
+    let eig = amat.self_adjoint_eigen(faer::Side::Lower).map_err(|e| {
+        Error::Numerical(format!(
+            "eigendecomposition of the regularised block failed: {e:?}"
+        ))
+    })?;
+    // The data-fixed directions a = Σ_s⁻¹U_sᵀM carry energy σ_i²(a_i − a_i*)²: they are
+    // smoothed too (weakly: λ/σ_i²), since on a loose cage part of the jitter is theirs. The
+    // coupling of b* to a is left out.
+    let s1 = sigma[0];
+    let lam_t = smoothing * s1 * s1;
+    let strength = (0..stable)
+        .map(|i| lam_t / (sigma[i] * sigma[i]))
+        .chain((0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)))
+        .collect();
+    let wu = vu * eig.U();
+    let w = Mat::<f64>::from_fn(m, m, |i, j| {
+        if j < stable {
+            vs[(i, j)]
+        } else {
+            wu[(i, j - stable)]
+        }
+    });
+    Ok(SmoothBasis { w, strength })
 }
 
 /// x += A p for m × m A and m × 3 p.
