@@ -11,11 +11,11 @@
 //! Both are linear, so C = K M_S + D + E C_prev with K (m × |S|), D (m × 3), E (m × m) computed
 //! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
 
+use crate::geom::{closest_rotation, mat_vec, sub, Mat3};
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 use crate::linalg::thin_svd;
 pub use crate::linalg::{apply_cage, gather_rows, singular_values};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
-use crate::rotation::{closest_rotation, Mat3};
 use crate::smooth::FixedLag;
 use crate::{Error, Point, Result, TriMesh};
 use faer::linalg::solvers::Svd;
@@ -376,7 +376,7 @@ impl CageFit {
             let rotated: Vec<Point> = (0..c.len())
                 .map(|i| {
                     let r = local_rotation(&self.rest_cage, &c, &prior.ring[i], i);
-                    mul3(&r, prior.delta0[i])
+                    mat_vec(&r, prior.delta0[i])
                 })
                 .collect();
             c.clone_from(&y);
@@ -784,28 +784,11 @@ fn add_mat(x: &mut [Point], a: &Mat<f64>) {
     }
 }
 
-fn mul3(r: &Mat3, x: Point) -> Point {
-    [
-        r[0][0] * x[0] + r[0][1] * x[1] + r[0][2] * x[2],
-        r[1][0] * x[0] + r[1][1] * x[1] + r[1][2] * x[2],
-        r[2][0] * x[0] + r[2][1] * x[1] + r[2][2] * x[2],
-    ]
-}
-
 /// Rotation of vertex i's one-ring from the rest cage to `cage`.
 fn local_rotation(rest: &[Point], cage: &[Point], ring: &[usize], i: usize) -> Mat3 {
     let mut s = [[0.0; 3]; 3];
     for &j in ring {
-        let e = [
-            cage[j][0] - cage[i][0],
-            cage[j][1] - cage[i][1],
-            cage[j][2] - cage[i][2],
-        ];
-        let e0 = [
-            rest[j][0] - rest[i][0],
-            rest[j][1] - rest[i][1],
-            rest[j][2] - rest[i][2],
-        ];
+        let (e, e0) = (sub(cage[j], cage[i]), sub(rest[j], rest[i]));
         for a in 0..3 {
             for b in 0..3 {
                 s[a][b] += e[a] * e0[b];
