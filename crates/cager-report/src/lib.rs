@@ -170,7 +170,7 @@ pub fn write_report(
 }
 
 /// The report of a fit just made, from memory (`cager fit --report`): `file` and `fit` as
-/// [`cager::pipeline::fit_to_file_kept`] returns them. The per-frame errors and the mesh's
+/// [`cager::pipeline::fit_to_file`] returns them with `FitRun::keep`. The per-frame errors and the mesh's
 /// jitter are the fit's own, so only the shown frames of `frames` are read; the images and the
 /// page are those [`write_report`] makes of the same file and frames.
 ///

@@ -8,7 +8,7 @@ use cager::codec::ErrorKind;
 use cager::container::CagerFile;
 use cager::io::FrameSource;
 use cager::metrics::FrameError;
-use cager::pipeline::{fit_to_file, fit_to_file_kept, FitCallbacks, FitReport, SequenceOptions};
+use cager::pipeline::{fit_to_file, FitReport, FitRun, SequenceOptions};
 use cager_report::colour::{draw_colour_bar, nice_ticks, to_rgb8, viridis, BarRect};
 use cager_report::plots::{error_plot, mark_bound, plot_svg, spectrum_plot};
 use cager_report::render::{Camera, Canvas, FrontRule, Image, View};
@@ -41,9 +41,10 @@ fn fit_generated(source: &FrameSource, vertices: usize, offset: f64, path: &Path
         "generated",
         &SequenceOptions::default(),
         path,
-        &|_, _| {},
+        &FitRun::default(),
     )
     .expect("fit")
+    .report
 }
 
 /// The faerie fitted with a generated 80-vertex cage, written to `dir/faerie.cager`.
@@ -464,12 +465,12 @@ fn a_fresh_fit_is_reported_from_memory_like_its_file_reading_only_the_shown_fram
     };
     let (cage, _) = generate_cage(&rest, &cage_options).unwrap();
     let options = SequenceOptions::default();
-    let callbacks = FitCallbacks {
-        progress: &|_, _| {},
-        stage: &|_| {},
+    let run = FitRun {
+        keep: true,
+        ..FitRun::default()
     };
-    let (fit, kept) =
-        fit_to_file_kept(&source, (cage, "generated"), &options, &path, &callbacks).unwrap();
+    let out = fit_to_file(&source, cage, "generated", &options, &path, &run).unwrap();
+    let (fit, kept) = (out.report, out.file.expect("kept"));
     // The content kept in memory is the file's.
     let file = CagerFile::read(&path).unwrap();
     assert_eq!(kept.cages, file.cages);

@@ -7,7 +7,7 @@ mod common;
 use cager::cage::{generate_cage, CageOptions};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
-use cager::pipeline::{fit_to_file, SequenceOptions};
+use cager::pipeline::{fit_to_file, FitRun, SequenceOptions};
 use cager_report::colour::viridis;
 use cager_report::render::{shade_vertices, Camera, View};
 use cager_report::{percentile, vertex_errors, write_report, ReportOptions};
@@ -39,7 +39,7 @@ fn fitted_faerie(dir: &Path) -> (CagerFile, FrameSource) {
         "faerie_cage.obj",
         &SequenceOptions::default(),
         &path,
-        &|_, _| {},
+        &FitRun::default(),
     )
     .expect("fit");
     (CagerFile::read(&path).expect("reads back"), source)
@@ -104,7 +104,7 @@ fn on_a_tight_cage_the_error_colours_are_not_all_the_dark_end() {
     let path = dir.path().join("crane.cager");
     let cage = cager::io::read_mesh(&d.join("cages/crane_f0_nestedcage_500.obj")).unwrap();
     let options = SequenceOptions::default();
-    fit_to_file(&source, cage, "crane", &options, &path, &|_, _| {}).unwrap();
+    fit_to_file(&source, cage, "crane", &options, &path, &FitRun::default()).unwrap();
     let file = CagerFile::read(&path).unwrap();
     let out = dir.path().join("r");
     // The mesh's colours alone: no cage drawn over them, the camera these counts were made with.

@@ -8,7 +8,7 @@ use cager::coords::mean_value_coordinates;
 use cager::fit::{CageFit, FitOptions, FitRows};
 use cager::io::{read_mesh, FrameSource};
 use cager::maxvol::{select_handles, MaxvolOptions};
-use cager::pipeline::{fit_to_file, SequenceOptions};
+use cager::pipeline::{fit_to_file, FitRun, SequenceOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -137,9 +137,10 @@ fn main() {
                 cage_name,
                 &SequenceOptions::default(),
                 &tmp,
-                &|_, _| {},
+                &FitRun::default(),
             )
             .unwrap()
+            .report
         });
         let _ = std::fs::remove_file(&tmp);
 

@@ -150,22 +150,13 @@ pub struct Fitted {
     pub cage_name: String,
 }
 
-/// Reads the rest frame, checks the cage, computes Φ and precomputes the solver.
+/// Reads the rest frame, checks the cage, computes Φ and precomputes the solver, announcing
+/// each [`Stage`] to `stage` as it starts (`&|_| {}` for none).
 ///
 /// * `rest_mesh`  the rest pose (n vertices)
 /// * `cage`       the rest cage as read (checked, and flipped if inward)
 /// * `cage_name`  how errors name the cage (its file)
 pub fn prepare(
-    rest_mesh: TriMesh,
-    cage: TriMesh,
-    cage_name: &str,
-    options: &SequenceOptions,
-) -> Result<Fitted> {
-    prepare_with_stages(rest_mesh, cage, cage_name, options, &|_| {})
-}
-
-/// [`prepare`], announcing each [`Stage`] to `stage` as it starts.
-pub fn prepare_with_stages(
     rest_mesh: TriMesh,
     cage: TriMesh,
     cage_name: &str,
@@ -276,82 +267,67 @@ pub fn fit_sequence(
     Ok((fitted, report))
 }
 
+/// How [`fit_to_file`] runs: what it announces as it goes and what it hands back.
+#[derive(Clone, Copy)]
+pub struct FitRun<'a> {
+    /// Called with (frames done, frames) after each block of frames.
+    pub progress: &'a (dyn Fn(usize, usize) + Sync),
+    /// Called with each [`Stage`] as it starts.
+    pub stage: &'a dyn Fn(Stage),
+    /// Also hand back the file's content in memory (the cages as the file stores them, f32), so
+    /// that a caller such as the report need not read it back.
+    pub keep: bool,
+}
+
+fn no_progress(_: usize, _: usize) {}
+
+fn no_stage(_: Stage) {}
+
+impl Default for FitRun<'_> {
+    /// No callbacks, nothing kept.
+    fn default() -> Self {
+        FitRun {
+            progress: &no_progress,
+            stage: &no_stage,
+            keep: false,
+        }
+    }
+}
+
+/// What [`fit_to_file`] hands back.
+pub struct FitOutput {
+    /// The summary (also stored in the file, without the times).
+    pub report: FitReport,
+    /// The file's content in memory, when [`FitRun::keep`] asked for it.
+    pub file: Option<CagerFile>,
+}
+
 /// Fits `source` with `cage` and writes the result to the `.cager` file `output` (atomically).
+///
+/// * `source`     the frames (same vertex count each)
+/// * `cage`       the rest cage as read; `cage_name` names it in errors and in the file
+/// * `run`        callbacks and whether to keep the file's content ([`FitRun::default`]: none)
 pub fn fit_to_file(
     source: &FrameSource,
     cage: TriMesh,
     cage_name: &str,
     options: &SequenceOptions,
     output: &Path,
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<FitReport> {
-    fit_to_file_with_stages(source, cage, cage_name, options, output, progress, &|_| {})
-}
-
-/// [`fit_to_file`], announcing each [`Stage`] to `stage` as it starts.
-pub fn fit_to_file_with_stages(
-    source: &FrameSource,
-    cage: TriMesh,
-    cage_name: &str,
-    options: &SequenceOptions,
-    output: &Path,
-    progress: &(dyn Fn(usize, usize) + Sync),
-    stage: &dyn Fn(Stage),
-) -> Result<FitReport> {
-    let callbacks = FitCallbacks { progress, stage };
-    Ok(fit_to_file_inner(source, cage, cage_name, options, output, &callbacks, false)?.0)
-}
-
-/// [`fit_to_file_with_stages`], also returning the file's content in memory (the cages as the
-/// file stores them, f32), so that a caller such as the report need not read it back.
-pub fn fit_to_file_kept(
-    source: &FrameSource,
-    (cage, cage_name): (TriMesh, &str),
-    options: &SequenceOptions,
-    output: &Path,
-    callbacks: &FitCallbacks,
-) -> Result<(FitReport, CagerFile)> {
-    match fit_to_file_inner(source, cage, cage_name, options, output, callbacks, true)? {
-        (report, Some(file)) => Ok((report, file)),
-        (_, None) => Err(Error::Invalid("the fitted file was not kept".into())),
-    }
-}
-
-/// The two callbacks of a fit: `progress(frames done, frames)` and `stage(the stage started)`.
-pub struct FitCallbacks<'a> {
-    pub progress: &'a (dyn Fn(usize, usize) + Sync),
-    pub stage: &'a dyn Fn(Stage),
-}
-
-/// Fits and writes `output`; with `keep`, also the file's content in memory.
-fn fit_to_file_inner(
-    source: &FrameSource,
-    cage: TriMesh,
-    cage_name: &str,
-    options: &SequenceOptions,
-    output: &Path,
-    stages: &FitCallbacks,
-    keep: bool,
-) -> Result<(FitReport, Option<CagerFile>)> {
+    run: &FitRun,
+) -> Result<FitOutput> {
     let t0 = Instant::now();
-    let mut fitted = prepare_source(source, cage, cage_name, options, stages.stage)?;
+    let mut fitted = prepare_source(source, cage, cage_name, options, run.stage)?;
     let header = cager_header(&fitted, source, options)?;
     let mut writer = CagerWriter::create(output, &header)?;
     let mut kept: Vec<Vec<[f32; 3]>> = Vec::new();
-    (stages.stage)(Stage::Frames);
-    let mut report = fit_frames(
-        &mut fitted,
-        source,
-        options,
-        stages.progress,
-        &mut |_, c| {
-            if keep {
-                // The f32 values the writer stores.
-                kept.push(c.iter().map(|p| p.map(|x| x as f32)).collect());
-            }
-            writer.push_cage(c)
-        },
-    )?;
+    (run.stage)(Stage::Frames);
+    let mut report = fit_frames(&mut fitted, source, options, run.progress, &mut |_, c| {
+        if run.keep {
+            // The f32 values the writer stores.
+            kept.push(c.iter().map(|p| p.map(|x| x as f32)).collect());
+        }
+        writer.push_cage(c)
+    })?;
     report.times.total = t0.elapsed().as_secs_f64();
     let mut summary = serde_json::to_value(&report)
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
@@ -361,12 +337,12 @@ fn fit_to_file_inner(
         map.remove("times");
     }
     writer.finish(&summary)?;
-    let file = keep.then_some(CagerFile {
+    let file = run.keep.then_some(CagerFile {
         header,
         cages: kept,
         summary,
     });
-    Ok((report, file))
+    Ok(FitOutput { report, file })
 }
 
 /// What the `.cager` file of a fit stores besides the cages and the summary.
@@ -403,7 +379,7 @@ fn prepare_source(
     let t0 = Instant::now();
     let rest_mesh = read_rest_frame(source, options.rest)?;
     let read_rest = t0.elapsed().as_secs_f64();
-    let mut fitted = prepare_with_stages(rest_mesh, cage, cage_name, options, stage)?;
+    let mut fitted = prepare(rest_mesh, cage, cage_name, options, stage)?;
     fitted.times.read_rest = read_rest;
     Ok(fitted)
 }

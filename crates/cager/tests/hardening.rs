@@ -412,10 +412,16 @@ fn coordinate_errors_name_the_cage() {
     );
     // Finite, but so far away that every mean value weight underflows.
     mesh.vertices[1] = [1e300, 0.0, 0.0];
-    let e = cager::pipeline::prepare(mesh, octahedron(), "my_cage.obj", &Default::default())
-        .map(|_| ())
-        .unwrap_err()
-        .to_string();
+    let e = cager::pipeline::prepare(
+        mesh,
+        octahedron(),
+        "my_cage.obj",
+        &Default::default(),
+        &|_| {},
+    )
+    .map(|_| ())
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("my_cage.obj") && e.contains("point 1"), "{e}");
 }
 
@@ -479,10 +485,12 @@ fn cager_and_cgz_bytes_do_not_depend_on_threads_or_time() {
                     "octahedron",
                     &Default::default(),
                     &path,
-                    &|_, _| {},
+                    &Default::default(),
                 )
             })
             .unwrap();
+        assert!(report.file.is_none(), "the content is kept only when asked");
+        let report = report.report;
         assert!(report.times.total > 0.0);
         cager_bytes.push(std::fs::read(&path).unwrap());
         let file = CagerFile::read(&path).unwrap();

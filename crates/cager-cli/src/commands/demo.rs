@@ -6,7 +6,7 @@ use crate::summary;
 use anyhow::Result;
 use cager::cage::{generate_cage, CageOptions};
 use cager::io::{parse_md2, FrameSource};
-use cager::pipeline::{fit_sequence, fit_to_file};
+use cager::pipeline::{fit_sequence, fit_to_file, FitRun};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -48,7 +48,17 @@ pub fn run(a: DemoArgs) -> Result<()> {
     let source = FrameSource::from_md2(md2, "faerie");
     let options = a.solver.sequence_options();
     let report = match &a.output {
-        Some(path) => fit_to_file(&source, cage, "generated cage", &options, path, &|_, _| {})?,
+        Some(path) => {
+            fit_to_file(
+                &source,
+                cage,
+                "generated cage",
+                &options,
+                path,
+                &FitRun::default(),
+            )?
+            .report
+        }
         None => {
             fit_sequence(
                 &source,

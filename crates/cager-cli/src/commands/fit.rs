@@ -4,7 +4,7 @@ use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
 use crate::{progress, summary};
 use anyhow::{Context, Result};
 use cager::io::{read_mesh, write_mesh, OutputKind};
-use cager::pipeline::{fit_to_file_kept, fit_to_file_with_stages, FitCallbacks};
+use cager::pipeline::{fit_to_file, FitOutput, FitRun};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -121,22 +121,15 @@ pub fn run(a: FitArgs) -> Result<()> {
     let options = a.solver.sequence_options();
     let progress = |done, total| stages.steps(done, total);
     let stage = |s: cager::pipeline::Stage| stages.stage(&s.to_string());
-    // With --report, the file's content is kept in memory for the report.
-    let fitted = if a.report.is_some() {
-        let callbacks = FitCallbacks {
-            progress: &progress,
-            stage: &stage,
-        };
-        fit_to_file_kept(&source, (cage, &cage_name), &options, &a.output, &callbacks)
-            .map(|(r, file)| (r, Some(file)))
-    } else {
-        fit_to_file_with_stages(
-            &source, cage, &cage_name, &options, &a.output, &progress, &stage,
-        )
-        .map(|r| (r, None))
+    let run = FitRun {
+        progress: &progress,
+        stage: &stage,
+        // With --report, the file's content is kept in memory for the report.
+        keep: a.report.is_some(),
     };
-    let (mut report, file) =
-        fitted.with_context(|| format!("fit failed; {} was not written", a.output.display()))?;
+    let FitOutput { mut report, file } =
+        fit_to_file(&source, cage, &cage_name, &options, &a.output, &run)
+            .with_context(|| format!("fit failed; {} was not written", a.output.display()))?;
     stages.finish();
     for w in &report.warnings {
         eprintln!("warning: {w}");

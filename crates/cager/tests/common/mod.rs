@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use cager::cage::{point_triangle_distance, prepare_cage};
 use cager::container::CagerFile;
 use cager::io::{read_mesh, FrameSource};
-use cager::pipeline::{fit_to_file, SequenceOptions};
+use cager::pipeline::{fit_to_file, FitRun, SequenceOptions};
 use cager::{Point, TriMesh};
 
 /// The shared test data folder (meshes, cages, sequences, MD2 files): `../shared/data` beside
@@ -83,7 +83,7 @@ pub fn crane_every_8th() -> Option<(tempfile::TempDir, CagerFile, FrameSource)> 
         "nestedcage_500",
         &SequenceOptions::default(),
         &path,
-        &|_, _| {},
+        &FitRun::default(),
     )
     .unwrap();
     let file = CagerFile::read(&path).unwrap();
