@@ -170,7 +170,7 @@ pub fn write_report(
 }
 
 /// The report of a fit just made, from memory (`cager fit --report`): `file` and `fit` as
-/// [`cager::pipeline::fit_to_file_kept`] returns them. The per-frame errors and the mesh's
+/// [`cager::pipeline::fit_to_file`] returns them with `FitRun::keep`. The per-frame errors and the mesh's
 /// jitter are the fit's own, so only the shown frames of `frames` are read; the images and the
 /// page are those [`write_report`] makes of the same file and frames.
 ///
@@ -330,7 +330,6 @@ fn report(
     let jitter = plots::jitter_plot(cage_motion.per_frame(), mesh_jitter, diag);
     let sigma_phi = singular_values(phi.as_ref())?;
     let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
-    cager::simd::clear_upper_vector_state();
     lap(&mut times.spectrum);
     let tau = h.params.pointer("/fit/tau").and_then(|t| t.as_f64());
     if tau.is_none() {
