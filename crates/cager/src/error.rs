@@ -30,6 +30,12 @@ pub enum Error {
     /// A numerical failure that the input causes (e.g. a cage vertex that influences nothing).
     #[error("{0}")]
     Numerical(String),
+    /// Cage coordinates that are not finite at mesh vertex (row of Φ) `vertex`: the cage is
+    /// closed and oriented but degenerate. `what` names the coordinates and any context.
+    #[error(
+        "{what}: the cage gives non-finite coordinates at mesh vertex {vertex} (a degenerate cage)"
+    )]
+    DegenerateCage { what: String, vertex: usize },
     /// A generated cage refused by its checks: its measurements and every check it fails, so a
     /// caller can show the quality table or try other options.
     #[error(
@@ -73,6 +79,10 @@ impl Error {
         match self {
             Error::Invalid(m) => Error::Invalid(format!("{what}: {m}")),
             Error::Numerical(m) => Error::Numerical(format!("{what}: {m}")),
+            Error::DegenerateCage { what: w, vertex } => Error::DegenerateCage {
+                what: format!("{what}: {w}"),
+                vertex,
+            },
             e => e,
         }
     }

@@ -3,6 +3,8 @@
 //! Corrupt files are made by editing a valid file's bytes with the helpers below, which follow
 //! the layout of docs/format.md independently of the library's code.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use cager::container::{CagerFile, CagerHeader, CagerWriter, FORMAT_VERSION};
@@ -1024,4 +1026,22 @@ fn coordinates_choice_round_trips_as_version_2_and_mvc_stays_version_1() {
     unknown.header.coordinates = "green".into();
     let e = unknown.header.rest_coordinates().unwrap_err().to_string();
     assert!(e.contains("'green'"), "{e}");
+}
+
+/// A `.cager` whose rest cage is closed and oriented but degenerate opens (the container checks
+/// structure, not geometry); its Φ is then refused, naming the mesh vertex, never NaN.
+#[test]
+fn a_degenerate_rest_cage_gives_an_error_not_nan_coordinates() {
+    let mut file = sample();
+    file.header.rest_cage = common::overflowing_tetrahedron();
+    file.header
+        .set_coords(cager::coords::Coordinates::MeanValue);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("degenerate.cager");
+    file.write(&path).unwrap();
+    let back = CagerFile::read(&path).unwrap();
+    match back.header.rest_coordinates() {
+        Err(cager::Error::DegenerateCage { vertex, .. }) => assert!(vertex < 9, "{vertex}"),
+        other => panic!("expected a degenerate-cage error, got {other:?}"),
+    }
 }

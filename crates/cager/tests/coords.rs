@@ -443,6 +443,41 @@ fn trait_object_and_errors() {
     assert!(e.to_string().contains("length 5"), "{e}");
 }
 
+/// A closed, oriented cage whose Φ overflows is an error naming the first mesh vertex at fault,
+/// from the function, the prepared cage and the trait; one point alone names its position.
+#[test]
+fn a_degenerate_cage_is_an_error_never_nan() {
+    let cage = common::overflowing_tetrahedron();
+    let (cv, cf) = (&cage.vertices, &cage.faces);
+    // Vertex 0 sits on a cage vertex (exact limit case, finite); vertex 1 is inside.
+    let points = [cv[1], [0.0; 3], [0.3, 0.1, 0.2]];
+    let check = |r: cager::Result<Mat<f64>>| match r {
+        Err(cager::Error::DegenerateCage { vertex, what }) => {
+            assert_eq!(vertex, 1);
+            assert_eq!(what, "mean value coordinates");
+        }
+        other => panic!("expected a degenerate-cage error, got {other:?}"),
+    };
+    check(mean_value_coordinates(cv, cf, &points));
+    check(MeanValueCage::new(cv, cf).unwrap().coordinates(&points));
+    check(cager::coords::Coordinates::MeanValue.compute(cv, cf, &points));
+    let e = cager::coords::Coordinates::MeanValue
+        .compute(cv, cf, &points)
+        .unwrap_err()
+        .context("points p.obj in the cage c.obj")
+        .to_string();
+    assert_eq!(
+        e,
+        "points p.obj in the cage c.obj: mean value coordinates: the cage gives non-finite \
+         coordinates at mesh vertex 1 (a degenerate cage)"
+    );
+    let mut row = vec![0.0; 4];
+    mean_value_coordinates_row(cv, cf, points[0], &mut row).unwrap();
+    assert!(row.iter().all(|v| v.is_finite()), "{row:?}");
+    let e = mean_value_coordinates_row(cv, cf, points[1], &mut row).unwrap_err();
+    assert!(e.to_string().contains("degenerate cage"), "{e}");
+}
+
 // ---------------------------------------------------------------- speed (release, ignored)
 
 #[test]

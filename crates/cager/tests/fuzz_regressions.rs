@@ -115,28 +115,19 @@ fn gltf_channel_target_is_validated() {
 }
 
 /// A `.cgz` mutated by the `cgz` fuzz target (one bit, CRCs recomputed) that decoded to
-/// non-finite vertices: either an error at open or finite frames.
+/// non-finite vertices: its rest cage (2.3e77 wide) makes Φ overflow, which `coords` refuses,
+/// naming the mesh vertex.
 #[test]
-fn a_cgz_that_decoded_to_nan_is_refused_or_finite() {
+fn a_cgz_that_decoded_to_nan_is_refused() {
     let data = std::fs::read(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fuzz_cgz_nan.cgz"),
     )
     .unwrap();
-    // The fixture holds the bytes with their CRCs recomputed, as the fuzz target ran them.
-    if let Ok(dec) = cager::codec::Decoder::from_bytes(&data, Path::new("x.cgz")) {
-        for p in dec
-            .rest_mesh()
-            .vertices
-            .iter()
-            .chain(&dec.rest_cage().vertices)
-        {
-            assert!(p.iter().all(|c| c.is_finite()), "rest point {p:?}");
-        }
-        for k in 0..dec.frame_count() {
-            match dec.frame(k) {
-                Ok(f) => assert!(f.iter().flatten().all(|c| c.is_finite()), "frame {k}"),
-                Err(e) => assert!(e.to_string().contains("x.cgz"), "{e}"),
-            }
-        }
-    }
+    let e = cager::codec::Decoder::from_bytes(&data, Path::new("x.cgz")).unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with("x.cgz: the rest cage gives non-finite coordinates at mesh vertex ")
+            && msg.ends_with(" (a degenerate cage)"),
+        "{msg}"
+    );
 }

@@ -123,23 +123,24 @@ impl Decoder {
             .meta
             .coords()
             .map_err(|e| Error::file(name, e.to_string()))?;
+        // A mutated rest cage can be closed and oriented yet so degenerate that Φ is not finite
+        // (every frame would decode to NaN): `coords` refuses it, naming the mesh vertex.
         let phi = coords
             .compute(
                 &parsed.rest_cage.vertices,
                 &parsed.rest_cage.faces,
                 &parsed.rest_mesh.vertices,
             )
-            .map_err(|e| Error::file(name, format!("cannot compute the coordinates: {e}")))?;
-        // A mutated rest cage can be closed and oriented yet so degenerate that Φ is not finite;
-        // every frame would then decode to NaN.
-        if let Some(i) =
-            (0..phi.nrows()).find(|&i| (0..phi.ncols()).any(|j| !phi[(i, j)].is_finite()))
-        {
-            return Err(Error::file(
-                name,
-                format!("the rest cage gives non-finite coordinates at mesh vertex {i} (a degenerate cage)"),
-            ));
-        }
+            .map_err(|e| match e {
+                Error::DegenerateCage { vertex, .. } => Error::file(
+                    name,
+                    format!(
+                        "the rest cage gives non-finite coordinates at mesh vertex {vertex} \
+                         (a degenerate cage)"
+                    ),
+                ),
+                e => Error::file(name, format!("cannot compute the coordinates: {e}")),
+            })?;
         Ok(Decoder::with_phi(parsed, phi, name))
     }
 

@@ -30,7 +30,7 @@ use faer::sparse::{SparseColMat, Triplet};
 use faer::{Conj, Mat, Side};
 use rayon::prelude::*;
 
-use super::{check_cage, check_points, CageCoordinates};
+use super::{check_cage, check_finite, check_points, CageCoordinates};
 use crate::cage::closest_on_triangle;
 use crate::geom::{dot, sub};
 use crate::mesh::Point;
@@ -116,7 +116,9 @@ pub fn harmonic_coordinates(
             "{WHAT}: resolution {resolution} is outside {MIN_RESOLUTION}..={MAX_RESOLUTION} cells"
         )));
     }
-    HarmonicGrid::new(cage_vertices, cage_faces, resolution)?.coordinates(points)
+    let phi = HarmonicGrid::new(cage_vertices, cage_faces, resolution)?.coordinates(points)?;
+    check_finite(WHAT, phi.as_ref())?;
+    Ok(phi)
 }
 
 /// The grid of one cage, its inside nodes (the unknowns) and the Dirichlet nodes around them.

@@ -191,6 +191,23 @@ pub(crate) fn check_cage(
     Ok(())
 }
 
+/// [`Error::DegenerateCage`] naming the first row (mesh vertex) of Φ, #P by #CV, with a
+/// non-finite entry: a closed, oriented cage can still be so degenerate (coordinates whose
+/// products overflow, faces of no area) that the formulas divide by zero or overflow. Reading
+/// every entry costs far less than computing them (see BENCHMARKS.md).
+pub(crate) fn check_finite(what: &str, phi: faer::MatRef<'_, f64>) -> Result<()> {
+    let bad = (0..phi.ncols())
+        .filter_map(|j| phi.col(j).iter().position(|v| !v.is_finite()))
+        .min();
+    match bad {
+        None => Ok(()),
+        Some(vertex) => Err(Error::DegenerateCage {
+            what: what.to_string(),
+            vertex,
+        }),
+    }
+}
+
 /// Errors (naming the point, prefixed by `what`) for a non-finite query coordinate.
 pub(crate) fn check_points(what: &str, points: &[Point]) -> Result<()> {
     if let Some((i, p)) = points
@@ -203,4 +220,45 @@ pub(crate) fn check_points(what: &str, points: &[Point]) -> Result<()> {
         )));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cost of [`check_finite`] against computing Φ, on the crane's rest frame and its
+    /// 98-vertex cage: `cargo test -p cager --lib finite_scan_cost -- --ignored --nocapture`.
+    #[test]
+    #[ignore = "a timing on the shared data; run with --ignored --nocapture"]
+    fn finite_scan_cost_on_crane() {
+        let data = std::path::Path::new(env!("CAGER_SHARED_DATA_DIR"));
+        if !data.is_dir() {
+            eprintln!("skipping: no shared data folder at {}", data.display());
+            return;
+        }
+        let mesh = crate::io::read_mesh(&data.join("sequences/crane/mesh_0000.obj.gz")).unwrap();
+        let cage = crate::io::read_mesh(&data.join("cages/crane_f0_loose_98.obj")).unwrap();
+        let time = |f: &mut dyn FnMut()| {
+            let reps = 5;
+            let t = std::time::Instant::now();
+            for _ in 0..reps {
+                f();
+            }
+            t.elapsed().as_secs_f64() / reps as f64
+        };
+        let mut phi = faer::Mat::<f64>::zeros(0, 0);
+        let compute = time(&mut || {
+            phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap()
+        });
+        let scan = time(&mut || check_finite("scan", phi.as_ref()).unwrap());
+        eprintln!(
+            "crane Φ {} × {}: compute {:.3} ms, scan {:.3} ms, ratio {:.1e}",
+            phi.nrows(),
+            phi.ncols(),
+            compute * 1e3,
+            scan * 1e3,
+            scan / compute
+        );
+        assert!(scan < compute);
+    }
 }

@@ -33,7 +33,7 @@
 //! that tolerance) and that does not contain it contributes nothing.
 
 use super::dd::{cross3, diff3, dot3, Dd, Dd3};
-use super::{check_points, CageCoordinates};
+use super::{check_finite, check_points, CageCoordinates};
 use crate::geom::{cross, dot, sub};
 use crate::mesh::{bounding_box_diagonal, Point};
 use crate::{Error, Result};
@@ -61,6 +61,9 @@ const FAR: f64 = 4.0;
 /// faces, or faces much smaller than their distance), the faces with the largest bounds are
 /// recomputed in double-double until the remaining bound is below REFINE |Σ w|.
 const REFINE: f64 = 1e-13;
+
+/// Prefix of this module's error messages.
+const WHAT: &str = "mean value coordinates";
 
 /// Points per parallel work item (rows are independent; chunking only amortises the workspace).
 const CHUNK: usize = 32;
@@ -194,7 +197,7 @@ impl MeanValueCage {
     /// Errors (naming the element) for an empty cage, an index out of range, a non-finite
     /// coordinate. Zero-area faces are accepted and contribute nothing, as in the exact formula.
     pub fn new(cage_vertices: &[Point], cage_faces: &[[usize; 3]]) -> Result<Self> {
-        super::check_cage("mean value coordinates", cage_vertices, cage_faces)?;
+        super::check_cage(WHAT, cage_vertices, cage_faces)?;
 
         // Undirected edge table: sort (low, high, face slot) triples, one id per distinct pair.
         let mut keyed: Vec<(usize, usize, usize)> = Vec::with_capacity(3 * cage_faces.len());
@@ -261,7 +264,7 @@ impl MeanValueCage {
     /// Input: `points`  #P by 3 positions. Output: Φ, #P by #CV.
     /// Bit-for-bit the same result for any number of threads (rows are independent).
     pub fn coordinates(&self, points: &[Point]) -> Result<Mat<f64>> {
-        check_points("mean value coordinates", points)?;
+        check_points(WHAT, points)?;
         let m = self.vertices.len();
         let mut phi = Mat::<f64>::zeros(points.len(), m);
         // Each work item: CHUNK rows into a row-major buffer, then copied column by column into
@@ -285,6 +288,7 @@ impl MeanValueCage {
                     Ok(())
                 },
             )?;
+        check_finite(WHAT, phi.as_ref())?;
         Ok(phi)
     }
 
@@ -292,7 +296,7 @@ impl MeanValueCage {
     ///
     /// Input: `x` the position. Output: `row`, #CV coordinates (overwritten; must have length #CV).
     pub fn row(&self, x: Point, row: &mut [f64]) -> Result<()> {
-        check_points("mean value coordinates", &[x])?;
+        check_points(WHAT, &[x])?;
         if row.len() != self.vertices.len() {
             return Err(Error::Invalid(format!(
                 "mean value coordinates: row has length {}, the cage has {} vertices",
@@ -301,7 +305,13 @@ impl MeanValueCage {
             )));
         }
         let mut ws = Workspace::new(self);
-        self.kernel(x, row, &mut ws).map_err(Error::Numerical)
+        self.kernel(x, row, &mut ws).map_err(Error::Numerical)?;
+        if row.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "{WHAT}: the cage gives non-finite coordinates at {x:?} (a degenerate cage)"
+            )));
+        }
+        Ok(())
     }
 
     /// The per-point kernel: vertices, then edges, then faces; each stage may recognise an exact

@@ -160,6 +160,16 @@ pub fn l_prism() -> (Vec<Point>, Vec<[usize; 3]>) {
     (v, f)
 }
 
+/// A closed, outward tetrahedron with coordinates of 2.3e77 (the rest cage of the fixture
+/// `fuzz_cgz_nan.cgz`): every check on a cage passes, yet mean value coordinates overflow inside.
+pub fn overflowing_tetrahedron() -> TriMesh {
+    let l = 2.315841784746324e77;
+    TriMesh::new(
+        vec![[l, l, l], [l, -2.0, -2.0], [-2.0, l, -2.0], [-2.0, -2.0, l]],
+        vec![[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]],
+    )
+}
+
 /// The octahedron with vertices ±x, ±y, ±z (in that order), faces outward.
 pub fn octahedron() -> TriMesh {
     TriMesh::new(
