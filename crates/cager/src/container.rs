@@ -149,7 +149,10 @@ impl CagerFile {
 
     /// Parses and fully validates a `.cager` file held in memory; `path` only names it in errors.
     pub fn from_bytes(data: &[u8], path: &Path) -> Result<CagerFile> {
-        decode(data).map_err(|msg| Error::file(path, msg))
+        decode(data).map_err(|error| Error::Container {
+            path: path.to_path_buf(),
+            error: Box::new(error),
+        })
     }
 
     /// The file's bytes, exactly as [`CagerFile::write`] stores them.
@@ -157,10 +160,11 @@ impl CagerFile {
     /// Errors (`Error::Invalid`) if the content would not read back: an index out of range or
     /// beyond u32, repeated handles, a non-finite coordinate, or cage/frame counts that disagree.
     pub fn to_bytes(&self) -> Result<Vec<u8>> {
-        self.validate().map_err(Error::Invalid)?;
+        self.validate().map_err(|e| Error::Invalid(e.to_string()))?;
         let h = &self.header;
         let m = h.rest_cage.vertices.len();
-        let frms_len = frms_payload_len(self.cages.len(), m).map_err(Error::Invalid)?;
+        let frms_len =
+            frms_payload_len(self.cages.len(), m).map_err(|e| Error::Invalid(e.to_string()))?;
         let mut out = Vec::new();
         out.extend_from_slice(&file_header(version_for(h)));
         for (tag, payload) in [
@@ -209,25 +213,31 @@ impl CagerFile {
         self.cages.len()
     }
 
-    fn validate(&self) -> std::result::Result<(), String> {
+    fn validate(&self) -> Msg<()> {
         validate_header(&self.header)?;
         let f = self.header.frame_names.len();
         if self.cages.len() != f {
-            return Err(format!("{} cages but {f} frame names", self.cages.len()));
+            return Err(ContainerError::CagesAndNames {
+                cages: self.cages.len(),
+                names: f,
+            });
         }
         let m = self.header.rest_cage.vertices.len();
         for (k, cage) in self.cages.iter().enumerate() {
             if cage.len() != m {
-                return Err(format!(
-                    "cage of frame {k} has {} vertices, the rest cage has {m}",
-                    cage.len()
-                ));
+                return Err(ContainerError::FrameCageSize {
+                    frame: k,
+                    found: cage.len(),
+                    expected: m,
+                });
             }
             if let Some(i) = cage.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
-                return Err(format!(
-                    "cage of frame {k}: vertex {i} has a non-finite coordinate {:?}",
-                    cage[i]
-                ));
+                return Err(ContainerError::NonFiniteCage {
+                    at: String::new(),
+                    frame: k,
+                    vertex: i,
+                    value: cage[i],
+                });
             }
         }
         Ok(())
@@ -264,7 +274,7 @@ impl CagerWriter {
     /// The frame count F is `header.frame_names.len()`; exactly F cages must be pushed.
     pub fn create(path: &Path, header: &CagerHeader) -> Result<CagerWriter> {
         let invalid =
-            |msg: String| Error::Invalid(format!("{}: cannot write: {msg}", path.display()));
+            |e: ContainerError| Error::Invalid(format!("{}: cannot write: {e}", path.display()));
         validate_header(header).map_err(invalid)?;
         let m = header.rest_cage.vertices.len();
         let frames = header.frame_names.len();
@@ -475,59 +485,230 @@ fn meta_payload(h: &CagerHeader, summary: &serde_json::Value) -> Result<Vec<u8>>
 }
 
 /// 16 + 12 F m, or an error if it overflows.
-fn frms_payload_len(frames: usize, m: usize) -> std::result::Result<u64, String> {
+fn frms_payload_len(frames: usize, m: usize) -> Msg<u64> {
     (frames as u64)
         .checked_mul(m as u64)
         .and_then(|x| x.checked_mul(12))
         .and_then(|x| x.checked_add(16))
-        .ok_or_else(|| format!("{frames} frames of {m} cage vertices are too many"))
+        .ok_or(ContainerError::TooManyFrames {
+            frames,
+            vertices: m,
+        })
 }
 
 /// Everything a reader will check, so that no writer produces a file its reader refuses.
-fn validate_header(h: &CagerHeader) -> std::result::Result<(), String> {
-    crate::io::check_frame_names(&h.frame_names)?;
+fn validate_header(h: &CagerHeader) -> Msg<()> {
+    crate::io::check_frame_names(&h.frame_names).map_err(|error| ContainerError::FrameNames {
+        at: String::new(),
+        error,
+    })?;
     validate_mesh(&h.rest_mesh, "rest mesh")?;
     validate_mesh(&h.rest_cage, "rest cage")?;
     let n = h.rest_mesh.vertices.len();
     let mut seen = vec![false; n];
     for (j, &r) in h.handles.iter().enumerate() {
-        if r >= n {
-            return Err(format!(
-                "handle {j} is row {r}, beyond the {n} rest mesh vertices"
-            ));
-        }
-        if std::mem::replace(&mut seen[r], true) {
-            return Err(format!("handle {j} repeats row {r}"));
-        }
+        check_handle(String::new(), j, r, &mut seen)?;
     }
     if let Some(t) = &h.frame_times {
-        if t.len() != h.frame_names.len() {
-            return Err(format!(
-                "{} frame times for {} frames",
-                t.len(),
-                h.frame_names.len()
-            ));
-        }
-        crate::io::check_times(t)?;
+        check_frame_times(String::new(), t, h.frame_names.len())?;
     }
     Ok(())
 }
 
-fn validate_mesh(mesh: &TriMesh, what: &str) -> std::result::Result<(), String> {
-    mesh.validate_indices(what).map_err(|e| e.to_string())?;
+/// Handle `j` must be a row of the rest mesh (`seen` has one flag per row) not taken before.
+fn check_handle(at: String, handle: usize, row: usize, seen: &mut [bool]) -> Msg<()> {
+    let vertices = seen.len();
+    if row >= vertices {
+        return Err(ContainerError::HandleRow {
+            at,
+            handle,
+            row,
+            vertices,
+        });
+    }
+    if std::mem::replace(&mut seen[row], true) {
+        return Err(ContainerError::HandleRepeats { at, handle, row });
+    }
+    Ok(())
+}
+
+/// One time per frame, finite and increasing.
+fn check_frame_times(at: String, times: &[f64], frames: usize) -> Msg<()> {
+    if times.len() != frames {
+        return Err(ContainerError::FrameTimesCount {
+            at,
+            times: times.len(),
+            frames,
+        });
+    }
+    crate::io::check_times(times).map_err(|error| ContainerError::FrameTimes { at, error })
+}
+
+fn validate_mesh(mesh: &TriMesh, what: &str) -> Msg<()> {
+    mesh.validate_indices(what)
+        .map_err(|e| ContainerError::MeshIndices {
+            mesh: what.to_string(),
+            error: e.to_string(),
+        })?;
     if mesh.vertices.len() > u32::MAX as usize + 1 {
-        return Err(format!(
-            "{what}: {} vertices cannot be indexed by u32",
-            mesh.vertices.len()
-        ));
+        return Err(ContainerError::TooManyVertices {
+            mesh: what.to_string(),
+            vertices: mesh.vertices.len(),
+        });
     }
     Ok(())
 }
 
 // ---------------------------------------------------------------------------------------------
-// Decoding. Errors are plain messages; `CagerFile::from_bytes` attaches the path.
+// Decoding. Errors are [`ContainerError`]s; `CagerFile::from_bytes` attaches the path.
 
-type Msg<T> = std::result::Result<T, String>;
+/// Why a `.cager` file, or a header about to be written, is refused: the element at fault
+/// (section, frame, vertex, face, handle) and what was expected against what was found.
+/// `section` fields hold the section's name as messages show it ("section MESH at byte offset
+/// 20"); `at` is that name followed by ": " where the check also runs before writing (empty there).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ContainerError {
+    #[error("not a .cager file: bad magic bytes, expected \"CAGER\\0\\r\\n\"{}", if *.text_mode { " (the magic's line-ending bytes are altered: was the file copied in text mode?)" } else { "" })]
+    BadMagic { text_mode: bool },
+    #[error("truncated: the file has {len} bytes, its header needs {FILE_HEADER_LEN}")]
+    TruncatedHeader { len: usize },
+    #[error(
+        "written by a newer cager: format version {version}, this reader knows {FORMAT_VERSION}"
+    )]
+    NewerVersion { version: u32 },
+    #[error("invalid format version 0")]
+    VersionZero,
+    #[error("unknown flags 0x{flags:08x} (format version {version} defines none)")]
+    UnknownFlags { flags: u32, version: u32 },
+    #[error("truncated: section {index} of {count} at byte offset {offset} needs a {SECTION_HEADER_LEN}-byte header, only {remaining} bytes remain")]
+    TruncatedSectionHeader {
+        index: u32,
+        count: u32,
+        offset: usize,
+        remaining: usize,
+    },
+    #[error("truncated or corrupt: section {tag} ({index} of {count}) at byte offset {offset} declares a {len}-byte payload but only {available} bytes remain")]
+    TruncatedPayload {
+        tag: String,
+        index: u32,
+        count: u32,
+        offset: usize,
+        len: u64,
+        available: usize,
+    },
+    #[error("{section}: CRC-32 mismatch (stored 0x{stored:08x}, computed 0x{computed:08x}): the file is corrupt")]
+    Checksum {
+        section: String,
+        stored: u32,
+        computed: u32,
+    },
+    #[error(
+        "{extra} unexpected bytes at byte offset {offset}, after the last of the {count} sections"
+    )]
+    TrailingBytes {
+        extra: usize,
+        offset: usize,
+        count: u32,
+    },
+    /// `counts` lists the header's counts as "n = 3, f = 1".
+    #[error("{section}: payload is {len} bytes but {counts} need {expected}")]
+    PayloadLength {
+        section: String,
+        len: usize,
+        counts: String,
+        expected: u128,
+    },
+    #[error("{section}: payload is {len} bytes, shorter than its {prefix}-byte count header")]
+    ShortPayload {
+        section: String,
+        len: usize,
+        prefix: usize,
+    },
+    #[error("{section}: {mesh} vertex {vertex} has a non-finite coordinate {value:?}")]
+    NonFiniteVertex {
+        section: String,
+        mesh: String,
+        vertex: usize,
+        value: [f64; 3],
+    },
+    #[error("{section}: {mesh} face {face} {indices:?} has index {index}, beyond the {vertices} vertices")]
+    FaceIndex {
+        section: String,
+        mesh: String,
+        face: usize,
+        indices: [usize; 3],
+        index: usize,
+        vertices: usize,
+    },
+    #[error("{at}handle {handle} is row {row}, beyond the {vertices} rest mesh vertices")]
+    HandleRow {
+        at: String,
+        handle: usize,
+        row: usize,
+        vertices: usize,
+    },
+    #[error("{at}handle {handle} repeats row {row}")]
+    HandleRepeats {
+        at: String,
+        handle: usize,
+        row: usize,
+    },
+    #[error("{section}: cages of {found} vertices, but the rest cage (CAGE) has {expected}")]
+    CageSize {
+        section: String,
+        found: u64,
+        expected: usize,
+    },
+    #[error("{section}: {found} frames, but META lists {expected} frame names")]
+    FrameCount {
+        section: String,
+        found: u64,
+        expected: usize,
+    },
+    #[error("{at}cage of frame {frame}: vertex {vertex} has a non-finite coordinate {value:?}")]
+    NonFiniteCage {
+        at: String,
+        frame: usize,
+        vertex: usize,
+        value: [f32; 3],
+    },
+    #[error("{section} repeats {first}")]
+    RepeatedSection { section: String, first: String },
+    /// `present` lists the tags the file has ("no sections" when none).
+    #[error("missing required section {tag} (the file has {present})")]
+    MissingSection { tag: String, present: String },
+    #[error("{section}: invalid JSON metadata: {error}")]
+    MetadataJson { section: String, error: String },
+    #[error("{section}: the metadata is not a JSON object")]
+    MetadataNotObject { section: String },
+    #[error("{at}{error}")]
+    FrameNames { at: String, error: String },
+    #[error("{at}{times} frame times for {frames} frames")]
+    FrameTimesCount {
+        at: String,
+        times: usize,
+        frames: usize,
+    },
+    #[error("{at}{error}")]
+    FrameTimes { at: String, error: String },
+    #[error("{cages} cages but {names} frame names")]
+    CagesAndNames { cages: usize, names: usize },
+    #[error("cage of frame {frame} has {found} vertices, the rest cage has {expected}")]
+    FrameCageSize {
+        frame: usize,
+        found: usize,
+        expected: usize,
+    },
+    /// The rest mesh or cage fails [`TriMesh::validate_indices`] (its message in `error`).
+    #[error("{error}")]
+    MeshIndices { mesh: String, error: String },
+    #[error("{mesh}: {vertices} vertices cannot be indexed by u32")]
+    TooManyVertices { mesh: String, vertices: usize },
+    #[error("{frames} frames of {vertices} cage vertices are too many")]
+    TooManyFrames { frames: usize, vertices: usize },
+}
+
+type Msg<T> = std::result::Result<T, ContainerError>;
 
 /// One section located in the file, CRC already verified.
 struct Section<'a> {
@@ -572,35 +753,23 @@ fn u64_at(b: &[u8], at: usize) -> u64 {
 fn sections(data: &[u8]) -> Msg<Vec<Section<'_>>> {
     let head = &data[..data.len().min(MAGIC.len())];
     if head != &MAGIC[..head.len()] {
-        let hint = if data.starts_with(b"CAGER") {
-            " (the magic's line-ending bytes are altered: was the file copied in text mode?)"
-        } else {
-            ""
-        };
-        return Err(format!(
-            "not a .cager file: bad magic bytes, expected \"CAGER\\0\\r\\n\"{hint}"
-        ));
+        return Err(ContainerError::BadMagic {
+            text_mode: data.starts_with(b"CAGER"),
+        });
     }
     if data.len() < FILE_HEADER_LEN {
-        return Err(format!(
-            "truncated: the file has {} bytes, its header needs {FILE_HEADER_LEN}",
-            data.len()
-        ));
+        return Err(ContainerError::TruncatedHeader { len: data.len() });
     }
     let version = u32_at(data, 8);
     if version > FORMAT_VERSION {
-        return Err(format!(
-            "written by a newer cager: format version {version}, this reader knows {FORMAT_VERSION}"
-        ));
+        return Err(ContainerError::NewerVersion { version });
     }
     if version == 0 {
-        return Err("invalid format version 0".to_string());
+        return Err(ContainerError::VersionZero);
     }
     let flags = u32_at(data, 12);
     if flags != 0 {
-        return Err(format!(
-            "unknown flags 0x{flags:08x} (format version {version} defines none)"
-        ));
+        return Err(ContainerError::UnknownFlags { flags, version });
     }
     let count = u32_at(data, 16);
     let mut out = Vec::new();
@@ -608,10 +777,12 @@ fn sections(data: &[u8]) -> Msg<Vec<Section<'_>>> {
     for i in 1..=count {
         let remaining = data.len() - pos;
         if remaining < SECTION_HEADER_LEN {
-            return Err(format!(
-                "truncated: section {i} of {count} at byte offset {pos} needs a \
-                 {SECTION_HEADER_LEN}-byte header, only {remaining} bytes remain"
-            ));
+            return Err(ContainerError::TruncatedSectionHeader {
+                index: i,
+                count,
+                offset: pos,
+                remaining,
+            });
         }
         let mut tag = [0u8; 4];
         tag.copy_from_slice(&data[pos..pos + 4]);
@@ -619,11 +790,14 @@ fn sections(data: &[u8]) -> Msg<Vec<Section<'_>>> {
         let crc = u32_at(data, pos + 12);
         let available = remaining - SECTION_HEADER_LEN;
         if len > available as u64 {
-            return Err(format!(
-                "truncated or corrupt: section {} ({i} of {count}) at byte offset {pos} declares \
-                 a {len}-byte payload but only {available} bytes remain",
-                tag_name(tag)
-            ));
+            return Err(ContainerError::TruncatedPayload {
+                tag: tag_name(tag),
+                index: i,
+                count,
+                offset: pos,
+                len,
+                available,
+            });
         }
         let start = pos + SECTION_HEADER_LEN;
         let payload = &data[start..start + len as usize];
@@ -634,20 +808,21 @@ fn sections(data: &[u8]) -> Msg<Vec<Section<'_>>> {
         };
         let actual = crc32fast::hash(payload);
         if actual != crc {
-            return Err(format!(
-                "{}: CRC-32 mismatch (stored 0x{crc:08x}, computed 0x{actual:08x}): the file is \
-                 corrupt",
-                section.name()
-            ));
+            return Err(ContainerError::Checksum {
+                section: section.name(),
+                stored: crc,
+                computed: actual,
+            });
         }
         out.push(section);
         pos = start + len as usize;
     }
     if pos != data.len() {
-        return Err(format!(
-            "{} unexpected bytes at byte offset {pos}, after the last of the {count} sections",
-            data.len() - pos
-        ));
+        return Err(ContainerError::TrailingBytes {
+            extra: data.len() - pos,
+            offset: pos,
+            count,
+        });
     }
     Ok(out)
 }
@@ -664,23 +839,23 @@ fn check_len(s: &Section, prefix: usize, counts: &[(u64, u64, &str)]) -> Msg<()>
             .iter()
             .map(|(n, _, w)| format!("{w} = {n}"))
             .collect();
-        return Err(format!(
-            "{}: payload is {} bytes but {} need {expected}",
-            s.name(),
-            s.payload.len(),
-            what.join(", ")
-        ));
+        return Err(ContainerError::PayloadLength {
+            section: s.name(),
+            len: s.payload.len(),
+            counts: what.join(", "),
+            expected,
+        });
     }
     Ok(())
 }
 
 fn need_prefix(s: &Section, prefix: usize) -> Msg<()> {
     if s.payload.len() < prefix {
-        return Err(format!(
-            "{}: payload is {} bytes, shorter than its {prefix}-byte count header",
-            s.name(),
-            s.payload.len()
-        ));
+        return Err(ContainerError::ShortPayload {
+            section: s.name(),
+            len: s.payload.len(),
+            prefix,
+        });
     }
     Ok(())
 }
@@ -697,10 +872,12 @@ fn decode_mesh(s: &Section, what: &str) -> Msg<TriMesh> {
     for (i, c) in s.payload[16..split].chunks_exact(24).enumerate() {
         let v = [0, 8, 16].map(|o| f64::from_le_bytes(c[o..o + 8].try_into().unwrap_or([0; 8])));
         if !v.iter().all(|x| x.is_finite()) {
-            return Err(format!(
-                "{}: {what} vertex {i} has a non-finite coordinate {v:?}",
-                s.name()
-            ));
+            return Err(ContainerError::NonFiniteVertex {
+                section: s.name(),
+                mesh: what.to_string(),
+                vertex: i,
+                value: v,
+            });
         }
         vertices.push(v);
     }
@@ -708,10 +885,14 @@ fn decode_mesh(s: &Section, what: &str) -> Msg<TriMesh> {
     for (j, c) in s.payload[split..].chunks_exact(12).enumerate() {
         let t = [0, 4, 8].map(|o| u32_at(c, o) as usize);
         if let Some(&bad) = t.iter().find(|&&i| i >= n) {
-            return Err(format!(
-                "{}: {what} face {j} {t:?} has index {bad}, beyond the {n} vertices",
-                s.name()
-            ));
+            return Err(ContainerError::FaceIndex {
+                section: s.name(),
+                mesh: what.to_string(),
+                face: j,
+                indices: t,
+                index: bad,
+                vertices: n,
+            });
         }
         faces.push(t);
     }
@@ -726,15 +907,7 @@ fn decode_handles(s: &Section, n: usize) -> Msg<Vec<usize>> {
     let mut handles = Vec::with_capacity(k as usize);
     for (j, c) in s.payload[8..].chunks_exact(4).enumerate() {
         let r = u32_at(c, 0) as usize;
-        if r >= n {
-            return Err(format!(
-                "{}: handle {j} is row {r}, beyond the {n} rest mesh vertices",
-                s.name()
-            ));
-        }
-        if std::mem::replace(&mut seen[r], true) {
-            return Err(format!("{}: handle {j} repeats row {r}", s.name()));
-        }
+        check_handle(format!("{}: ", s.name()), j, r, &mut seen)?;
         handles.push(r);
     }
     Ok(handles)
@@ -745,16 +918,18 @@ fn decode_frames(s: &Section, m_cage: usize, frame_names: usize) -> Msg<Vec<Vec<
     let frames = u64_at(s.payload, 0);
     let m = u64_at(s.payload, 8);
     if m != m_cage as u64 {
-        return Err(format!(
-            "{}: cages of {m} vertices, but the rest cage (CAGE) has {m_cage}",
-            s.name()
-        ));
+        return Err(ContainerError::CageSize {
+            section: s.name(),
+            found: m,
+            expected: m_cage,
+        });
     }
     if frames != frame_names as u64 {
-        return Err(format!(
-            "{}: {frames} frames, but META lists {frame_names} frame names",
-            s.name()
-        ));
+        return Err(ContainerError::FrameCount {
+            section: s.name(),
+            found: frames,
+            expected: frame_names,
+        });
     }
     check_len(s, 16, &[(frames.saturating_mul(m), 12, "F × m")])?;
     let mut cages = Vec::with_capacity(frame_names);
@@ -767,10 +942,12 @@ fn decode_frames(s: &Section, m_cage: usize, frame_names: usize) -> Msg<Vec<Vec<
         for (i, c) in frame.chunks_exact(12).enumerate() {
             let p = [0, 4, 8].map(|o| f32::from_bits(u32_at(c, o)));
             if !p.iter().all(|x| x.is_finite()) {
-                return Err(format!(
-                    "{}: cage of frame {k}: vertex {i} has a non-finite coordinate {p:?}",
-                    s.name()
-                ));
+                return Err(ContainerError::NonFiniteCage {
+                    at: format!("{}: ", s.name()),
+                    frame: k,
+                    vertex: i,
+                    value: p,
+                });
             }
             cage.push(p);
         }
@@ -787,55 +964,55 @@ fn decode(data: &[u8]) -> Msg<CagerFile> {
         // Unknown tags are skipped: later versions may add sections.
         if let Some(slot) = tags.iter().position(|t| *t == s.tag) {
             if let Some(first) = found[slot] {
-                return Err(format!("{} repeats {}", s.name(), first.name()));
+                return Err(ContainerError::RepeatedSection {
+                    section: s.name(),
+                    first: first.name(),
+                });
             }
             found[slot] = Some(s);
         }
     }
     let get = |slot: usize| {
-        found[slot].ok_or_else(|| {
-            format!(
-                "missing required section {} (the file has {})",
-                tag_name(tags[slot]),
-                if all.is_empty() {
-                    "no sections".to_string()
-                } else {
-                    all.iter()
-                        .map(|s| tag_name(s.tag))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                }
-            )
+        found[slot].ok_or_else(|| ContainerError::MissingSection {
+            tag: tag_name(tags[slot]),
+            present: if all.is_empty() {
+                "no sections".to_string()
+            } else {
+                all.iter()
+                    .map(|s| tag_name(s.tag))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            },
         })
     };
     let (meta_s, mesh_s, cage_s, hndl_s, frms_s) = (get(0)?, get(1)?, get(2)?, get(3)?, get(4)?);
 
-    let meta: serde_json::Value = serde_json::from_slice(meta_s.payload)
-        .map_err(|e| format!("{}: invalid JSON metadata: {e}", meta_s.name()))?;
+    let meta: serde_json::Value =
+        serde_json::from_slice(meta_s.payload).map_err(|e| ContainerError::MetadataJson {
+            section: meta_s.name(),
+            error: e.to_string(),
+        })?;
     if !meta.is_object() {
-        return Err(format!(
-            "{}: the metadata is not a JSON object",
-            meta_s.name()
-        ));
+        return Err(ContainerError::MetadataNotObject {
+            section: meta_s.name(),
+        });
     }
-    let meta: MetaIn = serde_json::from_value(meta)
-        .map_err(|e| format!("{}: invalid JSON metadata: {e}", meta_s.name()))?;
-    crate::io::check_frame_names(&meta.frame_names)
-        .map_err(|e| format!("{}: {e}", meta_s.name()))?;
+    let meta: MetaIn = serde_json::from_value(meta).map_err(|e| ContainerError::MetadataJson {
+        section: meta_s.name(),
+        error: e.to_string(),
+    })?;
+    crate::io::check_frame_names(&meta.frame_names).map_err(|error| {
+        ContainerError::FrameNames {
+            at: format!("{}: ", meta_s.name()),
+            error,
+        }
+    })?;
     let rest_mesh = decode_mesh(mesh_s, "rest mesh")?;
     let rest_cage = decode_mesh(cage_s, "rest cage")?;
     let handles = decode_handles(hndl_s, rest_mesh.vertices.len())?;
     let cages = decode_frames(frms_s, rest_cage.vertices.len(), meta.frame_names.len())?;
     if let Some(t) = &meta.frame_times {
-        if t.len() != meta.frame_names.len() {
-            return Err(format!(
-                "{}: {} frame times for {} frames",
-                meta_s.name(),
-                t.len(),
-                meta.frame_names.len()
-            ));
-        }
-        crate::io::check_times(t).map_err(|e| format!("{}: {e}", meta_s.name()))?;
+        check_frame_times(format!("{}: ", meta_s.name()), t, meta.frame_names.len())?;
     }
     Ok(CagerFile {
         header: CagerHeader {

@@ -24,6 +24,20 @@ pub enum Error {
     /// A file is malformed as a whole (binary layout, counts, checksums, missing content).
     #[error("{}: {msg}", path.display())]
     File { path: PathBuf, msg: String },
+    /// A `.cgz` file refused by the codec's checks ([`crate::codec::CodecError`] names the
+    /// section and element; boxed to keep `Error` small).
+    #[error("{}: {error}", path.display())]
+    Cgz {
+        path: PathBuf,
+        error: Box<crate::codec::CodecError>,
+    },
+    /// A `.cager` file refused by the container's checks ([`crate::container::ContainerError`]
+    /// names the section and element; boxed to keep `Error` small).
+    #[error("{}: {error}", path.display())]
+    Container {
+        path: PathBuf,
+        error: Box<crate::container::ContainerError>,
+    },
     /// Input data is well-formed but unusable (e.g. an open cage, a degenerate face).
     #[error("{0}")]
     Invalid(String),

@@ -705,3 +705,38 @@ fn rate_distortion() {
         );
     }
 }
+
+/// A refused `.cgz` is `Error::Cgz` with a typed cause naming the section and offset.
+#[test]
+fn refusals_are_typed_and_name_the_section() {
+    use cager::codec::CodecError;
+    let fx = fixture(12);
+    let (bytes, _) = compress(&fx.input(), &bounded(0.1, ErrorKind::Rms), &no_progress).unwrap();
+    let (tag, at, len) = sections(&bytes)[2].clone();
+    let mut bad = bytes.clone();
+    bad[at + 28 + len / 2] ^= 0x10;
+    match Decoder::from_bytes(&bad, Path::new("bad.cgz")) {
+        Err(cager::Error::Cgz { path, error }) => {
+            assert_eq!(path, Path::new("bad.cgz"));
+            match *error {
+                CodecError::Checksum {
+                    ref section,
+                    offset,
+                    stored,
+                    computed,
+                } => {
+                    assert_eq!((section.as_str(), offset), (tag.as_str(), at));
+                    assert_ne!(stored, computed);
+                }
+                ref e => panic!("expected a checksum error, got {e:?}"),
+            }
+        }
+        other => panic!("expected a .cgz error, got {:?}", other.map(|_| ())),
+    }
+    match Decoder::from_bytes(&bytes[..10], Path::new("bad.cgz")) {
+        Err(cager::Error::Cgz { error, .. }) => {
+            assert_eq!(*error, CodecError::TruncatedHeader { len: 10 })
+        }
+        other => panic!("expected a truncation, got {:?}", other.map(|_| ())),
+    }
+}

@@ -1045,3 +1045,32 @@ fn a_degenerate_rest_cage_gives_an_error_not_nan_coordinates() {
         other => panic!("expected a degenerate-cage error, got {other:?}"),
     }
 }
+
+/// A refused file is `Error::Container` with a typed cause carrying the element at fault, and
+/// the message is the cause's, after the path.
+#[test]
+fn refusals_are_typed_and_name_the_element() {
+    use cager::container::ContainerError;
+    let c = edited(b"HNDL", |p| put_u32(p, 8 + 8, 7));
+    let path = Path::new("typed.cager");
+    match CagerFile::from_bytes(&c, path) {
+        Err(cager::Error::Container { path: p, error }) => {
+            assert_eq!(p, path);
+            match *error {
+                ContainerError::HandleRepeats { handle, row, .. } => {
+                    assert_eq!((handle, row), (2, 7))
+                }
+                ref e => panic!("expected a repeated handle, got {e:?}"),
+            }
+        }
+        other => panic!("expected a container error, got {other:?}"),
+    }
+    let mut bad = sample_bytes();
+    bad[..5].copy_from_slice(b"XXXXX");
+    match CagerFile::from_bytes(&bad, path) {
+        Err(cager::Error::Container { error, .. }) => {
+            assert_eq!(*error, ContainerError::BadMagic { text_mode: false })
+        }
+        other => panic!("expected bad magic, got {other:?}"),
+    }
+}

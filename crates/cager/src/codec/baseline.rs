@@ -68,9 +68,11 @@ pub fn pca_frames(
     }
     let resi_raw = encode_resi(&comps, n, f, ResidualFrame::World, bits);
     let mut out = Vec::new();
-    push_section(&mut out, TAG_MESH, &mesh_raw, level).map_err(Error::Invalid)?;
-    push_section(&mut out, TAG_RESI, &resi_raw, level).map_err(Error::Invalid)?;
-    let res = decode_resi(&resi_raw, n, f).map_err(Error::Invalid)?;
+    push_section(&mut out, TAG_MESH, &mesh_raw, level)
+        .map_err(|e| Error::Invalid(e.to_string()))?;
+    push_section(&mut out, TAG_RESI, &resi_raw, level)
+        .map_err(|e| Error::Invalid(e.to_string()))?;
+    let res = decode_resi(&resi_raw, n, f).map_err(|e| Error::Invalid(e.to_string()))?;
     let recon = &res.basis * res.coefs.transpose();
     let decoded = (0..f)
         .map(|kk| {

@@ -1,6 +1,7 @@
 //! Byte-level building blocks of the `.cgz` payloads: zigzag varints, a bounds-checked reader,
 //! and the uniform quantisers.
 
+use super::CodecError;
 use crate::Point;
 
 /// Maps signed to unsigned so that small magnitudes get short varints: 0, −1, 1, −2 → 0, 1, 2, 3.
@@ -45,7 +46,7 @@ pub(crate) struct Reader<'a> {
     what: &'static str,
 }
 
-pub(crate) type Msg<T> = std::result::Result<T, String>;
+pub(crate) type Msg<T> = std::result::Result<T, CodecError>;
 
 impl<'a> Reader<'a> {
     pub(crate) fn new(data: &'a [u8], what: &'static str) -> Self {
@@ -56,12 +57,12 @@ impl<'a> Reader<'a> {
     }
     pub(crate) fn bytes(&mut self, len: usize) -> Msg<&'a [u8]> {
         if len > self.remaining() {
-            return Err(format!(
-                "section {}: payload ends early (needs {len} more bytes at offset {}, {} left)",
-                self.what,
-                self.pos,
-                self.remaining()
-            ));
+            return Err(CodecError::PayloadEnds {
+                section: self.what,
+                needed: len,
+                offset: self.pos,
+                left: self.remaining(),
+            });
         }
         let s = &self.data[self.pos..self.pos + len];
         self.pos += len;
@@ -84,10 +85,11 @@ impl<'a> Reader<'a> {
     pub(crate) fn f64(&mut self, field: &str) -> Msg<f64> {
         let v = f64::from_le_bytes(self.bytes(8)?.try_into().expect("8 bytes"));
         if !v.is_finite() {
-            return Err(format!(
-                "section {}: {field} is not finite ({v})",
-                self.what
-            ));
+            return Err(CodecError::NotFinite {
+                section: self.what,
+                field: field.to_string(),
+                value: v,
+            });
         }
         Ok(v)
     }
@@ -104,10 +106,10 @@ impl<'a> Reader<'a> {
                 return Ok(v);
             }
         }
-        Err(format!(
-            "section {}: malformed varint ending at offset {}",
-            self.what, self.pos
-        ))
+        Err(CodecError::Varint {
+            section: self.what,
+            offset: self.pos,
+        })
     }
     pub(crate) fn ivarint(&mut self) -> Msg<i64> {
         Ok(unzigzag(self.varint()?))
@@ -119,21 +121,19 @@ impl<'a> Reader<'a> {
         let fits = usize::try_from(v)
             .ok()
             .filter(|&c| c.saturating_mul(min_bytes_each) <= self.remaining());
-        fits.ok_or_else(|| {
-            format!(
-                "section {}: {field} = {v} does not fit in the {} bytes left",
-                self.what,
-                self.remaining()
-            )
+        fits.ok_or_else(|| CodecError::Count {
+            section: self.what,
+            field: field.to_string(),
+            value: v,
+            left: self.remaining(),
         })
     }
     pub(crate) fn finish(&self) -> Msg<()> {
         if self.remaining() != 0 {
-            return Err(format!(
-                "section {}: {} unexpected bytes after the content",
-                self.what,
-                self.remaining()
-            ));
+            return Err(CodecError::TrailingContent {
+                section: self.what,
+                extra: self.remaining(),
+            });
         }
         Ok(())
     }

@@ -5,7 +5,7 @@ use super::format::{
     TAG_META, TAG_RESI, TAG_TRAJ,
 };
 use super::payload::{decode_cage, decode_mesh, decode_resi, decode_traj, Residual};
-use super::{local, CgzMeta, ResidualFrame};
+use super::{local, CgzMeta, CodecError, ResidualFrame};
 use crate::coords::CageCoordinates;
 use crate::pipeline::reconstruct_block;
 use crate::{Error, Point, Result, TriMesh};
@@ -49,56 +49,58 @@ impl std::fmt::Debug for Decoder {
 }
 
 /// Parses and validates all sections of `data` (see `docs/codec.md`).
-pub(crate) fn parse(data: &[u8]) -> std::result::Result<Parsed, String> {
+pub(crate) fn parse(data: &[u8]) -> std::result::Result<Parsed, CodecError> {
     let count = parse_file_header(data)?;
     let mut payloads: [Option<Vec<u8>>; 5] = Default::default();
     let mut offset = FILE_HEADER_LEN;
     for s in 0..count {
         if offset >= data.len() {
-            return Err(format!(
-                "truncated: the header announces {count} sections, the file ends after {s}"
-            ));
+            return Err(CodecError::SectionCount { count, found: s });
         }
         let sec = parse_section(&data[offset..], offset)?;
         if let Some(i) = REQUIRED.iter().position(|t| *t == sec.tag) {
             if payloads[i].is_some() {
-                return Err(format!("section {} appears twice", tag_str(&sec.tag)));
+                return Err(CodecError::RepeatedSection {
+                    section: tag_str(&sec.tag),
+                });
             }
             payloads[i] = Some(sec.payload()?);
         }
         offset += sec.stored_total;
     }
     if offset != data.len() {
-        return Err(format!(
-            "{} unexpected bytes after the last of the {count} sections",
-            data.len() - offset
-        ));
+        return Err(CodecError::TrailingBytes {
+            extra: data.len() - offset,
+            count,
+        });
     }
     let take = |i: usize| {
         payloads[i]
             .as_deref()
-            .ok_or_else(|| format!("section {} is missing", tag_str(&REQUIRED[i])))
+            .ok_or_else(|| CodecError::MissingSection {
+                section: tag_str(&REQUIRED[i]),
+            })
     };
     debug_assert_eq!(REQUIRED, [TAG_MESH, TAG_CAGE, TAG_TRAJ, TAG_RESI, TAG_META]);
     let rest_mesh = decode_mesh(take(0)?)?;
     let rest_cage = decode_cage(take(1)?)?;
     let cages = decode_traj(take(2)?, rest_cage.vertices.len())?;
     let residual = decode_resi(take(3)?, rest_mesh.vertices.len(), cages.len())?;
-    let meta: CgzMeta = serde_json::from_slice(take(4)?)
-        .map_err(|e| format!("section META: not valid metadata JSON: {e}"))?;
+    let meta: CgzMeta = serde_json::from_slice(take(4)?).map_err(|e| CodecError::MetaJson {
+        error: e.to_string(),
+    })?;
     if meta.frame_names.len() != cages.len() {
-        return Err(format!(
-            "section META: {} frame names for {} frames",
-            meta.frame_names.len(),
-            cages.len()
-        ));
+        return Err(CodecError::MetaFrameCount {
+            names: meta.frame_names.len(),
+            frames: cages.len(),
+        });
     }
-    crate::io::check_frame_names(&meta.frame_names).map_err(|e| format!("section META: {e}"))?;
+    crate::io::check_frame_names(&meta.frame_names)
+        .map_err(|error| CodecError::MetaFrameNames { error })?;
     if !(meta.diagonal.is_finite() && meta.diagonal > 0.0) {
-        return Err(format!(
-            "section META: diagonal {} is not a positive length",
-            meta.diagonal
-        ));
+        return Err(CodecError::MetaDiagonal {
+            diagonal: meta.diagonal,
+        });
     }
     Ok(Parsed {
         rest_mesh,
@@ -118,7 +120,10 @@ impl Decoder {
 
     /// As [`Decoder::open`] on bytes held in memory; `name` only names them in errors.
     pub fn from_bytes(data: &[u8], name: &Path) -> Result<Decoder> {
-        let parsed = parse(data).map_err(|msg| Error::file(name, msg))?;
+        let parsed = parse(data).map_err(|error| Error::Cgz {
+            path: name.to_path_buf(),
+            error: Box::new(error),
+        })?;
         let coords = parsed
             .meta
             .coords()

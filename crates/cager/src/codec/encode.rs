@@ -390,7 +390,8 @@ pub fn compress(
                 (TAG_META, &meta_raw, &mut sizes.meta),
             ] {
                 let before = out.len();
-                push_section(&mut out, tag, raw, options.level).map_err(Error::Invalid)?;
+                push_section(&mut out, tag, raw, options.level)
+                    .map_err(|e| Error::Invalid(e.to_string()))?;
                 *slot = out.len() - before;
             }
             sizes.total = out.len();

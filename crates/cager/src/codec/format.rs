@@ -2,6 +2,7 @@
 //! The byte-level specification is `docs/codec.md`.
 
 use super::bits::Msg;
+use super::CodecError;
 
 /// The newest `.cgz` format version this code writes and reads. Version 2 adds the META keys
 /// `coordinates` and `coordinate_params` (coordinates other than MVC); files without them are
@@ -48,8 +49,10 @@ pub(crate) fn file_header(version: u32, sections: u32) -> Vec<u8> {
 /// Appends one section holding `raw`, zstd-compressed at `level` (stored as is when compression
 /// does not pay or would exceed [`max_raw_len`]).
 pub(crate) fn push_section(out: &mut Vec<u8>, tag: [u8; 4], raw: &[u8], level: i32) -> Msg<()> {
-    let packed = zstd::bulk::compress(raw, level)
-        .map_err(|e| format!("zstd failed on section {}: {e}", tag_str(&tag)))?;
+    let packed = zstd::bulk::compress(raw, level).map_err(|e| CodecError::Compress {
+        section: tag_str(&tag),
+        error: e.to_string(),
+    })?;
     let (enc, stored): (u8, &[u8]) =
         if packed.len() < raw.len() && raw.len() as u64 <= max_raw_len(packed.len() as u64) {
             (ENC_ZSTD, &packed)
@@ -97,19 +100,27 @@ impl RawSection<'_> {
         match self.enc {
             ENC_STORED => Ok(self.stored.to_vec()),
             _ => {
-                let mut dec = zstd::stream::read::Decoder::with_buffer(self.stored)
-                    .map_err(|e| format!("section {name}: cannot start zstd: {e}"))?;
+                let mut dec =
+                    zstd::stream::read::Decoder::with_buffer(self.stored).map_err(|e| {
+                        CodecError::ZstdStart {
+                            section: name.clone(),
+                            error: e.to_string(),
+                        }
+                    })?;
                 let mut out = Vec::new();
                 (&mut dec)
                     .take(self.raw_len + 1)
                     .read_to_end(&mut out)
-                    .map_err(|e| format!("section {name}: corrupt zstd data: {e}"))?;
+                    .map_err(|e| CodecError::ZstdCorrupt {
+                        section: name.clone(),
+                        error: e.to_string(),
+                    })?;
                 if out.len() as u64 != self.raw_len {
-                    return Err(format!(
-                        "section {name}: decompresses to {} bytes, its header says {}",
-                        out.len(),
-                        self.raw_len
-                    ));
+                    return Err(CodecError::RawLength {
+                        section: name,
+                        found: out.len(),
+                        declared: self.raw_len,
+                    });
                 }
                 Ok(out)
             }
@@ -121,25 +132,20 @@ impl RawSection<'_> {
 pub(crate) fn parse_file_header(data: &[u8]) -> Msg<u32> {
     if data.len() < FILE_HEADER_LEN {
         if !CGZ_MAGIC.starts_with(&data[..data.len().min(8)]) {
-            return Err("not a .cgz file (wrong magic bytes)".into());
+            return Err(CodecError::NotCgz);
         }
-        return Err(format!(
-            "truncated: {} bytes, shorter than the {FILE_HEADER_LEN}-byte file header",
-            data.len()
-        ));
+        return Err(CodecError::TruncatedHeader { len: data.len() });
     }
     if data[..8] != CGZ_MAGIC {
-        return Err("not a .cgz file (wrong magic bytes)".into());
+        return Err(CodecError::NotCgz);
     }
     let version = u32::from_le_bytes(data[8..12].try_into().expect("4 bytes"));
     if version == 0 || version > CGZ_VERSION {
-        return Err(format!(
-            "unsupported .cgz version {version} (this build reads versions 1 to {CGZ_VERSION})"
-        ));
+        return Err(CodecError::Version { version });
     }
     let flags = u32::from_le_bytes(data[12..16].try_into().expect("4 bytes"));
     if flags != 0 {
-        return Err(format!("unknown flags {flags:#x} (version 1 defines none)"));
+        return Err(CodecError::Flags { flags });
     }
     Ok(u32::from_le_bytes(
         data[16..20].try_into().expect("4 bytes"),
@@ -149,47 +155,58 @@ pub(crate) fn parse_file_header(data: &[u8]) -> Msg<u32> {
 /// Reads the section starting at `data[0]`, checking its bounds and CRC.
 pub(crate) fn parse_section(data: &[u8], offset: usize) -> Msg<RawSection<'_>> {
     if data.len() < SECTION_HEADER_LEN {
-        return Err(format!(
-            "truncated: section header at offset {offset} needs {SECTION_HEADER_LEN} bytes, {} left",
-            data.len()
-        ));
+        return Err(CodecError::TruncatedSectionHeader {
+            offset,
+            left: data.len(),
+        });
     }
     let tag: [u8; 4] = data[0..4].try_into().expect("4 bytes");
     let name = tag_str(&tag);
     let enc = data[4];
     if enc != ENC_STORED && enc != ENC_ZSTD {
-        return Err(format!("section {name}: unknown encoding {enc}"));
+        return Err(CodecError::Encoding {
+            section: name,
+            encoding: enc,
+        });
     }
     if data[5..8] != [0, 0, 0] {
-        return Err(format!(
-            "section {name}: reserved header bytes are not zero"
-        ));
+        return Err(CodecError::Reserved { section: name });
     }
     let stored_len = u64::from_le_bytes(data[8..16].try_into().expect("8 bytes"));
     let raw_len = u64::from_le_bytes(data[16..24].try_into().expect("8 bytes"));
     let crc = u32::from_le_bytes(data[24..28].try_into().expect("4 bytes"));
     let left = (data.len() - SECTION_HEADER_LEN) as u64;
     if stored_len > left {
-        return Err(format!(
-            "truncated: section {name} at offset {offset} declares {stored_len} bytes, only {left} remain"
-        ));
+        return Err(CodecError::TruncatedSection {
+            section: name,
+            offset,
+            declared: stored_len,
+            left,
+        });
     }
     if enc == ENC_STORED && raw_len != stored_len {
-        return Err(format!(
-            "section {name}: stored uncompressed but its raw length {raw_len} differs from {stored_len}"
-        ));
+        return Err(CodecError::StoredLength {
+            section: name,
+            raw: raw_len,
+            stored: stored_len,
+        });
     }
     if raw_len > max_raw_len(stored_len) {
-        return Err(format!(
-            "section {name}: declares {raw_len} decompressed bytes for {stored_len} stored, beyond the format's limit"
-        ));
+        return Err(CodecError::RawLimit {
+            section: name,
+            raw: raw_len,
+            stored: stored_len,
+        });
     }
     let stored = &data[SECTION_HEADER_LEN..SECTION_HEADER_LEN + stored_len as usize];
     let actual = crc32fast::hash(stored);
     if actual != crc {
-        return Err(format!(
-            "section {name} at offset {offset}: checksum mismatch (stored {crc:#010x}, computed {actual:#010x}): the file is corrupt"
-        ));
+        return Err(CodecError::Checksum {
+            section: name,
+            offset,
+            stored: crc,
+            computed: actual,
+        });
     }
     Ok(RawSection {
         tag,

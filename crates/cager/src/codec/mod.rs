@@ -21,6 +21,7 @@ mod baseline;
 mod bits;
 mod decode;
 mod encode;
+mod error;
 mod format;
 mod local;
 mod payload;
@@ -32,6 +33,7 @@ pub use decode::{Decoder, BLOCK};
 pub use encode::{
     compress, compress_to_file, CodecInput, CodecTimes, CompressReport, SectionBytes,
 };
+pub use error::CodecError;
 pub use format::{CGZ_MAGIC, CGZ_VERSION};
 pub use payload::Residual;
 pub use pc2::{write_obj_frames, write_pc2};

@@ -4,6 +4,7 @@
 
 use super::bits::{put_f64, put_ivarint, put_u32, put_u64, scalar_step, Grid, Msg, Reader};
 use super::wavelet;
+use super::CodecError;
 use super::ResidualFrame;
 use crate::{Point, TriMesh};
 use faer::Mat;
@@ -12,20 +13,26 @@ use faer::Mat;
 /// the decoders far from i64 overflow and every dequantised value finite).
 const MAX_Q: i64 = 1 << 40;
 
-fn check_q(section: &str, v: i64, field: &str) -> Msg<i64> {
+fn check_q(section: &'static str, v: i64, field: &'static str) -> Msg<i64> {
     if v.abs() > MAX_Q {
-        return Err(format!(
-            "section {section}: {field} {v} is out of range (|value| ≤ 2^40)"
-        ));
+        return Err(CodecError::OutOfRange {
+            section,
+            field,
+            value: v,
+        });
     }
     Ok(v)
 }
 
-fn check_bits(section: &str, bits: u32, lo: u32, hi: u32, field: &str) -> Msg<u32> {
+fn check_bits(section: &'static str, bits: u32, lo: u32, hi: u32, field: &'static str) -> Msg<u32> {
     if !(lo..=hi).contains(&bits) {
-        return Err(format!(
-            "section {section}: {field} = {bits}, expected {lo} to {hi}"
-        ));
+        return Err(CodecError::Bits {
+            section,
+            field,
+            value: bits,
+            lo,
+            hi,
+        });
     }
     Ok(bits)
 }
@@ -49,11 +56,12 @@ fn read_faces(r: &mut Reader<'_>, count: usize, vertices: usize) -> Msg<Vec<[usi
             let d = check_q(r.what(), r.ivarint()?, "index delta")?;
             prev += d;
             if prev < 0 || prev as u64 >= vertices as u64 {
-                return Err(format!(
-                    "section {}: triangle {t} has index {prev}, expected 0 to {}",
-                    r.what(),
-                    vertices as i64 - 1
-                ));
+                return Err(CodecError::TriangleIndex {
+                    section: r.what(),
+                    triangle: t,
+                    index: prev,
+                    vertices,
+                });
             }
             *c = prev as usize;
         }
@@ -73,18 +81,21 @@ fn read_grid(r: &mut Reader<'_>) -> Msg<Grid> {
     let origin = [r.f64("origin x")?, r.f64("origin y")?, r.f64("origin z")?];
     let step = r.f64("step")?;
     if step <= 0.0 {
-        return Err(format!("section {}: step {step} is not positive", r.what()));
+        return Err(CodecError::Step {
+            section: r.what(),
+            step,
+        });
     }
     Ok(Grid { origin, step })
 }
 
-fn dequantise_checked(r: &Reader<'_>, g: &Grid, q: [i64; 3], what: &str) -> Msg<Point> {
+fn dequantise_checked(r: &Reader<'_>, g: &Grid, q: [i64; 3], vertex: usize) -> Msg<Point> {
     let p = g.dequantise(q);
     if !p.iter().all(|c| c.is_finite()) {
-        return Err(format!(
-            "section {}: {what} decodes to a non-finite point",
-            r.what()
-        ));
+        return Err(CodecError::NonFiniteVertex {
+            section: r.what(),
+            vertex,
+        });
     }
     Ok(p)
 }
@@ -120,10 +131,11 @@ pub(crate) fn decode_mesh(raw: &[u8]) -> Msg<TriMesh> {
     let grid = read_grid(&mut r)?;
     // Each vertex takes at least 3 bytes, each triangle at least 3.
     if n == 0 || n.saturating_add(f).saturating_mul(3) > r.remaining() {
-        return Err(format!(
-            "section MESH: {n} vertices and {f} triangles cannot fit in {} bytes",
-            r.remaining()
-        ));
+        return Err(CodecError::MeshCounts {
+            vertices: n,
+            triangles: f,
+            left: r.remaining(),
+        });
     }
     let mut vertices = Vec::with_capacity(n);
     let mut q = [0i64; 3];
@@ -135,7 +147,7 @@ pub(crate) fn decode_mesh(raw: &[u8]) -> Msg<TriMesh> {
                 "position",
             )?;
         }
-        vertices.push(dequantise_checked(&r, &grid, q, &format!("vertex {i}"))?);
+        vertices.push(dequantise_checked(&r, &grid, q, i)?);
     }
     let faces = read_faces(&mut r, f, n)?;
     r.finish()?;
@@ -161,10 +173,11 @@ pub(crate) fn decode_cage(raw: &[u8]) -> Msg<TriMesh> {
     let m = r.count("vertex count", 0)?;
     let g = r.count("triangle count", 0)?;
     if m < 4 || g < 4 || m.saturating_mul(24).saturating_add(g.saturating_mul(3)) > r.remaining() {
-        return Err(format!(
-            "section CAGE: {m} vertices and {g} triangles: not a closed cage, or more than {} bytes hold",
-            r.remaining()
-        ));
+        return Err(CodecError::CageCounts {
+            vertices: m,
+            triangles: g,
+            left: r.remaining(),
+        });
     }
     let mut vertices = Vec::with_capacity(m);
     for _ in 0..m {
@@ -219,18 +232,20 @@ pub(crate) fn decode_traj(raw: &[u8], m_expected: usize) -> Msg<Vec<Vec<Point>>>
     let frames = r.count("frame count", 0)?;
     let m = r.count("cage vertex count", 0)?;
     if m != m_expected {
-        return Err(format!(
-            "section TRAJ: {m} cage vertices, the rest cage has {m_expected}"
-        ));
+        return Err(CodecError::TrajCageSize {
+            found: m,
+            expected: m_expected,
+        });
     }
     check_bits(r.what(), r.u32()?, 1, 31, "bits")?;
     let levels = check_bits(r.what(), r.u32()?, 0, 10, "wavelet levels")?;
     let grid = read_grid(&mut r)?;
     if frames == 0 || frames.saturating_mul(3 * m) > r.remaining() {
-        return Err(format!(
-            "section TRAJ: {frames} frames of {m} cage vertices cannot fit in {} bytes",
-            r.remaining()
-        ));
+        return Err(CodecError::TrajCounts {
+            frames,
+            vertices: m,
+            left: r.remaining(),
+        });
     }
     let mut coef = vec![0i64; frames * 3 * m];
     for k in 0..frames {
@@ -247,7 +262,11 @@ pub(crate) fn decode_traj(raw: &[u8], m_expected: usize) -> Msg<Vec<Vec<Point>>>
             let v = check_q(r.what(), v, "cage coordinate")?;
             let c = grid.origin[t % 3] + v as f64 * grid.step;
             if !c.is_finite() {
-                return Err("section TRAJ: a cage coordinate decodes to a non-finite value".into());
+                return Err(CodecError::TrajNonFinite {
+                    frame: k,
+                    vertex: t / 3,
+                    axis: t % 3,
+                });
             }
             cages[k][t / 3][t % 3] = c;
         }
@@ -331,14 +350,17 @@ pub(crate) fn decode_resi(raw: &[u8], n_expected: usize, f_expected: usize) -> M
     let n = r.count("vertex count", 0)?;
     let frames = r.count("frame count", 0)?;
     if n != n_expected || frames != f_expected {
-        return Err(format!(
-            "section RESI: {n} vertices and {frames} frames, the mesh has {n_expected} and the cages {f_expected}"
-        ));
+        return Err(CodecError::ResiSize {
+            vertices: n,
+            frames,
+            expected_vertices: n_expected,
+            expected_frames: f_expected,
+        });
     }
     let frame = match r.u8()? {
         0 => ResidualFrame::World,
         1 => ResidualFrame::Local,
-        v => return Err(format!("section RESI: unknown residual frame {v}")),
+        value => return Err(CodecError::ResiFrame { value }),
     };
     check_bits(r.what(), r.u32()?, 2, 31, "bits")?;
     let needed = rank
@@ -346,20 +368,24 @@ pub(crate) fn decode_resi(raw: &[u8], n_expected: usize, f_expected: usize) -> M
         .saturating_add(rank.saturating_mul(3 * n))
         .saturating_add(rank.saturating_mul(frames));
     if needed > r.remaining() {
-        return Err(format!(
-            "section RESI: rank {rank} for {n} vertices and {frames} frames cannot fit in {} bytes",
-            r.remaining()
-        ));
+        return Err(CodecError::ResiCounts {
+            rank,
+            vertices: n,
+            frames,
+            left: r.remaining(),
+        });
     }
     let mut steps = Vec::with_capacity(rank);
-    for _ in 0..rank {
+    for component in 0..rank {
         let b = r.f64("basis step")?;
         let c = r.f64("coefficient step")?;
         // With |q| ≤ 2^40 a step below 2^900 keeps every dequantised value finite.
         if !(b > 0.0 && c > 0.0 && b < 1e270 && c < 1e270) {
-            return Err(format!(
-                "section RESI: quantisation steps {b}, {c} are out of range"
-            ));
+            return Err(CodecError::ResiSteps {
+                component,
+                basis: b,
+                coefficient: c,
+            });
         }
         steps.push((b, c));
     }
