@@ -330,7 +330,7 @@ fn report(
     let jitter = plots::jitter_plot(cage_motion.per_frame(), mesh_jitter, diag);
     let sigma_phi = singular_values(phi.as_ref())?;
     let sigma_handles = singular_values(gather_rows(phi.as_ref(), &h.handles).as_ref())?;
-    cager::simd::clear_upper_vector_state();
+    cager::clear_upper_vector_state();
     lap(&mut times.spectrum);
     let tau = h.params.pointer("/fit/tau").and_then(|t| t.as_f64());
     if tau.is_none() {

@@ -111,7 +111,7 @@ impl CagerHeader {
 
 /// What `coordinate_params` stores for `coords`: null when they have no parameters (MVC), so
 /// that such files stay version 1.
-pub fn coordinate_params_of(coords: crate::coords::Coordinates) -> serde_json::Value {
+pub(crate) fn coordinate_params_of(coords: crate::coords::Coordinates) -> serde_json::Value {
     let p = coords.params();
     if p.as_object().is_some_and(|o| o.is_empty()) {
         serde_json::Value::Null

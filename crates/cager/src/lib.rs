@@ -3,6 +3,10 @@
 //! Pipeline: [`coords`] computes cage coordinates Φ of the rest mesh, [`maxvol`] picks the handle
 //! rows, [`fit::CageFit`] precomputes the regularised inverse once and then turns each frame into a
 //! cage with one small matrix product. [`metrics`] measures the result, [`container`] stores it.
+//!
+//! The modules below are the public API (docs/architecture.md lists what each exports); the
+//! deterministic parallel map and the vector-state reset are re-exported here from crate-private
+//! modules.
 
 pub mod cage;
 pub mod codec;
@@ -18,14 +22,16 @@ pub mod laplacian;
 pub mod maxvol;
 pub mod mesh;
 pub mod metrics;
-pub mod parallel;
 pub mod pipeline;
 pub mod rotation;
 pub mod shells;
-pub mod simd;
 pub mod smooth;
 pub mod transfer;
 
+pub(crate) mod parallel;
+pub(crate) mod simd;
+
 pub use error::{Error, Result};
 pub use mesh::{Point, TriMesh};
-pub use parallel::par_map_in_order;
+pub use parallel::{fix_linear_algebra_parallelism, par_map_in_order};
+pub use simd::clear_upper_vector_state;

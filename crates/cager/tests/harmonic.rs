@@ -229,7 +229,7 @@ fn same_bits_for_one_and_several_threads() {
             .build()
             .unwrap()
             .install(|| {
-                cager::parallel::fix_linear_algebra_parallelism();
+                cager::fix_linear_algebra_parallelism();
                 harmonic_coordinates(&cv, &cf, &pts, 20).unwrap()
             })
     };

@@ -164,7 +164,7 @@ pub const DEFAULT_MAX_FRAMES: u64 = 1_000_000;
 
 /// The frame-count limit: `CAGER_MAX_FRAMES` or [`DEFAULT_MAX_FRAMES`]. A few bytes of glTF can
 /// ask for millions of sampled frames; this refuses them before any work.
-pub fn max_frames() -> Result<u64> {
+pub(crate) fn max_frames() -> Result<u64> {
     env_limit("CAGER_MAX_FRAMES", DEFAULT_MAX_FRAMES)
 }
 
