@@ -24,12 +24,32 @@ pub enum Error {
     /// A file is malformed as a whole (binary layout, counts, checksums, missing content).
     #[error("{}: {msg}", path.display())]
     File { path: PathBuf, msg: String },
+    /// A `.cgz` file refused by the codec's checks ([`crate::codec::CodecError`] names the
+    /// section and element; boxed to keep `Error` small).
+    #[error("{}: {error}", path.display())]
+    Cgz {
+        path: PathBuf,
+        error: Box<crate::codec::CodecError>,
+    },
+    /// A `.cager` file refused by the container's checks ([`crate::container::ContainerError`]
+    /// names the section and element; boxed to keep `Error` small).
+    #[error("{}: {error}", path.display())]
+    Container {
+        path: PathBuf,
+        error: Box<crate::container::ContainerError>,
+    },
     /// Input data is well-formed but unusable (e.g. an open cage, a degenerate face).
     #[error("{0}")]
     Invalid(String),
     /// A numerical failure that the input causes (e.g. a cage vertex that influences nothing).
     #[error("{0}")]
     Numerical(String),
+    /// Cage coordinates that are not finite at mesh vertex (row of Φ) `vertex`: the cage is
+    /// closed and oriented but degenerate. `what` names the coordinates and any context.
+    #[error(
+        "{what}: the cage gives non-finite coordinates at mesh vertex {vertex} (a degenerate cage)"
+    )]
+    DegenerateCage { what: String, vertex: usize },
     /// A generated cage refused by its checks: its measurements and every check it fails, so a
     /// caller can show the quality table or try other options.
     #[error(
@@ -73,6 +93,10 @@ impl Error {
         match self {
             Error::Invalid(m) => Error::Invalid(format!("{what}: {m}")),
             Error::Numerical(m) => Error::Numerical(format!("{what}: {m}")),
+            Error::DegenerateCage { what: w, vertex } => Error::DegenerateCage {
+                what: format!("{what}: {w}"),
+                vertex,
+            },
             e => e,
         }
     }
