@@ -6,8 +6,8 @@
 //!
 //! CARGO_PROFILE_DEV_OPT_LEVEL=3 cargo run -p cager --example fit_eval [-- CORPUS_DIR]
 //!
-//! FIT_VARIANTS="tau,w,temporal,smoothing;..." lists the variants (default: the default
-//! options); EVAL_ONLY=a,b keeps the cages whose name contains a or b.
+//! FIT_VARIANTS="tau,w,temporal,smoothing[,fixed|estimated];..." lists the variants (default:
+//! the default options); EVAL_ONLY=a,b keeps the cages whose name contains a or b.
 
 use cager::cage::prepare_cage;
 use cager::coords::mean_value_coordinates;
@@ -15,6 +15,7 @@ use cager::fit::{CageFit, FitOptions};
 use cager::io::{read_mesh, FrameSource};
 use cager::mesh::bounding_box_diagonal;
 use cager::pipeline::{evaluate, Evaluation};
+use cager::smooth::SmoothingRule;
 use cager::Point;
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -26,18 +27,28 @@ const EXTENT_MAX: f64 = 1.3;
 const KG_MAX_OVER_LS: f64 = 1.03;
 
 fn variant(spec: &str) -> (String, FitOptions) {
-    let v: Vec<f64> = spec
-        .split(',')
-        .map(|x| x.trim().parse().expect("FIT_VARIANTS: numbers"))
+    let mut fields: Vec<&str> = spec.split(',').map(str::trim).collect();
+    // A trailing "estimated" or "fixed" names the smoothing rule (default: fixed).
+    let rule: SmoothingRule = match fields.last().and_then(|f| f.parse().ok()) {
+        Some(r) => {
+            fields.pop();
+            r
+        }
+        None => SmoothingRule::Fixed,
+    };
+    let v: Vec<f64> = fields
+        .iter()
+        .map(|x| x.parse().expect("FIT_VARIANTS: numbers"))
         .collect();
-    assert_eq!(v.len(), 4, "FIT_VARIANTS: tau,w,temporal,smoothing");
+    assert_eq!(v.len(), 4, "FIT_VARIANTS: tau,w,temporal,smoothing[,rule]");
     (
-        format!("τ {} w {} pull {} smooth {}", v[0], v[1], v[2], v[3]),
+        format!("τ {} w {} pull {} smooth {} {rule}", v[0], v[1], v[2], v[3]),
         FitOptions {
             tau: v[0],
             prior_weight: Some(v[1]),
             temporal: v[2],
             smoothing: v[3],
+            smoothing_rule: rule,
             ..FitOptions::default()
         },
     )
@@ -64,6 +75,42 @@ fn cell(e: &Evaluation) -> String {
         "{:.3} / {:.2}x / {:.2}x / {:.3}",
         e.error.rms, e.jitter_ratio, e.extent, e.error.kg
     )
+}
+
+/// One cage's row: least squares, the per-frame soft split and each variant on `frames`.
+fn evaluate_cage(
+    name: &str,
+    cage_path: &std::path::Path,
+    frames: &[Vec<Point>],
+    ls: &FitOptions,
+    old: &FitOptions,
+    variants: &[(String, FitOptions)],
+) -> cager::Result<Row> {
+    let rest = &frames[0];
+    let diag = bounding_box_diagonal(rest);
+    let (cage, _) = prepare_cage(read_mesh(cage_path)?, name)?;
+    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, rest)?;
+    let run = |o: &FitOptions| -> cager::Result<(Evaluation, usize)> {
+        let fit = CageFit::new(phi.as_ref(), &cage, o)?;
+        Ok((
+            evaluate(&fit, &phi, frames, &cage.vertices, diag),
+            fit.regularised(),
+        ))
+    };
+    let (ls_e, _) = run(ls)?;
+    let (old_e, regularised) = run(old)?;
+    let new = variants
+        .iter()
+        .map(|(_, o)| run(o).map(|r| r.0))
+        .collect::<cager::Result<Vec<_>>>()?;
+    Ok(Row {
+        name: name.into(),
+        m: cage.vertices.len(),
+        regularised,
+        ls: ls_e,
+        old: old_e,
+        new,
+    })
 }
 
 fn main() {
@@ -113,37 +160,32 @@ fn main() {
     let mut loaded: Option<(PathBuf, Vec<Vec<Point>>)> = None;
     for (name, seq, cage_path) in &entries {
         if loaded.as_ref().is_none_or(|(p, _)| p != seq) {
-            let src = FrameSource::open(seq).expect("sequence");
-            let frames: Vec<Vec<Point>> = (0..src.len())
-                .into_par_iter()
-                .map(|k| src.read_frame(k).expect("frame").vertices)
-                .collect();
-            loaded = Some((seq.clone(), frames));
+            let frames = FrameSource::open(seq).and_then(|src| {
+                (0..src.len())
+                    .into_par_iter()
+                    .map(|k| src.read_frame(k).map(|f| f.vertices))
+                    .collect::<cager::Result<Vec<Vec<Point>>>>()
+            });
+            match frames {
+                Ok(f) => loaded = Some((seq.clone(), f)),
+                Err(e) => {
+                    refused.push(format!("{name} (sequence: {e})"));
+                    loaded = None;
+                    continue;
+                }
+            }
         }
         let frames = &loaded.as_ref().expect("loaded").1;
-        let rest = &frames[0];
-        let diag = bounding_box_diagonal(rest);
-        let (cage, _) = prepare_cage(read_mesh(cage_path).expect("cage"), name).expect("cage");
-        let phi = mean_value_coordinates(&cage.vertices, &cage.faces, rest).expect("Φ");
-        let run = |o: &FitOptions| {
-            let fit = CageFit::new(phi.as_ref(), &cage, o).expect("fit");
-            (
-                evaluate(&fit, &phi, frames, &cage.vertices, diag),
-                fit.regularised(),
-            )
-        };
-        let (ls_e, _) = run(&ls);
-        let (old_e, regularised) = run(&old);
-        let new = variants.iter().map(|(_, o)| run(o).0).collect();
-        eprintln!("{name} done");
-        rows.push(Row {
-            name: name.clone(),
-            m: cage.vertices.len(),
-            regularised,
-            ls: ls_e,
-            old: old_e,
-            new,
-        });
+        match evaluate_cage(name, cage_path, frames, &ls, &old, &variants) {
+            Ok(row) => {
+                eprintln!("{name} done");
+                rows.push(row);
+            }
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                refused.push(format!("{name} (fit_eval: {e})"));
+            }
+        }
     }
     for (vi, (label, _)) in variants.iter().enumerate() {
         println!("\n### {label}\n");
@@ -205,6 +247,9 @@ fn main() {
         worst(label, &|r| &r.new[vi]);
     }
     if !refused.is_empty() {
-        println!("\nRefused by the generator: {}", refused.join("; "));
+        println!(
+            "\nNot evaluated (refused by the generator, or fit_eval failed): {}",
+            refused.join("; ")
+        );
     }
 }

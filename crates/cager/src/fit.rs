@@ -14,7 +14,7 @@
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::rotation::{closest_rotation, Mat3};
-use crate::smooth::FixedLag;
+use crate::smooth::{FixedLag, SmoothingRule, Strength};
 use crate::{Error, Point, Result, TriMesh};
 use faer::{Mat, MatRef};
 use serde::{Deserialize, Serialize};
@@ -93,6 +93,10 @@ pub struct FitOptions {
     /// frames have been solved.
     #[serde(default = "default_smoothing_lag")]
     pub smoothing_lag: usize,
+    /// How `smoothing` sets the strengths: λ = smoothing · σ₁² (fixed), or smoothing times
+    /// each direction's noise-to-roughness ratio estimated from the sequence.
+    #[serde(default)]
+    pub smoothing_rule: SmoothingRule,
 }
 
 /// The default look-ahead of the temporal smoother, in frames.
@@ -115,6 +119,7 @@ impl Default for FitOptions {
             prior_weight: Some(DEFAULT_PRIOR_WEIGHT),
             smoothing: 0.0,
             smoothing_lag: DEFAULT_SMOOTHING_LAG,
+            smoothing_rule: SmoothingRule::Fixed,
         }
     }
 }
@@ -171,8 +176,8 @@ pub struct CageFit {
 struct SmoothBasis {
     /// m × m: orthonormal directions W = [V_s, V_u P].
     w: Mat<f64>,
-    /// Whittaker strength λ / Λ_j of each direction.
-    strength: Vec<f64>,
+    /// Whittaker strength λ / Λ_j of each direction, or the rule that estimates it.
+    strength: Strength,
 }
 
 impl CageFit {
@@ -350,12 +355,22 @@ impl CageFit {
                         // they are smoothed too (weakly: λ/σ_i²), since on a loose cage part of
                         // the jitter is theirs. The coupling of b* to a is left out.
                         let lam_t = options.smoothing * s1 * s1;
-                        let strength = (0..stable)
-                            .map(|i| lam_t / (sigma[i] * sigma[i]))
-                            .chain(
-                                (0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)),
-                            )
-                            .collect();
+                        let strength = match options.smoothing_rule {
+                            SmoothingRule::Fixed => Strength::Fixed(
+                                (0..stable)
+                                    .map(|i| lam_t / (sigma[i] * sigma[i]))
+                                    .chain(
+                                        (0..m - stable)
+                                            .map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)),
+                                    )
+                                    .collect(),
+                            ),
+                            SmoothingRule::Estimated => Strength::Estimated {
+                                scale: options.smoothing,
+                                from: stable,
+                                directions: m,
+                            },
+                        };
                         let wu = vu * eig.U();
                         let w = Mat::<f64>::from_fn(m, m, |i, j| {
                             if j < stable {
@@ -464,7 +479,7 @@ impl CageFit {
         if let Some(s) = &self.smooth {
             let raw: Vec<Vec<Point>> = cages.iter().map(|c| self.smoothed_coordinates(c)).collect();
             let mut z = raw.clone();
-            crate::smooth::smooth_sequence(&mut z, &s.strength);
+            crate::smooth::smooth_sequence(&mut z, &s.strength.resolve(&raw));
             for ((c, r), z) in cages.iter_mut().zip(&raw).zip(&z) {
                 self.apply_smoothed(c, r, z);
             }

@@ -7,9 +7,51 @@
 //! a banded Cholesky solves it in O(F) for F frames. [`FixedLag`] is the streaming form: frame t
 //! is final once frames t + 1 ..= t + lag have arrived, and is the centre of the smoother
 //! solved on the window t − lag ..= t + lag (clipped to the frames there are).
+//!
+//! The strength s of each direction is either given ([`Strength::Fixed`]) or read from the
+//! direction's own signal ([`Strength::Estimated`]): with the coefficient modelled as a motion
+//! x_t whose second differences are white (variance q) plus white noise e_t (variance r), the
+//! Whittaker smoother is the exact posterior mean for s = r / q, and both variances follow from
+//! the autocovariances γ_k of the observed second differences d_t = Δ²ẑ_t
+//! (γ₀ = q + 6r, γ₁ = −4r, γ₂ = r): r = max(0, (γ₂ − 4γ₁) / 17), q = γ₀ − 6r.
 
 use crate::Point;
+use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
+
+/// How `FitOptions::smoothing` sets the strengths.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SmoothingRule {
+    /// λ = smoothing · σ₁², s_j = λ / Λ_j: one strength for the sequence, from the spectrum.
+    #[default]
+    Fixed,
+    /// s_j = smoothing · r_j / q_j, each direction's noise over its motion's roughness,
+    /// estimated from its own coefficients over the sequence ([`Roughness`]).
+    Estimated,
+}
+
+impl std::str::FromStr for SmoothingRule {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "fixed" => Ok(SmoothingRule::Fixed),
+            "estimated" => Ok(SmoothingRule::Estimated),
+            _ => Err(format!(
+                "unknown smoothing rule '{s}': expected fixed or estimated"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for SmoothingRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SmoothingRule::Fixed => "fixed",
+            SmoothingRule::Estimated => "estimated",
+        })
+    }
+}
 
 /// Solves (I + s DᵀD) x = y in place for each of the three columns of `y` (F by 3), with D the
 /// (F − 2) by F second difference. F < 3 or s = 0 leaves `y` as it is.
@@ -87,6 +129,117 @@ pub fn whittaker(y: &mut [[f64; 3]], s: f64) {
     }
 }
 
+/// The largest strength the estimated rule gives (a direction whose signal is all noise): at
+/// s = 1e6 the window's solution is already the straight line through it to 1e-6, and the
+/// banded system stays well conditioned (condition number about 16 s).
+pub const MAX_ESTIMATED_STRENGTH: f64 = 1e6;
+
+/// How each direction's smoothing strength is chosen.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Strength {
+    /// One given strength per direction (0: not smoothed).
+    Fixed(Vec<f64>),
+    /// Read from each direction's own signal: s_j = scale · r_j / q_j (see the module
+    /// documentation) for directions `from .. directions`; those before `from` (the ones the
+    /// data fixes, whose noise is the mesh's own) are left as they are.
+    Estimated {
+        scale: f64,
+        from: usize,
+        directions: usize,
+    },
+}
+
+/// Running autocovariances (lags 0, 1, 2) of one direction's second differences over time,
+/// pooled over x, y, z: all the estimated rule needs, in O(1) memory per direction.
+#[derive(Clone, Debug, Default)]
+pub struct Roughness {
+    /// The last three values pushed, newest last, and how many there were (at most 3).
+    last: [[f64; 3]; 3],
+    seen: usize,
+    /// The last two second differences, newest last.
+    d: [[f64; 3]; 2],
+    /// Σ d_t·d_{t−k} and the number of terms, k = 0, 1, 2.
+    sum: [f64; 3],
+    count: [usize; 3],
+}
+
+fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl Roughness {
+    /// Adds the next frame's coefficient (x, y, z).
+    pub fn push(&mut self, v: [f64; 3]) {
+        self.last = [self.last[1], self.last[2], v];
+        self.seen += 1;
+        if self.seen < 3 {
+            return;
+        }
+        let [a, b, c] = self.last;
+        let d = [0, 1, 2].map(|k| a[k] - 2.0 * b[k] + c[k]);
+        let nd = self.seen - 2; // second differences so far, d included
+        self.sum[0] += dot(&d, &d);
+        self.count[0] += 1;
+        if nd >= 2 {
+            self.sum[1] += dot(&d, &self.d[1]);
+            self.count[1] += 1;
+        }
+        if nd >= 3 {
+            self.sum[2] += dot(&d, &self.d[0]);
+            self.count[2] += 1;
+        }
+        self.d = [self.d[1], d];
+    }
+
+    /// The noise variance r and the motion's roughness q (per coordinate), from what was
+    /// pushed; `None` before four frames (two lags of second differences).
+    pub fn variances(&self) -> Option<(f64, f64)> {
+        if self.count[2] == 0 {
+            return None;
+        }
+        let g = [0, 1, 2].map(|k| self.sum[k] / (3.0 * self.count[k] as f64));
+        let r = ((g[2] - 4.0 * g[1]) / 17.0).max(0.0);
+        Some((r, g[0] - 6.0 * r))
+    }
+
+    /// The Whittaker strength s = scale · r / q, in [0, [`MAX_ESTIMATED_STRENGTH`]] (0 before
+    /// four frames, or when the signal shows no noise).
+    pub fn strength(&self, scale: f64) -> f64 {
+        match self.variances() {
+            Some((r, _)) if r <= 0.0 => 0.0,
+            Some((r, q)) if q > r / MAX_ESTIMATED_STRENGTH => {
+                (scale * r / q).min(MAX_ESTIMATED_STRENGTH)
+            }
+            Some(_) => MAX_ESTIMATED_STRENGTH,
+            None => 0.0,
+        }
+    }
+}
+
+impl Strength {
+    /// The strengths of `z` (F frames of m coefficients): the given ones, or each direction's
+    /// estimate from all of `z`.
+    pub fn resolve(&self, z: &[Vec<Point>]) -> Vec<f64> {
+        match self {
+            Strength::Fixed(s) => s.clone(),
+            Strength::Estimated {
+                scale,
+                from,
+                directions,
+            } => (0..*directions)
+                .map(|j| {
+                    if j < *from {
+                        return 0.0;
+                    }
+                    let mut r = Roughness::default();
+                    z.iter().for_each(|f| r.push(f[j]));
+                    r.strength(*scale)
+                })
+                .collect(),
+        }
+    }
+}
+
 /// Smooths every direction of a whole sequence: `z` holds F frames of m coefficients (m by 3
 /// each), `strength` the m smoothing strengths (0: left as it is).
 pub fn smooth_sequence(z: &mut [Vec<Point>], strength: &[f64]) {
@@ -109,9 +262,13 @@ pub fn smooth_sequence(z: &mut [Vec<Point>], strength: &[f64]) {
 /// ones `lag` frames later (and the last `lag` from [`FixedLag::finish`]).
 ///
 /// Memory: 2 · lag + 1 frames of m coefficients. Cost per frame: one banded solve of at most
-/// 2 · lag + 1 unknowns per smoothed direction and coordinate.
+/// 2 · lag + 1 unknowns per smoothed direction and coordinate. With [`Strength::Estimated`],
+/// frame t is smoothed with the strengths estimated from frames 0 ..= t + lag (all pushed so
+/// far), three running sums per direction.
 pub struct FixedLag {
-    strength: Vec<f64>,
+    rule: Strength,
+    /// The estimated rule's running moments, one per direction.
+    roughness: Vec<Roughness>,
     lag: usize,
     /// Raw coefficients of frames `first ..`, at most 2 · lag + 1 of them.
     window: VecDeque<Vec<Point>>,
@@ -124,11 +281,16 @@ pub struct FixedLag {
 }
 
 impl FixedLag {
-    /// A smoother with one strength per direction (0: not smoothed) and `lag` frames of
-    /// look-ahead.
-    pub fn new(strength: Vec<f64>, lag: usize) -> Self {
+    /// A smoother with one strength per direction (given, 0: not smoothed; or estimated) and
+    /// `lag` frames of look-ahead.
+    pub fn new(rule: Strength, lag: usize) -> Self {
+        let roughness = match &rule {
+            Strength::Fixed(_) => Vec::new(),
+            Strength::Estimated { directions, .. } => vec![Roughness::default(); *directions],
+        };
         FixedLag {
-            strength,
+            rule,
+            roughness,
             lag,
             window: VecDeque::new(),
             first: 0,
@@ -140,6 +302,9 @@ impl FixedLag {
     /// Adds the next frame's raw coefficients (m by 3); returns the frame that became final, if
     /// one did.
     pub fn push(&mut self, z: Vec<Point>) -> Option<Vec<Point>> {
+        for (r, v) in self.roughness.iter_mut().zip(&z) {
+            r.push(*v);
+        }
         self.window.push_back(z);
         self.pushed += 1;
         if self.pushed > self.next + self.lag {
@@ -170,7 +335,16 @@ impl FixedLag {
         let at = self.next - self.first;
         let mut out = frames[at].clone();
         let mut col = vec![[0.0; 3]; frames.len()];
-        for (j, &s) in self.strength.iter().enumerate() {
+        let strength: Vec<f64> = match &self.rule {
+            Strength::Fixed(s) => s.clone(),
+            Strength::Estimated { scale, from, .. } => self
+                .roughness
+                .iter()
+                .enumerate()
+                .map(|(j, r)| if j < *from { 0.0 } else { r.strength(*scale) })
+                .collect(),
+        };
+        for (j, &s) in strength.iter().enumerate() {
             if s <= 0.0 {
                 continue;
             }
@@ -264,7 +438,7 @@ mod tests {
         let strength = vec![0.0, 3.0, 100.0];
         let mut whole = raw.clone();
         smooth_sequence(&mut whole, &strength);
-        let mut s = FixedLag::new(strength.clone(), 20);
+        let mut s = FixedLag::new(Strength::Fixed(strength.clone()), 20);
         let mut out: Vec<Vec<Point>> = raw.iter().filter_map(|z| s.push(z.clone())).collect();
         assert!(out.is_empty());
         out.extend(s.finish());
@@ -277,13 +451,93 @@ mod tests {
             }
         }
         // Direction 0 is not smoothed; a short lag emits as it goes and keeps every frame.
-        let mut s = FixedLag::new(strength, 2);
+        let mut s = FixedLag::new(Strength::Fixed(strength), 2);
         let mut out: Vec<Vec<Point>> = raw.iter().filter_map(|z| s.push(z.clone())).collect();
         assert_eq!(out.len(), raw.len() - 2);
         out.extend(s.finish());
         assert_eq!(out.len(), raw.len());
         for (a, b) in raw.iter().zip(&out) {
             assert_eq!(a[0], b[0]);
+        }
+    }
+
+    /// A deterministic stand-in for white noise in [−0.5, 0.5).
+    fn hash_noise(i: usize) -> f64 {
+        ((i as f64 * 12.9898).sin() * 43758.5453).fract().abs() - 0.5
+    }
+
+    #[test]
+    fn the_estimated_noise_is_the_noise_and_a_smooth_motion_is_left_alone() {
+        // A random walk in slope (the model's motion) plus white noise of known variance.
+        let (q_true, r_true) = (0.1f64, 0.04f64);
+        let n = 4000;
+        let mut x = [0.0; 3];
+        let mut v = [0.0; 3];
+        let mut rough = Roughness::default();
+        for t in 0..n {
+            for k in 0..3 {
+                // uniform on [−0.5, 0.5) has variance 1/12
+                v[k] += (12.0 * q_true).sqrt() * hash_noise(3 * t + k + 7);
+                x[k] += v[k];
+            }
+            let y =
+                [0, 1, 2].map(|k| x[k] + (12.0 * r_true).sqrt() * hash_noise(3 * t + k + 90001));
+            rough.push(y);
+        }
+        let (r, q) = rough.variances().unwrap();
+        assert!((r / r_true - 1.0).abs() < 0.15, "r {r} for {r_true}");
+        assert!((q / q_true - 1.0).abs() < 0.3, "q {q} for {q_true}");
+        let s = rough.strength(1.0);
+        assert!((s / (r_true / q_true) - 1.0).abs() < 0.4, "s {s}");
+        // A smooth motion (no noise): its second differences are correlated, not white.
+        let mut smooth = Roughness::default();
+        for t in 0..200 {
+            let a = t as f64 * 0.05;
+            smooth.push([a.sin(), (0.7 * a).cos(), a * a * 1e-3]);
+        }
+        assert_eq!(smooth.strength(1.0), 0.0);
+        // Pure noise: smoothed as hard as the rule allows.
+        let mut noise = Roughness::default();
+        for t in 0..200 {
+            noise.push([hash_noise(t), hash_noise(t + 999), 0.0]);
+        }
+        assert!(noise.strength(1.0) > 100.0, "{}", noise.strength(1.0));
+        // Too few frames to estimate: not smoothed.
+        let mut few = Roughness::default();
+        (0..3).for_each(|t| few.push([hash_noise(t); 3]));
+        assert_eq!(few.strength(1.0), 0.0);
+    }
+
+    #[test]
+    fn the_estimated_rule_streamed_with_a_long_lag_is_the_whole_sequence_one() {
+        let raw: Vec<Vec<Point>> = (0..40)
+            .map(|t| {
+                let a = t as f64 * 0.1;
+                vec![
+                    [a.sin(), a.cos(), a],
+                    [a.sin() + 0.3 * hash_noise(t), 0.2 * hash_noise(t + 50), 1.0],
+                ]
+            })
+            .collect();
+        let rule = Strength::Estimated {
+            scale: 1.0,
+            from: 0,
+            directions: 2,
+        };
+        let strength = rule.resolve(&raw);
+        assert_eq!(strength[0], 0.0);
+        assert!(strength[1] > 0.0);
+        let mut whole = raw.clone();
+        smooth_sequence(&mut whole, &strength);
+        let mut s = FixedLag::new(rule, 100);
+        let mut out: Vec<Vec<Point>> = raw.iter().filter_map(|z| s.push(z.clone())).collect();
+        out.extend(s.finish());
+        for (a, b) in whole.iter().zip(&out) {
+            for (p, q) in a.iter().zip(b) {
+                for k in 0..3 {
+                    assert!((p[k] - q[k]).abs() < 1e-9);
+                }
+            }
         }
     }
 }

@@ -24,6 +24,7 @@ use cager::io::{
 };
 use cager::laplacian::LaplacianKind;
 use cager::pipeline::SequenceOptions;
+use cager::smooth::SmoothingRule;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -62,6 +63,10 @@ pub struct SolverArgs {
     /// Frames of look-ahead of the temporal smoother (a cage is final this many frames later).
     #[arg(long, default_value_t = FitOptions::default().smoothing_lag)]
     pub smoothing_lag: usize,
+    /// How --smoothing sets the strength: fixed (λ = S·σ₁²) or estimated (S times each
+    /// direction's noise-to-roughness ratio, read from the sequence).
+    #[arg(long, default_value_t = FitOptions::default().smoothing_rule)]
+    pub smoothing_rule: SmoothingRule,
     /// The paper's hard split: the prior alone fixes the regularised directions (ignores
     /// --prior-weight).
     #[arg(long)]
@@ -142,6 +147,7 @@ impl SolverArgs {
                 prior_weight: (!self.hard_split).then_some(self.prior_weight),
                 smoothing: self.smoothing,
                 smoothing_lag: self.smoothing_lag,
+                smoothing_rule: self.smoothing_rule,
             },
             rest: self.rest,
             strict: self.strict,
