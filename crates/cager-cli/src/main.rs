@@ -27,6 +27,13 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Fit one cage per frame to a mesh sequence and store the result as a .cager file.
+    #[command(
+        after_help = "Default: the soft split (--tau 0.1 --prior-weight 0.5) with a per-frame \
+        pull toward the previous cage (--temporal 1); a tight cage is fitted by least squares.\n\
+        Steadier cage for more error: --temporal 0 --smoothing S (fixed: S = 0.03..0.1; \
+        --smoothing-rule estimated --smoothing 1 reads the strength from the data); \
+        --prior-weight trades extent for error; --tau 0 is plain least squares."
+    )]
     Fit(commands::fit::FitArgs),
     /// Write the reconstructed mesh of every frame (one file per frame, named like the input, or
     /// one .pc2 / .mdd / .glb / .usda animation).

@@ -213,8 +213,11 @@ fn main() {
         }
     }
     println!("\n### Worst case per column\n");
-    println!("| method | RMS / LS | jitter | extent | KG / LS | cages meeting the goal |");
-    println!("|---|---|---|---|---|---|");
+    println!(
+        "| method | RMS / LS | jitter | extent | KG / LS | cages meeting the goal \
+         | each bar: jitter / RMS / extent / KG |"
+    );
+    println!("|---|---|---|---|---|---|---|");
     let worst = |label: &str, get: &dyn Fn(&Row) -> &Evaluation| {
         let f =
             |q: &dyn Fn(&Row) -> f64| {
@@ -228,8 +231,17 @@ fn main() {
         let ext = f(&|r| get(r).extent);
         let kg = f(&|r| get(r).error.kg / r.ls.error.kg);
         let ok = rows.iter().filter(|r| meets(get(r), &r.ls)).count();
+        let count = |bar: &dyn Fn(&Evaluation, &Evaluation) -> bool| {
+            rows.iter().filter(|r| bar(get(r), &r.ls)).count()
+        };
+        let bars = [
+            count(&|e, _| e.jitter_ratio <= JITTER_MAX),
+            count(&|e, ls| e.error.rms <= RMS_MAX_OVER_LS * ls.error.rms),
+            count(&|e, _| e.extent <= EXTENT_MAX),
+            count(&|e, ls| e.error.kg <= KG_MAX_OVER_LS * ls.error.kg),
+        ];
         println!(
-            "| {label} | {:.3} ({}) | {:.2}x ({}) | {:.2}x ({}) | {:.3} ({}) | {ok} of {} |",
+            "| {label} | {:.3} ({}) | {:.2}x ({}) | {:.2}x ({}) | {:.3} ({}) | {ok} of {} | {} |",
             rms.0,
             rms.1,
             jit.0,
@@ -238,7 +250,8 @@ fn main() {
             ext.1,
             kg.0,
             kg.1,
-            rows.len()
+            rows.len(),
+            bars.map(|b| b.to_string()).join(" / ")
         );
     };
     worst("least squares", &|r| &r.ls);
