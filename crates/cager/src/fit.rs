@@ -16,7 +16,7 @@ use crate::laplacian::{cage_laplacian, LaplacianKind};
 use crate::linalg::thin_svd;
 pub use crate::linalg::{apply_cage, gather_rows, singular_values};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
-use crate::smooth::FixedLag;
+use crate::smooth::{FixedLag, SmoothingRule, Strength};
 use crate::{Error, Point, Result, TriMesh};
 use faer::linalg::solvers::Svd;
 use faer::{Mat, MatRef};
@@ -96,6 +96,11 @@ pub struct FitOptions {
     /// frames have been solved.
     #[serde(default = "default_smoothing_lag")]
     pub smoothing_lag: usize,
+    /// How `smoothing` sets the strengths: λ = smoothing · σ₁² (fixed), or smoothing times
+    /// each direction's noise-to-roughness ratio estimated from the sequence. Not written when
+    /// fixed, so files fitted without the rule keep their bytes.
+    #[serde(default, skip_serializing_if = "SmoothingRule::is_fixed")]
+    pub smoothing_rule: SmoothingRule,
 }
 
 /// The default look-ahead of the temporal smoother, in frames.
@@ -118,6 +123,7 @@ impl Default for FitOptions {
             prior_weight: Some(DEFAULT_PRIOR_WEIGHT),
             smoothing: 0.0,
             smoothing_lag: DEFAULT_SMOOTHING_LAG,
+            smoothing_rule: SmoothingRule::Fixed,
         }
     }
 }
@@ -174,8 +180,8 @@ pub struct CageFit {
 struct SmoothBasis {
     /// m × m: orthonormal directions W = [V_s, V_u P].
     w: Mat<f64>,
-    /// Whittaker strength λ / Λ_j of each direction.
-    strength: Vec<f64>,
+    /// Whittaker strength λ / Λ_j of each direction, or the rule that estimates it.
+    strength: Strength,
 }
 
 impl CageFit {
@@ -325,7 +331,7 @@ impl CageFit {
         if let Some(s) = &self.smooth {
             let raw: Vec<Vec<Point>> = cages.iter().map(|c| self.smoothed_coordinates(c)).collect();
             let mut z = raw.clone();
-            crate::smooth::smooth_sequence(&mut z, &s.strength);
+            crate::smooth::smooth_sequence(&mut z, &s.strength.resolve(&raw));
             for ((c, r), z) in cages.iter_mut().zip(&raw).zip(&z) {
                 self.apply_smoothed(c, r, z);
             }
@@ -705,7 +711,7 @@ fn soft_split(
     let rhs = &su_ut - (vu.transpose() * q * vs * &ka) * faer::Scale(mu);
     let k = vs * &ka + vu * blu.solve(&rhs);
     let smooth = if options.smoothing > 0.0 {
-        Some(smooth_basis(vs, vu, q, mu, sigma, options.smoothing)?)
+        Some(smooth_basis(vs, vu, q, mu, sigma, options.smoothing, options.smoothing_rule)?)
     } else {
         None
     };
@@ -731,6 +737,7 @@ fn smooth_basis(
     mu: f64,
     sigma: &[f64],
     smoothing: f64,
+    rule: SmoothingRule,
 ) -> Result<SmoothBasis> {
     let (m, stable) = (sigma.len(), vs.ncols());
     let mut amat = (vu.transpose() * q * vu) * faer::Scale(mu);
@@ -748,10 +755,19 @@ fn smooth_basis(
     // coupling of b* to a is left out.
     let s1 = sigma[0];
     let lam_t = smoothing * s1 * s1;
-    let strength = (0..stable)
-        .map(|i| lam_t / (sigma[i] * sigma[i]))
-        .chain((0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)))
-        .collect();
+    let strength = match rule {
+        SmoothingRule::Fixed => Strength::Fixed(
+            (0..stable)
+                .map(|i| lam_t / (sigma[i] * sigma[i]))
+                .chain((0..m - stable).map(|j| lam_t / eig.S()[j].max(f64::MIN_POSITIVE)))
+                .collect(),
+        ),
+        SmoothingRule::Estimated => Strength::Estimated {
+            scale: smoothing,
+            from: stable,
+            directions: m,
+        },
+    };
     let wu = vu * eig.U();
     let w = Mat::<f64>::from_fn(m, m, |i, j| {
         if j < stable {
