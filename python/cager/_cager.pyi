@@ -134,8 +134,11 @@ def generate_cage(
     frames: Optional[ArrayLike] = None,
     full_offset: bool = False,
     max_genus: Optional[int] = None,
+    coords: str = "mvc",
+    coords_resolution: Optional[int] = None,
 ) -> Tuple[F64, I64, Dict[str, Any]]:
-    """A closed cage around (v #V by 3, f #F by 3): (cage_v #CV by 3, cage_f #CF by 3, quality)."""
+    """A closed cage around (v #V by 3, f #F by 3): (cage_v #CV by 3, cage_f #CF by 3, quality).
+    Candidates are judged with `coords` ('mvc' or 'harmonic'), as fit(coords=...) will use."""
 
 def compress(fit: Union[Fit, PathLike], output: PathLike, frames: Optional[Frames] = None, **options: Any) -> Dict[str, Any]:
     """Writes a .cgz (options: default_compress_options()); returns the report."""

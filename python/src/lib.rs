@@ -811,10 +811,12 @@ fn read_all(source: &FrameSource, cancel: &AtomicBool) -> cager::Result<FramesAn
 ///            evenly spaced ones are enough)
 ///   full_offset  keep the full offset everywhere (no separated parts)
 ///   max_genus    largest genus accepted (None: the default, 0)
+///   coords       'mvc' or 'harmonic': the coordinates the candidates are judged with
+///   coords_resolution  harmonic grid cells (None: the default)
 /// Outputs:
 ///   (cage_v #CV by 3 float64, cage_f #CF by 3 int64, quality dict)
 #[pyfunction]
-#[pyo3(signature = (v, f, vertices=None, offset=None, frames=None, full_offset=false, max_genus=None))]
+#[pyo3(signature = (v, f, vertices=None, offset=None, frames=None, full_offset=false, max_genus=None, coords="mvc", coords_resolution=None))]
 #[allow(clippy::too_many_arguments)]
 fn generate_cage<'py>(
     py: Python<'py>,
@@ -825,7 +827,11 @@ fn generate_cage<'py>(
     frames: Option<&Bound<'py, PyAny>>,
     full_offset: bool,
     max_genus: Option<usize>,
+    coords: &str,
+    coords_resolution: Option<usize>,
 ) -> PyResult<Bound<'py, PyTuple>> {
+    let coords = cager::coords::Coordinates::from_option(coords, coords_resolution)
+        .map_err(|e| PyValueError::new_err(format!("coords: {e}")))?;
     let mesh = TriMesh::new(points_arg(v, "v", "#V")?.to_vec(), faces_arg(f, "f")?);
     let motion: Vec<Vec<Point>> = match frames {
         Some(x) => frames_arg(x, "frames")?
@@ -835,7 +841,7 @@ fn generate_cage<'py>(
             .collect(),
         None => Vec::new(),
     };
-    let opts = options::cage_options(vertices, offset, full_offset, max_genus);
+    let opts = options::cage_options(vertices, offset, full_offset, max_genus, coords);
     let (cage, quality) = interruptible(py, move |_| {
         generate_cage_for_animation(&mesh, &motion, &opts)
     })?;

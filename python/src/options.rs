@@ -3,6 +3,7 @@
 
 use cager::cage::CageOptions;
 use cager::codec::{parse_percent, CompressOptions};
+use cager::coords::Coordinates;
 use cager::io::FrameOptions;
 use cager::pipeline::SequenceOptions;
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -72,12 +73,14 @@ fn unknown(key: &str, allowed: &[&str]) -> PyErr {
     ))
 }
 
-/// `cage="auto"` options: the library's defaults with the three `cager fit --cage-*` settings.
+/// `cage="auto"` options: the library's defaults with the three `cager fit --cage-*` settings
+/// and the cage coordinates the candidates are judged with.
 pub fn cage_options(
     vertices: Option<usize>,
     offset: Option<f64>,
     full_offset: bool,
     max_genus: Option<usize>,
+    coords: Coordinates,
 ) -> CageOptions {
     let d = CageOptions::default();
     CageOptions {
@@ -86,6 +89,7 @@ pub fn cage_options(
         max_genus: max_genus.unwrap_or(d.max_genus),
         // As `cager cage --full-offset`: a clearance of one offset leaves no part separated.
         min_clearance: if full_offset { 1.0 } else { d.min_clearance },
+        coords,
         ..d
     }
 }
@@ -136,12 +140,12 @@ pub fn fit_options(kw: Option<&Bound<'_, PyDict>>, sequence: bool) -> PyResult<P
     if hard_split {
         s.fit.prior_weight = None;
     }
-    s.coords = cager::coords::Coordinates::from_option(&coords, resolution)
+    s.coords = Coordinates::from_option(&coords, resolution)
         .map_err(|e| PyValueError::new_err(format!("option coords: {e}")))?;
     Ok(Parsed {
         sequence: s,
         frames,
-        cage: cage_options(vertices, offset, full, None),
+        cage: cage_options(vertices, offset, full, None, s.coords),
     })
 }
 

@@ -5,10 +5,10 @@
 mod common;
 
 use cager::cage::{
-    cage_quality, generate_cage, generate_cage_for_animation, motion_frame_indices, prepare_cage,
-    winding_numbers, CageOptions, CageQuality, MOTION_FRAMES,
+    cage_quality, cage_quality_with, generate_cage, generate_cage_for_animation,
+    motion_frame_indices, prepare_cage, winding_numbers, CageOptions, CageQuality, MOTION_FRAMES,
 };
-use cager::coords::mean_value_coordinates;
+use cager::coords::{mean_value_coordinates, CageCoordinates, Coordinates};
 use cager::fit::{apply_cage, CageFit, FitOptions};
 use cager::io::FrameSource;
 use cager::mesh::bounding_box_diagonal;
@@ -325,7 +325,19 @@ fn crane_250_cage_is_within_the_bar_of_nested_cages() {
 /// RMS error (% of the diagonal) of the least-squares fit of `cage` to each frame, through the
 /// fit's SVD with every direction fixed by the data (the generator projects with a QR).
 fn trial_rms(mesh: &TriMesh, cage: &TriMesh, frames: &[Vec<Point>]) -> f64 {
-    let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices).unwrap();
+    trial_rms_with(mesh, cage, frames, Coordinates::MeanValue)
+}
+
+/// [`trial_rms`] with Φ of the cage coordinates `coords`.
+fn trial_rms_with(
+    mesh: &TriMesh,
+    cage: &TriMesh,
+    frames: &[Vec<Point>],
+    coords: Coordinates,
+) -> f64 {
+    let phi = coords
+        .compute(&cage.vertices, &cage.faces, &mesh.vertices)
+        .unwrap();
     let options = FitOptions {
         tau: 0.0,
         temporal: 0.0,
@@ -508,6 +520,53 @@ fn a_cage_for_no_animation_is_the_cage_for_the_mesh() {
         assert_eq!(c, a, "offset {offset}");
         assert!(qc.trial_fit_rms.unwrap() < 1e-9, "{:?}", qc.trial_fit_rms);
     }
+}
+
+#[test]
+fn the_chosen_coordinates_judge_the_candidate_cages() {
+    // An ellipsoid bending over three frames (x moves with y², which no cage reproduces
+    // exactly), with harmonic coordinates chosen: the reported Φ column check is that of
+    // harmonic Φ, and so is the trial fit.
+    let m = ellipsoid(3, [1.0, 0.8, 0.6], [0.0; 3]);
+    let frames: Vec<Vec<Point>> = (1..=3)
+        .map(|k| {
+            let bend = 0.1 * k as f64;
+            m.vertices
+                .iter()
+                .map(|p| [p[0] + bend * p[1] * p[1], p[1], p[2]])
+                .collect()
+        })
+        .collect();
+    let harmonic = Coordinates::Harmonic { resolution: 32 };
+    let options = CageOptions {
+        vertices: 40,
+        offset: 0.05,
+        coords: harmonic,
+        ..CageOptions::default()
+    };
+    let (cage, q) = generate_cage_for_animation(&m, &frames, &options).unwrap();
+    let with_harmonic = cage_quality_with(&m, &cage, harmonic).unwrap();
+    let with_mvc = cage_quality_with(&m, &cage, Coordinates::MeanValue).unwrap();
+    assert_eq!(
+        (q.min_column_ratio, q.min_column_vertex),
+        (
+            with_harmonic.min_column_ratio,
+            with_harmonic.min_column_vertex
+        )
+    );
+    assert_ne!(q.min_column_ratio, with_mvc.min_column_ratio);
+    let fit_harmonic = trial_rms_with(&m, &cage, &frames, harmonic);
+    let fit_mvc = trial_rms_with(&m, &cage, &frames, Coordinates::MeanValue);
+    let reported = q.trial_fit_rms.expect("set for an animation");
+    assert!(
+        (reported - fit_harmonic).abs() <= 1e-6 * fit_harmonic,
+        "{reported} vs harmonic {fit_harmonic} (MVC {fit_mvc})"
+    );
+    assert!(
+        (fit_harmonic - fit_mvc).abs() > 1e-3 * fit_mvc,
+        "{fit_harmonic} vs {fit_mvc}"
+    );
+    assert!(q.failures(&options).is_empty(), "{q:?}");
 }
 
 #[test]

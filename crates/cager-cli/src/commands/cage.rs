@@ -49,7 +49,8 @@ pub struct CageArgs {
     /// Print the measurements as JSON.
     #[arg(long)]
     pub json: bool,
-    /// With --measure: the cage coordinates whose smallest Φ column is measured.
+    /// The cage coordinates Φ is measured with: the candidate cages are judged (Φ's smallest
+    /// column, trial fits) with them, or, with --measure, the given cage.
     #[command(flatten)]
     pub coords: super::CoordinatesArgs,
 }
@@ -96,12 +97,13 @@ pub fn run(a: CageArgs) -> Result<()> {
         offset: a.offset,
         max_genus: a.genus,
         min_clearance: min_clearance(a.full_offset),
+        coords: a.coords.coordinates(),
         ..CageOptions::default()
     };
     let (quality, cage_name, failures) = match &a.measure {
         Some(path) => {
             let cage = read_mesh(path)?;
-            let q = cage_quality_with(&mesh, &cage, a.coords.coordinates())?;
+            let q = cage_quality_with(&mesh, &cage, options.coords)?;
             let f = q.failures(&options);
             (q, path.display().to_string(), f)
         }

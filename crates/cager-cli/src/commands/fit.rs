@@ -93,6 +93,8 @@ pub fn run(a: FitArgs) -> Result<()> {
                 vertices: a.cage_vertices,
                 offset: a.cage_offset,
                 min_clearance: super::cage::min_clearance(a.cage_full_offset),
+                // The candidates are judged with the coordinates the fit will use.
+                coords: a.solver.coords.coordinates(),
                 ..Default::default()
             };
             stages.stage("reading the frames that show the motion");

@@ -44,6 +44,10 @@ pub struct CageOptions {
     /// Smallest accepted ratio of Φ's smallest column norm to its median column norm (a cage
     /// vertex the mesh barely sees makes Φ ill-conditioned).
     pub min_column_ratio: f64,
+    /// The cage coordinates the candidates are judged with: Φ's column check, the removal of
+    /// barely seen vertices and the trial fits use them, as the fit will.
+    #[serde(default)]
+    pub coords: Coordinates,
 }
 
 impl Default for CageOptions {
@@ -56,6 +60,7 @@ impl Default for CageOptions {
             vertex_tolerance: 0.2,
             min_angle_deg: 5.0,
             min_column_ratio: 0.05,
+            coords: Coordinates::MeanValue,
         }
     }
 }
@@ -548,6 +553,7 @@ fn build_cage(
         min_column_ratio: separate
             .is_some()
             .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
+        coords: options.coords,
     };
     let build = |closing: Closing, limit: bool, separate: Option<f64>| -> Result<Made> {
         let hull_params = params(closing, limit, separate);
@@ -556,7 +562,7 @@ fn build_cage(
             HullOutcome::Handles => return Ok(Made::Handles),
             HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
         };
-        let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
+        let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
         quality.method = if closing.radius == 0.0 {
@@ -705,6 +711,7 @@ fn build_cage(
             built.cage.clone(),
             options.offset,
             SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+            options.coords,
         )?;
         let dropped = built
             .cage
@@ -712,7 +719,7 @@ fn build_cage(
             .len()
             .saturating_sub(cage.vertices.len());
         if dropped > 0 {
-            let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
+            let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
             if quality.failures(options).len() < built.quality.failures(options).len() {
                 quality.requested_vertices = options.vertices;
                 quality.offset = options.offset;
@@ -734,7 +741,7 @@ fn build_cage(
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
     if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
         if let Some(b) = offset_box(mesh, options.offset) {
-            let (mut q, phi) = measure_cage(mesh, &b, Coordinates::MeanValue)?;
+            let (mut q, phi) = measure_cage(mesh, &b, options.coords)?;
             q.requested_vertices = options.vertices;
             q.offset = options.offset;
             q.method = "offset box".into();

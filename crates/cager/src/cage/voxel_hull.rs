@@ -11,7 +11,7 @@ use super::check::prepare_cage;
 use super::decimate::{collapse_vertices, decimate_and_tighten, PointGrid, Tighten};
 use super::generate::column_ratio;
 use super::winding::winding_numbers;
-use crate::coords::mean_value_coordinates;
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::geom::{cross, dot, norm, sub};
 use crate::mesh::bounding_box;
 use crate::{Error, Point, Result, TriMesh};
@@ -107,12 +107,14 @@ pub(crate) struct HullParams {
     /// are then a third of the offset, and only that grid is tried: a cage with separated
     /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
     pub separate: Option<f64>,
-    /// With `separate`: cage vertices whose column of Φ (the mesh's mean value coordinates)
+    /// With `separate`: cage vertices whose column of Φ (the mesh's [`HullParams::coords`])
     /// has less than this ratio of the median column norm are collapsed away after the
     /// decimation, a few at most (the narrow gaps between separated parts are where a vertex
     /// can end up barely seen). A plain cage is repaired after it is measured, and only if it
     /// needs it ([`remove_unseen_vertices`]).
     pub min_column_ratio: Option<f64>,
+    /// The cage coordinates of that column check.
+    pub coords: Coordinates,
 }
 
 /// What [`hull`] made.
@@ -295,7 +297,7 @@ pub(crate) fn hull(
             return Ok(HullOutcome::NotSeparated);
         }
         if let Some(ratio) = params.min_column_ratio {
-            cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+            cage = drop_unseen_vertices(mesh, cage, ratio, params.coords, &grid, clearance)?;
         }
         verify(mesh, &cage, &vertex_clear, !params.measured_after)?;
         return Ok(HullOutcome::Cage(cage));
@@ -424,6 +426,7 @@ pub(crate) fn remove_unseen_vertices(
     cage: TriMesh,
     offset: f64,
     ratio: f64,
+    coords: Coordinates,
 ) -> Result<TriMesh> {
     let (bmin, bmax) = bounding_box(&mesh.vertices)
         .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
@@ -432,7 +435,7 @@ pub(crate) fn remove_unseen_vertices(
     let guards = guard_points(mesh, clearance, longest);
     let n = guards.len();
     let grid = guard_grid(guards, vec![clearance; n], clearance, longest);
-    let cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+    let cage = drop_unseen_vertices(mesh, cage, ratio, coords, &grid, clearance)?;
     // The caller measures the winding numbers.
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()], false)?;
     Ok(cage)
@@ -445,8 +448,8 @@ const MAX_UNSEEN_DROPPED: usize = 8;
 /// barely seen cage vertex, few enough to measure again after each removal.
 const UNSEEN_SAMPLES: usize = 2000;
 
-/// Collapses away, one at a time, the cage vertex whose column of Φ (mean value coordinates of
-/// the mesh's vertices) is smallest while it is below `ratio` × the median column norm, each
+/// Collapses away, one at a time, the cage vertex whose column of Φ (`coords` of the mesh's
+/// vertices) is smallest while it is below `ratio` × the median column norm, each
 /// under every check of the decimation; stops after [`MAX_UNSEEN_DROPPED`] or at a vertex no
 /// collapse can remove. Φ is measured on at most [`UNSEEN_SAMPLES`] mesh vertices (the caller
 /// measures the result on all of them).
@@ -454,13 +457,14 @@ fn drop_unseen_vertices(
     mesh: &TriMesh,
     mut cage: TriMesh,
     ratio: f64,
+    coords: Coordinates,
     guards: &PointGrid,
     clearance: f64,
 ) -> Result<TriMesh> {
     let stride = mesh.vertices.len().div_ceil(UNSEEN_SAMPLES);
     let samples: Vec<Point> = mesh.vertices.iter().step_by(stride).copied().collect();
     for _ in 0..MAX_UNSEEN_DROPPED {
-        let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &samples)?;
+        let phi = coords.compute(&cage.vertices, &cage.faces, &samples)?;
         let (smallest, v) = column_ratio(&phi);
         if smallest >= ratio {
             break;
