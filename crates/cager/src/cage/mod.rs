@@ -9,15 +9,18 @@ mod check;
 mod decimate;
 mod generate;
 mod offset_box;
+mod options;
+mod quality;
 mod voxel_hull;
 mod winding;
 
 pub use check::{prepare_cage, signed_volume, CageReport};
 pub use generate::{
-    cage_quality, cage_quality_with, generate_cage, generate_cage_for_animation,
-    motion_frame_indices, CageOptions, CageQuality, MOTION_FRAMES,
+    generate_cage, generate_cage_for_animation, motion_frame_indices, MOTION_FRAMES,
 };
 pub use offset_box::offset_box;
+pub use options::CageOptions;
+pub use quality::{cage_quality, cage_quality_with, CageQuality};
 pub use voxel_hull::voxel_hull;
 pub(crate) use winding::closest_on_triangle;
 pub use winding::{

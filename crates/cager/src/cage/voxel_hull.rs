@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use super::aabb::TriangleTree;
 use super::check::prepare_cage;
 use super::decimate::{collapse_vertices, decimate_and_tighten, PointGrid, Tighten};
-use super::generate::column_ratio;
+use super::quality::column_ratio;
 use super::winding::winding_numbers;
 use crate::coords::{CageCoordinates, Coordinates};
 use crate::geom::{cross, dot, norm, sub};
