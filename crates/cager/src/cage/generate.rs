@@ -123,7 +123,13 @@ pub fn generate_cage_for_animation(
     };
     let (mut first_rms, mut error) = trial_fit_error(mesh, &phi, frames);
     quality.trial_fit_rms = Some(first_rms);
-    let mut best = (cage, quality);
+    let mut search = Search {
+        mesh,
+        frames,
+        options,
+        best: (cage, quality),
+        winner: None,
+    };
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
     if weigh && follows_offset_surface(mesh, options.offset) {
@@ -138,73 +144,194 @@ pub fn generate_cage_for_animation(
         {
             (first_rms, error) = trial_fit_error(mesh, phi, frames);
             closing = lifted.closing;
-            if first_rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+            if better(first_rms, &search.best.1) {
                 let mut quality = lifted.quality;
                 quality.trial_fit_rms = Some(first_rms);
-                best = (lifted.cage, quality);
+                search.best = (lifted.cage, quality);
             }
         }
     }
-    // The weighted decimation from the default grid, from the coarser ones (which win on some
-    // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid:
-    // weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
-    // mesh barely sees it), capped at 1 + 16.
-    let mut grids = vec![(None, closing.radius)];
-    grids.extend(COARSE_START_CELLS.map(|cells| (Some(cells), 0.0)));
-    if closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset) {
-        // Handles at a tight offset: parts lie within a voxel or two of each other (samba's
-        // legs and dress), and a finer grid can keep them apart.
-        grids.push((Some(FINER_START_CELLS), 0.0));
+    let tight_closing = closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset);
+    for attempt in SEARCH.iter().take_while(|_| weigh) {
+        match *attempt {
+            Attempt::Weighted {
+                grid,
+                from_first_closing,
+                only_after_tight_closing,
+            } => {
+                if only_after_tight_closing && !tight_closing {
+                    continue;
+                }
+                let first_closing = if from_first_closing {
+                    closing.radius
+                } else {
+                    0.0
+                };
+                for cap in WEIGHT_CAPS {
+                    let weight: Vec<f64> = error
+                        .iter()
+                        .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
+                        .collect();
+                    if search.weighted(grid, first_closing, weight, 1)? != Tried::Refused {
+                        break;
+                    }
+                }
+            }
+            Attempt::Reweighted => {
+                let Some(w) = search.winner.clone() else {
+                    break;
+                };
+                let weight: Vec<f64> = (w.weight.iter().zip(&w.error))
+                    .map(|(x, e)| x + (e / w.rms).powi(2))
+                    .collect();
+                if search.weighted(w.grid, w.first_closing, weight, w.rounds + 1)? != Tried::Better
+                {
+                    break;
+                }
+            }
+        }
     }
-    // The weighted cage that won so far: its grid, weights and trial-fit errors.
-    let mut winner: Option<Weighted> = None;
-    let try_weights = |cells: Option<usize>,
-                       first_closing: f64,
-                       weight: Vec<f64>,
-                       rounds: usize,
-                       best: &mut (TriMesh, CageQuality),
-                       winner: &mut Option<Weighted>|
-     -> Result<Tried> {
-        // On the same grid the weights move vertices, not handles: start at the closing the
-        // first cage needed.
+    let (cage, mut quality) = search.best;
+    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+    accept(cage, quality, options)
+}
+
+/// One step of the search of [`generate_cage_for_animation`] after the unweighted cages.
+#[derive(Clone, Copy, Debug)]
+enum Attempt {
+    /// A decimation from `grid` weighted by the unweighted cage's trial-fit errors e:
+    /// 1 + min((e / e_rms)², cap) for each cap of [`WEIGHT_CAPS`] in turn, until a cage passes.
+    Weighted {
+        grid: StartGrid,
+        /// Start at the closing the unweighted cage needed (on its own grid the weights move
+        /// vertices, not handles), instead of trying every closing again.
+        from_first_closing: bool,
+        /// Tried only when the unweighted cage needed a closing on the finest default grid.
+        only_after_tight_closing: bool,
+    },
+    /// The best weighted cage so far rebuilt on its grid with its own trial-fit errors added
+    /// to its weights (x + (e / e_rms)²); the search ends at the first that is not better.
+    Reweighted,
+}
+
+/// The search of [`generate_cage_for_animation`], in order; [`better`] keeps the best.
+const SEARCH: [Attempt; 6] = [
+    Attempt::Weighted {
+        grid: StartGrid::Default,
+        from_first_closing: true,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Coarser(COARSE_START_CELLS[0]),
+        from_first_closing: false,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Coarser(COARSE_START_CELLS[1]),
+        from_first_closing: false,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Finer,
+        from_first_closing: false,
+        only_after_tight_closing: true,
+    },
+    Attempt::Reweighted,
+    Attempt::Reweighted,
+];
+
+/// The voxel grid a weighted decimation starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum StartGrid {
+    /// [`super::voxel_hull`]'s finest starting grid.
+    Default,
+    /// This many cells along the longest side.
+    Coarser(usize),
+    /// [`FINER_START_CELLS`].
+    Finer,
+}
+
+impl StartGrid {
+    /// The cells along the longest side (`None`: the default).
+    fn cells(self) -> Option<usize> {
+        match self {
+            StartGrid::Default => None,
+            StartGrid::Coarser(c) => Some(c),
+            StartGrid::Finer => Some(FINER_START_CELLS),
+        }
+    }
+
+    /// How the cage's method names the grid.
+    fn label(self) -> String {
+        match self {
+            StartGrid::Default => String::new(),
+            StartGrid::Coarser(c) => format!(" on a coarser grid ({c} cells)"),
+            StartGrid::Finer => " on the finer grid".into(),
+        }
+    }
+}
+
+/// The order the search keeps the best under: a cage whose trial fit has RMS `rms` replaces
+/// the best so far only if it is strictly smaller (on a tie the earlier attempt stays).
+fn better(rms: f64, best: &CageQuality) -> bool {
+    rms < best.trial_fit_rms.unwrap_or(f64::INFINITY)
+}
+
+/// The state of the search of [`generate_cage_for_animation`]: the best cage so far (with its
+/// measurements and trial-fit RMS) and the weighted cage that holds it, if any.
+struct Search<'a> {
+    mesh: &'a TriMesh,
+    frames: &'a [Vec<Point>],
+    options: &'a CageOptions,
+    best: (TriMesh, CageQuality),
+    winner: Option<Weighted>,
+}
+
+impl Search<'_> {
+    /// Builds the cage decimated with `weight` from `grid` (closings below `first_closing` not
+    /// tried), fits it to the frames and keeps it if it passes every check and is [`better`].
+    /// `rounds`: the trial fits its weights come from.
+    fn weighted(
+        &mut self,
+        grid: StartGrid,
+        first_closing: f64,
+        weight: Vec<f64>,
+        rounds: usize,
+    ) -> Result<Tried> {
         let Built {
             cage,
             mut quality,
             phi,
             ..
         } = build_cage(
-            mesh,
-            options,
+            self.mesh,
+            self.options,
             &weight,
             first_closing,
-            cells,
+            grid.cells(),
             ANIMATION_PLANE_LIFT_CELLS,
         )?;
-        let Some(phi) = phi.filter(|_| quality.failures(options).is_empty()) else {
+        let Some(phi) = phi.filter(|_| quality.failures(self.options).is_empty()) else {
             return Ok(Tried::Refused);
         };
-        let (rms, error) = trial_fit_error(mesh, &phi, frames);
+        let (rms, error) = trial_fit_error(self.mesh, &phi, self.frames);
         quality.trial_fit_rms = Some(rms);
-        if rms >= best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+        if !better(rms, &self.best.1) {
             return Ok(Tried::NotBetter);
         }
         quality.method = format!(
-            "{}, weighted by {}",
+            "{}, weighted by {}{}",
             quality.method,
             if rounds == 1 {
                 "a trial fit".to_string()
             } else {
                 format!("{rounds} trial fits")
-            }
+            },
+            grid.label()
         );
-        match cells {
-            Some(FINER_START_CELLS) => quality.method += " on the finer grid",
-            Some(c) => quality.method += &format!(" on a coarser grid ({c} cells)"),
-            None => {}
-        }
-        *best = (cage, quality);
-        *winner = Some(Weighted {
-            cells,
+        self.best = (cage, quality);
+        self.winner = Some(Weighted {
+            grid,
             first_closing,
             weight,
             error,
@@ -212,45 +339,7 @@ pub fn generate_cage_for_animation(
             rounds,
         });
         Ok(Tried::Better)
-    };
-    if weigh {
-        for (cells, first_closing) in grids {
-            for cap in [f64::INFINITY, WEIGHT_CAP] {
-                let weight: Vec<f64> = error
-                    .iter()
-                    .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
-                    .collect();
-                let tried = try_weights(cells, first_closing, weight, 1, &mut best, &mut winner)?;
-                if tried != Tried::Refused {
-                    break;
-                }
-            }
-        }
     }
-    // The winner's own errors added to its weights, on its grid, while the trial fit improves:
-    // where the weighted cage still fits worst gets more cage vertices (samba at 500 vertices
-    // and offset 0.0007: trial RMS 0.162, then 0.156 and 0.143).
-    for _ in 0..REWEIGHTINGS {
-        let Some(w) = winner.clone() else { break };
-        let weight: Vec<f64> = (w.weight.iter().zip(&w.error))
-            .map(|(x, e)| x + (e / w.rms).powi(2))
-            .collect();
-        let rounds = w.rounds + 1;
-        if try_weights(
-            w.cells,
-            w.first_closing,
-            weight,
-            rounds,
-            &mut best,
-            &mut winner,
-        )? != Tried::Better
-        {
-            break;
-        }
-    }
-    let (cage, mut quality) = best;
-    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
-    accept(cage, quality, options)
 }
 
 /// Closing radii tried, in offsets, until the genus is accepted (0: the plain voxel offset).
@@ -300,18 +389,14 @@ const FINER_START_CELLS: usize = 180;
 /// samba gave 0.155.
 const ANIMATION_PLANE_LIFT_CELLS: f64 = 1.0;
 
-/// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
-const WEIGHT_CAP: f64 = 16.0;
-
-/// Rounds of [`generate_cage_for_animation`] that add the weighted cage's own trial-fit errors
-/// to its weights. A third round gained nothing measurable on the captures (crane at 250
-/// vertices and offset 0.0005: trial RMS 0.2146 after one, 0.2170 after two).
-const REWEIGHTINGS: usize = 2;
+/// Caps on the extra weight of a weighted decimation, tried in turn until its cage passes every
+/// check (uncapped weights can crowd cage vertices where the mesh barely sees them).
+const WEIGHT_CAPS: [f64; 2] = [f64::INFINITY, 16.0];
 
 /// A weighted cage of [`generate_cage_for_animation`]: where it was built and how it fits.
 #[derive(Clone)]
 struct Weighted {
-    cells: Option<usize>,
+    grid: StartGrid,
     first_closing: f64,
     /// #V weights of the mesh's vertices it was decimated with.
     weight: Vec<f64>,
