@@ -200,84 +200,147 @@ pub(crate) fn hull(
             cross(sub(b, a), sub(c, a))
         })
         .collect();
+    let build = HullBuild {
+        mesh,
+        target_vertices,
+        params,
+        weight,
+        prims,
+        prim_tree,
+        normals,
+        guards,
+        bmin,
+        bmax,
+        clearance,
+        longest,
+    };
+    if let Some(floor) = params.separate {
+        build.separated(floor)
+    } else {
+        build.plain()
+    }
+}
 
-    let genus_of = |raw: &TriMesh| {
-        // One closed component (the voxel solid is connected, no cavities): χ = V − F/2.
-        ((2 - (raw.vertices.len() as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize
-    };
-    let refused = |genus: usize| params.max_genus.is_some_and(|g| genus > g);
-    let surface = |h: f64, separate: Option<f64>| {
+/// What [`hull`] builds from: the mesh and its primitives (faces, unused vertices as points)
+/// with their tree and normals, the guard points, the clearance and the extent the voxel sizes
+/// are fractions of.
+struct HullBuild<'a> {
+    mesh: &'a TriMesh,
+    target_vertices: usize,
+    params: &'a HullParams,
+    weight: &'a [f64],
+    prims: Vec<[usize; 3]>,
+    prim_tree: TriangleTree,
+    normals: Vec<Point>,
+    guards: Vec<Point>,
+    bmin: Point,
+    bmax: Point,
+    clearance: f64,
+    longest: f64,
+}
+
+/// Genus of a voxel surface: one closed component (the voxel solid is connected, no
+/// cavities), so χ = V − F/2.
+fn voxel_genus(raw: &TriMesh) -> usize {
+    ((2 - (raw.vertices.len() as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize
+}
+
+impl HullBuild<'_> {
+    /// Whether `genus` is above [`HullParams::max_genus`].
+    fn refused(&self, genus: usize) -> bool {
+        self.params.max_genus.is_some_and(|g| genus > g)
+    }
+
+    /// The voxel surface for voxel size `h` (parts separated down to `separate` × clearance),
+    /// and the centres of the cells emptied between parts.
+    fn surface(&self, h: f64, separate: Option<f64>) -> (TriMesh, Vec<Point>) {
         voxel_surface(
-            &prim_tree,
-            &normals,
-            bmin,
-            bmax,
+            &self.prim_tree,
+            &self.normals,
+            self.bmin,
+            self.bmax,
             h,
-            clearance,
-            params.closing * clearance,
-            !params.whole_closing,
-            separate.map(|f| f * clearance),
+            self.clearance,
+            self.params.closing * self.clearance,
+            !self.params.whole_closing,
+            separate.map(|f| f * self.clearance),
         )
-    };
-    let guard_grid = |clear: Vec<f64>| guard_grid(guards.clone(), clear, clearance, longest);
-    // The voxel surface decimated with each guard kept at its clearance.
-    let decimate = |raw: TriMesh, guard_grid: &PointGrid, h: f64| -> TriMesh {
-        let distance = |p: Point| prim_tree.distance(p);
+    }
+
+    /// The guards, each kept at its clearance `clear`.
+    fn guard_grid(&self, clear: Vec<f64>) -> PointGrid {
+        guard_grid(self.guards.clone(), clear, self.clearance, self.longest)
+    }
+
+    /// The voxel surface `raw` (voxel size `h`) decimated with each guard of `guard_grid` kept
+    /// at its clearance.
+    fn decimate(&self, raw: TriMesh, guard_grid: &PointGrid, h: f64) -> TriMesh {
+        let distance = |p: Point| self.prim_tree.distance(p);
         let tighten = Tighten {
             distance: &distance,
-            goal: clearance,
+            goal: self.clearance,
             rounds: 4,
         };
-        let raw_weight: Vec<f64> = if weight.is_empty() {
+        let raw_weight: Vec<f64> = if self.weight.is_empty() {
             Vec::new()
         } else {
             raw.vertices
                 .par_iter()
                 .map(|&p| {
-                    prim_tree.nearest(p).map_or(1.0, |(f, _)| {
-                        prims[f].iter().map(|&v| weight[v]).fold(1.0, f64::max)
+                    self.prim_tree.nearest(p).map_or(1.0, |(f, _)| {
+                        self.prims[f]
+                            .iter()
+                            .map(|&v| self.weight[v])
+                            .fold(1.0, f64::max)
                     })
                 })
                 .collect()
         };
         // Where the voxel margin (half a cell diagonal) is above the offset, the staircase lies
         // far outside the offset surface, and quadrics of its own faces would keep the cage there.
-        let planes = params
+        let planes = self
+            .params
             .follow_offset_surface
-            .filter(|_| margin_above_offset(h, clearance))
-            .map(|lift| offset_surface_planes(&raw, &prim_tree, clearance + lift * h));
+            .filter(|_| margin_above_offset(h, self.clearance))
+            .map(|lift| offset_surface_planes(&raw, &self.prim_tree, self.clearance + lift * h));
         decimate_and_tighten(
             raw,
-            target_vertices,
+            self.target_vertices,
             guard_grid,
-            clearance,
-            params.tighten.then_some(&tighten),
+            self.clearance,
+            self.params.tighten.then_some(&tighten),
             raw_weight,
             planes.as_deref(),
         )
-    };
-    let stuck = |cage: &TriMesh| cage.vertices.len() as f64 > 1.1 * target_vertices as f64;
+    }
 
-    if let Some(floor) = params.separate {
-        // One grid, all or nothing: the plain offset is built beside this one.
-        let h = longest / starting_cells(longest, clearance, params) as f64;
+    /// Whether the decimation stopped more than 10 % above the target.
+    fn stuck(&self, cage: &TriMesh) -> bool {
+        cage.vertices.len() as f64 > 1.1 * self.target_vertices as f64
+    }
+
+    /// The cage with facing parts separated down to `floor` × clearance, on one grid, all or
+    /// nothing: the plain offset is built beside this one.
+    fn separated(&self, floor: f64) -> Result<HullOutcome> {
+        let (clearance, params) = (self.clearance, self.params);
+        let h = self.longest / starting_cells(self.longest, clearance, params) as f64;
         if !room_to_separate(floor, clearance, h) {
             return Ok(HullOutcome::NotSeparated);
         }
-        let (raw, carved) = surface(h, Some(floor));
+        let (raw, carved) = self.surface(h, Some(floor));
         if carved.is_empty() {
             return Ok(HullOutcome::NotSeparated);
         }
-        if refused(genus_of(&raw)) {
+        if self.refused(voxel_genus(&raw)) {
             // The manifold repair after the cut made a handle, or the plain offset has it too.
-            let plain_genus = genus_of(&surface(h, None).0);
-            return Ok(if refused(plain_genus) {
+            let plain_genus = voxel_genus(&self.surface(h, None).0);
+            return Ok(if self.refused(plain_genus) {
                 HullOutcome::Handles
             } else {
                 HullOutcome::NotSeparated
             });
         }
-        if raw.vertices.len() < target_vertices {
+        if raw.vertices.len() < self.target_vertices {
             return Ok(HullOutcome::NotSeparated);
         }
         // Each guard keeps the offset, or its distance to the cells emptied between parts.
@@ -285,96 +348,102 @@ pub(crate) fn hull(
             faces: (0..carved.len()).map(|i| [i, i, i]).collect(),
             vertices: carved,
         });
-        let clear: Vec<f64> = guards
+        let clear: Vec<f64> = self
+            .guards
             .par_iter()
             .map(|&p| clearance.min(cut.distance(p) - HALF_CELL_DIAGONAL * h))
             .collect();
-        let vertex_clear = clear[..mesh.vertices.len()].to_vec();
-        let grid = guard_grid(clear);
-        let mut cage = decimate(raw, &grid, h);
-        if stuck(&cage) {
+        let vertex_clear = clear[..self.mesh.vertices.len()].to_vec();
+        let grid = self.guard_grid(clear);
+        let mut cage = self.decimate(raw, &grid, h);
+        if self.stuck(&cage) {
             // The separate branches need more vertices than asked for.
             return Ok(HullOutcome::NotSeparated);
         }
         if let Some(ratio) = params.min_column_ratio {
-            cage = drop_unseen_vertices(mesh, cage, ratio, params.coords, &grid, clearance)?;
+            cage = drop_unseen_vertices(self.mesh, cage, ratio, params.coords, &grid, clearance)?;
         }
-        verify(mesh, &cage, &vertex_clear, !params.measured_after)?;
-        return Ok(HullOutcome::Cage(cage));
+        verify(self.mesh, &cage, &vertex_clear, !params.measured_after)?;
+        Ok(HullOutcome::Cage(cage))
     }
 
-    // (voxel surface vertices, the cage unless stopped for its handles).
-    let attempt = |cells: usize, stop_for_handles: bool| -> (usize, Option<TriMesh>) {
-        let h = longest / cells as f64;
-        let (raw, _) = surface(h, None);
+    /// The voxel surface on a grid of `cells` decimated (`None` when `stop_for_handles` and its
+    /// genus is refused), and the surface's vertex count.
+    fn attempt(&self, cells: usize, stop_for_handles: bool) -> (usize, Option<TriMesh>) {
+        let h = self.longest / cells as f64;
+        let (raw, _) = self.surface(h, None);
         let raw_count = raw.vertices.len();
-        if stop_for_handles && refused(genus_of(&raw)) {
+        if stop_for_handles && self.refused(voxel_genus(&raw)) {
             return (raw_count, None);
         }
-        let grid = guard_grid(vec![clearance; guards.len()]);
-        (raw_count, Some(decimate(raw, &grid, h)))
-    };
-    let built = |cells: usize| -> (usize, TriMesh) {
-        let (raw_count, cage) = attempt(cells, false);
-        (raw_count, cage.expect("not stopped"))
-    };
-
-    let mut cells = starting_cells(longest, clearance, params);
-    let max_cells = if params.fine {
-        2 * MAX_CELLS
-    } else {
-        MAX_CELLS
-    };
-    let mut best: Option<TriMesh> = None;
-    let score = |c: &TriMesh| {
-        (c.vertices.len() as f64 / target_vertices as f64)
-            .ln()
-            .abs()
-    };
-    let keep = |c: TriMesh, best: &mut Option<TriMesh>| {
-        if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
-            *best = Some(c);
-        }
-    };
-    let (raw_count, cage) = attempt(cells, true);
-    let Some(cage) = cage else {
-        return Ok(HullOutcome::Handles);
-    };
-    let was_stuck = stuck(&cage);
-    keep(cage, &mut best);
-    if raw_count < target_vertices {
-        // Too coarse even before decimation: refine.
-        while cells < max_cells {
-            cells = (cells * 3 / 2).min(max_cells);
-            let (raw_count, cage) = built(cells);
-            keep(cage, &mut best);
-            if raw_count >= target_vertices {
-                break;
-            }
-        }
-    } else if was_stuck {
-        // Decimation got stuck (constraints): coarser voxels leave it more room.
-        for _ in 0..3 {
-            cells = cells * 2 / 3;
-            if cells < 3 {
-                break;
-            }
-            let (_, cage) = built(cells);
-            let n = cage.vertices.len();
-            keep(cage, &mut best);
-            if n as f64 <= 1.1 * target_vertices as f64 {
-                break;
-            }
-        }
+        let grid = self.guard_grid(vec![self.clearance; self.guards.len()]);
+        (raw_count, Some(self.decimate(raw, &grid, h)))
     }
-    let cage = best.expect("at least one attempt");
-    verify(
-        mesh,
-        &cage,
-        &vec![clearance; mesh.vertices.len()],
-        !params.measured_after,
-    )?;
-    Ok(HullOutcome::Cage(cage))
+
+    /// [`Self::attempt`] that decimates whatever the genus.
+    fn built(&self, cells: usize) -> (usize, TriMesh) {
+        let (raw_count, cage) = self.attempt(cells, false);
+        (raw_count, cage.expect("not stopped"))
+    }
+
+    /// The cage at the full offset: the first grid, then finer grids while the voxel surface
+    /// has fewer vertices than the target, or coarser ones while the decimation is stuck; the
+    /// result nearest the target (in log ratio) is kept.
+    fn plain(&self) -> Result<HullOutcome> {
+        let target = self.target_vertices;
+        let mut cells = starting_cells(self.longest, self.clearance, self.params);
+        let max_cells = if self.params.fine {
+            2 * MAX_CELLS
+        } else {
+            MAX_CELLS
+        };
+        let mut best: Option<TriMesh> = None;
+        let score = |c: &TriMesh| (c.vertices.len() as f64 / target as f64).ln().abs();
+        let mut keep = |c: TriMesh| {
+            if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
+                best = Some(c);
+            }
+        };
+        let (raw_count, cage) = self.attempt(cells, true);
+        let Some(cage) = cage else {
+            return Ok(HullOutcome::Handles);
+        };
+        let was_stuck = self.stuck(&cage);
+        keep(cage);
+        if raw_count < target {
+            // Too coarse even before decimation: refine.
+            while cells < max_cells {
+                cells = (cells * 3 / 2).min(max_cells);
+                let (raw_count, cage) = self.built(cells);
+                keep(cage);
+                if raw_count >= target {
+                    break;
+                }
+            }
+        } else if was_stuck {
+            // Decimation got stuck (constraints): coarser voxels leave it more room.
+            for _ in 0..3 {
+                cells = cells * 2 / 3;
+                if cells < 3 {
+                    break;
+                }
+                let (_, cage) = self.built(cells);
+                let n = cage.vertices.len();
+                keep(cage);
+                if n as f64 <= 1.1 * target as f64 {
+                    break;
+                }
+            }
+        }
+        let cage = best.expect("at least one attempt");
+        verify(
+            self.mesh,
+            &cage,
+            &vec![self.clearance; self.mesh.vertices.len()],
+            !self.params.measured_after,
+        )?;
+        Ok(HullOutcome::Cage(cage))
+    }
 }
 
 /// How far beyond the offset, in voxels, [`offset_surface_planes`] puts the planes of a cage for
@@ -738,40 +807,79 @@ fn voxel_surface(
         let n: [usize; 3] = std::array::from_fn(|k| {
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
-        let mut solid = near_cells(prims, n, lo, h, r);
-        let mut plain = None;
+        let mut grid = Grid::near(prims, n, lo, h, r);
         if close_cells > 0 {
-            // The cells within the closing radius of the offset, eroded back. This contains the
-            // solid; the union only guards the discrete stencil. (A dilation of the voxels
-            // themselves is a little smaller and no longer plugged some handles: camel at
-            // offset 0.005 then needed 8 offsets instead of 4.)
-            let dilated = near_cells(prims, n, lo, h, r + close_cells as f64 * h);
-            let closed = erode(&dilated, n, close_cells);
-            plain = Some(solid.clone());
-            solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
-        }
-        let mut grid = Grid { n, lo, h, solid };
-        if let Some(plain) = plain.filter(|_| reopen) {
-            // The inside of closed parts is solid from here on (the flood fill would make it so).
-            fill_outside(&mut grid);
-            reopen_closing(&mut grid, &plain, prims);
+            let plain = grid.close(prims, r, close_cells);
+            if reopen {
+                grid.reopen(&plain, prims);
+            }
         }
         let carved = match separate {
-            Some(floor) => separate_parts(&mut grid, prims, normals, floor),
+            Some(floor) => grid.separate(prims, normals, floor),
             None => Vec::new(),
         };
+        grid.repair();
+        if !grid.touches_border() {
+            return (grid.surface(), carved);
+        }
+        pad *= 2; // the fixes grew to the border: rebuild with more room
+    }
+}
+
+/// The operations of [`voxel_surface`] on the voxel solid, in the order it applies them.
+impl Grid {
+    /// Build: the cells of the grid (`n` cells from `lo`, size `h`) whose centre lies within
+    /// `r` of the mesh.
+    fn near(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) -> Grid {
+        let solid = near_cells(prims, n, lo, h, r);
+        Grid { n, lo, h, solid }
+    }
+
+    /// Close: adds the cells within `cells` voxels more of the mesh, eroded back by as many,
+    /// and returns the solid before. This contains the solid; the union only guards the
+    /// discrete stencil. (A dilation of the voxels themselves is a little smaller and no longer
+    /// plugged some handles: camel at offset 0.005 then needed 8 offsets instead of 4.)
+    fn close(&mut self, prims: &TriangleTree, r: f64, cells: usize) -> Vec<bool> {
+        let dilated = near_cells(prims, self.n, self.lo, self.h, r + cells as f64 * self.h);
+        let closed = erode(&dilated, self.n, cells);
+        let plain = self.solid.clone();
+        self.solid
+            .iter_mut()
+            .zip(&closed)
+            .for_each(|(s, &c)| *s |= c);
+        plain
+    }
+
+    /// Reopen: gives back every cell the closing added to `plain` but the plugs of handles
+    /// ([`reopen_closing`]); the inside of closed parts is solid from here on (the flood fill
+    /// would make it so).
+    fn reopen(&mut self, plain: &[bool], prims: &TriangleTree) {
+        fill_outside(self);
+        reopen_closing(self, plain, prims);
+    }
+
+    /// Separate: empties the cells between facing parts down to `floor` from the mesh
+    /// ([`separate_parts`]) and returns their centres.
+    fn separate(&mut self, prims: &TriangleTree, normals: &[Point], floor: f64) -> Vec<Point> {
+        separate_parts(self, prims, normals, floor)
+    }
+
+    /// Repair: fills the outside's complement, bridges components and makes the boundary a
+    /// 2-manifold, until nothing changes or the solid reaches the grid's border.
+    fn repair(&mut self) {
         loop {
-            let mut changed = fill_outside(&mut grid);
-            changed |= connect_components(&mut grid);
-            changed |= fix_manifold(&mut grid);
-            if !changed || grid.touches_border() {
+            let mut changed = fill_outside(self);
+            changed |= connect_components(self);
+            changed |= fix_manifold(self);
+            if !changed || self.touches_border() {
                 break;
             }
         }
-        if !grid.touches_border() {
-            return (extract(&grid), carved);
-        }
-        pad *= 2; // the fixes grew to the border: rebuild with more room
+    }
+
+    /// Surface: the boundary quads, outward, split into triangles ([`extract`]).
+    fn surface(&self) -> TriMesh {
+        extract(self)
     }
 }
 
@@ -1662,6 +1770,7 @@ mod tests {
             start_cells: None,
             separate: None,
             min_column_ratio: None,
+            coords: Coordinates::MeanValue,
         };
         let unwrap = |o: HullOutcome| match o {
             HullOutcome::Cage(cage) => cage,
