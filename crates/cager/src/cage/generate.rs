@@ -30,22 +30,19 @@ use faer::Mat;
 ///   [`Error::CageRefused`] with the cage's measurements and every failed check if the cage built
 ///   does not pass them.
 ///
-/// Method (why: robust for any input, open or not, with no numerical optimisation that can
-/// stall): a voxel offset of the mesh with voxels half the offset, outside flood fill (the inside
-/// of open meshes and holes becomes solid), manifold repair, then quadric edge collapses each
-/// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
-/// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
-/// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
-/// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
-/// offsets, and where voxels are several offsets wide 16 and 32), which fills the narrow gaps
-/// between parts, and opened again everywhere but at a plug across each handle's tunnel, so
-/// that the other gaps stay open. Where the voxels are fine
-/// enough next to the offset (offsets of a few % of the diagonal), a second cage is built at the
-/// same time in which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
-/// `min_clearance` × offset from the mesh between them; it is returned instead if it passes
-/// every check, keeps Φ's smallest column at twice the accepted minimum and lies closer to the
-/// mesh. For targets of about 8 vertices, a box around the mesh ([`super::offset_box`]) when the
-/// decimation stops farther from the target.
+/// Strategy (voxels, because they work for any input, open or not, and nothing can stall):
+/// ```text
+/// for closing in CLOSINGS (0: none), until the genus is allowed:
+///     solid = voxel offset of the mesh (voxels half the offset; holes, insides filled),
+///             closed by `closing` and opened again but at the plugs of the handles
+///     cage  = its surface, quadric collapses each checked (enclosure, clearance, angles,
+///             no intersection), then moved towards the mesh down to the offset
+/// at loose offsets, built beside it: the same with facing parts (legs) separated, kept if
+///     it passes with twice the accepted Φ column ratio and lies nearer the mesh
+/// cage vertices the mesh barely sees (small Φ column): collapsed away
+/// targets of about 8 vertices: the offset box, if nearer the count
+/// accept: every check of `options`, or Error::CageRefused
+/// ```
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
@@ -59,21 +56,18 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
 /// [`generate_cage`] for a mesh that moves: a cage around the rest frame, with every guarantee
 /// of [`generate_cage`], whose vertices sit where the animation needs them.
 ///
-/// A first cage is built as by [`generate_cage`] and fitted to `frames` by least squares, and so
-/// is, at offsets where the decimation follows the offset surface, the same cage built a quarter
-/// voxel farther out ([`ANIMATION_PLANE_LIFT_CELLS`]). Mesh vertices that the second trial fit
-/// reconstructs badly (parts that touch at rest and move apart later, joints) then weigh more in
-/// further decimations: a collapse costs its quadric error times 1 + (e / e_rms)², e the
-/// vertex's RMS error over the frames (capped at 1 + 16 if that cage fails a check, which
-/// happens when a vertex is crowded into a place the mesh barely sees). The cage whose trial fit
-/// has the smallest RMS error over `frames` is returned, so the result is never worse on the
-/// frames given than [`generate_cage`]'s. The weighted decimation is tried from the default
-/// voxel grid and from coarser ones (80 and 100 cells along the longest side instead of 120),
-/// which win on some shapes (crane, 250 vertices), and, when the first cage needed a closing at
-/// a tight offset, from a finer one (180 cells), which keeps apart parts that lie within a voxel
-/// or two of each other (samba, 500 vertices). Least
-/// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
-/// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
+/// Strategy (the trial fits are least squares with Φ of `options.coords`: what the cage's
+/// deformations can hold, whatever the regularisation of the real fit):
+/// ```text
+/// best = generate_cage's cage, its trial fit on `frames`; e = per-vertex RMS errors
+/// at tight offsets: the same cage a quarter voxel farther out gives e (and is kept if better)
+/// for attempt in SEARCH:
+///     Weighted { grid, .. }: a decimation from `grid` where a collapse costs its quadric
+///         error × 1 + min((e / e_rms)², cap), caps ∞ then 16 until the cage passes
+///     Reweighted: the best weighted cage again, its own errors added to its weights
+///     keep the cage if it passes every check and is better() (smaller trial-fit RMS)
+/// ```
+/// so the result is never worse on `frames` than [`generate_cage`]'s.
 ///
 /// Inputs:
 ///   mesh     #V by 3 rest vertices, #F by 3 triangles
@@ -347,11 +341,9 @@ impl Search<'_> {
 const CLOSINGS: [f64; 7] = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
 
 /// Closing radii (in offsets) above this are tried only while they are at most
-/// [`WIDE_CLOSING_MAX_CELLS`] voxels on the first grid. A closing dilates by whole voxels, and at
-/// tight offsets a voxel is many offsets wide: on samba at offset 0.0007 (voxels of 10 offsets)
-/// 1 to 8 offsets all round to one voxel and keep the handles between the legs and the dress,
-/// and 16 offsets (two voxels) plug them. They stop at 4 voxels, about what 8 offsets already
-/// are at offset 0.004 (4.3 voxels on crane): wider closings would fill whole limbs.
+/// [`WIDE_CLOSING_MAX_CELLS`] voxels on the first grid: a closing dilates by whole voxels, and at
+/// tight offsets a voxel is many offsets wide, so the small radii all round to one voxel; wider
+/// closings would fill whole limbs (BENCHMARKS.md, "Cages").
 const WIDE_CLOSINGS_FROM: f64 = 8.0;
 
 /// See [`WIDE_CLOSINGS_FROM`].
@@ -365,28 +357,18 @@ const SEPARATED_COLUMN_MARGIN: f64 = 2.0;
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
 
-/// The coarser starting grids that [`generate_cage_for_animation`] also tries (cells along the
-/// longest side; the default is [`super::voxel_hull`]'s 120). Which grid fits best varies with
-/// the shape and the count, within a few per cent: on crane at 250 vertices and offset 0.0005
-/// (session 12's decimation) the first weighted cage's trial RMS is 0.229 at 120 cells, 0.223 at
-/// 80, 0.211 at 100 (and 0.212 at 90, 0.238 at 110, 0.213 at 70); on crane at 500 the 120-cell
-/// grid wins.
+/// The coarser starting grids (cells along the longest side) that [`generate_cage_for_animation`]
+/// also tries besides the default 120: which grid fits best varies with the shape and the count.
 const COARSE_START_CELLS: [usize; 2] = [80, 100];
 
-/// The finer starting grid that [`generate_cage_for_animation`] also tries when the rest-frame
-/// cage needed a closing at an offset tight enough for the default grid to be the finest one.
-/// 1.5 × the default: on samba at 500 vertices and offset 0.0015 the trial RMS is 0.193 at 150
-/// cells, 0.175 at 180, 0.185 at 200 and 0.189 at 240, against 0.212 at 120.
+/// The finer starting grid (1.5 × the default) that [`generate_cage_for_animation`] also tries
+/// when the rest-frame cage needed a closing on the finest default grid: it keeps apart parts
+/// within a voxel or two of each other.
 const FINER_START_CELLS: usize = 180;
 
 /// How far beyond the offset, in voxels, the cages of [`generate_cage_for_animation`] follow the
-/// offset surface (see [`PLANE_LIFT_CELLS`], 0.75 for one mesh): a quarter voxel farther out,
-/// they fit the captures better. Full-sequence fit RMS of the animation cages at 0.75 / 1 /
-/// 1.25 voxels (measured while the tightening also ran on both sides of a plane, since
-/// dropped): crane at 250 vertices and offset 0.0005 0.215 / 0.202 / 0.206, crane at 500 and
-/// 0.0005 0.102 / 0.101 / 0.110, samba at 500 and 0.0007 0.141 / 0.134 / 0.182. The weights
-/// come from the errors of the unweighted cage at the same lift: from those of the cage at 0.75,
-/// samba gave 0.155.
+/// offset surface ([`PLANE_LIFT_CELLS`] is 0.75 for one mesh): a quarter voxel farther out, they
+/// fit the captures better (BENCHMARKS.md, "Cages").
 const ANIMATION_PLANE_LIFT_CELLS: f64 = 1.0;
 
 /// Caps on the extra weight of a weighted decimation, tried in turn until its cage passes every

@@ -24,10 +24,8 @@ const PAD: usize = 2;
 /// Finest grid tried (cells along the longest axis of the bounding box dilated by the offset).
 const MAX_CELLS: usize = 96;
 
-/// Finest starting grid of a fine hull. 120 rather than 80: on the captures at tight offsets,
-/// the coarser grid merges parts (crane's arm and body at offset 0.002 became a handle that
-/// needed a closing) and the fits were worse (crane 500: RMS 0.231 against 0.139; samba 500:
-/// 0.574 against 0.533), for about 0.4 s more.
+/// Finest starting grid of a fine hull (cells along the longest side): coarser grids merge
+/// parts at tight offsets (an arm and the body become a handle) and fit worse.
 pub(crate) const FINE_START_CELLS: usize = 120;
 
 /// A closed, outward, 2-manifold cage around `mesh` with about `target_vertices` vertices.
@@ -447,12 +445,9 @@ impl HullBuild<'_> {
 }
 
 /// How far beyond the offset, in voxels, [`offset_surface_planes`] puts the planes of a cage for
-/// one mesh, when the voxel margin is above the offset. The voxel surface lies between the
-/// offset and about √3 voxels beyond it; planes at the offset itself place vertices where the
-/// chords between them come within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
-/// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
-/// one). The cages built for an animation fit better a little farther out
-/// ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
+/// one mesh, when the voxel margin is above the offset: planes at the offset itself place
+/// vertices whose chords come within the offset, so that collapses are refused. The cages built
+/// for an animation sit a little farther out ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
 pub(crate) const PLANE_LIFT_CELLS: f64 = 0.75;
 
 /// For each face of `surface`, the plane tangent to the mesh's level set at distance `level`
@@ -547,9 +542,8 @@ fn drop_unseen_vertices(
     Ok(cage)
 }
 
-/// Voxels per offset when separating parts: 3 rather than 4, which separates the crane's legs at
-/// 4 % offset up to 0.15 of its height instead of 0.25 (full-sequence fit RMS 0.653 against
-/// 0.579 %; the plain cage's is 0.983 %) in 1.1 s instead of 1.4-2.2 s, within the 2 s bar.
+/// Voxels per offset when separating parts: 3 rather than 4 separates legs nearly as far, in
+/// less time.
 const SEPARATING_CELLS_PER_OFFSET: f64 = 3.0;
 
 /// Cells along the longest side of the first grid [`hull`] tries: voxels about as large as the
