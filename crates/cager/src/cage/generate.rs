@@ -9,7 +9,8 @@ use super::options::CageOptions;
 use super::quality::{accept, measure_cage, CageQuality};
 use super::voxel_hull::{
     first_grid_closing_cells, follows_offset_surface, hull, remove_unseen_vertices, separates,
-    starts_at_finest_grid, HullOutcome, HullParams, PLANE_LIFT_CELLS,
+    starts_at_finest_grid, Closing, HullOutcome, HullParams, Separation, Voxels, FINE_START_CELLS,
+    PLANE_LIFT_CELLS,
 };
 use crate::geom::{norm, sub};
 use crate::mesh::bounding_box;
@@ -145,7 +146,7 @@ pub fn generate_cage_for_animation(
             }
         }
     }
-    let tight_closing = closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset);
+    let tight_closing = closing.radius() > 0.0 && starts_at_finest_grid(mesh, options.offset);
     for attempt in SEARCH.iter().take_while(|_| weigh) {
         match *attempt {
             Attempt::Weighted {
@@ -157,7 +158,7 @@ pub fn generate_cage_for_animation(
                     continue;
                 }
                 let first_closing = if from_first_closing {
-                    closing.radius
+                    closing.radius()
                 } else {
                     0.0
                 };
@@ -443,16 +444,21 @@ fn build_cage(
         tighten: true,
         follow_offset_surface: Some(plane_lift),
         measured_after: true,
-        fine: true,
-        closing: closing.radius,
-        whole_closing: closing.whole,
+        voxels: match separate {
+            Some(floor) => Voxels::Separating {
+                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
+                separation: Separation {
+                    floor,
+                    min_column_ratio: SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+                    coords: options.coords,
+                },
+            },
+            None => Voxels::Fine {
+                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
+            },
+        },
+        closing,
         max_genus: limit.then_some(options.max_genus),
-        start_cells,
-        separate,
-        min_column_ratio: separate
-            .is_some()
-            .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
-        coords: options.coords,
     };
     let build = |closing: Closing, limit: bool, separate: Option<f64>| -> Result<Made> {
         let hull_params = params(closing, limit, separate);
@@ -464,15 +470,10 @@ fn build_cage(
         let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
-        quality.method = if closing.radius == 0.0 {
-            "voxel offset".into()
-        } else if closing.whole {
-            format!(
-                "voxel offset closed at {} × offset (not opened again)",
-                closing.radius
-            )
-        } else {
-            format!("voxel offset closed at {} × offset", closing.radius)
+        quality.method = match closing {
+            Closing::None => "voxel offset".into(),
+            Closing::Whole(r) => format!("voxel offset closed at {r} × offset (not opened again)"),
+            Closing::Reopened(r) => format!("voxel offset closed at {r} × offset"),
         };
         if separate.is_some() {
             quality.method += ", parts separated";
@@ -505,14 +506,7 @@ fn build_cage(
             let cells = first_grid_closing_cells(
                 mesh,
                 options.offset,
-                &params(
-                    Closing {
-                        radius,
-                        whole: false,
-                    },
-                    true,
-                    separate,
-                ),
+                &params(Closing::of(radius, false), true, separate),
             );
             if radius > WIDE_CLOSINGS_FROM && cells > WIDE_CLOSING_MAX_CELLS {
                 break;
@@ -528,7 +522,7 @@ fn build_cage(
                 if whole && (radius == 0.0 || b.as_ref().is_some_and(|b| !stopped_above(b))) {
                     break;
                 }
-                let closing = Closing { radius, whole };
+                let closing = Closing::of(radius, whole);
                 let key = (cells, whole);
                 if kept_handles.contains(&key) {
                     continue;
@@ -568,10 +562,7 @@ fn build_cage(
         match best {
             Some(b) => Ok(Some(b)),
             None => {
-                let largest = Closing {
-                    radius: largest,
-                    whole: false,
-                };
+                let largest = Closing::of(largest, false);
                 match build(largest, false, separate)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
@@ -581,7 +572,7 @@ fn build_cage(
     };
     let floor = separation_floor(options);
     let separating =
-        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::NONE, true, floor)));
+        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::None, true, floor)));
     let mut built = if separating {
         // Both cages at once (the decimations are sequential, so each gets a core): the one
         // with separated parts if it passes every check with room to spare on Φ's columns and
@@ -673,21 +664,6 @@ struct Built {
     quality: CageQuality,
     phi: Option<Mat<f64>>,
     closing: Closing,
-}
-
-/// The morphological closing of a voxel offset: its radius in offsets (0: none), and whether
-/// it is kept whole instead of opened again but at the handles' plugs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Closing {
-    radius: f64,
-    whole: bool,
-}
-
-impl Closing {
-    const NONE: Closing = Closing {
-        radius: 0.0,
-        whole: false,
-    };
 }
 
 /// How close to the mesh the separation of facing parts may bring the cage, as a fraction of

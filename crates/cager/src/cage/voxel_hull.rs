@@ -82,43 +82,89 @@ pub(crate) struct HullParams {
     /// clearance, and leaves out the winding numbers (0.09-0.14 s of a 1.5 s build at 500 cage
     /// vertices and 10k mesh vertices).
     pub measured_after: bool,
-    /// Voxels about half the offset (down to 1/[`FINE_START_CELLS`] of the extent at first,
-    /// 1/192 when refining) instead of about the offset (down to 1/40): the shape's parts are
-    /// resolved finer.
-    pub fine: bool,
-    /// With `fine`: the finest grid to start from, in cells along the longest side (`None`:
-    /// [`FINE_START_CELLS`]). Only tight offsets (under about 1.5 % of the diagonal) reach it.
-    pub start_cells: Option<usize>,
-    /// Morphological closing radius, in multiples of the offset (0: none): the solid is dilated
-    /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
-    /// arm and the body, say) that would otherwise become handles of the cage. Only the plugs of
-    /// the handles are kept; every other gap it filled is opened again ([`reopen_closing`]).
-    pub closing: f64,
-    /// Keep the whole closing instead of opening it again (for when the opened closing keeps a
-    /// handle that the whole one fills).
-    pub whole_closing: bool,
+    /// The voxels, and whether facing parts are separated.
+    pub voxels: Voxels,
+    /// The morphological closing of the voxel offset.
+    pub closing: Closing,
     /// Stop before decimating when the voxel offset has more handles than this (decimation
     /// keeps the genus, so the cage would be refused anyway).
     pub max_genus: Option<usize>,
-    /// Separate facing parts (legs) where the offset would merge them, keeping at least this
-    /// fraction of the offset from the mesh there (`None`: the full offset everywhere). Voxels
-    /// are then a third of the offset, and only that grid is tried: a cage with separated
-    /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
-    pub separate: Option<f64>,
-    /// With `separate`: cage vertices whose column of Φ (the mesh's [`HullParams::coords`])
-    /// has less than this ratio of the median column norm are collapsed away after the
-    /// decimation, a few at most (the narrow gaps between separated parts are where a vertex
-    /// can end up barely seen). A plain cage is repaired after it is measured, and only if it
-    /// needs it ([`remove_unseen_vertices`]).
-    pub min_column_ratio: Option<f64>,
+}
+
+/// The voxels [`hull`] builds the offset from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) enum Voxels {
+    /// About the offset (down to 1/40 of the extent at first, 1/[`MAX_CELLS`] when refining).
+    #[default]
+    Coarse,
+    /// About half the offset (down to 1/`start_cells` of the extent at first, twice as fine as
+    /// [`Voxels::Coarse`] when refining): the shape's parts are resolved finer. Only tight
+    /// offsets (under about 1.5 % of the diagonal) reach `start_cells` ([`FINE_START_CELLS`]
+    /// by default).
+    Fine { start_cells: usize },
+    /// A third of the offset (down to 1/`start_cells`), on that grid only, with facing parts
+    /// separated: a cage with separated parts, or [`HullOutcome::NotSeparated`] (the caller
+    /// builds the plain offset beside it).
+    Separating {
+        start_cells: usize,
+        separation: Separation,
+    },
+}
+
+/// How [`Voxels::Separating`] separates facing parts (legs) where the offset would merge them.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Separation {
+    /// Fraction of the offset kept from the mesh between separated parts.
+    pub floor: f64,
+    /// Cage vertices whose column of Φ has less than this ratio of the median column norm are
+    /// collapsed away after the decimation, a few at most (the narrow gaps between separated
+    /// parts are where a vertex can end up barely seen). A plain cage is repaired after it is
+    /// measured, and only if it needs it ([`remove_unseen_vertices`]).
+    pub min_column_ratio: f64,
     /// The cage coordinates of that column check.
     pub coords: Coordinates,
+}
+
+/// The morphological closing of a voxel offset: the solid is dilated by a radius (in multiples
+/// of the offset) and eroded back, which fills gaps narrower than about twice the radius
+/// (between an arm and the body, say) that would otherwise become handles of the cage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) enum Closing {
+    /// No closing.
+    #[default]
+    None,
+    /// Only the plugs of the handles are kept; every other gap it filled is opened again
+    /// ([`reopen_closing`]).
+    Reopened(f64),
+    /// Kept whole (for when the opened closing keeps a handle that the whole one fills).
+    Whole(f64),
+}
+
+impl Closing {
+    /// The closing of `radius` offsets (0: none), kept `whole` or opened again.
+    pub(crate) fn of(radius: f64, whole: bool) -> Closing {
+        if radius == 0.0 {
+            Closing::None
+        } else if whole {
+            Closing::Whole(radius)
+        } else {
+            Closing::Reopened(radius)
+        }
+    }
+
+    /// The radius in offsets (0 for none).
+    pub(crate) fn radius(self) -> f64 {
+        match self {
+            Closing::None => 0.0,
+            Closing::Reopened(r) | Closing::Whole(r) => r,
+        }
+    }
 }
 
 /// What [`hull`] made.
 #[derive(Debug)]
 pub(crate) enum HullOutcome {
-    /// The cage (with separated parts when [`HullParams::separate`] was asked for).
+    /// The cage (with separated parts when [`Voxels::Separating`] was asked for).
     Cage(TriMesh),
     /// The voxel offset's genus is above [`HullParams::max_genus`]: nothing was decimated.
     Handles,
@@ -130,8 +176,8 @@ pub(crate) enum HullOutcome {
 }
 
 /// [`voxel_hull`] with the refinements of `params`: the same guarantees, with clearance
-/// `offset · diag` (with [`HullParams::separate`], at least that fraction of it between the
-/// parts it separates).
+/// `offset · diag` (with [`Voxels::Separating`], at least [`Separation::floor`] of it between
+/// the parts it separates).
 /// `weight` gives each mesh vertex an importance (>= 1; empty: all 1): the decimation keeps
 /// more cage vertices near heavy mesh vertices (each voxel-surface vertex takes the largest
 /// weight of its nearest mesh face).
@@ -212,10 +258,9 @@ pub(crate) fn hull(
         clearance,
         longest,
     };
-    if let Some(floor) = params.separate {
-        build.separated(floor)
-    } else {
-        build.plain()
+    match &params.voxels {
+        Voxels::Separating { separation, .. } => build.separated(separation),
+        Voxels::Coarse | Voxels::Fine { .. } => build.plain(),
     }
 }
 
@@ -259,8 +304,8 @@ impl HullBuild<'_> {
             self.bmax,
             h,
             self.clearance,
-            self.params.closing * self.clearance,
-            !self.params.whole_closing,
+            self.params.closing.radius() * self.clearance,
+            !matches!(self.params.closing, Closing::Whole(_)),
             separate.map(|f| f * self.clearance),
         )
     }
@@ -317,9 +362,10 @@ impl HullBuild<'_> {
         cage.vertices.len() as f64 > 1.1 * self.target_vertices as f64
     }
 
-    /// The cage with facing parts separated down to `floor` × clearance, on one grid, all or
+    /// The cage with facing parts separated as `separation` asks, on one grid, all or
     /// nothing: the plain offset is built beside this one.
-    fn separated(&self, floor: f64) -> Result<HullOutcome> {
+    fn separated(&self, separation: &Separation) -> Result<HullOutcome> {
+        let floor = separation.floor;
         let (clearance, params) = (self.clearance, self.params);
         let h = self.longest / starting_cells(self.longest, clearance, params) as f64;
         if !room_to_separate(floor, clearance, h) {
@@ -358,9 +404,14 @@ impl HullBuild<'_> {
             // The separate branches need more vertices than asked for.
             return Ok(HullOutcome::NotSeparated);
         }
-        if let Some(ratio) = params.min_column_ratio {
-            cage = drop_unseen_vertices(self.mesh, cage, ratio, params.coords, &grid, clearance)?;
-        }
+        cage = drop_unseen_vertices(
+            self.mesh,
+            cage,
+            separation.min_column_ratio,
+            separation.coords,
+            &grid,
+            clearance,
+        )?;
         verify(self.mesh, &cage, &vertex_clear, !params.measured_after)?;
         Ok(HullOutcome::Cage(cage))
     }
@@ -390,10 +441,9 @@ impl HullBuild<'_> {
     fn plain(&self) -> Result<HullOutcome> {
         let target = self.target_vertices;
         let mut cells = starting_cells(self.longest, self.clearance, self.params);
-        let max_cells = if self.params.fine {
-            2 * MAX_CELLS
-        } else {
-            MAX_CELLS
+        let max_cells = match self.params.voxels {
+            Voxels::Coarse => MAX_CELLS,
+            Voxels::Fine { .. } | Voxels::Separating { .. } => 2 * MAX_CELLS,
         };
         let mut best: Option<TriMesh> = None;
         let score = |c: &TriMesh| (c.vertices.len() as f64 / target as f64).ln().abs();
@@ -549,15 +599,10 @@ const SEPARATING_CELLS_PER_OFFSET: f64 = 3.0;
 /// Cells along the longest side of the first grid [`hull`] tries: voxels about as large as the
 /// offset (half of it if fine, a third when separating parts), within bounds.
 fn starting_cells(longest: f64, clearance: f64, params: &HullParams) -> usize {
-    let (per_offset, max_start) = if params.fine {
-        let per_offset = if params.separate.is_some() {
-            SEPARATING_CELLS_PER_OFFSET
-        } else {
-            2.0
-        };
-        (per_offset, params.start_cells.unwrap_or(FINE_START_CELLS))
-    } else {
-        (1.0, 40)
+    let (per_offset, max_start) = match params.voxels {
+        Voxels::Coarse => (1.0, 40),
+        Voxels::Fine { start_cells } => (2.0, start_cells),
+        Voxels::Separating { start_cells, .. } => (SEPARATING_CELLS_PER_OFFSET, start_cells),
     };
     ((per_offset * longest / clearance).round() as usize).clamp(8, max_start)
 }
@@ -577,8 +622,10 @@ fn first_grid(mesh: &TriMesh, offset: f64, params: &HullParams) -> Option<(f64, 
 /// first grid: only where that grid leaves a layer of voxels between the separation's floor and
 /// the offset (not at tight offsets, whose voxels are larger than the offset).
 pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> bool {
-    match (params.separate, first_grid(mesh, offset, params)) {
-        (Some(floor), Some((clearance, h, _))) => room_to_separate(floor, clearance, h),
+    match (&params.voxels, first_grid(mesh, offset, params)) {
+        (Voxels::Separating { separation, .. }, Some((clearance, h, _))) => {
+            room_to_separate(separation.floor, clearance, h)
+        }
         _ => false,
     }
 }
@@ -588,7 +635,9 @@ pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> boo
 /// one merges.
 pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
     let fine = HullParams {
-        fine: true,
+        voxels: Voxels::Fine {
+            start_cells: FINE_START_CELLS,
+        },
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine).is_some_and(|(_, _, cells)| cells == FINE_START_CELLS)
@@ -599,7 +648,9 @@ pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
 /// ([`HullParams::follow_offset_surface`]) changes the cage.
 pub(crate) fn follows_offset_surface(mesh: &TriMesh, offset: f64) -> bool {
     let fine = HullParams {
-        fine: true,
+        voxels: Voxels::Fine {
+            start_cells: FINE_START_CELLS,
+        },
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine)
@@ -618,7 +669,7 @@ fn margin_above_offset(h: f64, clearance: f64) -> bool {
 /// offsets, whose voxels are several offsets wide, 1, 2 and 4 offsets are all one voxel).
 pub(crate) fn first_grid_closing_cells(mesh: &TriMesh, offset: f64, params: &HullParams) -> usize {
     first_grid(mesh, offset, params).map_or(0, |(clearance, h, _)| {
-        closing_cells(params.closing * clearance, h)
+        closing_cells(params.closing.radius() * clearance, h)
     })
 }
 
@@ -1605,7 +1656,9 @@ mod tests {
         // Untightened and fine, so that the cage has room to give up vertices.
         let m = sphere(16, 32);
         let params = HullParams {
-            fine: true,
+            voxels: Voxels::Fine {
+                start_cells: FINE_START_CELLS,
+            },
             ..HullParams::default()
         };
         let HullOutcome::Cage(cage) = hull(&m, 150, 0.05, &params, &[]).unwrap() else {
@@ -1647,7 +1700,7 @@ mod tests {
         );
         let params = |closing: f64| HullParams {
             tighten: true,
-            closing,
+            closing: Closing::of(closing, false),
             max_genus: Some(0),
             ..HullParams::default()
         };
@@ -1721,8 +1774,7 @@ mod tests {
         let params = |follow: bool| HullParams {
             tighten: true,
             follow_offset_surface: follow.then_some(PLANE_LIFT_CELLS),
-            fine: true,
-            start_cells: Some(60),
+            voxels: Voxels::Fine { start_cells: 60 },
             ..HullParams::default()
         };
         let offset = 0.002;
@@ -1757,14 +1809,11 @@ mod tests {
             tighten: true,
             follow_offset_surface: None,
             measured_after: false,
-            fine: true,
-            closing: 0.0,
-            whole_closing: false,
+            voxels: Voxels::Fine {
+                start_cells: FINE_START_CELLS,
+            },
+            closing: Closing::None,
             max_genus: None,
-            start_cells: None,
-            separate: None,
-            min_column_ratio: None,
-            coords: Coordinates::MeanValue,
         };
         let unwrap = |o: HullOutcome| match o {
             HullOutcome::Cage(cage) => cage,
