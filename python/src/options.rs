@@ -143,9 +143,9 @@ pub fn fit_options(kw: Option<&Bound<'_, PyDict>>, sequence: bool) -> PyResult<P
     s.coords = Coordinates::from_option(&coords, resolution)
         .map_err(|e| PyValueError::new_err(format!("option coords: {e}")))?;
     Ok(Parsed {
+        cage: cage_options(vertices, offset, full, None, s.coords),
         sequence: s,
         frames,
-        cage: cage_options(vertices, offset, full, None, s.coords),
     })
 }
 
