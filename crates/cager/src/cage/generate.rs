@@ -1,183 +1,21 @@
-//! Automatic cage generation with every quality check of a usable cage: [`generate_cage`] builds
-//! one, [`cage_quality`] measures any cage (generated, hand-made or from another tool) against a
-//! mesh the same way, so that cages can be compared.
+//! Automatic cage generation: [`generate_cage`] builds a cage around a mesh and
+//! [`generate_cage_for_animation`] one placed for a motion, each held to the checks of
+//! [`super::quality`].
 
 use std::time::Instant;
 
-use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
-
-use super::aabb::TriangleTree;
-use super::check::{prepare_cage, signed_volume, smallest_angle_deg, triangle_area};
-use super::decimate::triangles_clash;
 use super::offset_box::offset_box;
+use super::options::CageOptions;
+use super::quality::{accept, measure_cage, CageQuality};
 use super::voxel_hull::{
     first_grid_closing_cells, follows_offset_surface, hull, remove_unseen_vertices, separates,
-    starts_at_finest_grid, HullOutcome, HullParams, PLANE_LIFT_CELLS,
+    starts_at_finest_grid, Closing, HullOutcome, HullParams, Separation, Voxels, FINE_START_CELLS,
+    PLANE_LIFT_CELLS,
 };
-use super::winding::winding_numbers;
-use crate::coords::{CageCoordinates, Coordinates};
 use crate::geom::{norm, sub};
 use crate::mesh::bounding_box;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
-
-/// What [`generate_cage`] is asked for.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CageOptions {
-    /// Cage vertices to aim for (>= 4, at most the mesh's vertex count).
-    pub vertices: usize,
-    /// Distance between mesh and cage, as a fraction of the mesh's bounding-box diagonal (> 0):
-    /// about 0.01 is tight (like Nested Cages), 0.05–0.10 loose (like hand-made cages).
-    pub offset: f64,
-    /// Largest genus accepted (0: the cage must be a topological sphere). The voxel offset keeps
-    /// the handles of the shape that are wider than the offset.
-    pub max_genus: usize,
-    /// Smallest clearance accepted, as a fraction of `offset`. The generator keeps the full
-    /// offset except between facing parts it separates, where it keeps 1.2 × this (1 or more:
-    /// the full offset everywhere, no separation).
-    pub min_clearance: f64,
-    /// Largest relative difference between the vertex count reached and the one asked for.
-    pub vertex_tolerance: f64,
-    /// Smallest interior angle accepted, in degrees.
-    pub min_angle_deg: f64,
-    /// Smallest accepted ratio of Φ's smallest column norm to its median column norm (a cage
-    /// vertex the mesh barely sees makes Φ ill-conditioned).
-    pub min_column_ratio: f64,
-}
-
-impl Default for CageOptions {
-    fn default() -> Self {
-        CageOptions {
-            vertices: 150,
-            offset: 0.03,
-            max_genus: 0,
-            min_clearance: 0.25,
-            vertex_tolerance: 0.2,
-            min_angle_deg: 5.0,
-            min_column_ratio: 0.05,
-        }
-    }
-}
-
-/// Every measurement of a cage around a mesh. Lengths are fractions of the mesh's bounding-box
-/// diagonal.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CageQuality {
-    /// Cage vertices #C.
-    pub vertices: usize,
-    /// Vertices asked for (0 when an existing cage is measured).
-    pub requested_vertices: usize,
-    /// Cage triangles.
-    pub faces: usize,
-    /// Closed, 2-manifold, one component, consistently oriented ([`prepare_cage`] passed).
-    pub closed_manifold: bool,
-    /// The faces point outward (positive enclosed volume as given).
-    pub outward: bool,
-    /// Genus from the Euler characteristic, 1 − χ/2.
-    pub genus: usize,
-    /// Pairs of faces that intersect other than at shared vertices or edges.
-    pub self_intersections: usize,
-    /// Smallest interior angle of any face, in degrees.
-    pub min_angle_deg: f64,
-    /// Smallest generalized winding number of a mesh vertex (≈ 1 when all are inside).
-    pub min_winding_number: f64,
-    /// Mesh vertices with winding number below ½ (outside).
-    pub vertices_outside: usize,
-    /// Smallest distance from a mesh vertex to the cage surface.
-    pub clearance: f64,
-    /// Offset asked for (0 when an existing cage is measured).
-    pub offset: f64,
-    /// Mean distance from the cage surface to the mesh surface (area-weighted samples).
-    pub mean_distance: f64,
-    /// Largest such distance (over the samples).
-    pub max_distance: f64,
-    /// Cage volume over mesh volume, for closed meshes (1 would be a perfect fit); `None` when
-    /// the mesh encloses no volume of its own.
-    pub volume_ratio: Option<f64>,
-    /// Smallest column norm of Φ (mesh vertices × cage vertices) over the median column norm.
-    pub min_column_ratio: f64,
-    /// The cage vertex with that column.
-    pub min_column_vertex: usize,
-    /// How the cage was made: `"voxel offset + checked decimation"`, `"offset box"`, or
-    /// `"measured"` for an existing cage.
-    #[serde(default)]
-    pub method: String,
-    /// For a cage built for an animation ([`generate_cage_for_animation`]): the RMS error of its
-    /// trial fit over the frames given, in % of the diagonal.
-    #[serde(default)]
-    pub trial_fit_rms: Option<f64>,
-    /// Seconds spent building the cage (0 when measured only).
-    pub seconds_build: f64,
-    /// Seconds spent measuring it.
-    pub seconds_check: f64,
-}
-
-impl CageQuality {
-    /// The checks of `options` this cage fails, one sentence each (empty if it passes).
-    pub fn failures(&self, options: &CageOptions) -> Vec<String> {
-        let mut f = Vec::new();
-        if !self.closed_manifold {
-            f.push("not a closed, connected, consistently oriented 2-manifold".into());
-        }
-        if !self.outward {
-            f.push("faces point inward".into());
-        }
-        if self.genus > options.max_genus {
-            f.push(format!(
-                "genus {} > {} allowed (the shape has handles wider than the offset: allow them \
-                 with a larger genus, or close them with a larger offset)",
-                self.genus, options.max_genus
-            ));
-        }
-        if self.self_intersections > 0 {
-            f.push(format!(
-                "{} pairs of intersecting faces",
-                self.self_intersections
-            ));
-        }
-        if self.min_angle_deg < options.min_angle_deg {
-            f.push(format!(
-                "smallest angle {:.2}° < {}°",
-                self.min_angle_deg, options.min_angle_deg
-            ));
-        }
-        if self.vertices_outside > 0 || self.min_winding_number < 0.99 {
-            f.push(format!(
-                "{} mesh vertices outside (smallest winding number {:.4}, expected about 1)",
-                self.vertices_outside, self.min_winding_number
-            ));
-        }
-        if self.offset > 0.0 && self.clearance < options.min_clearance * self.offset {
-            f.push(format!(
-                "clearance {:.5} of the diagonal < {} × offset {}",
-                self.clearance, options.min_clearance, self.offset
-            ));
-        }
-        if self.requested_vertices > 0 {
-            let rel = (self.vertices as f64 / self.requested_vertices as f64 - 1.0).abs();
-            if rel > options.vertex_tolerance {
-                f.push(format!(
-                    "{} vertices for {} asked (more than {:.0} % off: the enclosure constraints \
-                     stopped the decimation; try more vertices or a larger offset)",
-                    self.vertices,
-                    self.requested_vertices,
-                    100.0 * options.vertex_tolerance
-                ));
-            }
-        }
-        if self.min_column_ratio < options.min_column_ratio {
-            f.push(format!(
-                "cage vertex {} is barely seen by the mesh: its column of Φ has {:.2e} of the \
-                 median norm (< {}), which makes Φ ill-conditioned (such a vertex sits in a \
-                 narrow gap between parts or a cluster: a larger offset or fewer cage vertices \
-                 usually avoids it)",
-                self.min_column_vertex, self.min_column_ratio, options.min_column_ratio
-            ));
-        }
-        f
-    }
-}
 
 /// A closed, outward cage around `mesh` with about `options.vertices` vertices at about
 /// `options.offset` from it, checked.
@@ -187,28 +25,25 @@ impl CageQuality {
 ///   options  the vertex count, offset and acceptance thresholds
 /// Outputs:
 ///   cage     #C by 3 vertices and triangles
-///   quality  every measurement of [`cage_quality`]
+///   quality  every measurement of [`super::cage_quality`]
 /// Errors: [`Error::Invalid`] for an empty mesh, non-finite coordinates, bad indices, a vertex
 ///   count below 4 or above the mesh's, a non-positive or non-finite offset;
 ///   [`Error::CageRefused`] with the cage's measurements and every failed check if the cage built
 ///   does not pass them.
 ///
-/// Method (why: robust for any input, open or not, with no numerical optimisation that can
-/// stall): a voxel offset of the mesh with voxels half the offset, outside flood fill (the inside
-/// of open meshes and holes becomes solid), manifold repair, then quadric edge collapses each
-/// checked to keep every mesh point inside with the clearance, no flipped or needle face and no
-/// self-intersection, then passes that move cage vertices towards the mesh (down to the offset)
-/// under the same checks; see [`super::voxel_hull`]. If that cage has a handle the options do not
-/// allow, the voxel offset is closed morphologically (dilated and eroded by 1, 2, 4, then 8
-/// offsets, and where voxels are several offsets wide 16 and 32), which fills the narrow gaps
-/// between parts, and opened again everywhere but at a plug across each handle's tunnel, so
-/// that the other gaps stay open. Where the voxels are fine
-/// enough next to the offset (offsets of a few % of the diagonal), a second cage is built at the
-/// same time in which facing parts that the offset merges (legs) are separated, keeping 1.2 ×
-/// `min_clearance` × offset from the mesh between them; it is returned instead if it passes
-/// every check, keeps Φ's smallest column at twice the accepted minimum and lies closer to the
-/// mesh. For targets of about 8 vertices, a box around the mesh ([`super::offset_box`]) when the
-/// decimation stops farther from the target.
+/// Strategy (voxels, because they work for any input, open or not, and nothing can stall):
+/// ```text
+/// for closing in CLOSINGS (0: none), until the genus is allowed:
+///     solid = voxel offset of the mesh (voxels half the offset; holes, insides filled),
+///             closed by `closing` and opened again but at the plugs of the handles
+///     cage  = its surface, quadric collapses each checked (enclosure, clearance, angles,
+///             no intersection), then moved towards the mesh down to the offset
+/// at loose offsets, built beside it: the same with facing parts (legs) separated, kept if
+///     it passes with twice the accepted Φ column ratio and lies nearer the mesh
+/// cage vertices the mesh barely sees (small Φ column): collapsed away
+/// targets of about 8 vertices: the offset box, if nearer the count
+/// accept: every check of `options`, or Error::CageRefused
+/// ```
 pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, CageQuality)> {
     validate_request(mesh, options)?;
     let t0 = Instant::now();
@@ -222,21 +57,18 @@ pub fn generate_cage(mesh: &TriMesh, options: &CageOptions) -> Result<(TriMesh, 
 /// [`generate_cage`] for a mesh that moves: a cage around the rest frame, with every guarantee
 /// of [`generate_cage`], whose vertices sit where the animation needs them.
 ///
-/// A first cage is built as by [`generate_cage`] and fitted to `frames` by least squares, and so
-/// is, at offsets where the decimation follows the offset surface, the same cage built a quarter
-/// voxel farther out ([`ANIMATION_PLANE_LIFT_CELLS`]). Mesh vertices that the second trial fit
-/// reconstructs badly (parts that touch at rest and move apart later, joints) then weigh more in
-/// further decimations: a collapse costs its quadric error times 1 + (e / e_rms)², e the
-/// vertex's RMS error over the frames (capped at 1 + 16 if that cage fails a check, which
-/// happens when a vertex is crowded into a place the mesh barely sees). The cage whose trial fit
-/// has the smallest RMS error over `frames` is returned, so the result is never worse on the
-/// frames given than [`generate_cage`]'s. The weighted decimation is tried from the default
-/// voxel grid and from coarser ones (80 and 100 cells along the longest side instead of 120),
-/// which win on some shapes (crane, 250 vertices), and, when the first cage needed a closing at
-/// a tight offset, from a finer one (180 cells), which keeps apart parts that lie within a voxel
-/// or two of each other (samba, 500 vertices). Least
-/// squares measures what the cage's deformations can hold; on tight cages it is within 0.3 % of
-/// the regularised fit's error (crane, 250 vertices: 0.2888 against 0.2896 % of the diagonal).
+/// Strategy (the trial fits are least squares with Φ of `options.coords`: what the cage's
+/// deformations can hold, whatever the regularisation of the real fit):
+/// ```text
+/// best = generate_cage's cage, its trial fit on `frames`; e = per-vertex RMS errors
+/// at tight offsets: the same cage a quarter voxel farther out gives e (and is kept if better)
+/// for attempt in SEARCH:
+///     Weighted { grid, .. }: a decimation from `grid` where a collapse costs its quadric
+///         error × 1 + min((e / e_rms)², cap), caps ∞ then 16 until the cage passes
+///     Reweighted: the best weighted cage again, its own errors added to its weights
+///     keep the cage if it passes every check and is better() (smaller trial-fit RMS)
+/// ```
+/// so the result is never worse on `frames` than [`generate_cage`]'s.
 ///
 /// Inputs:
 ///   mesh     #V by 3 rest vertices, #F by 3 triangles
@@ -286,7 +118,13 @@ pub fn generate_cage_for_animation(
     };
     let (mut first_rms, mut error) = trial_fit_error(mesh, &phi, frames);
     quality.trial_fit_rms = Some(first_rms);
-    let mut best = (cage, quality);
+    let mut search = Search {
+        mesh,
+        frames,
+        options,
+        best: (cage, quality),
+        winner: None,
+    };
     // A fit already exact to rounding (a static "animation") has nothing to weigh.
     let weigh = !(first_rms.is_nan() || first_rms <= EXACT_RMS);
     if weigh && follows_offset_surface(mesh, options.offset) {
@@ -301,73 +139,194 @@ pub fn generate_cage_for_animation(
         {
             (first_rms, error) = trial_fit_error(mesh, phi, frames);
             closing = lifted.closing;
-            if first_rms < best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+            if better(first_rms, &search.best.1) {
                 let mut quality = lifted.quality;
                 quality.trial_fit_rms = Some(first_rms);
-                best = (lifted.cage, quality);
+                search.best = (lifted.cage, quality);
             }
         }
     }
-    // The weighted decimation from the default grid, from the coarser ones (which win on some
-    // shapes: crane at 250 vertices) and, after a closing, from the finer one. On each grid:
-    // weights 1 + (e / e_rms)², then, if that cage fails a check (a vertex crowded where the
-    // mesh barely sees it), capped at 1 + 16.
-    let mut grids = vec![(None, closing.radius)];
-    grids.extend(COARSE_START_CELLS.map(|cells| (Some(cells), 0.0)));
-    if closing.radius > 0.0 && starts_at_finest_grid(mesh, options.offset) {
-        // Handles at a tight offset: parts lie within a voxel or two of each other (samba's
-        // legs and dress), and a finer grid can keep them apart.
-        grids.push((Some(FINER_START_CELLS), 0.0));
+    let tight_closing = closing.radius() > 0.0 && starts_at_finest_grid(mesh, options.offset);
+    for attempt in SEARCH.iter().take_while(|_| weigh) {
+        match *attempt {
+            Attempt::Weighted {
+                grid,
+                from_first_closing,
+                only_after_tight_closing,
+            } => {
+                if only_after_tight_closing && !tight_closing {
+                    continue;
+                }
+                let first_closing = if from_first_closing {
+                    closing.radius()
+                } else {
+                    0.0
+                };
+                for cap in WEIGHT_CAPS {
+                    let weight: Vec<f64> = error
+                        .iter()
+                        .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
+                        .collect();
+                    if search.weighted(grid, first_closing, weight, 1)? != Tried::Refused {
+                        break;
+                    }
+                }
+            }
+            Attempt::Reweighted => {
+                let Some(w) = search.winner.clone() else {
+                    break;
+                };
+                let weight: Vec<f64> = (w.weight.iter().zip(&w.error))
+                    .map(|(x, e)| x + (e / w.rms).powi(2))
+                    .collect();
+                if search.weighted(w.grid, w.first_closing, weight, w.rounds + 1)? != Tried::Better
+                {
+                    break;
+                }
+            }
+        }
     }
-    // The weighted cage that won so far: its grid, weights and trial-fit errors.
-    let mut winner: Option<Weighted> = None;
-    let try_weights = |cells: Option<usize>,
-                       first_closing: f64,
-                       weight: Vec<f64>,
-                       rounds: usize,
-                       best: &mut (TriMesh, CageQuality),
-                       winner: &mut Option<Weighted>|
-     -> Result<Tried> {
-        // On the same grid the weights move vertices, not handles: start at the closing the
-        // first cage needed.
+    let (cage, mut quality) = search.best;
+    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
+    accept(cage, quality, options)
+}
+
+/// One step of the search of [`generate_cage_for_animation`] after the unweighted cages.
+#[derive(Clone, Copy, Debug)]
+enum Attempt {
+    /// A decimation from `grid` weighted by the unweighted cage's trial-fit errors e:
+    /// 1 + min((e / e_rms)², cap) for each cap of [`WEIGHT_CAPS`] in turn, until a cage passes.
+    Weighted {
+        grid: StartGrid,
+        /// Start at the closing the unweighted cage needed (on its own grid the weights move
+        /// vertices, not handles), instead of trying every closing again.
+        from_first_closing: bool,
+        /// Tried only when the unweighted cage needed a closing on the finest default grid.
+        only_after_tight_closing: bool,
+    },
+    /// The best weighted cage so far rebuilt on its grid with its own trial-fit errors added
+    /// to its weights (x + (e / e_rms)²); the search ends at the first that is not better.
+    Reweighted,
+}
+
+/// The search of [`generate_cage_for_animation`], in order; [`better`] keeps the best.
+const SEARCH: [Attempt; 6] = [
+    Attempt::Weighted {
+        grid: StartGrid::Default,
+        from_first_closing: true,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Coarser(COARSE_START_CELLS[0]),
+        from_first_closing: false,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Coarser(COARSE_START_CELLS[1]),
+        from_first_closing: false,
+        only_after_tight_closing: false,
+    },
+    Attempt::Weighted {
+        grid: StartGrid::Finer,
+        from_first_closing: false,
+        only_after_tight_closing: true,
+    },
+    Attempt::Reweighted,
+    Attempt::Reweighted,
+];
+
+/// The voxel grid a weighted decimation starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum StartGrid {
+    /// [`super::voxel_hull`]'s finest starting grid.
+    Default,
+    /// This many cells along the longest side.
+    Coarser(usize),
+    /// [`FINER_START_CELLS`].
+    Finer,
+}
+
+impl StartGrid {
+    /// The cells along the longest side (`None`: the default).
+    fn cells(self) -> Option<usize> {
+        match self {
+            StartGrid::Default => None,
+            StartGrid::Coarser(c) => Some(c),
+            StartGrid::Finer => Some(FINER_START_CELLS),
+        }
+    }
+
+    /// How the cage's method names the grid.
+    fn label(self) -> String {
+        match self {
+            StartGrid::Default => String::new(),
+            StartGrid::Coarser(c) => format!(" on a coarser grid ({c} cells)"),
+            StartGrid::Finer => " on the finer grid".into(),
+        }
+    }
+}
+
+/// The order the search keeps the best under: a cage whose trial fit has RMS `rms` replaces
+/// the best so far only if it is strictly smaller (on a tie the earlier attempt stays).
+fn better(rms: f64, best: &CageQuality) -> bool {
+    rms < best.trial_fit_rms.unwrap_or(f64::INFINITY)
+}
+
+/// The state of the search of [`generate_cage_for_animation`]: the best cage so far (with its
+/// measurements and trial-fit RMS) and the weighted cage that holds it, if any.
+struct Search<'a> {
+    mesh: &'a TriMesh,
+    frames: &'a [Vec<Point>],
+    options: &'a CageOptions,
+    best: (TriMesh, CageQuality),
+    winner: Option<Weighted>,
+}
+
+impl Search<'_> {
+    /// Builds the cage decimated with `weight` from `grid` (closings below `first_closing` not
+    /// tried), fits it to the frames and keeps it if it passes every check and is [`better`].
+    /// `rounds`: the trial fits its weights come from.
+    fn weighted(
+        &mut self,
+        grid: StartGrid,
+        first_closing: f64,
+        weight: Vec<f64>,
+        rounds: usize,
+    ) -> Result<Tried> {
         let Built {
             cage,
             mut quality,
             phi,
             ..
         } = build_cage(
-            mesh,
-            options,
+            self.mesh,
+            self.options,
             &weight,
             first_closing,
-            cells,
+            grid.cells(),
             ANIMATION_PLANE_LIFT_CELLS,
         )?;
-        let Some(phi) = phi.filter(|_| quality.failures(options).is_empty()) else {
+        let Some(phi) = phi.filter(|_| quality.failures(self.options).is_empty()) else {
             return Ok(Tried::Refused);
         };
-        let (rms, error) = trial_fit_error(mesh, &phi, frames);
+        let (rms, error) = trial_fit_error(self.mesh, &phi, self.frames);
         quality.trial_fit_rms = Some(rms);
-        if rms >= best.1.trial_fit_rms.unwrap_or(f64::INFINITY) {
+        if !better(rms, &self.best.1) {
             return Ok(Tried::NotBetter);
         }
         quality.method = format!(
-            "{}, weighted by {}",
+            "{}, weighted by {}{}",
             quality.method,
             if rounds == 1 {
                 "a trial fit".to_string()
             } else {
                 format!("{rounds} trial fits")
-            }
+            },
+            grid.label()
         );
-        match cells {
-            Some(FINER_START_CELLS) => quality.method += " on the finer grid",
-            Some(c) => quality.method += &format!(" on a coarser grid ({c} cells)"),
-            None => {}
-        }
-        *best = (cage, quality);
-        *winner = Some(Weighted {
-            cells,
+        self.best = (cage, quality);
+        self.winner = Some(Weighted {
+            grid,
             first_closing,
             weight,
             error,
@@ -375,45 +334,7 @@ pub fn generate_cage_for_animation(
             rounds,
         });
         Ok(Tried::Better)
-    };
-    if weigh {
-        for (cells, first_closing) in grids {
-            for cap in [f64::INFINITY, WEIGHT_CAP] {
-                let weight: Vec<f64> = error
-                    .iter()
-                    .map(|e| 1.0 + (e / first_rms).powi(2).min(cap))
-                    .collect();
-                let tried = try_weights(cells, first_closing, weight, 1, &mut best, &mut winner)?;
-                if tried != Tried::Refused {
-                    break;
-                }
-            }
-        }
     }
-    // The winner's own errors added to its weights, on its grid, while the trial fit improves:
-    // where the weighted cage still fits worst gets more cage vertices (samba at 500 vertices
-    // and offset 0.0007: trial RMS 0.162, then 0.156 and 0.143).
-    for _ in 0..REWEIGHTINGS {
-        let Some(w) = winner.clone() else { break };
-        let weight: Vec<f64> = (w.weight.iter().zip(&w.error))
-            .map(|(x, e)| x + (e / w.rms).powi(2))
-            .collect();
-        let rounds = w.rounds + 1;
-        if try_weights(
-            w.cells,
-            w.first_closing,
-            weight,
-            rounds,
-            &mut best,
-            &mut winner,
-        )? != Tried::Better
-        {
-            break;
-        }
-    }
-    let (cage, mut quality) = best;
-    quality.seconds_build = t0.elapsed().as_secs_f64() - quality.seconds_check;
-    accept(cage, quality, options)
 }
 
 /// Closing radii tried, in offsets, until the genus is accepted (0: the plain voxel offset).
@@ -421,11 +342,9 @@ pub fn generate_cage_for_animation(
 const CLOSINGS: [f64; 7] = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
 
 /// Closing radii (in offsets) above this are tried only while they are at most
-/// [`WIDE_CLOSING_MAX_CELLS`] voxels on the first grid. A closing dilates by whole voxels, and at
-/// tight offsets a voxel is many offsets wide: on samba at offset 0.0007 (voxels of 10 offsets)
-/// 1 to 8 offsets all round to one voxel and keep the handles between the legs and the dress,
-/// and 16 offsets (two voxels) plug them. They stop at 4 voxels, about what 8 offsets already
-/// are at offset 0.004 (4.3 voxels on crane): wider closings would fill whole limbs.
+/// [`WIDE_CLOSING_MAX_CELLS`] voxels on the first grid: a closing dilates by whole voxels, and at
+/// tight offsets a voxel is many offsets wide, so the small radii all round to one voxel; wider
+/// closings would fill whole limbs (BENCHMARKS.md, "Cages").
 const WIDE_CLOSINGS_FROM: f64 = 8.0;
 
 /// See [`WIDE_CLOSINGS_FROM`].
@@ -439,42 +358,28 @@ const SEPARATED_COLUMN_MARGIN: f64 = 2.0;
 /// Trial-fit RMS (% of the diagonal) below which a cage counts as reproducing the frames.
 const EXACT_RMS: f64 = 1e-6;
 
-/// The coarser starting grids that [`generate_cage_for_animation`] also tries (cells along the
-/// longest side; the default is [`super::voxel_hull`]'s 120). Which grid fits best varies with
-/// the shape and the count, within a few per cent: on crane at 250 vertices and offset 0.0005
-/// (session 12's decimation) the first weighted cage's trial RMS is 0.229 at 120 cells, 0.223 at
-/// 80, 0.211 at 100 (and 0.212 at 90, 0.238 at 110, 0.213 at 70); on crane at 500 the 120-cell
-/// grid wins.
+/// The coarser starting grids (cells along the longest side) that [`generate_cage_for_animation`]
+/// also tries besides the default 120: which grid fits best varies with the shape and the count.
 const COARSE_START_CELLS: [usize; 2] = [80, 100];
 
-/// The finer starting grid that [`generate_cage_for_animation`] also tries when the rest-frame
-/// cage needed a closing at an offset tight enough for the default grid to be the finest one.
-/// 1.5 × the default: on samba at 500 vertices and offset 0.0015 the trial RMS is 0.193 at 150
-/// cells, 0.175 at 180, 0.185 at 200 and 0.189 at 240, against 0.212 at 120.
+/// The finer starting grid (1.5 × the default) that [`generate_cage_for_animation`] also tries
+/// when the rest-frame cage needed a closing on the finest default grid: it keeps apart parts
+/// within a voxel or two of each other.
 const FINER_START_CELLS: usize = 180;
 
 /// How far beyond the offset, in voxels, the cages of [`generate_cage_for_animation`] follow the
-/// offset surface (see [`PLANE_LIFT_CELLS`], 0.75 for one mesh): a quarter voxel farther out,
-/// they fit the captures better. Full-sequence fit RMS of the animation cages at 0.75 / 1 /
-/// 1.25 voxels (measured while the tightening also ran on both sides of a plane, since
-/// dropped): crane at 250 vertices and offset 0.0005 0.215 / 0.202 / 0.206, crane at 500 and
-/// 0.0005 0.102 / 0.101 / 0.110, samba at 500 and 0.0007 0.141 / 0.134 / 0.182. The weights
-/// come from the errors of the unweighted cage at the same lift: from those of the cage at 0.75,
-/// samba gave 0.155.
+/// offset surface ([`PLANE_LIFT_CELLS`] is 0.75 for one mesh): a quarter voxel farther out, they
+/// fit the captures better (BENCHMARKS.md, "Cages").
 const ANIMATION_PLANE_LIFT_CELLS: f64 = 1.0;
 
-/// Largest extra weight of the fallback weighting in [`generate_cage_for_animation`].
-const WEIGHT_CAP: f64 = 16.0;
-
-/// Rounds of [`generate_cage_for_animation`] that add the weighted cage's own trial-fit errors
-/// to its weights. A third round gained nothing measurable on the captures (crane at 250
-/// vertices and offset 0.0005: trial RMS 0.2146 after one, 0.2170 after two).
-const REWEIGHTINGS: usize = 2;
+/// Caps on the extra weight of a weighted decimation, tried in turn until its cage passes every
+/// check (uncapped weights can crowd cage vertices where the mesh barely sees them).
+const WEIGHT_CAPS: [f64; 2] = [f64::INFINITY, 16.0];
 
 /// A weighted cage of [`generate_cage_for_animation`]: where it was built and how it fits.
 #[derive(Clone)]
 struct Weighted {
-    cells: Option<usize>,
+    grid: StartGrid,
     first_closing: f64,
     /// #V weights of the mesh's vertices it was decimated with.
     weight: Vec<f64>,
@@ -539,15 +444,21 @@ fn build_cage(
         tighten: true,
         follow_offset_surface: Some(plane_lift),
         measured_after: true,
-        fine: true,
-        closing: closing.radius,
-        whole_closing: closing.whole,
+        voxels: match separate {
+            Some(floor) => Voxels::Separating {
+                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
+                separation: Separation {
+                    floor,
+                    min_column_ratio: SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+                    coords: options.coords,
+                },
+            },
+            None => Voxels::Fine {
+                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
+            },
+        },
+        closing,
         max_genus: limit.then_some(options.max_genus),
-        start_cells,
-        separate,
-        min_column_ratio: separate
-            .is_some()
-            .then_some(SEPARATED_COLUMN_MARGIN * options.min_column_ratio),
     };
     let build = |closing: Closing, limit: bool, separate: Option<f64>| -> Result<Made> {
         let hull_params = params(closing, limit, separate);
@@ -556,18 +467,13 @@ fn build_cage(
             HullOutcome::Handles => return Ok(Made::Handles),
             HullOutcome::NotSeparated => return Ok(Made::NotSeparated),
         };
-        let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
+        let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
         quality.requested_vertices = options.vertices;
         quality.offset = options.offset;
-        quality.method = if closing.radius == 0.0 {
-            "voxel offset".into()
-        } else if closing.whole {
-            format!(
-                "voxel offset closed at {} × offset (not opened again)",
-                closing.radius
-            )
-        } else {
-            format!("voxel offset closed at {} × offset", closing.radius)
+        quality.method = match closing {
+            Closing::None => "voxel offset".into(),
+            Closing::Whole(r) => format!("voxel offset closed at {r} × offset (not opened again)"),
+            Closing::Reopened(r) => format!("voxel offset closed at {r} × offset"),
         };
         if separate.is_some() {
             quality.method += ", parts separated";
@@ -600,14 +506,7 @@ fn build_cage(
             let cells = first_grid_closing_cells(
                 mesh,
                 options.offset,
-                &params(
-                    Closing {
-                        radius,
-                        whole: false,
-                    },
-                    true,
-                    separate,
-                ),
+                &params(Closing::of(radius, false), true, separate),
             );
             if radius > WIDE_CLOSINGS_FROM && cells > WIDE_CLOSING_MAX_CELLS {
                 break;
@@ -623,7 +522,7 @@ fn build_cage(
                 if whole && (radius == 0.0 || b.as_ref().is_some_and(|b| !stopped_above(b))) {
                     break;
                 }
-                let closing = Closing { radius, whole };
+                let closing = Closing::of(radius, whole);
                 let key = (cells, whole);
                 if kept_handles.contains(&key) {
                     continue;
@@ -663,10 +562,7 @@ fn build_cage(
         match best {
             Some(b) => Ok(Some(b)),
             None => {
-                let largest = Closing {
-                    radius: largest,
-                    whole: false,
-                };
+                let largest = Closing::of(largest, false);
                 match build(largest, false, separate)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
@@ -676,7 +572,7 @@ fn build_cage(
     };
     let floor = separation_floor(options);
     let separating =
-        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::NONE, true, floor)));
+        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::None, true, floor)));
     let mut built = if separating {
         // Both cages at once (the decimations are sequential, so each gets a core): the one
         // with separated parts if it passes every check with room to spare on Φ's columns and
@@ -705,6 +601,7 @@ fn build_cage(
             built.cage.clone(),
             options.offset,
             SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+            options.coords,
         )?;
         let dropped = built
             .cage
@@ -712,7 +609,7 @@ fn build_cage(
             .len()
             .saturating_sub(cage.vertices.len());
         if dropped > 0 {
-            let (mut quality, phi) = measure_cage(mesh, &cage, Coordinates::MeanValue)?;
+            let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
             if quality.failures(options).len() < built.quality.failures(options).len() {
                 quality.requested_vertices = options.vertices;
                 quality.offset = options.offset;
@@ -734,7 +631,7 @@ fn build_cage(
     let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
     if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
         if let Some(b) = offset_box(mesh, options.offset) {
-            let (mut q, phi) = measure_cage(mesh, &b, Coordinates::MeanValue)?;
+            let (mut q, phi) = measure_cage(mesh, &b, options.coords)?;
             q.requested_vertices = options.vertices;
             q.offset = options.offset;
             q.method = "offset box".into();
@@ -769,44 +666,12 @@ struct Built {
     closing: Closing,
 }
 
-/// The morphological closing of a voxel offset: its radius in offsets (0: none), and whether
-/// it is kept whole instead of opened again but at the handles' plugs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Closing {
-    radius: f64,
-    whole: bool,
-}
-
-impl Closing {
-    const NONE: Closing = Closing {
-        radius: 0.0,
-        whole: false,
-    };
-}
-
 /// How close to the mesh the separation of facing parts may bring the cage, as a fraction of
 /// the offset: a little above the smallest clearance that the checks accept (`None` when they
 /// accept nothing below the offset).
 fn separation_floor(options: &CageOptions) -> Option<f64> {
     let floor = 1.2 * options.min_clearance;
     (floor < 1.0).then_some(floor)
-}
-
-/// The cage, or an error naming every check of `options` it fails.
-fn accept(
-    cage: TriMesh,
-    quality: CageQuality,
-    options: &CageOptions,
-) -> Result<(TriMesh, CageQuality)> {
-    let failures = quality.failures(options);
-    if !failures.is_empty() {
-        return Err(Error::CageRefused {
-            quality: Box::new(quality),
-            offset: options.offset,
-            failures,
-        });
-    }
-    Ok((cage, quality))
 }
 
 fn validate_request(mesh: &TriMesh, options: &CageOptions) -> Result<()> {
@@ -866,222 +731,4 @@ pub fn motion_frame_indices(frame_count: usize) -> Vec<usize> {
     (0..MOTION_FRAMES)
         .map(|i| (i * (frame_count - 1) + (MOTION_FRAMES - 1) / 2) / (MOTION_FRAMES - 1))
         .collect()
-}
-
-/// Measures a cage around a mesh: topology, orientation, self-intersections, angles, enclosure,
-/// clearance, distance to the mesh, volume and Φ's smallest column.
-///
-/// Inputs:
-///   mesh  #V by 3 vertices, #F by 3 triangles (open or closed)
-///   cage  #C by 3 vertices, #CF by 3 triangles, as it will be used (not flipped here)
-/// Output: a [`CageQuality`] with `requested_vertices`, `offset` and `seconds_build` 0.
-/// Errors: [`Error::Invalid`] if the mesh is empty or either has bad indices or coordinates.
-///   A cage that is not a closed manifold is measured as far as that makes sense (its Φ column
-///   ratio is then 0).
-pub fn cage_quality(mesh: &TriMesh, cage: &TriMesh) -> Result<CageQuality> {
-    cage_quality_with(mesh, cage, Coordinates::MeanValue)
-}
-
-/// [`cage_quality`] with Φ's smallest column measured for the cage coordinates `coords`.
-pub fn cage_quality_with(
-    mesh: &TriMesh,
-    cage: &TriMesh,
-    coords: Coordinates,
-) -> Result<CageQuality> {
-    Ok(measure_cage(mesh, cage, coords)?.0)
-}
-
-/// [`cage_quality`], and Φ of the mesh's vertices when the cage is a closed manifold (the
-/// column check computes it; the generator's trial fits use it again).
-fn measure_cage(
-    mesh: &TriMesh,
-    cage: &TriMesh,
-    coords: Coordinates,
-) -> Result<(CageQuality, Option<Mat<f64>>)> {
-    let t0 = Instant::now();
-    mesh.validate_indices("mesh")?;
-    cage.validate_indices("cage")?;
-    let (lo, hi) = bounding_box(&mesh.vertices)
-        .ok_or_else(|| Error::Invalid("cage quality: the mesh has no vertices".into()))?;
-    let diag = norm(sub(hi, lo));
-    let prepared = prepare_cage(cage.clone(), "measured");
-    let (closed_manifold, outward) = match &prepared {
-        Ok((_, r)) => (true, !r.flipped),
-        Err(_) => (false, signed_volume(&cage.vertices, &cage.faces) > 0.0),
-    };
-    let euler =
-        cage.vertices.len() as i64 - (3 * cage.faces.len() as i64) / 2 + cage.faces.len() as i64;
-    let genus = ((2 - euler) / 2).max(0) as usize;
-    let min_angle_deg = smallest_angle_deg(cage);
-    let self_intersections = self_intersections(cage);
-
-    // Enclosure, with the faces as given (an inward cage gives winding numbers ≈ −1).
-    let w = winding_numbers(&cage.vertices, &cage.faces, &mesh.vertices);
-    let min_winding_number = w.iter().copied().fold(f64::INFINITY, f64::min);
-    let vertices_outside = w.iter().filter(|&&w| w < 0.5).count();
-    // The same closest-point arithmetic as a scan of every face, through a tree.
-    let cage_tree = TriangleTree::new(cage);
-    let clearance = mesh
-        .vertices
-        .par_iter()
-        .map(|&p| cage_tree.distance(p))
-        .reduce(|| f64::INFINITY, f64::min)
-        / diag;
-
-    // Cage → mesh distance on area-weighted samples of the cage (about diag/64 apart).
-    let tree = TriangleTree::new(mesh);
-    let samples = area_samples(cage, diag / 64.0);
-    let dist: Vec<(f64, f64)> = samples
-        .par_iter()
-        .map(|&(p, a)| (tree.distance(p), a))
-        .collect();
-    let area: f64 = dist.iter().map(|d| d.1).sum();
-    let mean_distance =
-        dist.iter().map(|d| d.0 * d.1).sum::<f64>() / area.max(f64::MIN_POSITIVE) / diag;
-    let max_distance = dist.iter().map(|d| d.0).fold(0.0, f64::max) / diag;
-
-    let mesh_volume = signed_volume(&mesh.vertices, &mesh.faces);
-    let cage_volume = signed_volume(&cage.vertices, &cage.faces).abs();
-    let volume_ratio =
-        (is_closed(mesh) && mesh_volume > 1e-9 * diag.powi(3)).then(|| cage_volume / mesh_volume);
-
-    let phi = if closed_manifold {
-        Some(coords.compute(&cage.vertices, &cage.faces, &mesh.vertices)?)
-    } else {
-        None
-    };
-    let (min_column_ratio, min_column_vertex) = phi.as_ref().map_or((0.0, 0), column_ratio);
-    let quality = CageQuality {
-        vertices: cage.vertices.len(),
-        requested_vertices: 0,
-        faces: cage.faces.len(),
-        closed_manifold,
-        outward,
-        genus,
-        self_intersections,
-        min_angle_deg,
-        min_winding_number,
-        vertices_outside,
-        clearance,
-        offset: 0.0,
-        mean_distance,
-        max_distance,
-        volume_ratio,
-        min_column_ratio,
-        min_column_vertex,
-        method: "measured".into(),
-        trial_fit_rms: None,
-        seconds_build: 0.0,
-        seconds_check: t0.elapsed().as_secs_f64(),
-    };
-    Ok((quality, phi))
-}
-
-/// Smallest column norm of Φ over the median one, and its column.
-pub(crate) fn column_ratio(phi: &Mat<f64>) -> (f64, usize) {
-    let m = phi.ncols();
-    let norms: Vec<f64> = (0..m)
-        .into_par_iter()
-        .map(|j| {
-            (0..phi.nrows())
-                .map(|i| phi[(i, j)] * phi[(i, j)])
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect();
-    let mut sorted = norms.clone();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted[m / 2];
-    let (j, &min) = norms
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .expect("a cage has vertices");
-    (if median > 0.0 { min / median } else { 0.0 }, j)
-}
-
-/// True if every edge of the mesh lies in exactly two faces.
-fn is_closed(mesh: &TriMesh) -> bool {
-    let mut edges: Vec<(usize, usize)> = mesh
-        .faces
-        .iter()
-        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
-        .collect();
-    edges.sort_unstable();
-    let mut i = 0;
-    while i < edges.len() {
-        let mut j = i;
-        while j < edges.len() && edges[j] == edges[i] {
-            j += 1;
-        }
-        if j - i != 2 {
-            return false;
-        }
-        i = j;
-    }
-    !edges.is_empty()
-}
-
-/// Pairs of faces that intersect other than at what they share (sweep over x-sorted boxes).
-pub(crate) fn self_intersections(cage: &TriMesh) -> usize {
-    let tris: Vec<[Point; 3]> = cage
-        .faces
-        .iter()
-        .map(|t| t.map(|v| cage.vertices[v]))
-        .collect();
-    let boxes: Vec<(Point, Point)> = tris
-        .iter()
-        .map(|t| bounding_box(t).expect("three points"))
-        .collect();
-    let mut order: Vec<usize> = (0..tris.len()).collect();
-    order.sort_by(|&a, &b| boxes[a].0[0].total_cmp(&boxes[b].0[0]));
-    (0..order.len())
-        .into_par_iter()
-        .map(|oi| {
-            let i = order[oi];
-            let mut n = 0;
-            for &j in &order[oi + 1..] {
-                if boxes[j].0[0] > boxes[i].1[0] {
-                    break;
-                }
-                let overlap = (1..3)
-                    .all(|k| boxes[i].0[k] <= boxes[j].1[k] && boxes[j].0[k] <= boxes[i].1[k]);
-                if overlap && triangles_clash(&cage.faces[i], &tris[i], &cage.faces[j], &tris[j]) {
-                    n += 1;
-                }
-            }
-            n
-        })
-        .sum()
-}
-
-/// Points on each face at spacing about `spacing` (centroids of a regular subdivision), with the
-/// area each stands for.
-fn area_samples(cage: &TriMesh, spacing: f64) -> Vec<(Point, f64)> {
-    let mut out = Vec::new();
-    for t in &cage.faces {
-        let [a, b, c] = t.map(|v| cage.vertices[v]);
-        let longest = norm(sub(b, a)).max(norm(sub(c, b))).max(norm(sub(a, c)));
-        let k = ((longest / spacing).ceil() as usize).clamp(1, 64);
-        let w = triangle_area(a, b, c) / (k * k) as f64;
-        let at = |u: f64, v: f64| -> Point {
-            std::array::from_fn(|d| a[d] + u * (b[d] - a[d]) + v * (c[d] - a[d]))
-        };
-        let kf = k as f64;
-        for i in 0..k {
-            for j in 0..k - i {
-                out.push((
-                    at((i as f64 + 1.0 / 3.0) / kf, (j as f64 + 1.0 / 3.0) / kf),
-                    w,
-                ));
-                if i + j + 2 <= k {
-                    out.push((
-                        at((i as f64 + 2.0 / 3.0) / kf, (j as f64 + 2.0 / 3.0) / kf),
-                        w,
-                    ));
-                }
-            }
-        }
-    }
-    out
 }

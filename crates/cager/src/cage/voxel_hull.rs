@@ -9,9 +9,9 @@ use rayon::prelude::*;
 use super::aabb::TriangleTree;
 use super::check::prepare_cage;
 use super::decimate::{collapse_vertices, decimate_and_tighten, PointGrid, Tighten};
-use super::generate::column_ratio;
+use super::quality::column_ratio;
 use super::winding::winding_numbers;
-use crate::coords::mean_value_coordinates;
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::geom::{cross, dot, norm, sub};
 use crate::mesh::bounding_box;
 use crate::{Error, Point, Result, TriMesh};
@@ -24,10 +24,8 @@ const PAD: usize = 2;
 /// Finest grid tried (cells along the longest axis of the bounding box dilated by the offset).
 const MAX_CELLS: usize = 96;
 
-/// Finest starting grid of a fine hull. 120 rather than 80: on the captures at tight offsets,
-/// the coarser grid merges parts (crane's arm and body at offset 0.002 became a handle that
-/// needed a closing) and the fits were worse (crane 500: RMS 0.231 against 0.139; samba 500:
-/// 0.574 against 0.533), for about 0.4 s more.
+/// Finest starting grid of a fine hull (cells along the longest side): coarser grids merge
+/// parts at tight offsets (an arm and the body become a handle) and fit worse.
 pub(crate) const FINE_START_CELLS: usize = 120;
 
 /// A closed, outward, 2-manifold cage around `mesh` with about `target_vertices` vertices.
@@ -84,41 +82,89 @@ pub(crate) struct HullParams {
     /// clearance, and leaves out the winding numbers (0.09-0.14 s of a 1.5 s build at 500 cage
     /// vertices and 10k mesh vertices).
     pub measured_after: bool,
-    /// Voxels about half the offset (down to 1/[`FINE_START_CELLS`] of the extent at first,
-    /// 1/192 when refining) instead of about the offset (down to 1/40): the shape's parts are
-    /// resolved finer.
-    pub fine: bool,
-    /// With `fine`: the finest grid to start from, in cells along the longest side (`None`:
-    /// [`FINE_START_CELLS`]). Only tight offsets (under about 1.5 % of the diagonal) reach it.
-    pub start_cells: Option<usize>,
-    /// Morphological closing radius, in multiples of the offset (0: none): the solid is dilated
-    /// by it and eroded back, which fills gaps narrower than about twice the radius (between an
-    /// arm and the body, say) that would otherwise become handles of the cage. Only the plugs of
-    /// the handles are kept; every other gap it filled is opened again ([`reopen_closing`]).
-    pub closing: f64,
-    /// Keep the whole closing instead of opening it again (for when the opened closing keeps a
-    /// handle that the whole one fills).
-    pub whole_closing: bool,
+    /// The voxels, and whether facing parts are separated.
+    pub voxels: Voxels,
+    /// The morphological closing of the voxel offset.
+    pub closing: Closing,
     /// Stop before decimating when the voxel offset has more handles than this (decimation
     /// keeps the genus, so the cage would be refused anyway).
     pub max_genus: Option<usize>,
-    /// Separate facing parts (legs) where the offset would merge them, keeping at least this
-    /// fraction of the offset from the mesh there (`None`: the full offset everywhere). Voxels
-    /// are then a third of the offset, and only that grid is tried: a cage with separated
-    /// parts, or [`HullOutcome::NotSeparated`] (the caller builds the plain offset beside it).
-    pub separate: Option<f64>,
-    /// With `separate`: cage vertices whose column of Φ (the mesh's mean value coordinates)
-    /// has less than this ratio of the median column norm are collapsed away after the
-    /// decimation, a few at most (the narrow gaps between separated parts are where a vertex
-    /// can end up barely seen). A plain cage is repaired after it is measured, and only if it
-    /// needs it ([`remove_unseen_vertices`]).
-    pub min_column_ratio: Option<f64>,
+}
+
+/// The voxels [`hull`] builds the offset from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) enum Voxels {
+    /// About the offset (down to 1/40 of the extent at first, 1/[`MAX_CELLS`] when refining).
+    #[default]
+    Coarse,
+    /// About half the offset (down to 1/`start_cells` of the extent at first, twice as fine as
+    /// [`Voxels::Coarse`] when refining): the shape's parts are resolved finer. Only tight
+    /// offsets (under about 1.5 % of the diagonal) reach `start_cells` ([`FINE_START_CELLS`]
+    /// by default).
+    Fine { start_cells: usize },
+    /// A third of the offset (down to 1/`start_cells`), on that grid only, with facing parts
+    /// separated: a cage with separated parts, or [`HullOutcome::NotSeparated`] (the caller
+    /// builds the plain offset beside it).
+    Separating {
+        start_cells: usize,
+        separation: Separation,
+    },
+}
+
+/// How [`Voxels::Separating`] separates facing parts (legs) where the offset would merge them.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Separation {
+    /// Fraction of the offset kept from the mesh between separated parts.
+    pub floor: f64,
+    /// Cage vertices whose column of Φ has less than this ratio of the median column norm are
+    /// collapsed away after the decimation, a few at most (the narrow gaps between separated
+    /// parts are where a vertex can end up barely seen). A plain cage is repaired after it is
+    /// measured, and only if it needs it ([`remove_unseen_vertices`]).
+    pub min_column_ratio: f64,
+    /// The cage coordinates of that column check.
+    pub coords: Coordinates,
+}
+
+/// The morphological closing of a voxel offset: the solid is dilated by a radius (in multiples
+/// of the offset) and eroded back, which fills gaps narrower than about twice the radius
+/// (between an arm and the body, say) that would otherwise become handles of the cage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) enum Closing {
+    /// No closing.
+    #[default]
+    None,
+    /// Only the plugs of the handles are kept; every other gap it filled is opened again
+    /// ([`reopen_closing`]).
+    Reopened(f64),
+    /// Kept whole (for when the opened closing keeps a handle that the whole one fills).
+    Whole(f64),
+}
+
+impl Closing {
+    /// The closing of `radius` offsets (0: none), kept `whole` or opened again.
+    pub(crate) fn of(radius: f64, whole: bool) -> Closing {
+        if radius == 0.0 {
+            Closing::None
+        } else if whole {
+            Closing::Whole(radius)
+        } else {
+            Closing::Reopened(radius)
+        }
+    }
+
+    /// The radius in offsets (0 for none).
+    pub(crate) fn radius(self) -> f64 {
+        match self {
+            Closing::None => 0.0,
+            Closing::Reopened(r) | Closing::Whole(r) => r,
+        }
+    }
 }
 
 /// What [`hull`] made.
 #[derive(Debug)]
 pub(crate) enum HullOutcome {
-    /// The cage (with separated parts when [`HullParams::separate`] was asked for).
+    /// The cage (with separated parts when [`Voxels::Separating`] was asked for).
     Cage(TriMesh),
     /// The voxel offset's genus is above [`HullParams::max_genus`]: nothing was decimated.
     Handles,
@@ -130,8 +176,8 @@ pub(crate) enum HullOutcome {
 }
 
 /// [`voxel_hull`] with the refinements of `params`: the same guarantees, with clearance
-/// `offset · diag` (with [`HullParams::separate`], at least that fraction of it between the
-/// parts it separates).
+/// `offset · diag` (with [`Voxels::Separating`], at least [`Separation::floor`] of it between
+/// the parts it separates).
 /// `weight` gives each mesh vertex an importance (>= 1; empty: all 1): the decimation keeps
 /// more cage vertices near heavy mesh vertices (each voxel-surface vertex takes the largest
 /// weight of its nearest mesh face).
@@ -198,84 +244,147 @@ pub(crate) fn hull(
             cross(sub(b, a), sub(c, a))
         })
         .collect();
+    let build = HullBuild {
+        mesh,
+        target_vertices,
+        params,
+        weight,
+        prims,
+        prim_tree,
+        normals,
+        guards,
+        bmin,
+        bmax,
+        clearance,
+        longest,
+    };
+    match &params.voxels {
+        Voxels::Separating { separation, .. } => build.separated(separation),
+        Voxels::Coarse | Voxels::Fine { .. } => build.plain(),
+    }
+}
 
-    let genus_of = |raw: &TriMesh| {
-        // One closed component (the voxel solid is connected, no cavities): χ = V − F/2.
-        ((2 - (raw.vertices.len() as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize
-    };
-    let refused = |genus: usize| params.max_genus.is_some_and(|g| genus > g);
-    let surface = |h: f64, separate: Option<f64>| {
+/// What [`hull`] builds from: the mesh and its primitives (faces, unused vertices as points)
+/// with their tree and normals, the guard points, the clearance and the extent the voxel sizes
+/// are fractions of.
+struct HullBuild<'a> {
+    mesh: &'a TriMesh,
+    target_vertices: usize,
+    params: &'a HullParams,
+    weight: &'a [f64],
+    prims: Vec<[usize; 3]>,
+    prim_tree: TriangleTree,
+    normals: Vec<Point>,
+    guards: Vec<Point>,
+    bmin: Point,
+    bmax: Point,
+    clearance: f64,
+    longest: f64,
+}
+
+/// Genus of a voxel surface: one closed component (the voxel solid is connected, no
+/// cavities), so χ = V − F/2.
+fn voxel_genus(raw: &TriMesh) -> usize {
+    ((2 - (raw.vertices.len() as i64 - raw.faces.len() as i64 / 2)) / 2).max(0) as usize
+}
+
+impl HullBuild<'_> {
+    /// Whether `genus` is above [`HullParams::max_genus`].
+    fn refused(&self, genus: usize) -> bool {
+        self.params.max_genus.is_some_and(|g| genus > g)
+    }
+
+    /// The voxel surface for voxel size `h` (parts separated down to `separate` × clearance),
+    /// and the centres of the cells emptied between parts.
+    fn surface(&self, h: f64, separate: Option<f64>) -> (TriMesh, Vec<Point>) {
         voxel_surface(
-            &prim_tree,
-            &normals,
-            bmin,
-            bmax,
+            &self.prim_tree,
+            &self.normals,
+            self.bmin,
+            self.bmax,
             h,
-            clearance,
-            params.closing * clearance,
-            !params.whole_closing,
-            separate.map(|f| f * clearance),
+            self.clearance,
+            self.params.closing.radius() * self.clearance,
+            !matches!(self.params.closing, Closing::Whole(_)),
+            separate.map(|f| f * self.clearance),
         )
-    };
-    let guard_grid = |clear: Vec<f64>| guard_grid(guards.clone(), clear, clearance, longest);
-    // The voxel surface decimated with each guard kept at its clearance.
-    let decimate = |raw: TriMesh, guard_grid: &PointGrid, h: f64| -> TriMesh {
-        let distance = |p: Point| prim_tree.distance(p);
+    }
+
+    /// The guards, each kept at its clearance `clear`.
+    fn guard_grid(&self, clear: Vec<f64>) -> PointGrid {
+        guard_grid(self.guards.clone(), clear, self.clearance, self.longest)
+    }
+
+    /// The voxel surface `raw` (voxel size `h`) decimated with each guard of `guard_grid` kept
+    /// at its clearance.
+    fn decimate(&self, raw: TriMesh, guard_grid: &PointGrid, h: f64) -> TriMesh {
+        let distance = |p: Point| self.prim_tree.distance(p);
         let tighten = Tighten {
             distance: &distance,
-            goal: clearance,
+            goal: self.clearance,
             rounds: 4,
         };
-        let raw_weight: Vec<f64> = if weight.is_empty() {
+        let raw_weight: Vec<f64> = if self.weight.is_empty() {
             Vec::new()
         } else {
             raw.vertices
                 .par_iter()
                 .map(|&p| {
-                    prim_tree.nearest(p).map_or(1.0, |(f, _)| {
-                        prims[f].iter().map(|&v| weight[v]).fold(1.0, f64::max)
+                    self.prim_tree.nearest(p).map_or(1.0, |(f, _)| {
+                        self.prims[f]
+                            .iter()
+                            .map(|&v| self.weight[v])
+                            .fold(1.0, f64::max)
                     })
                 })
                 .collect()
         };
         // Where the voxel margin (half a cell diagonal) is above the offset, the staircase lies
         // far outside the offset surface, and quadrics of its own faces would keep the cage there.
-        let planes = params
+        let planes = self
+            .params
             .follow_offset_surface
-            .filter(|_| margin_above_offset(h, clearance))
-            .map(|lift| offset_surface_planes(&raw, &prim_tree, clearance + lift * h));
+            .filter(|_| margin_above_offset(h, self.clearance))
+            .map(|lift| offset_surface_planes(&raw, &self.prim_tree, self.clearance + lift * h));
         decimate_and_tighten(
             raw,
-            target_vertices,
+            self.target_vertices,
             guard_grid,
-            clearance,
-            params.tighten.then_some(&tighten),
+            self.clearance,
+            self.params.tighten.then_some(&tighten),
             raw_weight,
             planes.as_deref(),
         )
-    };
-    let stuck = |cage: &TriMesh| cage.vertices.len() as f64 > 1.1 * target_vertices as f64;
+    }
 
-    if let Some(floor) = params.separate {
-        // One grid, all or nothing: the plain offset is built beside this one.
-        let h = longest / starting_cells(longest, clearance, params) as f64;
+    /// Whether the decimation stopped more than 10 % above the target.
+    fn stuck(&self, cage: &TriMesh) -> bool {
+        cage.vertices.len() as f64 > 1.1 * self.target_vertices as f64
+    }
+
+    /// The cage with facing parts separated as `separation` asks, on one grid, all or
+    /// nothing: the plain offset is built beside this one.
+    fn separated(&self, separation: &Separation) -> Result<HullOutcome> {
+        let floor = separation.floor;
+        let (clearance, params) = (self.clearance, self.params);
+        let h = self.longest / starting_cells(self.longest, clearance, params) as f64;
         if !room_to_separate(floor, clearance, h) {
             return Ok(HullOutcome::NotSeparated);
         }
-        let (raw, carved) = surface(h, Some(floor));
+        let (raw, carved) = self.surface(h, Some(floor));
         if carved.is_empty() {
             return Ok(HullOutcome::NotSeparated);
         }
-        if refused(genus_of(&raw)) {
+        if self.refused(voxel_genus(&raw)) {
             // The manifold repair after the cut made a handle, or the plain offset has it too.
-            let plain_genus = genus_of(&surface(h, None).0);
-            return Ok(if refused(plain_genus) {
+            let plain_genus = voxel_genus(&self.surface(h, None).0);
+            return Ok(if self.refused(plain_genus) {
                 HullOutcome::Handles
             } else {
                 HullOutcome::NotSeparated
             });
         }
-        if raw.vertices.len() < target_vertices {
+        if raw.vertices.len() < self.target_vertices {
             return Ok(HullOutcome::NotSeparated);
         }
         // Each guard keeps the offset, or its distance to the cells emptied between parts.
@@ -283,105 +392,112 @@ pub(crate) fn hull(
             faces: (0..carved.len()).map(|i| [i, i, i]).collect(),
             vertices: carved,
         });
-        let clear: Vec<f64> = guards
+        let clear: Vec<f64> = self
+            .guards
             .par_iter()
             .map(|&p| clearance.min(cut.distance(p) - HALF_CELL_DIAGONAL * h))
             .collect();
-        let vertex_clear = clear[..mesh.vertices.len()].to_vec();
-        let grid = guard_grid(clear);
-        let mut cage = decimate(raw, &grid, h);
-        if stuck(&cage) {
+        let vertex_clear = clear[..self.mesh.vertices.len()].to_vec();
+        let grid = self.guard_grid(clear);
+        let mut cage = self.decimate(raw, &grid, h);
+        if self.stuck(&cage) {
             // The separate branches need more vertices than asked for.
             return Ok(HullOutcome::NotSeparated);
         }
-        if let Some(ratio) = params.min_column_ratio {
-            cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
-        }
-        verify(mesh, &cage, &vertex_clear, !params.measured_after)?;
-        return Ok(HullOutcome::Cage(cage));
+        cage = drop_unseen_vertices(
+            self.mesh,
+            cage,
+            separation.min_column_ratio,
+            separation.coords,
+            &grid,
+            clearance,
+        )?;
+        verify(self.mesh, &cage, &vertex_clear, !params.measured_after)?;
+        Ok(HullOutcome::Cage(cage))
     }
 
-    // (voxel surface vertices, the cage unless stopped for its handles).
-    let attempt = |cells: usize, stop_for_handles: bool| -> (usize, Option<TriMesh>) {
-        let h = longest / cells as f64;
-        let (raw, _) = surface(h, None);
+    /// The voxel surface on a grid of `cells` decimated (`None` when `stop_for_handles` and its
+    /// genus is refused), and the surface's vertex count.
+    fn attempt(&self, cells: usize, stop_for_handles: bool) -> (usize, Option<TriMesh>) {
+        let h = self.longest / cells as f64;
+        let (raw, _) = self.surface(h, None);
         let raw_count = raw.vertices.len();
-        if stop_for_handles && refused(genus_of(&raw)) {
+        if stop_for_handles && self.refused(voxel_genus(&raw)) {
             return (raw_count, None);
         }
-        let grid = guard_grid(vec![clearance; guards.len()]);
-        (raw_count, Some(decimate(raw, &grid, h)))
-    };
-    let built = |cells: usize| -> (usize, TriMesh) {
-        let (raw_count, cage) = attempt(cells, false);
-        (raw_count, cage.expect("not stopped"))
-    };
-
-    let mut cells = starting_cells(longest, clearance, params);
-    let max_cells = if params.fine {
-        2 * MAX_CELLS
-    } else {
-        MAX_CELLS
-    };
-    let mut best: Option<TriMesh> = None;
-    let score = |c: &TriMesh| {
-        (c.vertices.len() as f64 / target_vertices as f64)
-            .ln()
-            .abs()
-    };
-    let keep = |c: TriMesh, best: &mut Option<TriMesh>| {
-        if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
-            *best = Some(c);
-        }
-    };
-    let (raw_count, cage) = attempt(cells, true);
-    let Some(cage) = cage else {
-        return Ok(HullOutcome::Handles);
-    };
-    let was_stuck = stuck(&cage);
-    keep(cage, &mut best);
-    if raw_count < target_vertices {
-        // Too coarse even before decimation: refine.
-        while cells < max_cells {
-            cells = (cells * 3 / 2).min(max_cells);
-            let (raw_count, cage) = built(cells);
-            keep(cage, &mut best);
-            if raw_count >= target_vertices {
-                break;
-            }
-        }
-    } else if was_stuck {
-        // Decimation got stuck (constraints): coarser voxels leave it more room.
-        for _ in 0..3 {
-            cells = cells * 2 / 3;
-            if cells < 3 {
-                break;
-            }
-            let (_, cage) = built(cells);
-            let n = cage.vertices.len();
-            keep(cage, &mut best);
-            if n as f64 <= 1.1 * target_vertices as f64 {
-                break;
-            }
-        }
+        let grid = self.guard_grid(vec![self.clearance; self.guards.len()]);
+        (raw_count, Some(self.decimate(raw, &grid, h)))
     }
-    let cage = best.expect("at least one attempt");
-    verify(
-        mesh,
-        &cage,
-        &vec![clearance; mesh.vertices.len()],
-        !params.measured_after,
-    )?;
-    Ok(HullOutcome::Cage(cage))
+
+    /// [`Self::attempt`] that decimates whatever the genus.
+    fn built(&self, cells: usize) -> (usize, TriMesh) {
+        let (raw_count, cage) = self.attempt(cells, false);
+        (raw_count, cage.expect("not stopped"))
+    }
+
+    /// The cage at the full offset: the first grid, then finer grids while the voxel surface
+    /// has fewer vertices than the target, or coarser ones while the decimation is stuck; the
+    /// result nearest the target (in log ratio) is kept.
+    fn plain(&self) -> Result<HullOutcome> {
+        let target = self.target_vertices;
+        let mut cells = starting_cells(self.longest, self.clearance, self.params);
+        let max_cells = match self.params.voxels {
+            Voxels::Coarse => MAX_CELLS,
+            Voxels::Fine { .. } | Voxels::Separating { .. } => 2 * MAX_CELLS,
+        };
+        let mut best: Option<TriMesh> = None;
+        let score = |c: &TriMesh| (c.vertices.len() as f64 / target as f64).ln().abs();
+        let mut keep = |c: TriMesh| {
+            if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
+                best = Some(c);
+            }
+        };
+        let (raw_count, cage) = self.attempt(cells, true);
+        let Some(cage) = cage else {
+            return Ok(HullOutcome::Handles);
+        };
+        let was_stuck = self.stuck(&cage);
+        keep(cage);
+        if raw_count < target {
+            // Too coarse even before decimation: refine.
+            while cells < max_cells {
+                cells = (cells * 3 / 2).min(max_cells);
+                let (raw_count, cage) = self.built(cells);
+                keep(cage);
+                if raw_count >= target {
+                    break;
+                }
+            }
+        } else if was_stuck {
+            // Decimation got stuck (constraints): coarser voxels leave it more room.
+            for _ in 0..3 {
+                cells = cells * 2 / 3;
+                if cells < 3 {
+                    break;
+                }
+                let (_, cage) = self.built(cells);
+                let n = cage.vertices.len();
+                keep(cage);
+                if n as f64 <= 1.1 * target as f64 {
+                    break;
+                }
+            }
+        }
+        let cage = best.expect("at least one attempt");
+        verify(
+            self.mesh,
+            &cage,
+            &vec![self.clearance; self.mesh.vertices.len()],
+            !self.params.measured_after,
+        )?;
+        Ok(HullOutcome::Cage(cage))
+    }
 }
 
 /// How far beyond the offset, in voxels, [`offset_surface_planes`] puts the planes of a cage for
-/// one mesh, when the voxel margin is above the offset. The voxel surface lies between the
-/// offset and about √3 voxels beyond it; planes at the offset itself place vertices where the
-/// chords between them come within the offset, so collapses are refused (samba at 500 vertices and offset 0.0007: mean
-/// distance 0.00414, against 0.00307 at half a voxel, 0.00324 at three quarters and 0.00353 at
-/// one). The cages built for an animation fit better a little farther out
-/// ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
+/// one mesh, when the voxel margin is above the offset: planes at the offset itself place
+/// vertices whose chords come within the offset, so that collapses are refused. The cages built
+/// for an animation sit a little farther out ([`super::generate`]'s `ANIMATION_PLANE_LIFT_CELLS`).
 pub(crate) const PLANE_LIFT_CELLS: f64 = 0.75;
 
 /// For each face of `surface`, the plane tangent to the mesh's level set at distance `level`
@@ -424,6 +540,7 @@ pub(crate) fn remove_unseen_vertices(
     cage: TriMesh,
     offset: f64,
     ratio: f64,
+    coords: Coordinates,
 ) -> Result<TriMesh> {
     let (bmin, bmax) = bounding_box(&mesh.vertices)
         .ok_or_else(|| Error::Invalid("voxel_hull: the mesh has no vertices".into()))?;
@@ -432,7 +549,7 @@ pub(crate) fn remove_unseen_vertices(
     let guards = guard_points(mesh, clearance, longest);
     let n = guards.len();
     let grid = guard_grid(guards, vec![clearance; n], clearance, longest);
-    let cage = drop_unseen_vertices(mesh, cage, ratio, &grid, clearance)?;
+    let cage = drop_unseen_vertices(mesh, cage, ratio, coords, &grid, clearance)?;
     // The caller measures the winding numbers.
     verify(mesh, &cage, &vec![clearance; mesh.vertices.len()], false)?;
     Ok(cage)
@@ -445,8 +562,8 @@ const MAX_UNSEEN_DROPPED: usize = 8;
 /// barely seen cage vertex, few enough to measure again after each removal.
 const UNSEEN_SAMPLES: usize = 2000;
 
-/// Collapses away, one at a time, the cage vertex whose column of Φ (mean value coordinates of
-/// the mesh's vertices) is smallest while it is below `ratio` × the median column norm, each
+/// Collapses away, one at a time, the cage vertex whose column of Φ (`coords` of the mesh's
+/// vertices) is smallest while it is below `ratio` × the median column norm, each
 /// under every check of the decimation; stops after [`MAX_UNSEEN_DROPPED`] or at a vertex no
 /// collapse can remove. Φ is measured on at most [`UNSEEN_SAMPLES`] mesh vertices (the caller
 /// measures the result on all of them).
@@ -454,13 +571,14 @@ fn drop_unseen_vertices(
     mesh: &TriMesh,
     mut cage: TriMesh,
     ratio: f64,
+    coords: Coordinates,
     guards: &PointGrid,
     clearance: f64,
 ) -> Result<TriMesh> {
     let stride = mesh.vertices.len().div_ceil(UNSEEN_SAMPLES);
     let samples: Vec<Point> = mesh.vertices.iter().step_by(stride).copied().collect();
     for _ in 0..MAX_UNSEEN_DROPPED {
-        let phi = mean_value_coordinates(&cage.vertices, &cage.faces, &samples)?;
+        let phi = coords.compute(&cage.vertices, &cage.faces, &samples)?;
         let (smallest, v) = column_ratio(&phi);
         if smallest >= ratio {
             break;
@@ -474,23 +592,17 @@ fn drop_unseen_vertices(
     Ok(cage)
 }
 
-/// Voxels per offset when separating parts: 3 rather than 4, which separates the crane's legs at
-/// 4 % offset up to 0.15 of its height instead of 0.25 (full-sequence fit RMS 0.653 against
-/// 0.579 %; the plain cage's is 0.983 %) in 1.1 s instead of 1.4-2.2 s, within the 2 s bar.
+/// Voxels per offset when separating parts: 3 rather than 4 separates legs nearly as far, in
+/// less time.
 const SEPARATING_CELLS_PER_OFFSET: f64 = 3.0;
 
 /// Cells along the longest side of the first grid [`hull`] tries: voxels about as large as the
 /// offset (half of it if fine, a third when separating parts), within bounds.
 fn starting_cells(longest: f64, clearance: f64, params: &HullParams) -> usize {
-    let (per_offset, max_start) = if params.fine {
-        let per_offset = if params.separate.is_some() {
-            SEPARATING_CELLS_PER_OFFSET
-        } else {
-            2.0
-        };
-        (per_offset, params.start_cells.unwrap_or(FINE_START_CELLS))
-    } else {
-        (1.0, 40)
+    let (per_offset, max_start) = match params.voxels {
+        Voxels::Coarse => (1.0, 40),
+        Voxels::Fine { start_cells } => (2.0, start_cells),
+        Voxels::Separating { start_cells, .. } => (SEPARATING_CELLS_PER_OFFSET, start_cells),
     };
     ((per_offset * longest / clearance).round() as usize).clamp(8, max_start)
 }
@@ -510,8 +622,10 @@ fn first_grid(mesh: &TriMesh, offset: f64, params: &HullParams) -> Option<(f64, 
 /// first grid: only where that grid leaves a layer of voxels between the separation's floor and
 /// the offset (not at tight offsets, whose voxels are larger than the offset).
 pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> bool {
-    match (params.separate, first_grid(mesh, offset, params)) {
-        (Some(floor), Some((clearance, h, _))) => room_to_separate(floor, clearance, h),
+    match (&params.voxels, first_grid(mesh, offset, params)) {
+        (Voxels::Separating { separation, .. }, Some((clearance, h, _))) => {
+            room_to_separate(separation.floor, clearance, h)
+        }
         _ => false,
     }
 }
@@ -521,7 +635,9 @@ pub(crate) fn separates(mesh: &TriMesh, offset: f64, params: &HullParams) -> boo
 /// one merges.
 pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
     let fine = HullParams {
-        fine: true,
+        voxels: Voxels::Fine {
+            start_cells: FINE_START_CELLS,
+        },
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine).is_some_and(|(_, _, cells)| cells == FINE_START_CELLS)
@@ -532,7 +648,9 @@ pub(crate) fn starts_at_finest_grid(mesh: &TriMesh, offset: f64) -> bool {
 /// ([`HullParams::follow_offset_surface`]) changes the cage.
 pub(crate) fn follows_offset_surface(mesh: &TriMesh, offset: f64) -> bool {
     let fine = HullParams {
-        fine: true,
+        voxels: Voxels::Fine {
+            start_cells: FINE_START_CELLS,
+        },
         ..HullParams::default()
     };
     first_grid(mesh, offset, &fine)
@@ -551,7 +669,7 @@ fn margin_above_offset(h: f64, clearance: f64) -> bool {
 /// offsets, whose voxels are several offsets wide, 1, 2 and 4 offsets are all one voxel).
 pub(crate) fn first_grid_closing_cells(mesh: &TriMesh, offset: f64, params: &HullParams) -> usize {
     first_grid(mesh, offset, params).map_or(0, |(clearance, h, _)| {
-        closing_cells(params.closing * clearance, h)
+        closing_cells(params.closing.radius() * clearance, h)
     })
 }
 
@@ -734,40 +852,79 @@ fn voxel_surface(
         let n: [usize; 3] = std::array::from_fn(|k| {
             ((bmax[k] - bmin[k] + 2.0 * r) / h).ceil() as usize + 1 + 2 * pad
         });
-        let mut solid = near_cells(prims, n, lo, h, r);
-        let mut plain = None;
+        let mut grid = Grid::near(prims, n, lo, h, r);
         if close_cells > 0 {
-            // The cells within the closing radius of the offset, eroded back. This contains the
-            // solid; the union only guards the discrete stencil. (A dilation of the voxels
-            // themselves is a little smaller and no longer plugged some handles: camel at
-            // offset 0.005 then needed 8 offsets instead of 4.)
-            let dilated = near_cells(prims, n, lo, h, r + close_cells as f64 * h);
-            let closed = erode(&dilated, n, close_cells);
-            plain = Some(solid.clone());
-            solid.iter_mut().zip(&closed).for_each(|(s, &c)| *s |= c);
-        }
-        let mut grid = Grid { n, lo, h, solid };
-        if let Some(plain) = plain.filter(|_| reopen) {
-            // The inside of closed parts is solid from here on (the flood fill would make it so).
-            fill_outside(&mut grid);
-            reopen_closing(&mut grid, &plain, prims);
+            let plain = grid.close(prims, r, close_cells);
+            if reopen {
+                grid.reopen(&plain, prims);
+            }
         }
         let carved = match separate {
-            Some(floor) => separate_parts(&mut grid, prims, normals, floor),
+            Some(floor) => grid.separate(prims, normals, floor),
             None => Vec::new(),
         };
+        grid.repair();
+        if !grid.touches_border() {
+            return (grid.surface(), carved);
+        }
+        pad *= 2; // the fixes grew to the border: rebuild with more room
+    }
+}
+
+/// The operations of [`voxel_surface`] on the voxel solid, in the order it applies them.
+impl Grid {
+    /// Build: the cells of the grid (`n` cells from `lo`, size `h`) whose centre lies within
+    /// `r` of the mesh.
+    fn near(prims: &TriangleTree, n: [usize; 3], lo: Point, h: f64, r: f64) -> Grid {
+        let solid = near_cells(prims, n, lo, h, r);
+        Grid { n, lo, h, solid }
+    }
+
+    /// Close: adds the cells within `cells` voxels more of the mesh, eroded back by as many,
+    /// and returns the solid before. This contains the solid; the union only guards the
+    /// discrete stencil. (A dilation of the voxels themselves is a little smaller and no longer
+    /// plugged some handles: camel at offset 0.005 then needed 8 offsets instead of 4.)
+    fn close(&mut self, prims: &TriangleTree, r: f64, cells: usize) -> Vec<bool> {
+        let dilated = near_cells(prims, self.n, self.lo, self.h, r + cells as f64 * self.h);
+        let closed = erode(&dilated, self.n, cells);
+        let plain = self.solid.clone();
+        self.solid
+            .iter_mut()
+            .zip(&closed)
+            .for_each(|(s, &c)| *s |= c);
+        plain
+    }
+
+    /// Reopen: gives back every cell the closing added to `plain` but the plugs of handles
+    /// ([`reopen_closing`]); the inside of closed parts is solid from here on (the flood fill
+    /// would make it so).
+    fn reopen(&mut self, plain: &[bool], prims: &TriangleTree) {
+        fill_outside(self);
+        reopen_closing(self, plain, prims);
+    }
+
+    /// Separate: empties the cells between facing parts down to `floor` from the mesh
+    /// ([`separate_parts`]) and returns their centres.
+    fn separate(&mut self, prims: &TriangleTree, normals: &[Point], floor: f64) -> Vec<Point> {
+        separate_parts(self, prims, normals, floor)
+    }
+
+    /// Repair: fills the outside's complement, bridges components and makes the boundary a
+    /// 2-manifold, until nothing changes or the solid reaches the grid's border.
+    fn repair(&mut self) {
         loop {
-            let mut changed = fill_outside(&mut grid);
-            changed |= connect_components(&mut grid);
-            changed |= fix_manifold(&mut grid);
-            if !changed || grid.touches_border() {
+            let mut changed = fill_outside(self);
+            changed |= connect_components(self);
+            changed |= fix_manifold(self);
+            if !changed || self.touches_border() {
                 break;
             }
         }
-        if !grid.touches_border() {
-            return (extract(&grid), carved);
-        }
-        pad *= 2; // the fixes grew to the border: rebuild with more room
+    }
+
+    /// Surface: the boundary quads, outward, split into triangles ([`extract`]).
+    fn surface(&self) -> TriMesh {
+        extract(self)
     }
 }
 
@@ -1499,7 +1656,9 @@ mod tests {
         // Untightened and fine, so that the cage has room to give up vertices.
         let m = sphere(16, 32);
         let params = HullParams {
-            fine: true,
+            voxels: Voxels::Fine {
+                start_cells: FINE_START_CELLS,
+            },
             ..HullParams::default()
         };
         let HullOutcome::Cage(cage) = hull(&m, 150, 0.05, &params, &[]).unwrap() else {
@@ -1541,7 +1700,7 @@ mod tests {
         );
         let params = |closing: f64| HullParams {
             tighten: true,
-            closing,
+            closing: Closing::of(closing, false),
             max_genus: Some(0),
             ..HullParams::default()
         };
@@ -1615,8 +1774,7 @@ mod tests {
         let params = |follow: bool| HullParams {
             tighten: true,
             follow_offset_surface: follow.then_some(PLANE_LIFT_CELLS),
-            fine: true,
-            start_cells: Some(60),
+            voxels: Voxels::Fine { start_cells: 60 },
             ..HullParams::default()
         };
         let offset = 0.002;
@@ -1651,13 +1809,11 @@ mod tests {
             tighten: true,
             follow_offset_surface: None,
             measured_after: false,
-            fine: true,
-            closing: 0.0,
-            whole_closing: false,
+            voxels: Voxels::Fine {
+                start_cells: FINE_START_CELLS,
+            },
+            closing: Closing::None,
             max_genus: None,
-            start_cells: None,
-            separate: None,
-            min_column_ratio: None,
         };
         let unwrap = |o: HullOutcome| match o {
             HullOutcome::Cage(cage) => cage,
