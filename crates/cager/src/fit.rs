@@ -711,7 +711,15 @@ fn soft_split(
     let rhs = &su_ut - (vu.transpose() * q * vs * &ka) * faer::Scale(mu);
     let k = vs * &ka + vu * blu.solve(&rhs);
     let smooth = if options.smoothing > 0.0 {
-        Some(smooth_basis(vs, vu, q, mu, sigma, options.smoothing, options.smoothing_rule)?)
+        Some(smooth_basis(
+            vs,
+            vu,
+            q,
+            mu,
+            sigma,
+            options.smoothing,
+            options.smoothing_rule,
+        )?)
     } else {
         None
     };
