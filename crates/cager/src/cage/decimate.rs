@@ -20,14 +20,12 @@ use crate::{Point, TriMesh};
 /// Smallest interior angle a collapse may create.
 const MIN_ANGLE_DEG: f64 = 12.0;
 /// Smallest interior angle the removal of a barely seen vertex ([`collapse_vertices`]) may
-/// create: below [`MIN_ANGLE_DEG`], and still well above the 5° that the cage checks accept.
-/// Such a vertex sits in a crease, where 12° leaves no collapse (`meshes/hand` at 200 vertices
-/// and offset 0.005).
+/// create: below [`MIN_ANGLE_DEG`], since such a vertex sits in a crease where 12° can leave no
+/// collapse, and still well above the 5° that the cage checks accept.
 const REMOVAL_MIN_ANGLE_DEG: f64 = 8.0;
 /// Largest angle between the normals of neighbouring faces that the removal of a barely seen
 /// vertex may create: the two faces keep 5° between them. Removing such a vertex folds its
-/// crease further (152-172° on `meshes/dino` and `cactus` at 200 vertices and offset 0.005,
-/// crane at 500 and 0.001), which [`MAX_DIHEDRAL_TURN_DEG`] would refuse.
+/// crease further than [`MAX_DIHEDRAL_TURN_DEG`] allows.
 const REMOVAL_MAX_DIHEDRAL_TURN_DEG: f64 = 175.0;
 /// Largest rotation of a face's normal in one collapse.
 const MAX_NORMAL_TURN_DEG: f64 = 60.0;
@@ -261,15 +259,12 @@ impl Side {
 /// [`decimate_and_tighten`] first decimates the two halves of a cage at once (one core each)
 /// when it has at least this many times the target's vertices and [`HALVES_MIN_VERTICES`]...
 const HALVES_FROM: usize = 8;
-/// ...at least this many vertices: the voxel surfaces of tight offsets (15-18k on crane and
-/// samba, 31k on `meshes/camel` at 0.005), where the decimation takes most of the time. Smaller
-/// ones decimate in well under a second, and there the faces that wait across the plane made 4
-/// of the 19 `pairs/` cages at their hand-made counts stop 3-5 vertices above the target (beast
-/// 59 for 54, cactus 39 for 36, hand 46 for 43, stool 40 for 37; all exact without).
+/// ...at least this many vertices: the voxel surfaces of tight offsets, where the decimation
+/// takes most of the time. Smaller ones decimate quickly, and there the faces that wait across
+/// the plane can stop a cage a few vertices above its target.
 const HALVES_MIN_VERTICES: usize = 12_000;
 /// ...down to about this many times the target (over both halves); the sequential decimation
-/// of the whole cage takes it from there. On crane's voxel surface at offset 0.0005 (17,488
-/// vertices), the collapses down to 2,000 vertices take four fifths of the decimation's time.
+/// of the whole cage takes it from there, the early collapses being most of the time.
 const HALVES_STOP: usize = 4;
 
 /// A uniform hash grid of face boxes. Entries go stale when a face moves or dies (they are
