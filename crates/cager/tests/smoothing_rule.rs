@@ -57,7 +57,7 @@ fn estimated() -> FitOptions {
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
 fn the_estimated_rule_bounds_rms_and_jitter_on_loose_crane_cages() {
     // (cage, RMS / LS at most, jitter at most): measured 1.027 / 1.99x and 1.020 / 1.96x
-    // (BENCHMARKS.md, "Smoothing strength estimated from the data"), plus a margin.
+    // (BENCHMARKS.md, "Regulariser on the evaluation corpus (90 cages)"), plus a margin.
     for (name, rms_max, jitter_max) in [
         ("crane_f0_loose_98", 1.04, 2.1),
         ("crane_f0_loose_raw_49", 1.03, 2.1),
