@@ -1,12 +1,33 @@
 //! Edge-collapse decimation of a closed cage that keeps a set of points inside it.
 //!
 //! Quadric error (Garland–Heckbert) orders the collapses; each one is applied only if it keeps
-//! the surface a 2-manifold (link condition), flips no face, makes no face thinner than
-//! [`MIN_ANGLE_DEG`], folds no edge, makes no face intersect another, moves no guard point to
-//! the other side (the change of its winding number, computed from the old and new faces around
-//! the edge only, is 0: points inside stay inside, points outside stay outside) and brings no
-//! guard point closer than its clearance to a new face. Per-vertex weights scale the cost, so
+//! the surface a 2-manifold (link condition), flips no face, makes no face thinner than the
+//! [`Rules`]' smallest angle, folds no edge, makes no face intersect another, moves no guard
+//! point to the other side (the change of its winding number, computed from the old and new
+//! faces around the edge only, is 0: points inside stay inside, points outside stay outside)
+//! and brings no guard point closer than its clearance to a new face. Per-vertex weights scale the cost, so
 //! that regions marked important (where a fit needs the cage's freedom) keep more vertices.
+//!
+//! As in libigl's `decimate`, one loop runs a set of [`Rules`] ([`DECIMATION`] for the
+//! decimation, [`REMOVAL`] for the removal of barely seen vertices):
+//!
+//! ```text
+//! cost_and_placement(a, b): candidate positions {quadric minimiser, midpoint, a, b}, cheapest
+//!     first; cost = weight × (least quadric error + length_weight × |ab|⁴)
+//! pre_collapse(a, b, p):    link condition, on this copy's side, no normal turn above
+//!     max_normal_turn_deg, no angle below min_angle_deg, no fold above max_fold_deg, guards keep
+//!     their side and clearance, no face intersection
+//! post_collapse:            merge quadrics and weights, refile face boxes, bump stamps
+//! stopping_condition:       `budget` collapses done, or the queue is empty
+//!
+//! Q = the queued edges (decimation: every edge, the higher index goes; removal: the edges of
+//!     the vertex to remove, which goes), each with its cost
+//! while collapses < budget and Q is not empty:
+//!     (a, b) = pop the cheapest of Q; skip it if a or b changed since it was queued
+//!     for p in the positions of (a, b), cheapest first:
+//!         if pre_collapse(a, b, p): collapse at p; post_collapse; queue the edges of the kept
+//!             vertex; break
+//! ```
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
@@ -17,22 +38,38 @@ use crate::geom::{cross, dot, norm, sub, Aabb};
 use crate::mesh::bounding_box;
 use crate::{Point, TriMesh};
 
-/// Smallest interior angle a collapse may create.
-const MIN_ANGLE_DEG: f64 = 12.0;
-/// Smallest interior angle the removal of a barely seen vertex ([`collapse_vertices`]) may
-/// create: below [`MIN_ANGLE_DEG`], since such a vertex sits in a crease where 12° can leave no
-/// collapse, and still well above the 5° that the cage checks accept.
-const REMOVAL_MIN_ANGLE_DEG: f64 = 8.0;
-/// Largest angle between the normals of neighbouring faces that the removal of a barely seen
-/// vertex may create: the two faces keep 5° between them. Removing such a vertex folds its
-/// crease further than [`MAX_DIHEDRAL_TURN_DEG`] allows.
-const REMOVAL_MAX_DIHEDRAL_TURN_DEG: f64 = 175.0;
-/// Largest rotation of a face's normal in one collapse.
-const MAX_NORMAL_TURN_DEG: f64 = 60.0;
-/// Largest angle between the normals of two faces sharing an edge (180° = folded flat).
-const MAX_DIHEDRAL_TURN_DEG: f64 = 150.0;
-/// Weight of the squared edge length (squared) in the cost: shortest edges first on flat parts.
-const LENGTH_WEIGHT: f64 = 0.05;
+/// What a decimation admits and how it prices a collapse: the constants of its
+/// cost_and_placement and pre_collapse rules (see the module doc).
+#[derive(Clone, Copy)]
+struct Rules {
+    /// Cost: weight of the squared edge length (squared), shortest edges first on flat parts.
+    length_weight: f64,
+    /// Pre-collapse: smallest interior angle a collapse may create.
+    min_angle_deg: f64,
+    /// Pre-collapse: largest rotation of a face's normal in one collapse.
+    max_normal_turn_deg: f64,
+    /// Pre-collapse: largest angle between the normals of two faces sharing an edge (180° =
+    /// folded flat).
+    max_fold_deg: f64,
+}
+
+/// The rules of [`decimate_and_tighten`] (and of its tightening moves).
+const DECIMATION: Rules = Rules {
+    length_weight: 0.05,
+    min_angle_deg: 12.0,
+    max_normal_turn_deg: 60.0,
+    max_fold_deg: 150.0,
+};
+
+/// The rules of the removal of a barely seen vertex ([`collapse_vertices`]): such a vertex sits
+/// in a crease, where 12° can leave no collapse, so angles go down to 8° (still well above the
+/// 5° that the cage checks accept), and removing it folds its crease further than 150°, so
+/// folds go up to 175° (the two faces keep 5° between them).
+const REMOVAL: Rules = Rules {
+    min_angle_deg: 8.0,
+    max_fold_deg: 175.0,
+    ..DECIMATION
+};
 
 /// Points in a uniform grid of cells, for box queries.
 pub(crate) struct PointGrid {
@@ -178,11 +215,13 @@ impl Quadric {
     }
 }
 
-/// A collapse candidate in the heap (smallest cost first).
+/// A collapse candidate in the heap (smallest cost first, then smallest (a, b), a < b).
 struct Candidate {
     cost: f64,
     a: usize,
     b: usize,
+    /// The end that goes (a or b); the other one stays, at the new position.
+    gone: usize,
     stamp: (u32, u32),
 }
 impl PartialEq for Candidate {
@@ -224,11 +263,11 @@ struct Decimator<'g> {
     guards: &'g PointGrid,
     /// Largest clearance of any guard point (the margin of the clearance search).
     clearance: f64,
+    rules: Rules,
+    /// Sine of `rules.min_angle_deg`.
     min_sin: f64,
     /// Importance of each vertex (empty: all 1); a merged vertex keeps the larger weight.
     weight: Vec<f64>,
-    /// Largest angle between the normals of two faces sharing an edge, in degrees.
-    max_fold_deg: f64,
     /// The open half-space every collapse must stay in (see [`Decimator::on_both_sides`]).
     side: Option<Side>,
 }
@@ -450,6 +489,7 @@ impl Decimator<'_> {
         c
     }
 
+    /// The cost of collapsing edge (a, b), the higher index going.
     fn candidate(&self, a: usize, b: usize) -> Candidate {
         let (a, b) = (a.min(b), a.max(b));
         let l2 = dot(sub(self.pos[a], self.pos[b]), sub(self.pos[a], self.pos[b]));
@@ -459,9 +499,10 @@ impl Decimator<'_> {
             self.weight[a].max(self.weight[b])
         };
         Candidate {
-            cost: w * (self.positions(a, b)[0].0 + LENGTH_WEIGHT * l2 * l2),
+            cost: w * (self.positions(a, b)[0].0 + self.rules.length_weight * l2 * l2),
             a,
             b,
+            gone: b,
             stamp: (self.stamp[a], self.stamp[b]),
         }
     }
@@ -508,8 +549,8 @@ impl Decimator<'_> {
     }
 
     fn geometry_ok(&self, star: &[usize], new: &[NewFace]) -> bool {
-        let cos_turn = MAX_NORMAL_TURN_DEG.to_radians().cos();
-        let cos_fold = self.max_fold_deg.to_radians().cos();
+        let cos_turn = self.rules.max_normal_turn_deg.to_radians().cos();
+        let cos_fold = self.rules.max_fold_deg.to_radians().cos();
         let normals: Vec<Point> = new.iter().map(|f| tri_normal(&f.p)).collect();
         for (f, n) in new.iter().zip(&normals) {
             let old = tri_normal(&self.tri(f.old));
@@ -803,7 +844,7 @@ pub(crate) fn decimate_and_tighten(
     if nv <= target && tighten.is_none() {
         return cage;
     }
-    let mut d = Decimator::new(cage, guards, clearance, weight, planes);
+    let mut d = Decimator::new(cage, DECIMATION, guards, clearance, weight, planes);
     if nv >= HALVES_FROM * target && nv >= HALVES_MIN_VERTICES {
         let quota = HALVES_STOP * target;
         d = d.on_both_sides(|side, total| {
@@ -825,6 +866,7 @@ impl<'g> Decimator<'g> {
     /// `planes`: as in [`decimate_and_tighten`], the faces' own planes when `None`.
     fn new(
         cage: TriMesh,
+        rules: Rules,
         guards: &'g PointGrid,
         clearance: f64,
         weight: Vec<f64>,
@@ -874,9 +916,9 @@ impl<'g> Decimator<'g> {
             origin,
             guards,
             clearance,
-            min_sin: MIN_ANGLE_DEG.to_radians().sin(),
+            rules,
+            min_sin: rules.min_angle_deg.to_radians().sin(),
             weight,
-            max_fold_deg: MAX_DIHEDRAL_TURN_DEG,
             side: None,
         }
     }
@@ -884,7 +926,7 @@ impl<'g> Decimator<'g> {
     /// Collapses edges, cheapest first, until `alive` (the vertices counted) is down to
     /// `target` or no collapse is admissible. With a [`Side`], only edges with both ends in it
     /// are queued.
-    fn collapse_cheapest(&mut self, mut alive: usize, target: usize) {
+    fn collapse_cheapest(&mut self, alive: usize, target: usize) {
         let mut heap = BinaryHeap::new();
         for (t, &live) in self.faces.iter().zip(&self.face_alive) {
             if !live {
@@ -901,7 +943,15 @@ impl<'g> Decimator<'g> {
                 }
             }
         }
-        while alive > target {
+        self.run(heap, alive.saturating_sub(target));
+    }
+
+    /// The loop of the module doc: collapses the candidates of `heap`, cheapest first, skipping
+    /// stale ones and queueing the edges of each kept vertex, until `budget` collapses are done
+    /// or the heap is empty. Returns how many were done.
+    fn run(&mut self, mut heap: BinaryHeap<Candidate>, budget: usize) -> usize {
+        let mut done = 0;
+        while done < budget {
             let Some(c) = heap.pop() else { break };
             if c.stamp != (self.stamp[c.a], self.stamp[c.b])
                 || self.vf[c.b].is_empty()
@@ -909,13 +959,17 @@ impl<'g> Decimator<'g> {
             {
                 continue;
             }
-            if self.try_collapse(c.a, c.b) {
-                alive -= 1;
-                for w in self.neighbours(c.a) {
-                    heap.push(self.candidate(c.a, w));
+            let kept = if c.gone == c.b { c.a } else { c.b };
+            if self.try_collapse(kept, c.gone) {
+                done += 1;
+                if done < budget {
+                    for w in self.neighbours(kept) {
+                        heap.push(self.candidate(kept, w));
+                    }
                 }
             }
         }
+        done
     }
 
     /// `work` done on either side of the plane through the median vertex across the cage's
@@ -993,9 +1047,9 @@ impl<'g> Decimator<'g> {
             origin: self.origin,
             guards: self.guards,
             clearance: self.clearance,
+            rules: self.rules,
             min_sin: self.min_sin,
             weight: self.weight.clone(),
-            max_fold_deg: self.max_fold_deg,
             side: Some(side),
         }
     }
@@ -1088,34 +1142,27 @@ impl<'g> Decimator<'g> {
 
 /// Removes the cage vertices `remove` (indices into `cage`), each by collapsing it into one of
 /// its neighbours under the checks of [`decimate_and_tighten`] (enclosure and clearance of
-/// `guards`, flips, angles, folds, self-intersections), two of them relaxed for a vertex in a
-/// crease: angles down to [`REMOVAL_MIN_ANGLE_DEG`], folds up to
-/// [`REMOVAL_MAX_DIHEDRAL_TURN_DEG`]. Returns the compacted cage and how many were removed (a
-/// vertex no collapse can remove stays).
+/// `guards`, flips, angles, folds, self-intersections) under the [`REMOVAL`] rules: angles and
+/// folds relaxed for a vertex in a crease. Each is one run of the loop with the vertex's edges
+/// queued and a budget of one. Returns the compacted cage and how many were removed (a vertex
+/// no collapse can remove stays).
 pub(crate) fn collapse_vertices(
     cage: TriMesh,
     remove: &[usize],
     guards: &PointGrid,
     clearance: f64,
 ) -> (TriMesh, usize) {
-    let mut d = Decimator::new(cage, guards, clearance, Vec::new(), None);
-    d.min_sin = REMOVAL_MIN_ANGLE_DEG.to_radians().sin();
-    d.max_fold_deg = REMOVAL_MAX_DIHEDRAL_TURN_DEG;
+    let mut d = Decimator::new(cage, REMOVAL, guards, clearance, Vec::new(), None);
     let mut removed = 0;
     for &v in remove {
-        if d.vf[v].is_empty() {
-            continue;
-        }
-        // Cheapest collapse first.
-        let mut options: Vec<(f64, usize)> = d
-            .neighbours(v)
-            .into_iter()
-            .map(|w| (d.candidate(v, w).cost, w))
+        // For one v, the order (cost, min(v, w), max(v, w)) is that of (cost, w).
+        let heap = (d.neighbours(v).into_iter())
+            .map(|w| Candidate {
+                gone: v,
+                ..d.candidate(v, w)
+            })
             .collect();
-        options.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        if options.into_iter().any(|(_, w)| d.try_collapse(w, v)) {
-            removed += 1;
-        }
+        removed += d.run(heap, 1);
     }
     (d.into_mesh(), removed)
 }
