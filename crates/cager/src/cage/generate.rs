@@ -439,29 +439,151 @@ fn build_cage(
     start_cells: Option<usize>,
     plane_lift: f64,
 ) -> Result<Built> {
-    // When separating, the cage vertices the mesh barely sees are collapsed away in `hull`.
-    let params = |closing: Closing, limit: bool, separate: Option<f64>| HullParams {
-        tighten: true,
-        follow_offset_surface: Some(plane_lift),
-        measured_after: true,
-        voxels: match separate {
-            Some(floor) => Voxels::Separating {
-                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
-                separation: Separation {
-                    floor,
-                    min_column_ratio: SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
-                    coords: options.coords,
+    CageBuild {
+        mesh,
+        options,
+        weight,
+        first_closing,
+        start_cells,
+        plane_lift,
+    }
+    .run()
+}
+
+/// One request of [`build_cage`]: its steps are [`CageBuild::run`]'s, each a method.
+struct CageBuild<'a> {
+    mesh: &'a TriMesh,
+    options: &'a CageOptions,
+    /// #V decimation weights, or empty.
+    weight: &'a [f64],
+    first_closing: f64,
+    start_cells: Option<usize>,
+    plane_lift: f64,
+}
+
+impl CageBuild<'_> {
+    /// 1. the plain cage (closed as needed), and at loose offsets the one with separated parts
+    ///    built beside it, the better kept; 2. barely seen vertices collapsed away; 3. a box
+    ///    where one is nearer the requested count.
+    fn run(&self) -> Result<Built> {
+        let (mesh, options) = (self.mesh, self.options);
+        let floor = separation_floor(options);
+        let separating = floor.is_some_and(|_| {
+            separates(
+                mesh,
+                options.offset,
+                &self.params(Closing::None, true, floor),
+            )
+        });
+        let mut built = if separating {
+            // Both cages at once (the decimations are sequential, so each gets a core): the one
+            // with separated parts if it passes every check with room to spare on Φ's columns and
+            // lies closer to the mesh, else the plain one.
+            let (plain, separated) = rayon::join(|| self.closings(None), || self.closings(floor));
+            let plain = plain?.expect("the plain offset always gives a cage");
+            match separated? {
+                Some(s)
+                    if s.quality.failures(options).is_empty()
+                        && s.quality.min_column_ratio
+                            >= SEPARATED_COLUMN_MARGIN * options.min_column_ratio
+                        && s.quality.mean_distance <= plain.quality.mean_distance =>
+                {
+                    s
+                }
+                _ => plain,
+            }
+        } else {
+            self.closings(None)?
+                .expect("the plain offset always gives a cage")
+        };
+        if built.quality.min_column_ratio < options.min_column_ratio
+            && built.quality.closed_manifold
+        {
+            // A cage vertex the mesh barely sees (it would be refused): such vertices collapsed
+            // away from this cage.
+            let cage = remove_unseen_vertices(
+                mesh,
+                built.cage.clone(),
+                options.offset,
+                SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+                options.coords,
+            )?;
+            let dropped = built
+                .cage
+                .vertices
+                .len()
+                .saturating_sub(cage.vertices.len());
+            if dropped > 0 {
+                let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
+                if quality.failures(options).len() < built.quality.failures(options).len() {
+                    quality.requested_vertices = options.vertices;
+                    quality.offset = options.offset;
+                    quality.method = format!(
+                        "{}, {dropped} barely seen vertices collapsed away",
+                        built.quality.method
+                    );
+                    built = Built {
+                        cage,
+                        quality,
+                        phi,
+                        closing: built.closing,
+                    };
+                }
+            }
+        }
+        // Where a box is nearer the requested count than the decimation got (targets of
+        // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
+        let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
+        if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
+            if let Some(b) = offset_box(mesh, options.offset) {
+                let (mut q, phi) = measure_cage(mesh, &b, options.coords)?;
+                q.requested_vertices = options.vertices;
+                q.offset = options.offset;
+                q.method = "offset box".into();
+                if q.failures(options).is_empty() {
+                    built = Built {
+                        cage: b,
+                        quality: q,
+                        phi,
+                        closing: built.closing,
+                    };
+                }
+            }
+        }
+        Ok(built)
+    }
+
+    /// The voxel hull's settings for one try: `closing`, the genus limit if `limit`, parts
+    /// separated down to `separate` × the offset if given. When separating, the cage vertices
+    /// the mesh barely sees are collapsed away in `hull`.
+    fn params(&self, closing: Closing, limit: bool, separate: Option<f64>) -> HullParams {
+        let (options, start_cells, plane_lift) = (self.options, self.start_cells, self.plane_lift);
+        HullParams {
+            tighten: true,
+            follow_offset_surface: Some(plane_lift),
+            measured_after: true,
+            voxels: match separate {
+                Some(floor) => Voxels::Separating {
+                    start_cells: start_cells.unwrap_or(FINE_START_CELLS),
+                    separation: Separation {
+                        floor,
+                        min_column_ratio: SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
+                        coords: options.coords,
+                    },
+                },
+                None => Voxels::Fine {
+                    start_cells: start_cells.unwrap_or(FINE_START_CELLS),
                 },
             },
-            None => Voxels::Fine {
-                start_cells: start_cells.unwrap_or(FINE_START_CELLS),
-            },
-        },
-        closing,
-        max_genus: limit.then_some(options.max_genus),
-    };
-    let build = |closing: Closing, limit: bool, separate: Option<f64>| -> Result<Made> {
-        let hull_params = params(closing, limit, separate);
+            closing,
+            max_genus: limit.then_some(options.max_genus),
+        }
+    }
+
+    /// One try: the hull of [`Self::params`], decimated, then measured.
+    fn build(&self, closing: Closing, limit: bool, separate: Option<f64>) -> Result<Made> {
+        let (mesh, options, weight) = (self.mesh, self.options, self.weight);
+        let hull_params = self.params(closing, limit, separate);
         let cage = match hull(mesh, options.vertices, options.offset, &hull_params, weight)? {
             HullOutcome::Cage(cage) => cage,
             HullOutcome::Handles => return Ok(Made::Handles),
@@ -485,15 +607,18 @@ fn build_cage(
             phi,
             closing,
         })))
-    };
-    // Gaps between parts (arms and body) narrower than about the offset survive the voxel offset
-    // as handles; a morphological closing plugs them (and gives every other gap it fills back).
-    // Tried only when the genus is refused, since a plug moves the cage off the mesh. A voxel
-    // offset with too many handles is seen before its decimation, which is then skipped. When
-    // separating parts, `None` if the branches need more vertices than asked for.
-    let stopped_above = |b: &Built| b.cage.vertices.len() > options.vertices;
-    let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
-    let closings = |separate: Option<f64>| -> Result<Option<Built>> {
+    }
+
+    /// The best cage over the closings: gaps between parts (arms and body) narrower than about
+    /// the offset survive the voxel offset as handles; a morphological closing plugs them (and
+    /// gives every other gap it fills back). Tried only when the genus is refused, since a plug
+    /// moves the cage off the mesh. A voxel offset with too many handles is seen before its
+    /// decimation, which is then skipped. When separating parts, `None` if the branches need
+    /// more vertices than asked for.
+    fn closings(&self, separate: Option<f64>) -> Result<Option<Built>> {
+        let (mesh, options, first_closing) = (self.mesh, self.options, self.first_closing);
+        let stopped_above = |b: &Built| b.cage.vertices.len() > options.vertices;
+        let off = |b: &Built| b.cage.vertices.len().abs_diff(options.vertices);
         let mut best: Option<Built> = None;
         // Closings seen to keep handles on the first grid, as (voxels, whole): another radius
         // that rounds to the same voxels would build the same solid again.
@@ -506,7 +631,7 @@ fn build_cage(
             let cells = first_grid_closing_cells(
                 mesh,
                 options.offset,
-                &params(Closing::of(radius, false), true, separate),
+                &self.params(Closing::of(radius, false), true, separate),
             );
             if radius > WIDE_CLOSINGS_FROM && cells > WIDE_CLOSING_MAX_CELLS {
                 break;
@@ -527,7 +652,7 @@ fn build_cage(
                 if kept_handles.contains(&key) {
                     continue;
                 }
-                match build(closing, true, separate)? {
+                match self.build(closing, true, separate)? {
                     Made::Cage(made) => {
                         let nearer = b.as_ref().is_none_or(|old| {
                             (off(&made), made.quality.mean_distance)
@@ -563,89 +688,13 @@ fn build_cage(
             Some(b) => Ok(Some(b)),
             None => {
                 let largest = Closing::of(largest, false);
-                match build(largest, false, separate)? {
+                match self.build(largest, false, separate)? {
                     Made::Cage(b) => Ok(Some(*b)),
                     _ => Ok(None),
                 }
             }
         }
-    };
-    let floor = separation_floor(options);
-    let separating =
-        floor.is_some_and(|_| separates(mesh, options.offset, &params(Closing::None, true, floor)));
-    let mut built = if separating {
-        // Both cages at once (the decimations are sequential, so each gets a core): the one
-        // with separated parts if it passes every check with room to spare on Φ's columns and
-        // lies closer to the mesh, else the plain one.
-        let (plain, separated) = rayon::join(|| closings(None), || closings(floor));
-        let plain = plain?.expect("the plain offset always gives a cage");
-        match separated? {
-            Some(s)
-                if s.quality.failures(options).is_empty()
-                    && s.quality.min_column_ratio
-                        >= SEPARATED_COLUMN_MARGIN * options.min_column_ratio
-                    && s.quality.mean_distance <= plain.quality.mean_distance =>
-            {
-                s
-            }
-            _ => plain,
-        }
-    } else {
-        closings(None)?.expect("the plain offset always gives a cage")
-    };
-    if built.quality.min_column_ratio < options.min_column_ratio && built.quality.closed_manifold {
-        // A cage vertex the mesh barely sees (it would be refused): such vertices collapsed
-        // away from this cage.
-        let cage = remove_unseen_vertices(
-            mesh,
-            built.cage.clone(),
-            options.offset,
-            SEPARATED_COLUMN_MARGIN * options.min_column_ratio,
-            options.coords,
-        )?;
-        let dropped = built
-            .cage
-            .vertices
-            .len()
-            .saturating_sub(cage.vertices.len());
-        if dropped > 0 {
-            let (mut quality, phi) = measure_cage(mesh, &cage, options.coords)?;
-            if quality.failures(options).len() < built.quality.failures(options).len() {
-                quality.requested_vertices = options.vertices;
-                quality.offset = options.offset;
-                quality.method = format!(
-                    "{}, {dropped} barely seen vertices collapsed away",
-                    built.quality.method
-                );
-                built = Built {
-                    cage,
-                    quality,
-                    phi,
-                    closing: built.closing,
-                };
-            }
-        }
     }
-    // Where a box is nearer the requested count than the decimation got (targets of
-    // about 8, on shapes whose spikes stop the decimation early), the box is the better cage.
-    let off = |v: usize| (v as f64 / options.vertices as f64 - 1.0).abs();
-    if off(8) <= options.vertex_tolerance && off(8) < off(built.cage.vertices.len()) {
-        if let Some(b) = offset_box(mesh, options.offset) {
-            let (mut q, phi) = measure_cage(mesh, &b, options.coords)?;
-            q.requested_vertices = options.vertices;
-            q.offset = options.offset;
-            q.method = "offset box".into();
-            if q.failures(options).is_empty() {
-                built = Built {
-                    cage: b,
-                    quality: q,
-                    phi,
-                    closing: built.closing,
-                };
-            }
-        }
-    }
-    Ok(built)
 }
 
 /// What one try of [`build_cage`] made.
