@@ -409,10 +409,11 @@ enum Tried {
 fn trial_fit_error(mesh: &TriMesh, phi: &Mat<f64>, frames: &[Vec<Point>]) -> (f64, Vec<f64>) {
     let n = mesh.vertices.len();
     // The residual of the projection onto the columns of Φ = Q R: M − Q Qᵀ M, all frames at once.
-    let q = phi.qr().compute_thin_Q();
     let m = Mat::<f64>::from_fn(n, 3 * frames.len(), |i, c| frames[c / 3][i][c % 3]);
-    let projected = &q * (q.transpose() * &m);
-    crate::simd::clear_upper_vector_state();
+    let projected = crate::linalg::dense(|| {
+        let q = phi.qr().compute_thin_Q();
+        &q * (q.transpose() * &m)
+    });
     let (lo, hi) = bounding_box(&mesh.vertices).expect("validated");
     let scale = 100.0 / norm(sub(hi, lo));
     let k = frames.len() as f64;
