@@ -15,6 +15,7 @@
 //! the autocovariances γ_k of the observed second differences d_t = Δ²ẑ_t
 //! (γ₀ = q + 6r, γ₁ = −4r, γ₂ = r): r = max(0, (γ₂ − 4γ₁) / 17), q = γ₀ − 6r.
 
+use crate::geom::dot;
 use crate::Point;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -170,10 +171,6 @@ pub struct Roughness {
     count: [usize; 3],
 }
 
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 impl Roughness {
     /// Adds the next frame's coefficient (x, y, z).
     pub fn push(&mut self, v: [f64; 3]) {
@@ -185,14 +182,14 @@ impl Roughness {
         let [a, b, c] = self.last;
         let d = [0, 1, 2].map(|k| a[k] - 2.0 * b[k] + c[k]);
         let nd = self.seen - 2; // second differences so far, d included
-        self.sum[0] += dot(&d, &d);
+        self.sum[0] += dot(d, d);
         self.count[0] += 1;
         if nd >= 2 {
-            self.sum[1] += dot(&d, &self.d[1]);
+            self.sum[1] += dot(d, self.d[1]);
             self.count[1] += 1;
         }
         if nd >= 3 {
-            self.sum[2] += dot(&d, &self.d[0]);
+            self.sum[2] += dot(d, self.d[0]);
             self.count[2] += 1;
         }
         self.d = [self.d[1], d];
