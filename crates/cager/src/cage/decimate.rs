@@ -71,16 +71,37 @@ const REMOVAL: Rules = Rules {
     ..DECIMATION
 };
 
-/// Points in a uniform grid of cells, for box queries.
+/// Points in a uniform grid of cells, for box queries; within a cell, the points of each
+/// sub-cell form a [`Chunk`] whose bounds let a query settle all of them at once.
 pub(crate) struct PointGrid {
     lo: Point,
     cell: f64,
     n: [usize; 3],
+    /// The chunks of cell c are `chunks[start[c]..start[c + 1]]`.
     start: Vec<usize>,
+    chunks: Vec<Chunk>,
     pts: Vec<Point>,
     /// Each point's own clearance (smallest allowed distance to the cage).
     clear: Vec<f64>,
 }
+
+/// The points of one sub-cell (`pts[range]`): their bounding box, a ball around them and their
+/// largest clearance. On dense meshes (10⁵–10⁶ vertices) a chunk holds hundreds of points
+/// that a box or distance test on the chunk decides at once.
+pub(crate) struct Chunk {
+    /// Bounding box of the chunk's points (exact: their own coordinates' min and max).
+    pub lo: Point,
+    pub hi: Point,
+    /// Every point lies within `radius` of `centre` (rounding included).
+    pub centre: Point,
+    pub radius: f64,
+    /// The largest clearance of the chunk's points.
+    pub max_clear: f64,
+    range: std::ops::Range<usize>,
+}
+
+/// Sub-cells per cell side: chunks are 1/SUB of a cell wide.
+const SUB: usize = 8;
 
 impl PointGrid {
     /// Sorts `pts` into cells of size about `cell` (larger if there would be too many cells);
@@ -96,40 +117,65 @@ impl PointGrid {
             cell *= 2.0;
         }
         let n = dims(cell);
-        let key = |p: &Point| -> usize {
-            let c: [usize; 3] =
-                std::array::from_fn(|k| (((p[k] - lo[k]) / cell) as usize).min(n[k] - 1));
-            c[0] + n[0] * (c[1] + n[1] * c[2])
-        };
+        // Each point's cell and, within it, its sub-cell: sorted by (cell, sub-cell), in input
+        // order within a sub-cell.
+        let fine = cell / SUB as f64;
+        let keys: Vec<(usize, usize)> = pts
+            .iter()
+            .map(|p| {
+                let c: [usize; 3] =
+                    std::array::from_fn(|k| (((p[k] - lo[k]) / cell) as usize).min(n[k] - 1));
+                let s: [usize; 3] = std::array::from_fn(|k| {
+                    let base = lo[k] + c[k] as f64 * cell;
+                    (((p[k] - base) / fine).max(0.0) as usize).min(SUB - 1)
+                });
+                (
+                    c[0] + n[0] * (c[1] + n[1] * c[2]),
+                    s[0] + SUB * (s[1] + SUB * s[2]),
+                )
+            })
+            .collect();
+        let mut order: Vec<usize> = (0..pts.len()).collect();
+        order.sort_by_key(|&i| keys[i]);
+        let sorted: Vec<Point> = order.iter().map(|&i| pts[i]).collect();
+        let sorted_clear: Vec<f64> = order.iter().map(|&i| clear[i]).collect();
         let mut start = vec![0usize; n[0] * n[1] * n[2] + 1];
-        for p in &pts {
-            start[key(p) + 1] += 1;
+        let mut chunks = Vec::new();
+        let mut i = 0;
+        while i < order.len() {
+            let key = keys[order[i]];
+            let mut j = i;
+            while j < order.len() && keys[order[j]] == key {
+                j += 1;
+            }
+            start[key.0 + 1] += 1;
+            chunks.push(Chunk::of(&sorted[i..j], &sorted_clear[i..j], i..j));
+            i = j;
         }
-        for i in 1..start.len() {
-            start[i] += start[i - 1];
-        }
-        let mut fill = start.clone();
-        let mut sorted = vec![[0.0; 3]; pts.len()];
-        let mut sorted_clear = vec![0.0; pts.len()];
-        for (p, &c) in pts.iter().zip(&clear) {
-            let k = key(p);
-            sorted[fill[k]] = *p;
-            sorted_clear[fill[k]] = c;
-            fill[k] += 1;
+        for c in 1..start.len() {
+            start[c] += start[c - 1];
         }
         PointGrid {
             lo,
             cell,
             n,
             start,
+            chunks,
             pts: sorted,
             clear: sorted_clear,
         }
     }
 
     /// Calls `f` on every point in the box [bmin, bmax] until it returns false; false if it did.
-    /// `f` gets each point and its clearance.
-    fn all_in_box(&self, bmin: Point, bmax: Point, mut f: impl FnMut(Point, f64) -> bool) -> bool {
+    /// `f` gets each point and its clearance. A chunk for which `whole` is true is known to
+    /// pass `f` at every point and is skipped: `whole` must only say so when that holds.
+    fn all_in_box(
+        &self,
+        bmin: Point,
+        bmax: Point,
+        whole: impl Fn(&Chunk) -> bool,
+        mut f: impl FnMut(Point, f64) -> bool,
+    ) -> bool {
         let mut r = [(0usize, 0usize); 3];
         for k in 0..3 {
             let a = ((bmin[k] - self.lo[k]) / self.cell).floor();
@@ -143,14 +189,57 @@ impl PointGrid {
             for y in r[1].0..=r[1].1 {
                 let row = self.n[0] * (y + self.n[1] * z);
                 let (s, e) = (self.start[row + r[0].0], self.start[row + r[0].1 + 1]);
-                for (&p, &c) in self.pts[s..e].iter().zip(&self.clear[s..e]) {
-                    if (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]) && !f(p, c) {
-                        return false;
+                for ch in &self.chunks[s..e] {
+                    if (0..3).any(|k| ch.hi[k] < bmin[k] || ch.lo[k] > bmax[k]) || whole(ch) {
+                        continue;
+                    }
+                    let range = ch.range.clone();
+                    for (&p, &c) in self.pts[range.clone()].iter().zip(&self.clear[range]) {
+                        if (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]) && !f(p, c) {
+                            return false;
+                        }
                     }
                 }
             }
         }
         true
+    }
+}
+
+impl Chunk {
+    /// The chunk of `pts` (with clearances `clear`), which are `pts[range]` of the grid.
+    fn of(pts: &[Point], clear: &[f64], range: std::ops::Range<usize>) -> Chunk {
+        let (lo, hi) = bbox_of(pts.iter().copied());
+        let centre: Point = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+        let far = pts
+            .iter()
+            .map(|&p| norm(sub(p, centre)))
+            .fold(0.0, f64::max);
+        Chunk {
+            lo,
+            hi,
+            centre,
+            // A relative pad covers the rounding of the distances above.
+            radius: far * (1.0 + 1e-12) + 1e-300,
+            max_clear: clear.iter().copied().fold(0.0, f64::max),
+            range,
+        }
+    }
+
+    /// True if no point of the chunk, moved by −`o`, lies in the box [bmin, bmax] (coordinates
+    /// round monotonically, so the moved box bounds the moved points).
+    fn misses_box(&self, o: Point, bmin: Point, bmax: Point) -> bool {
+        let (lo, hi) = (sub(self.lo, o), sub(self.hi, o));
+        (0..3).any(|k| hi[k] < bmin[k] || lo[k] > bmax[k])
+    }
+
+    /// True if every point of the chunk, moved by −`o`, is farther from triangle `t` than its
+    /// clearance, with a margin far above the rounding of the per-point test.
+    fn clears_triangle(&self, o: Point, t: &[Point; 3]) -> bool {
+        let c = sub(self.centre, o);
+        let d = norm(sub(c, closest_point_on_triangle(c, t[0], t[1], t[2])));
+        let scale = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        d - self.radius >= self.max_clear * (1.0 + 1e-9) + 1e-12 * scale
     }
 }
 
@@ -663,6 +752,8 @@ impl Decimator<'_> {
             && !self.guards.all_in_box(
                 std::array::from_fn(|k| lo[k] + o[k]),
                 std::array::from_fn(|k| hi[k] + o[k]),
+                // A point in no tetrahedron's box stays: its w is 0.
+                |ch| tets.iter().all(|(_, _, b)| ch.misses_box(o, b.0, b.1)),
                 |g, _| stays(sub(g, o)),
             )
         {
@@ -675,6 +766,7 @@ impl Decimator<'_> {
             self.guards.all_in_box(
                 std::array::from_fn(|k| lo[k] + o[k] - c),
                 std::array::from_fn(|k| hi[k] + o[k] + c),
+                |ch| ch.clears_triangle(o, t),
                 |g, cg| {
                     let x = sub(g, o);
                     let q = sub(x, closest_point_on_triangle(x, t[0], t[1], t[2]));
@@ -1165,4 +1257,96 @@ pub(crate) fn collapse_vertices(
         removed += d.run(heap, 1);
     }
     (d.into_mesh(), removed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Deterministic points on a wavy sheet, dense like a subdivided capture, each with a
+    /// clearance between 0.02 and 0.03.
+    fn dense_sheet() -> (Vec<Point>, Vec<f64>) {
+        let mut pts = Vec::new();
+        let mut clear = Vec::new();
+        for i in 0..300 {
+            for j in 0..300 {
+                let (x, y) = (i as f64 / 299.0, j as f64 / 299.0);
+                pts.push([x, y, 0.05 * (7.0 * x).sin() * (5.0 * y).cos()]);
+                clear.push(0.02 + 0.01 * ((i * 7 + j * 13) % 10) as f64 / 10.0);
+            }
+        }
+        (pts, clear)
+    }
+
+    /// The chunk tests the decimation uses decide exactly what the per-point tests decide, and
+    /// on a dense sheet they settle most points without visiting them.
+    #[test]
+    fn chunk_tests_agree_with_every_point() {
+        let (pts, clear) = dense_sheet();
+        let grid = PointGrid::new(pts.clone(), clear.clone(), 0.05);
+        let o = [0.3, -0.2, 0.1];
+        let mut visited_all = 0usize;
+        let mut visited_chunked = 0usize;
+        let (mut passes, mut fails) = (0, 0);
+        for step in 0..60 {
+            let s = step as f64;
+            // A triangle above the sheet, at heights that bracket the clearances.
+            let h = 0.005 + 0.002 * s;
+            let (cx, cy) = ((0.37 * s).fract(), (0.61 * s).fract());
+            let t: [Point; 3] = [
+                [cx - 0.1, cy - 0.05, h],
+                [cx + 0.1, cy - 0.03, h + 0.01],
+                [cx, cy + 0.1, h + 0.02],
+            ]
+            .map(|p| sub(p, o));
+            let (lo, hi) = bbox_of(t);
+            let c = 0.03;
+            let bmin: Point = std::array::from_fn(|k| lo[k] + o[k] - c);
+            let bmax: Point = std::array::from_fn(|k| hi[k] + o[k] + c);
+            let clears = |g: Point, cg: f64| {
+                let x = sub(g, o);
+                let q = sub(x, closest_point_on_triangle(x, t[0], t[1], t[2]));
+                dot(q, q) >= cg * cg
+            };
+            let brute = pts
+                .iter()
+                .zip(&clear)
+                .filter(|(p, _)| (0..3).all(|k| p[k] >= bmin[k] && p[k] <= bmax[k]))
+                .all(|(&p, &cg)| {
+                    visited_all += 1;
+                    clears(p, cg)
+                });
+            let chunked = grid.all_in_box(
+                bmin,
+                bmax,
+                |ch| ch.clears_triangle(o, &t),
+                |p, cg| {
+                    visited_chunked += 1;
+                    clears(p, cg)
+                },
+            );
+            assert_eq!(brute, chunked, "step {step}");
+            if brute {
+                passes += 1;
+            } else {
+                fails += 1;
+            }
+            // A box test: the same answer as the per-point box test.
+            let (tlo, thi) = (sub(bmin, o), sub([bmin[0] + 0.04, bmin[1] + 0.04, 0.0], o));
+            let inside = |x: Point| (0..3).all(|k| x[k] >= tlo[k] && x[k] <= thi[k]);
+            let brute = pts.iter().all(|&p| !inside(sub(p, o)));
+            let chunked = grid.all_in_box(
+                [-1.0; 3],
+                [2.0; 3],
+                |ch| ch.misses_box(o, tlo, thi),
+                |p, _| !inside(sub(p, o)),
+            );
+            assert_eq!(brute, chunked, "box at step {step}");
+        }
+        assert!(passes > 5 && fails > 5, "{passes} passes, {fails} fails");
+        assert!(
+            visited_chunked * 4 < visited_all,
+            "chunks visited {visited_chunked} points, every point {visited_all}"
+        );
+    }
 }
