@@ -27,6 +27,7 @@ pub mod pipeline;
 pub mod rotation;
 pub mod shells;
 pub mod smooth;
+pub mod subdivide;
 pub mod transfer;
 
 pub(crate) mod parallel;
