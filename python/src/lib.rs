@@ -18,7 +18,7 @@ use cager::coords::mean_value_coordinates as mvc;
 use cager::fit::{apply_cage, CageFit as RustCageFit};
 use cager::io::{atomic_write_bytes, read_mesh, BakedAnimation, FrameOptions, FrameSource};
 use cager::maxvol::{select_handles as rust_select_handles, MaxvolOptions};
-use cager::pipeline::{cager_header, fit_sequence, reconstruct_block};
+use cager::pipeline::{cager_header, fit_sequence, reconstruct_block, Fitted};
 use cager::{Point, TriMesh};
 use faer::Mat;
 use numpy::{PyArray1, PyArray2, PyArray3};
@@ -671,7 +671,14 @@ fn fit(
         let summary = serde_json::to_value(&report)
             .map_err(|e| cager::Error::Invalid(format!("cannot encode the report: {e}")))?;
         let phi = OnceLock::new();
-        let _ = phi.set(fitted.phi);
+        let Fitted {
+            phi: shared,
+            solver,
+            ..
+        } = fitted;
+        // The compact solver shares Φ: once it is gone, Φ moves out without a copy.
+        drop(solver);
+        let _ = phi.set(Arc::unwrap_or_clone(shared));
         Ok(Fit {
             header,
             cages,

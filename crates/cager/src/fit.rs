@@ -10,17 +10,22 @@
 //!
 //! Both are linear, so C = K M_S + D + E C_prev with K (m × |S|), D (m × 3), E (m × m) computed
 //! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
+//!
+//! Fitting every row, K = G Φᵀ exactly for an m × m G (Uᵀ = Σ⁻¹ Vᵀ Φᵀ), so the compact factor
+//! ([`FitFactor`]) keeps G and Φ instead of K, and takes Σ and V from a tiled QR of Φ (no U):
+//! memory m × m instead of several n × m, per frame the same 3nm flops (Φᵀ M, then G).
 
 use crate::geom::{closest_rotation, mat_vec, sub, Mat3};
 use crate::laplacian::{cage_laplacian, LaplacianKind};
-use crate::linalg::thin_svd;
 pub use crate::linalg::{apply_cage, gather_rows, singular_values};
+use crate::linalg::{tall_right_svd, thin_svd};
 use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
 use crate::smooth::{FixedLag, SmoothingRule, Strength};
 use crate::{Error, Point, Result, TriMesh};
 use faer::linalg::solvers::Svd;
 use faer::{Mat, MatRef};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Which rows of Φ the data term fits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -59,6 +64,63 @@ impl std::str::FromStr for FitRows {
         }
     }
 }
+
+/// How the all-rows fit keeps its data term: K (m × n) from Φ's thin SVD, or G (m × m) with
+/// K = G Φᵀ from a tiled QR of Φ (see the module docs). Both are exact; they differ by rounding
+/// (the seen directions' by up to (σ₁ / σ_r)² ε, σ_r the smallest seen singular value).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FitFactor {
+    /// Compact when every row is fitted and Φ has at least [`COMPACT_MIN_ENTRIES`] entries
+    /// (sizes below keep the dense path's results bit for bit), dense otherwise.
+    #[default]
+    Auto,
+    /// K = V f(Σ) Uᵀ from the thin SVD of the fitted rows: ~5 n × m f64 during the precompute.
+    Dense,
+    /// G (m × m), K = G Φᵀ: Σ and V from a QR of Φ in row tiles; every row fitted only.
+    Compact,
+}
+
+impl FitFactor {
+    /// True for the default, which files fitted before the choice existed do not store.
+    pub fn is_auto(&self) -> bool {
+        *self == FitFactor::Auto
+    }
+}
+
+impl std::fmt::Display for FitFactor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            FitFactor::Auto => "auto",
+            FitFactor::Dense => "dense",
+            FitFactor::Compact => "compact",
+        })
+    }
+}
+
+impl std::str::FromStr for FitFactor {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "auto" => Ok(FitFactor::Auto),
+            "dense" => Ok(FitFactor::Dense),
+            "compact" => Ok(FitFactor::Compact),
+            _ => Err(format!(
+                "unknown factor '{s}': expected auto, dense or compact"
+            )),
+        }
+    }
+}
+
+/// Φ entries (n · m) from which [`FitFactor::Auto`] takes the compact factor: 2^26, a 512 MiB
+/// Φ (e.g. 160k × 420). Below, today's captures (10k-50k vertices, cages up to ~1000) keep the
+/// dense path's bits; above, the dense path's n × m copies are what limits the size.
+pub const COMPACT_MIN_ENTRIES: usize = 1 << 26;
+
+/// The smallest σ_r / σ₁ the compact factor accepts for its seen directions: it divides by σ²,
+/// so rounding grows as (σ₁ / σ_r)² ε <= 1e-8 relative. A pure least-squares fit (τ = 0) on an
+/// ill-conditioned cage falls below it; [`FitFactor::Auto`] then takes the dense path.
+pub const COMPACT_MIN_RATIO: f64 = 1e-4;
 
 /// The default weight of the soft split (see [`FitOptions::prior_weight`]).
 pub const DEFAULT_PRIOR_WEIGHT: f64 = 0.5;
@@ -101,6 +163,9 @@ pub struct FitOptions {
     /// fixed, so files fitted without the rule keep their bytes.
     #[serde(default, skip_serializing_if = "SmoothingRule::is_fixed")]
     pub smoothing_rule: SmoothingRule,
+    /// How the all-rows fit keeps its data term (see [`FitFactor`]). Not written when auto.
+    #[serde(default, skip_serializing_if = "FitFactor::is_auto")]
+    pub factor: FitFactor,
 }
 
 /// The default look-ahead of the temporal smoother, in frames.
@@ -124,6 +189,7 @@ impl Default for FitOptions {
             smoothing: 0.0,
             smoothing_lag: DEFAULT_SMOOTHING_LAG,
             smoothing_rule: SmoothingRule::Fixed,
+            factor: FitFactor::Auto,
         }
     }
 }
@@ -161,8 +227,8 @@ pub struct CageFit {
     mesh_len: usize,
     handles: Vec<usize>,
     rows: Vec<usize>,
-    /// m × |S|
-    k: Mat<f64>,
+    /// The data term: K, or G with Φ.
+    factor: Factor,
     /// m × 3: the prior's offset for the rest cage's Laplacian coordinates
     d: Mat<f64>,
     /// m × m, only with a temporal term
@@ -173,6 +239,16 @@ pub struct CageFit {
     spectrum: FitSpectrum,
     /// The temporal smoother's directions, when smoothing is on and some are regularised.
     smooth: Option<SmoothBasis>,
+    /// Seconds the precompute spent selecting the handles.
+    handle_seconds: f64,
+}
+
+/// The data term of [`CageFit`]: y = K M_S.
+enum Factor {
+    /// K, m × |S|.
+    Dense(Mat<f64>),
+    /// K = G Φᵀ: G m × m and Φ n × m (shared with the caller).
+    Compact { g: Mat<f64>, phi: Arc<Mat<f64>> },
 }
 
 /// The regularised directions in the eigenbasis of the soft split's normal matrix, where the
@@ -190,7 +266,29 @@ impl CageFit {
     /// * `phi`        n by m cage coordinates of the rest mesh (row i = vertex i)
     /// * `rest_cage`  the rest cage (m vertices, closed triangle mesh)
     /// * `options`    see [`FitOptions`]
+    ///
+    /// The compact factor keeps Φ: here it is copied; [`CageFit::new_shared`] shares it instead.
     pub fn new(phi: MatRef<'_, f64>, rest_cage: &TriMesh, options: &FitOptions) -> Result<CageFit> {
+        Self::build(phi, None, rest_cage, options)
+    }
+
+    /// As [`CageFit::new`], with Φ (n by m) shared with the caller rather than copied when the
+    /// compact factor keeps it.
+    pub fn new_shared(
+        phi: Arc<Mat<f64>>,
+        rest_cage: &TriMesh,
+        options: &FitOptions,
+    ) -> Result<CageFit> {
+        let shared = Arc::clone(&phi);
+        Self::build(phi.as_ref().as_ref(), Some(shared), rest_cage, options)
+    }
+
+    fn build(
+        phi: MatRef<'_, f64>,
+        shared: Option<Arc<Mat<f64>>>,
+        rest_cage: &TriMesh,
+        options: &FitOptions,
+    ) -> Result<CageFit> {
         let (n, m) = (phi.nrows(), phi.ncols());
         if rest_cage.vertices.len() != m {
             return Err(Error::Invalid(format!(
@@ -222,51 +320,70 @@ impl CageFit {
                 options.temporal
             )));
         }
-        crate::linalg::dense(|| Self::precompute(phi, rest_cage, options))
+        if options.factor == FitFactor::Compact && options.rows != FitRows::AllVertices {
+            return Err(Error::Invalid(format!(
+                "the compact factor fits every row (rows all), not rows {}",
+                options.rows
+            )));
+        }
+        crate::linalg::dense(|| Self::precompute(phi, shared, rest_cage, options))
     }
 
     /// The precompute of [`CageFit::new`] on checked inputs, in named steps (one block of linear
     /// algebra: the vector state is restored once, at the end).
     fn precompute(
         phi: MatRef<'_, f64>,
+        shared: Option<Arc<Mat<f64>>>,
         rest_cage: &TriMesh,
         options: &FitOptions,
     ) -> Result<CageFit> {
         let (n, m) = (phi.nrows(), phi.ncols());
-        // 1. Select rows: the handles, the fitted rows S and the SVD Φ_S = U Σ Vᵀ.
-        let Selected { rows, handles, svd } = select_rows(phi, options)?;
+        // 1. Select rows: the handles, the fitted rows S and the SVD Φ_S = U Σ Vᵀ (or Σ, V).
+        let Selected {
+            rows,
+            handles,
+            basis,
+            handle_seconds,
+        } = select_rows(phi, options)?;
+        let sigma = basis.sigma();
         let sigma_handles = if options.rows == FitRows::Handles {
-            (0..m).map(|i| svd.S()[i]).collect()
+            sigma.clone()
         } else {
             singular_values(gather_rows(phi, &handles).as_ref())?
         };
-        let phi_s = if rows.len() == n {
-            phi.to_owned()
-        } else {
-            gather_rows(phi, &rows)
-        };
+        let gathered = (rows.len() != n).then(|| gather_rows(phi, &rows));
+        let phi_s = gathered.as_ref().map_or(phi, Mat::as_ref);
         // 2. Split into seen (σ_i >= τ σ₁) and weakly seen directions.
-        let (sigma, stable) = split_directions(&svd, options.tau)?;
+        let stable = split_directions(&sigma, options.tau)?;
         // 3-6. The affine map C = K M_S + D + E C_prev: the pseudo-inverse when every direction is
         //    seen, otherwise the prior's solve (soft or hard), its offset and the temporal term.
         let (k, d, e, prior, smooth) = if stable == m {
-            (
-                svd.pseudoinverse(),
-                Mat::<f64>::zeros(m, 3),
-                None,
-                None,
-                None,
-            )
+            let k = match &basis {
+                Basis::Full(svd) => svd.pseudoinverse(),
+                Basis::Right { v, .. } => {
+                    // V Σ⁻² Vᵀ: K = V Σ⁻¹ Uᵀ with Uᵀ = Σ⁻¹ Vᵀ Φᵀ.
+                    let vs2 = Mat::<f64>::from_fn(m, m, |i, j| v[(i, j)] / (sigma[j] * sigma[j]));
+                    &vs2 * v.transpose()
+                }
+            };
+            (k, Mat::<f64>::zeros(m, 3), None, None, None)
         } else {
-            let reg = regularise(&phi_s, &svd, &sigma, stable, rest_cage, options)?;
+            let reg = regularise(phi_s, &basis, &sigma, stable, rest_cage, options)?;
             (reg.k, reg.d, reg.e, Some(reg.prior), reg.smooth)
+        };
+        let factor = match basis {
+            Basis::Full(_) => Factor::Dense(k),
+            Basis::Right { .. } => Factor::Compact {
+                g: k,
+                phi: shared.unwrap_or_else(|| Arc::new(phi.to_owned())),
+            },
         };
         Ok(CageFit {
             options: options.clone(),
             mesh_len: n,
             handles,
             rows,
-            k,
+            factor,
             d,
             e,
             prior,
@@ -277,7 +394,13 @@ impl CageFit {
                 stable,
             },
             smooth,
+            handle_seconds,
         })
+    }
+
+    /// Seconds the precompute spent selecting the handle rows (maxvol), for stage reports.
+    pub fn handle_seconds(&self) -> f64 {
+        self.handle_seconds
     }
 
     /// A fresh streaming smoother for one sequence, when temporal smoothing is on and some
@@ -352,12 +475,19 @@ impl CageFit {
     /// bug: the pipeline checks every frame it reads and says which file is wrong).
     pub fn solve(&self, frame: &[Point], prev: Option<&[Point]>) -> Vec<Point> {
         self.check_lengths(frame.len(), prev);
+        let k = match &self.factor {
+            Factor::Dense(k) => k,
+            Factor::Compact { .. } => {
+                let mut cages = self.solve_block(&[frame], prev);
+                return cages.pop().expect("one frame gives one cage");
+            }
+        };
         let m = self.cage_len();
         let mut y = vec![[0.0; 3]; m];
         // Column-major K: stream each column once, adding K[:, s] · M[row_s].
         for (s, &r) in self.rows.iter().enumerate() {
             let x = frame[r];
-            let col = self.k.col(s);
+            let col = k.col(s);
             for (i, o) in y.iter_mut().enumerate() {
                 let kk = col[i];
                 o[0] += kk * x[0];
@@ -405,7 +535,11 @@ impl CageFit {
         let ms = Mat::<f64>::from_fn(self.rows.len(), 3 * b, |s, c| {
             frames[c / 3][self.rows[s]][c % 3]
         });
-        let y = crate::linalg::product(&self.k, &ms); // m × 3b
+        let y = match &self.factor {
+            Factor::Dense(k) => crate::linalg::product(k, &ms), // m × 3b
+            // G (Φᵀ M): the rows are every vertex, in order.
+            Factor::Compact { g, phi } => crate::linalg::gram_apply(g, phi, &ms),
+        };
         let m = self.cage_len();
         let mut cages: Vec<Vec<Point>> = Vec::with_capacity(b);
         for f in 0..b {
@@ -446,7 +580,13 @@ impl CageFit {
 
     /// Number of cage vertices m.
     pub fn cage_len(&self) -> usize {
-        self.k.nrows()
+        self.rest_cage.len()
+    }
+
+    /// True when the data term is kept as G (m × m) with Φ ([`FitFactor::Compact`], or
+    /// [`FitFactor::Auto`] on a large Φ).
+    pub fn is_compact(&self) -> bool {
+        matches!(self.factor, Factor::Compact { .. })
     }
     /// The m square-maxvol handle rows (mesh vertex indices).
     pub fn handles(&self) -> &[usize] {
@@ -476,8 +616,57 @@ struct Selected {
     rows: Vec<usize>,
     /// The m square-maxvol handle rows.
     handles: Vec<usize>,
-    /// Thin SVD of Φ_S (#S by m): U #S by m, Σ m, V m by m.
-    svd: Svd<f64>,
+    /// Thin SVD of Φ_S (#S by m), or its Σ and V alone.
+    basis: Basis,
+    /// Seconds spent in maxvol.
+    handle_seconds: f64,
+}
+
+/// The SVD Φ_S = U Σ Vᵀ of the fitted rows as the factor needs it.
+enum Basis {
+    /// U #S by m, Σ m, V m by m (the dense factor).
+    Full(Svd<f64>),
+    /// Σ (m, largest first) and V (m by m) from a tiled QR of Φ (the compact factor).
+    Right { sigma: Vec<f64>, v: Mat<f64> },
+}
+
+impl Basis {
+    fn sigma(&self) -> Vec<f64> {
+        match self {
+            Basis::Full(svd) => (0..svd.S().dim()).map(|i| svd.S()[i]).collect(),
+            Basis::Right { sigma, .. } => sigma.clone(),
+        }
+    }
+
+    fn v(&self) -> MatRef<'_, f64> {
+        match self {
+            Basis::Full(svd) => svd.V(),
+            Basis::Right { v, .. } => v.as_ref(),
+        }
+    }
+}
+
+/// Whether the all-rows fit of an n by m Φ with singular values `sigma` takes the compact
+/// factor; errors when it was asked for and the cage is too ill-conditioned for it.
+fn compact_fits(sigma: &[f64], n: usize, options: &FitOptions) -> Result<bool> {
+    let wanted = match options.factor {
+        FitFactor::Dense => return Ok(false),
+        FitFactor::Compact => true,
+        FitFactor::Auto => n.saturating_mul(sigma.len()) >= COMPACT_MIN_ENTRIES,
+    };
+    let stable = split_directions(sigma, options.tau)?;
+    let ratio = sigma[stable - 1] / sigma[0];
+    if ratio >= COMPACT_MIN_RATIO {
+        return Ok(wanted);
+    }
+    if options.factor == FitFactor::Compact {
+        return Err(Error::Numerical(format!(
+            "the compact factor divides by σ², but the smallest seen singular value of Φ is \
+             {ratio:.2e} of the largest (below {COMPACT_MIN_RATIO:.0e}): raise tau or use the \
+             dense factor"
+        )));
+    }
+    Ok(false)
 }
 
 /// Step 1, select rows: the handles and fitted rows of `phi` (n by m) for `options.rows`, and
@@ -488,24 +677,51 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
         delta: options.maxvol_delta,
         ..MaxvolOptions::default()
     };
-    let (rows, handles, svd) = match options.rows {
+    let mut secs = 0.0;
+    let (rows, handles, basis) = match options.rows {
         FitRows::AllVertices => {
             // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
             // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
             // goes through select_handles, whose error names the cage vertex at fault.
+            let small = n.saturating_mul(m) < COMPACT_MIN_ENTRIES;
+            let compact = if options.factor == FitFactor::Dense
+                || (options.factor == FitFactor::Auto && small)
+            {
+                None
+            } else {
+                let (sigma, v) = tall_right_svd(phi, "the fitted rows")?;
+                compact_fits(&sigma, n, options)?.then_some(Basis::Right { sigma, v })
+            };
+            let handles = match &compact {
+                // Maxvol's B = Φ Φ[I]⁻¹ does not depend on the basis of Φ's columns: on Φ
+                // itself it needs no U (its start, Φ's LU pivots, may differ from U's).
+                Some(Basis::Right { sigma, .. }) if sigma[m - 1] > 1e-10 * sigma[0] => {
+                    timed(&mut secs, || square_maxvol(phi, &mv))?.rows
+                }
+                Some(_) => timed(&mut secs, || select_handles(phi, None, &mv))?.rows,
+                None => Vec::new(),
+            };
+            if let Some(basis) = compact {
+                return Ok(Selected {
+                    rows: (0..n).collect(),
+                    handles,
+                    basis,
+                    handle_seconds: secs,
+                });
+            }
             let svd = thin_svd(phi, "the fitted rows")?;
             let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
             let handles = if sm > 1e-10 * s1 {
-                square_maxvol(svd.U(), &mv)?.rows
+                timed(&mut secs, || square_maxvol(svd.U(), &mv))?.rows
             } else {
-                select_handles(phi, None, &mv)?.rows
+                timed(&mut secs, || select_handles(phi, None, &mv))?.rows
             };
-            ((0..n).collect(), handles, svd)
+            ((0..n).collect(), handles, Basis::Full(svd))
         }
         FitRows::Handles => {
-            let handles = select_handles(phi, None, &mv)?.rows;
+            let handles = timed(&mut secs, || select_handles(phi, None, &mv))?.rows;
             let svd = thin_svd(gather_rows(phi, &handles).as_ref(), "the fitted rows")?;
-            (handles.clone(), handles, svd)
+            (handles.clone(), handles, Basis::Full(svd))
         }
         FitRows::Rectangular(k) => {
             if k < m || k > n {
@@ -513,26 +729,36 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
                     "rectangular maxvol needs between m = {m} and n = {n} rows, got {k}"
                 )));
             }
-            let handles = select_handles(phi, None, &mv)?.rows;
-            let rows = select_handles(phi, Some(k), &mv)?.rows;
+            let handles = timed(&mut secs, || select_handles(phi, None, &mv))?.rows;
+            let rows = timed(&mut secs, || select_handles(phi, Some(k), &mv))?.rows;
             let svd = thin_svd(gather_rows(phi, &rows).as_ref(), "the fitted rows")?;
-            (rows, handles, svd)
+            (rows, handles, Basis::Full(svd))
         }
     };
-    Ok(Selected { rows, handles, svd })
+    Ok(Selected {
+        rows,
+        handles,
+        basis,
+        handle_seconds: secs,
+    })
 }
 
-/// Step 2, split: the singular values σ (m, largest first) of the fitted rows and how many are
+/// Runs `f`, adding the seconds it took to `acc`.
+fn timed<T>(acc: &mut f64, f: impl FnOnce() -> T) -> T {
+    let t = std::time::Instant::now();
+    let r = f();
+    *acc += t.elapsed().as_secs_f64();
+    r
+}
+
+/// Step 2, split: how many of the singular values σ (m, largest first) of the fitted rows are
 /// seen by the data, σ_i >= τ σ₁.
-fn split_directions(svd: &Svd<f64>, tau: f64) -> Result<(Vec<f64>, usize)> {
-    let m = svd.S().dim();
-    let sigma: Vec<f64> = (0..m).map(|i| svd.S()[i]).collect();
+fn split_directions(sigma: &[f64], tau: f64) -> Result<usize> {
     let s1 = sigma[0];
     if s1.is_nan() || s1 <= 0.0 {
         return Err(Error::Numerical("Φ is zero".into()));
     }
-    let stable = sigma.iter().filter(|&&s| s >= tau * s1).count();
-    Ok((sigma, stable))
+    Ok(sigma.iter().filter(|&&s| s >= tau * s1).count())
 }
 
 /// The regularised part of the affine map, when some directions are weakly seen.
@@ -588,11 +814,11 @@ struct Split {
 /// Steps 3 to 5 when some direction is weakly seen: the prior, the soft or hard split, the
 /// prior's offset and the temporal term.
 ///
-/// * `phi_s`   #S by m fitted rows of Φ, `svd` their SVD, `sigma` its m singular values
+/// * `phi_s`   #S by m fitted rows of Φ, `basis` their SVD, `sigma` its m singular values
 /// * `stable`  r, the number of seen directions (< m)
 fn regularise(
-    phi_s: &Mat<f64>,
-    svd: &Svd<f64>,
+    phi_s: MatRef<'_, f64>,
+    basis: &Basis,
     sigma: &[f64],
     stable: usize,
     rest_cage: &TriMesh,
@@ -602,8 +828,8 @@ fn regularise(
     let prior = prior_normal(rest_cage, options.laplacian)?;
     let lambda = options.temporal * prior.scale;
     let split = match options.prior_weight {
-        None => hard_split(phi_s, svd.V(), stable, &prior.q, lambda)?,
-        Some(wgt) => soft_split(svd, sigma, stable, &prior, lambda, wgt, options)?,
+        None => hard_split(phi_s, basis, sigma, stable, &prior.q, lambda)?,
+        Some(wgt) => soft_split(basis, sigma, stable, &prior, lambda, wgt, options)?,
     };
     let h = &split.h;
     // Step 5, prior offset: D = H (Lᵀ L C₀ + ε C₀), kept as H Lᵀ and H ε C₀ for the
@@ -634,16 +860,21 @@ fn regularise(
 
 /// Step 4, hard split: b = argmin prior given a, a = argmin data given b(a).
 ///
-/// * `phi_s`   #S by m fitted rows; `v` m by m right singular vectors, the first `stable` seen
+/// * `phi_s`   #S by m fitted rows; `basis` their SVD (V m by m, the first `stable` seen)
 /// * `q`       m by m prior normal matrix; `lambda` the temporal weight
+///
+/// With the compact factor, A⁺ = (Aᵀ A)⁻¹ Aᵀ for A = Φ W, where Aᵀ A = Wᵀ V Σ² Vᵀ W is at
+/// least Σ_s² (W's V_s part is the identity): K = W (Aᵀ A)⁻¹ Wᵀ Φᵀ, so G = W (Aᵀ A)⁻¹ Wᵀ.
 fn hard_split(
-    phi_s: &Mat<f64>,
-    v: MatRef<'_, f64>,
+    phi_s: MatRef<'_, f64>,
+    basis: &Basis,
+    sigma: &[f64],
     stable: usize,
     q: &Mat<f64>,
     lambda: f64,
 ) -> Result<Split> {
     use faer::linalg::solvers::Solve;
+    let v = basis.v();
     let m = v.ncols();
     let vs = v.subcols(0, stable);
     let vu = v.subcols(stable, m - stable);
@@ -654,13 +885,27 @@ fn hard_split(
     let ninv_vut = nmat.partial_piv_lu().solve(vu.transpose()); // (m−r) × m
     let g = &ninv_vut * q; // (m−r) × m
     let w = vs - vu * (&g * vs); // m × r
-    let a = phi_s * &w; // |S| × r
-    let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
-    let k = &w * &apinv; // m × |S|
-                         // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage, after the data
-                         // term has absorbed what it sees of it.
+                                 // H maps the prior's right-hand side (Lᵀ δ + ε C₀ + λ C_prev) to the cage, after the data
+                                 // term has absorbed what it sees of it.
     let vn = vu * &ninv_vut; // m × m
-    let h = &vn - &k * (phi_s * &vn);
+    let (k, h) = match basis {
+        Basis::Full(_) => {
+            let a = phi_s * &w; // |S| × r
+            let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
+            let k = &w * &apinv; // m × |S|
+            let h = &vn - &k * (phi_s * &vn);
+            (k, h)
+        }
+        Basis::Right { .. } => {
+            // P = Φᵀ Φ = V Σ² Vᵀ; G = W (Wᵀ P W)⁻¹ Wᵀ; H = Vn − G P Vn.
+            let vs2 = Mat::<f64>::from_fn(m, m, |i, j| v[(i, j)] * sigma[j] * sigma[j]);
+            let p = &vs2 * v.transpose();
+            let ata = w.transpose() * &p * &w;
+            let g = &w * ata.partial_piv_lu().solve(w.transpose());
+            let h = &vn - &g * (&p * &vn);
+            (g, h)
+        }
+    };
     Ok(Split {
         k,
         h,
@@ -673,9 +918,13 @@ fn hard_split(
 /// (Σ_u² + μ N + λ) b = Σ_u U_uᵀ M + μ V_uᵀ (Lᵀδ + εC₀ − Q V_s a) + λ V_uᵀ C_prev, with μ from the
 /// prior weight `wgt`; also the smoother's basis when smoothing is on.
 ///
-/// * `svd` of the #S by m fitted rows, `sigma` its m singular values, the first `stable` seen
+/// * `basis` the SVD of the #S by m fitted rows, `sigma` its m singular values, the first
+///   `stable` seen
+///
+/// With the compact factor the data parts are m-wide (K = G Φᵀ): Σ_s⁻¹ U_sᵀ = Σ_s⁻² V_sᵀ Φᵀ
+/// and Σ_u U_uᵀ = V_uᵀ Φᵀ, the latter with no division at all.
 fn soft_split(
-    svd: &Svd<f64>,
+    basis: &Basis,
     sigma: &[f64],
     stable: usize,
     prior: &PriorNormal,
@@ -691,23 +940,34 @@ fn soft_split(
     }
     let m = sigma.len();
     let q = &prior.q;
-    let v = svd.V();
+    let v = basis.v();
     let vs = v.subcols(0, stable);
     let vu = v.subcols(stable, m - stable);
     let cut = options.tau * sigma[0];
     let mu = wgt * cut * cut / prior.scale;
-    let u = svd.U();
-    let fitted = u.nrows();
-    let us = u.subcols(0, stable);
-    let uu = u.subcols(stable, m - stable);
-    let ka = Mat::<f64>::from_fn(stable, fitted, |i, j| us[(j, i)] / sigma[i]);
+    // ka = Σ_s⁻¹ U_sᵀ and su_ut = Σ_u U_uᵀ, (times Φᵀ on the right with the compact factor).
+    let (ka, su_ut) = match basis {
+        Basis::Full(svd) => {
+            let u = svd.U();
+            let fitted = u.nrows();
+            let us = u.subcols(0, stable);
+            let uu = u.subcols(stable, m - stable);
+            (
+                Mat::<f64>::from_fn(stable, fitted, |i, j| us[(j, i)] / sigma[i]),
+                Mat::<f64>::from_fn(m - stable, fitted, |i, j| sigma[stable + i] * uu[(j, i)]),
+            )
+        }
+        Basis::Right { .. } => (
+            Mat::<f64>::from_fn(stable, m, |i, j| vs[(j, i)] / (sigma[i] * sigma[i])),
+            vu.transpose().to_owned(),
+        ),
+    };
     let mut bmat = (vu.transpose() * q * vu) * faer::Scale(mu);
     for i in 0..m - stable {
         let su = sigma[stable + i];
         bmat[(i, i)] += su * su + lambda;
     }
     let blu = bmat.partial_piv_lu();
-    let su_ut = Mat::<f64>::from_fn(m - stable, fitted, |i, j| sigma[stable + i] * uu[(j, i)]);
     let rhs = &su_ut - (vu.transpose() * q * vs * &ka) * faer::Scale(mu);
     let k = vs * &ka + vu * blu.solve(&rhs);
     let smooth = if options.smoothing > 0.0 {

@@ -60,6 +60,44 @@ pub(crate) fn thin_svd(a: MatRef<'_, f64>, what: &str) -> Result<Svd<f64>> {
     })
 }
 
+/// Rows per tile of [`tall_right_svd`]: with m columns a tile of max(4m, 2048) rows keeps the
+/// stacked QR near 2.5 n m² flops while holding only (tile + m) × m entries.
+fn tile_rows(m: usize) -> usize {
+    (4 * m).max(2048)
+}
+
+/// Σ and V of the thin SVD A = U Σ Vᵀ of a tall `a` (#rows by m, #rows >= m) without forming U:
+/// R of a QR of A by row tiles (R of the stacked [R; next tile], TSQR), then the SVD of R, so
+/// that Σ and V carry the QR's backward error, not that of AᵀA. Needs m × m plus one tile.
+///
+/// Returns (σ, m, largest first; V, m by m).
+pub(crate) fn tall_right_svd(a: MatRef<'_, f64>, what: &str) -> Result<(Vec<f64>, Mat<f64>)> {
+    dense(|| {
+        let (n, m) = a.shape();
+        let tile = tile_rows(m);
+        let mut r = Mat::<f64>::zeros(0, m);
+        let mut start = 0;
+        while start < n {
+            let end = (start + tile).min(n);
+            let k = r.nrows();
+            let mut block = Mat::<f64>::zeros(k + end - start, m);
+            block.as_mut().subrows_mut(0, k).copy_from(&r);
+            block
+                .as_mut()
+                .subrows_mut(k, end - start)
+                .copy_from(a.subrows(start, end - start));
+            let qr = block.qr();
+            r = qr.thin_R().to_owned();
+            start = end;
+        }
+        let svd = r
+            .thin_svd()
+            .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))?;
+        let sigma = (0..svd.S().dim()).map(|i| svd.S()[i]).collect();
+        Ok((sigma, svd.V().to_owned()))
+    })
+}
+
 /// Singular values of `a`, largest first.
 pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
     dense(|| {
@@ -76,6 +114,12 @@ pub fn gather_rows(a: MatRef<'_, f64>, rows: &[usize]) -> Mat<f64> {
 /// The product A B (A #r by #k, B #k by #c).
 pub(crate) fn product(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
     dense(|| a * b)
+}
+
+/// G (Φᵀ M): the compact factor's data term (G m by m, Φ n by m, M n by #c); Φᵀ M first, the
+/// one pass over Φ, so the cost is that of K M with K = G Φᵀ.
+pub(crate) fn gram_apply(g: &Mat<f64>, phi: &Mat<f64>, m: &Mat<f64>) -> Mat<f64> {
+    dense(|| g * (phi.transpose() * m))
 }
 
 /// Cage → mesh: the positions Φ C.

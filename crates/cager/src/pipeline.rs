@@ -18,6 +18,7 @@ use faer::Mat;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use std::path::Path;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Options of a sequence fit.
@@ -63,7 +64,16 @@ pub struct StageTimes {
     pub checks: f64,
     pub coordinates: f64,
     pub precompute: f64,
+    /// Of `precompute`: selecting the handle rows (maxvol).
+    #[serde(default)]
+    pub handles: f64,
     pub frames: f64,
+    /// Of `frames`: reconstructing Φ C and measuring the error and jitter.
+    #[serde(default)]
+    pub measure: f64,
+    /// Of `frames`: writing the cages (`fit_to_file`).
+    #[serde(default)]
+    pub write: f64,
     /// Building the cage, when the caller generated one for this fit (`fit --cage auto`).
     #[serde(default)]
     pub cage: f64,
@@ -139,7 +149,8 @@ pub struct FitReport {
 pub struct Fitted {
     pub rest_mesh: TriMesh,
     pub rest_cage: TriMesh,
-    pub phi: Mat<f64>,
+    /// Φ, n by m: the one copy, shared with the solver when its factor is compact.
+    pub phi: Arc<Mat<f64>>,
     pub solver: CageFit,
     pub cage_report: CageReport,
     pub outside: OutsideReport,
@@ -210,20 +221,23 @@ pub fn prepare(
     }
     stage(Stage::Coordinates);
     let t1 = Instant::now();
-    let phi = options
-        .coords
-        .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
-        .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
+    let phi = Arc::new(
+        options
+            .coords
+            .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
+            .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?,
+    );
     stage(Stage::Precompute);
     let t2 = Instant::now();
-    let solver = CageFit::new(phi.as_ref(), &cage, &options.fit)?;
+    let solver = CageFit::new_shared(Arc::clone(&phi), &cage, &options.fit)?;
     // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
     let cond_phi = if solver.fitted_rows().len() == phi.nrows() {
         condition_number(&solver.spectrum().sigma_fitted)
     } else {
-        condition_number(&singular_values(phi.as_ref())?)
+        condition_number(&singular_values(phi.as_ref().as_ref())?)
     };
     let t3 = Instant::now();
+    let handles = solver.handle_seconds();
     Ok(Fitted {
         rest_mesh,
         rest_cage: cage,
@@ -239,7 +253,10 @@ pub fn prepare(
             checks: (t1 - t0).as_secs_f64(),
             coordinates: (t2 - t1).as_secs_f64(),
             precompute: (t3 - t2).as_secs_f64(),
+            handles,
             frames: 0.0,
+            measure: 0.0,
+            write: 0.0,
             cage: 0.0,
             total: (t0.elapsed()).as_secs_f64(),
         },
@@ -321,13 +338,18 @@ pub fn fit_to_file(
     let mut writer = CagerWriter::create(output, &header)?;
     let mut kept: Vec<Vec<[f32; 3]>> = Vec::new();
     (run.stage)(Stage::Frames);
+    let mut write = 0.0;
     let mut report = fit_frames(&mut fitted, source, options, run.progress, &mut |_, c| {
+        let t = Instant::now();
         if run.keep {
             // The f32 values the writer stores.
             kept.push(c.iter().map(|p| p.map(|x| x as f32)).collect());
         }
-        writer.push_cage(c)
+        let pushed = writer.push_cage(c);
+        write += t.elapsed().as_secs_f64();
+        pushed
     })?;
+    let t = Instant::now();
     report.times.total = t0.elapsed().as_secs_f64();
     let mut summary = serde_json::to_value(&report)
         .map_err(|e| Error::Invalid(format!("cannot encode the report: {e}")))?;
@@ -337,6 +359,8 @@ pub fn fit_to_file(
         map.remove("times");
     }
     writer.finish(&summary)?;
+    report.times.write = write + t.elapsed().as_secs_f64();
+    report.times.total = t0.elapsed().as_secs_f64();
     let file = run.keep.then_some(CagerFile {
         header,
         cages: kept,
@@ -441,6 +465,7 @@ pub fn fit_frames(
     }
     debug_assert_eq!(emitted, frames);
     fitted.times.frames = t1.elapsed().as_secs_f64();
+    fitted.times.measure = track.measure_seconds;
     fitted.times.total = fitted.times.read_rest
         + fitted.times.checks
         + fitted.times.coordinates
@@ -517,6 +542,8 @@ struct Tracker {
     smoother: Option<FixedLag>,
     /// Frames solved but not yet final: (mesh, per-frame cage, its smoothed coordinates).
     pending: VecDeque<(Vec<Point>, Vec<Point>, Vec<Point>)>,
+    /// Seconds spent in [`Tracker::measure`].
+    measure_seconds: f64,
 }
 
 impl Tracker {
@@ -528,6 +555,7 @@ impl Tracker {
             prev: None,
             smoother: solver.smoother(),
             pending: VecDeque::new(),
+            measure_seconds: 0.0,
         }
     }
 
@@ -588,11 +616,13 @@ impl Tracker {
         if cages.is_empty() {
             return;
         }
+        let t = Instant::now();
         let recon = reconstruct_block(phi, cages);
         for ((mesh, rec), cage) in meshes.iter().zip(&recon).zip(cages) {
             self.errors.push(mesh, rec);
             self.mesh_motion.push(mesh);
             self.cage_motion.push(cage);
         }
+        self.measure_seconds += t.elapsed().as_secs_f64();
     }
 }

@@ -17,7 +17,7 @@ pub mod view;
 
 use anyhow::{Context, Result};
 use cager::coords::Coordinates;
-use cager::fit::{FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
+use cager::fit::{FitFactor, FitOptions, FitRows, DEFAULT_PRIOR_WEIGHT};
 use cager::io::{
     is_animation_file, rest_mesh_path, FolderOutput, FrameOptions, FrameSource, OutputKind,
     PointCacheFormat, INCOMPLETE_MARKER,
@@ -71,6 +71,11 @@ pub struct SolverArgs {
     /// --prior-weight).
     #[arg(long)]
     pub hard_split: bool,
+    /// The all-rows fit's data term: dense (K, n × m, from Φ's thin SVD), compact (G, m × m,
+    /// with Φ: a fraction of the memory, equal to rounding) or auto (compact from 2^26 Φ
+    /// entries, dense below).
+    #[arg(long, default_value_t = FitFactor::Auto)]
+    pub factor: FitFactor,
     /// Index of the rest frame.
     #[arg(long, default_value_t = 0)]
     pub rest: usize,
@@ -148,6 +153,7 @@ impl SolverArgs {
                 smoothing: self.smoothing,
                 smoothing_lag: self.smoothing_lag,
                 smoothing_rule: self.smoothing_rule,
+                factor: self.factor,
             },
             rest: self.rest,
             strict: self.strict,
