@@ -3,7 +3,7 @@
 //! precompute, and the cages both give on a few frames (RMS and max difference, % of the rest
 //! cage's diagonal). Peak memory: run under `/usr/bin/time -v` with one factor only.
 //!
-//! cargo run --release -p cager --example scale_bench -- REST_MESH CAGE [FRAMES.pc2] [dense|compact|both]
+//! cargo run --release -p cager --example scale_bench -- REST_MESH CAGE [FRAMES.pc2 | FRAMES_DIR] [dense|compact|both]
 
 use cager::cage::prepare_cage;
 use cager::fit::{CageFit, FitFactor, FitOptions};
@@ -21,26 +21,34 @@ fn secs(t: Instant) -> f64 {
 fn main() -> cager::Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.len() < 2 {
-        eprintln!("usage: scale_bench REST_MESH CAGE [FRAMES.pc2] [dense|compact|both]");
+        eprintln!(
+            "usage: scale_bench REST_MESH CAGE [FRAMES.pc2 | FRAMES_DIR] [dense|compact|both]"
+        );
         std::process::exit(2);
     }
     cager::fix_linear_algebra_parallelism();
     let mesh = read_mesh(Path::new(&args[0]))?;
     let (cage, _) = prepare_cage(read_mesh(Path::new(&args[1]))?, &args[1])?;
-    let frames: Vec<Vec<Point>> = match args.get(2).filter(|a| a.ends_with(".pc2")) {
-        Some(p) => {
-            let src = FrameSource::from_point_cache(
-                PointCache::open(Path::new(p))?,
-                &mesh,
-                Path::new(&args[0]),
-            )?;
-            (0..src.len().min(20))
-                .map(|k| src.read_frame(k).map(|m| m.vertices))
-                .collect::<cager::Result<_>>()?
-        }
+    // FRAMES: a point cache on REST_MESH's faces, or a folder of meshes; the first 20 frames.
+    let source =
+        match args.get(2).map(Path::new) {
+            Some(p) if p.is_dir() => Some(FrameSource::open(p)?),
+            Some(p) if p.to_string_lossy().ends_with(".pc2") => Some(
+                FrameSource::from_point_cache(PointCache::open(p)?, &mesh, Path::new(&args[0]))?,
+            ),
+            _ => None,
+        };
+    let frames: Vec<Vec<Point>> = match source {
+        Some(src) => (0..src.len().min(20))
+            .map(|k| src.read_frame(k).map(|m| m.vertices))
+            .collect::<cager::Result<_>>()?,
         None => vec![mesh.vertices.clone()],
     };
-    let which = args.last().map(String::as_str).unwrap_or("both");
+    let which = args
+        .last()
+        .map(String::as_str)
+        .filter(|a| ["dense", "compact", "both"].contains(a))
+        .unwrap_or("both");
     let (n, m) = (mesh.vertices.len(), cage.vertices.len());
     let t = Instant::now();
     let phi = cager::coords::mean_value_coordinates(&cage.vertices, &cage.faces, &mesh.vertices)?;
@@ -63,7 +71,7 @@ fn main() -> cager::Result<()> {
         row["maxvol_on_u_s"] = t_json(t);
         row["maxvol_on_u_swaps"] = serde_json::json!(sel.iterations);
         let t = Instant::now();
-        square_maxvol(
+        let sel = square_maxvol(
             phi.as_ref(),
             &MaxvolOptions {
                 delta: 0.01,
@@ -71,6 +79,7 @@ fn main() -> cager::Result<()> {
             },
         )?;
         row["maxvol_on_phi_s"] = t_json(t);
+        row["maxvol_on_phi_swaps"] = serde_json::json!(sel.iterations);
     }
     let diag = bounding_box_diagonal(&cage.vertices);
     let mut cages = Vec::new();
