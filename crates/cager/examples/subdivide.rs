@@ -1,12 +1,14 @@
 //! Larger test captures from a shared one: midpoint (1 → 4) subdivision applied identically to
 //! every frame, so vertex correspondence holds. For each level L in 0..=LEVELS it writes
 //! `OUT_DIR/<name>_s<L>.pc2` (f32 point cache, fast to read) and `<name>_s<L>.rest.obj` (the
-//! rest frame, whose faces the fit uses). Deterministic: the same input gives the same bytes.
+//! rest frame, whose faces the fit uses). LEVELS written `kK` (e.g. `k10`) instead cuts each
+//! edge into K once (`<name>_k<K>.*`, K² faces per face: crane k10 has 1,000,002 vertices).
+//! Deterministic: the same input gives the same bytes.
 //!
-//! cargo run --release -p cager --example subdivide -- IN_SEQ OUT_DIR LEVELS [FRAMES]
+//! cargo run --release -p cager --example subdivide -- IN_SEQ OUT_DIR LEVELS|kK [FRAMES]
 
 use cager::io::{write_mesh, FrameSource, PointCacheWriter};
-use cager::subdivide::Midpoint;
+use cager::subdivide::{EdgeSplit, Midpoint};
 use cager::TriMesh;
 use std::path::PathBuf;
 
@@ -21,7 +23,7 @@ fn run() -> cager::Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if !(3..=4).contains(&args.len()) {
         return Err(cager::Error::Invalid(
-            "usage: subdivide IN_SEQ OUT_DIR LEVELS [FRAMES]".into(),
+            "usage: subdivide IN_SEQ OUT_DIR LEVELS|kK [FRAMES]".into(),
         ));
     }
     let number = |s: &str, what: &str| {
@@ -30,7 +32,14 @@ fn run() -> cager::Result<()> {
     };
     let input = PathBuf::from(&args[0]);
     let out_dir = PathBuf::from(&args[1]);
-    let levels = number(&args[2], "LEVELS")?;
+    let split = match args[2].strip_prefix('k') {
+        Some(k) => Some(number(k, "K")?),
+        None => None,
+    };
+    let levels = match split {
+        Some(_) => 0,
+        None => number(&args[2], "LEVELS")?,
+    };
     let source = FrameSource::open(&input)?;
     let frames = match args.get(3) {
         Some(f) => number(f, "FRAMES")?.min(source.len()),
@@ -44,9 +53,17 @@ fn run() -> cager::Result<()> {
     let mut maps = Vec::new();
     let mut writers = Vec::new();
     for level in 0..=levels {
-        let map = Midpoint::new(rest.vertices.len(), &rest.faces, level)?;
-        let stem = out_dir.join(format!("{name}_s{level}"));
-        let rest_mesh = TriMesh::new(map.apply(&rest.vertices), map.faces.clone());
+        let (map, stem) = match split {
+            Some(k) => (
+                Map::Split(EdgeSplit::new(rest.vertices.len(), &rest.faces, k)?),
+                out_dir.join(format!("{name}_k{k}")),
+            ),
+            None => (
+                Map::Mid(Midpoint::new(rest.vertices.len(), &rest.faces, level)?),
+                out_dir.join(format!("{name}_s{level}")),
+            ),
+        };
+        let rest_mesh = TriMesh::new(map.apply(&rest.vertices), map.faces().to_vec());
         write_mesh(&stem.with_extension("rest.obj"), &rest_mesh)?;
         writers.push(PointCacheWriter::create(
             &stem.with_extension("pc2"),
@@ -57,7 +74,7 @@ fn run() -> cager::Result<()> {
         eprintln!(
             "level {level}: {} vertices, {} faces",
             map.len(),
-            map.faces.len()
+            map.faces().len()
         );
         maps.push(map);
     }
@@ -79,4 +96,31 @@ fn run() -> cager::Result<()> {
         w.finish()?;
     }
     Ok(())
+}
+
+/// One of the two subdivisions.
+enum Map {
+    Mid(Midpoint),
+    Split(EdgeSplit),
+}
+
+impl Map {
+    fn apply(&self, points: &[cager::Point]) -> Vec<cager::Point> {
+        match self {
+            Map::Mid(m) => m.apply(points),
+            Map::Split(m) => m.apply(points),
+        }
+    }
+    fn len(&self) -> usize {
+        match self {
+            Map::Mid(m) => m.len(),
+            Map::Split(m) => m.len(),
+        }
+    }
+    fn faces(&self) -> &[[usize; 3]] {
+        match self {
+            Map::Mid(m) => &m.faces,
+            Map::Split(m) => &m.faces,
+        }
+    }
 }

@@ -101,3 +101,56 @@ fn bad_faces_and_huge_requests_are_refused() {
     let err = Midpoint::new(v.len(), &f, 40).unwrap_err().to_string();
     assert!(err.contains("would exceed"), "{err}");
 }
+
+#[test]
+fn an_edge_split_in_k_has_k_squared_faces_and_shares_its_edge_points() {
+    use cager::subdivide::EdgeSplit;
+    let (v, f) = tetra();
+    for k in 1..6 {
+        let map = EdgeSplit::new(v.len(), &f, k).unwrap();
+        assert_eq!(map.faces.len(), f.len() * k * k, "k = {k}");
+        // 6 edges with k − 1 points each, 4 faces with (k − 1)(k − 2)/2 inside.
+        assert_eq!(
+            map.len(),
+            4 + 6 * (k - 1) + 4 * (k - 1) * (k.max(2) - 2) / 2
+        );
+        // Closed and manifold: each edge in two faces, Euler characteristic 2.
+        let e = edges(&map.faces).len();
+        assert_eq!(2 * e, 3 * map.faces.len());
+        assert_eq!(map.len() + map.faces.len(), e + 2);
+        // Every face keeps its parent's orientation: the split surface's volume is the input's.
+        let p = map.apply(&v);
+        let vol = |p: &[Point], f: &[[usize; 3]]| {
+            f.iter()
+                .map(|t| {
+                    let [a, b, c] = t.map(|i| p[i]);
+                    (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                        + a[2] * (b[0] * c[1] - b[1] * c[0]))
+                        / 6.0
+                })
+                .sum::<f64>()
+        };
+        assert!((vol(&p, &map.faces) - vol(&v, &f)).abs() < 1e-12, "k = {k}");
+        // No two vertices at the same place: edge points were made once.
+        let mut keys: Vec<[i64; 3]> = p
+            .iter()
+            .map(|q| q.map(|x| (x * 1e6).round() as i64))
+            .collect();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), map.len(), "k = {k}");
+    }
+    // k = 2 places the vertices where one midpoint level does.
+    let (a, b) = (
+        EdgeSplit::new(v.len(), &f, 2).unwrap().apply(&v),
+        Midpoint::new(v.len(), &f, 1).unwrap().apply(&v),
+    );
+    let sorted = |mut p: Vec<Point>| {
+        p.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        p
+    };
+    assert_eq!(sorted(a), sorted(b));
+    assert!(EdgeSplit::new(v.len(), &f, 0).is_err());
+    assert!(EdgeSplit::new(v.len(), &[[0, 1, 9]], 3).is_err());
+    assert!(EdgeSplit::new(1 << 20, &vec![[0, 1, 2]; 1 << 20], 200).is_err());
+}
