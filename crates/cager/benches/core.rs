@@ -3,29 +3,17 @@
 //! cargo bench -p cager --bench core            (prints Markdown; numpy baseline when a Python
 //! with numpy is found: $CAGER_BENCH_PYTHON, ./.venv-bench/bin/python, or python3)
 
+mod common;
+
 use cager::cage::prepare_cage;
 use cager::coords::mean_value_coordinates;
 use cager::fit::{CageFit, FitOptions, FitRows};
 use cager::io::{read_mesh, FrameSource};
 use cager::maxvol::{select_handles, MaxvolOptions};
 use cager::pipeline::{fit_to_file, FitRun, SequenceOptions};
+use common::best_of;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::time::Instant;
-
-/// The fastest of `runs` runs: its time and its result (so stage times match the total).
-fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut best: Option<(f64, T)> = None;
-    for _ in 0..runs {
-        let t = Instant::now();
-        let r = f();
-        let dt = t.elapsed().as_secs_f64();
-        if best.as_ref().is_none_or(|(b, _)| dt < *b) {
-            best = Some((dt, r));
-        }
-    }
-    best.expect("at least one run")
-}
 
 fn python() -> Option<PathBuf> {
     let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));

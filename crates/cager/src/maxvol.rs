@@ -10,10 +10,13 @@
 //! "Rectangular maximum-volume submatrices and their applications").
 //!
 //! Numerics: the row choice is invariant under A ↦ A G for any invertible G (B = A A\[I\]⁻¹ does not
-//! change), so [`select_handles`] runs maxvol on an orthonormal basis Q of Φ's column space
-//! instead of the ill-conditioned Φ itself; Q keeps the coefficient matrix B accurate. The
-//! rank-1 updates of B are recomputed from scratch every [`MaxvolOptions::recompute_every`]
-//! steps and once more before declaring convergence, so the reported coefficient is not drift.
+//! change). [`select_handles`] makes the selection of maxvol on an orthonormal basis Q = Φ R⁻¹
+//! of Φ's column space without forming Q: with R⁻¹ upper triangular, the LU factorisation with
+//! partial pivoting of Φ has the same pivot rows and the same L as that of Q, and the starting
+//! B = Pᵀ L L₁⁻¹ comes from L alone (L is bounded by 1 and L₁ is the well-conditioned block that
+//! partial pivoting chose, so B is accurate however ill-conditioned Φ is). The rank-1 updates of
+//! B are recomputed from scratch every [`MaxvolOptions::recompute_every`] steps and once more
+//! before declaring convergence, so the reported coefficient is not drift.
 //!
 //! Determinism: repeated runs give identical results. This module's own reductions run in a fixed
 //! order (per-column or per-row results reduced sequentially), independent of the thread count;
@@ -24,7 +27,8 @@
 use crate::{Error, Result};
 use faer::linalg::solvers::DenseSolveCore;
 use faer::linalg::triangular_solve::{
-    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+    solve_lower_triangular_in_place, solve_unit_upper_triangular_in_place,
+    solve_upper_triangular_in_place,
 };
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rayon::prelude::*;
@@ -280,7 +284,13 @@ fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, 
         1.0,
         par(),
     );
-    let n = a.n;
+    Ok(set_unit_rows(b, rows))
+}
+
+/// Sets the selected rows of B to their exact unit vectors; returns the location and value of
+/// max |B| (see [`locate_max`]).
+fn set_unit_rows(b: &mut Dense, rows: &[usize]) -> (usize, usize, f64) {
+    let n = b.n;
     let cpt = b.cols_per_task();
     let col_max: Vec<f64> = b
         .data
@@ -294,7 +304,40 @@ fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, 
             abs_max(col)
         })
         .collect();
-    Ok(locate_max(b, &col_max))
+    locate_max(b, &col_max)
+}
+
+/// The starting rows and B = A A\[rows\]⁻¹ of square maxvol from one LU factorisation of A with
+/// partial pivoting, P A = L U: the rows are the first r pivot rows, and B = Pᵀ L L₁⁻¹ (L₁ the
+/// top r × r block of L), one triangular solve (n r² flops) instead of a second factorisation
+/// and a product. `None` when a pivot fails the rank test of [`lu_pivot_rows`].
+fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
+    let (n, r) = (a.n, a.r);
+    let ar = a.as_ref();
+    let lu = ar.partial_piv_lu();
+    let u = lu.U();
+    for j in 0..r {
+        if !above(u[(j, j)].abs(), RANK_TOL * col_norm(ar, j)) {
+            return None;
+        }
+    }
+    let l = lu.L();
+    // Xᵀ with X L₁ = L₂ (the rows below the top block): L₁ᵀ Xᵀ = L₂ᵀ, unit upper triangular.
+    let mut xt = Mat::from_fn(r, n - r, |c, p| l[(r + p, c)]);
+    solve_unit_upper_triangular_in_place(l.get(..r, ..r).transpose(), xt.as_mut(), par());
+    let (fwd, _) = lu.P().arrays();
+    let mut b = Dense::zeros(n, r);
+    let cpt = b.cols_per_task();
+    b.data
+        .par_chunks_mut(n)
+        .with_min_len(cpt)
+        .enumerate()
+        .for_each(|(c, col)| {
+            for (p, &i) in fwd[r..].iter().enumerate() {
+                col[i] = xt[(c, p)];
+            }
+        });
+    Some((fwd[..r].to_vec(), b))
 }
 
 /// Initial rows: the first r pivot rows of A's LU factorisation with partial pivoting.
@@ -387,7 +430,21 @@ pub fn square_maxvol_from(
     square_core(&Dense::from_mat(a), start.to_vec(), opts)
 }
 
-fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
+fn square_core(a: &Dense, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
+    let mut b = Dense::zeros(a.n, a.r);
+    let start = compute_b(a, &rows, &mut b)?;
+    square_swaps(a, rows, b, start, opts)
+}
+
+/// The swap loop of square maxvol from `rows` and its B = A A\[rows\]⁻¹, with `start` the
+/// location and value of max |B|.
+fn square_swaps(
+    a: &Dense,
+    mut rows: Vec<usize>,
+    mut b: Dense,
+    start: (usize, usize, f64),
+    opts: &MaxvolOptions,
+) -> Result<Selection> {
     let (n, r) = (a.n, a.r);
     let max_iters = if opts.max_iters == 0 {
         100 * r
@@ -395,8 +452,7 @@ fn square_core(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Result<
         opts.max_iters
     };
     let limit = 1.0 + opts.delta;
-    let mut b = Dense::zeros(n, r);
-    let (mut i, mut j, mut val) = compute_b(a, &rows, &mut b)?;
+    let (mut i, mut j, mut val) = start;
     let mut iterations = 0;
     let mut since = 0; // swaps since B was last computed from scratch
     let cpt = b.cols_per_task();
@@ -644,11 +700,8 @@ fn rect_core(a: &Dense, square: Selection, k: usize, opts: &MaxvolOptions) -> Re
     })
 }
 
-/// Orthonormal basis Q (n × m) of Φ's column space, after checking that Φ has full column rank.
-///
-/// Columns are scaled to unit norm first (maxvol is invariant under it), so the rank test on the
-/// R diagonal is relative to each column's own size.
-fn orthonormal_basis(phi: MatRef<f64>) -> Result<Mat<f64>> {
+/// The column norms of Φ, after checking that none is (numerically) zero.
+fn column_norms(phi: MatRef<f64>) -> Result<Vec<f64>> {
     let (n, m) = phi.shape();
     let norms: Vec<f64> = (0..m).map(|c| col_norm(phi, c)).collect();
     let max_norm = norms.iter().fold(0.0f64, |a, &b| a.max(b));
@@ -661,6 +714,15 @@ fn orthonormal_basis(phi: MatRef<f64>) -> Result<Mat<f64>> {
             )));
         }
     }
+    Ok(norms)
+}
+
+/// Orthonormal basis Q (n × m) of Φ's column space, after checking that Φ has full column rank.
+///
+/// Columns are scaled to unit norm first (maxvol is invariant under it), so the rank test on the
+/// R diagonal is relative to each column's own size.
+fn orthonormal_basis(phi: MatRef<f64>, norms: &[f64]) -> Result<Mat<f64>> {
+    let (n, m) = phi.shape();
     let scaled = Mat::from_fn(n, m, |i, c| phi[(i, c)] / norms[c]);
     let qr = scaled.qr();
     let rf = qr.thin_R();
@@ -670,7 +732,7 @@ fn orthonormal_basis(phi: MatRef<f64>) -> Result<Mat<f64>> {
         if !above(d, RANK_TOL * rmax) {
             return Err(Error::Numerical(dependent_column_message(
                 rf,
-                &norms,
+                norms,
                 j,
                 d / rmax,
             )));
@@ -718,19 +780,21 @@ fn dependent_column_message(rf: MatRef<f64>, norms: &[f64], j: usize, rel: f64) 
 
 /// Handle selection for CageR: m (square) or k (rectangular) rows of Φ with quasi-maximal volume.
 ///
-/// Runs [`square_maxvol`] (k None or Some(m)) or [`rect_maxvol`] on an orthonormal basis
-/// Q = Φ R⁻¹ of Φ's column space (thin QR): the row choice does not change under right
-/// multiplication by an invertible matrix, and Q is perfectly conditioned, which keeps the
-/// coefficients B accurate even when Φ is not.
+/// Square maxvol (k None or Some(m)), then for k > m the greedy additions of [`rect_maxvol`], on
+/// Φ with unit columns, started from one LU factorisation: its pivot rows and B = Pᵀ L L₁⁻¹ are
+/// those of maxvol on an orthonormal basis Q = Φ R⁻¹ of Φ's column space (see the module
+/// notes), at the cost of one LU instead of a QR, Q and a second LU. Only when the LU finds Φ
+/// (nearly) rank deficient is the thin QR computed: it names the cage vertex at fault, or, if
+/// the rank is full after all, maxvol runs on Q.
 ///
 /// Inputs:
 ///   phi   n by m cage coordinates (row i: mesh vertex i; column j: cage vertex j), n >= m
 ///   k     number of handles, m <= k <= n; None means m
 ///   opts  options
 /// Outputs:
-///   Selection of k (or m) distinct mesh vertex indices; max_coefficient refers to Q, which
-///   equals max |Φ Φ\[rows\]⁻¹| (square) or the largest row norm of Φ Φ\[rows\]⁺ measured in the
-///   orthonormal basis (rectangular)
+///   Selection of k (or m) distinct mesh vertex indices; max_coefficient = max |Φ Φ\[rows\]⁻¹|
+///   (square) or the largest row norm of Φ Φ\[rows\]⁺ (rectangular), both invariant under the
+///   column scaling
 ///
 /// Errors: Invalid for n < m, k out of range, a non-finite entry; Numerical naming the cage
 /// vertex whose column is zero (influences no mesh vertex) or a combination of earlier columns.
@@ -766,11 +830,29 @@ pub fn select_handles(
         )));
     }
     check_finite(phi, "select_handles: Φ")?;
-    let q = orthonormal_basis(phi)?;
-    let start = lu_pivot_rows(q.as_ref(), "select_handles")?;
-    let dense = Dense::from_mat(q.as_ref());
-    drop(q);
-    let square = square_core(&dense, start, opts)?;
+    // Φ with unit columns (maxvol is invariant under it). Its LU pivots are those of Q = Φ R⁻¹
+    // (right multiplication by an upper triangular matrix keeps P and L: P Φ R⁻¹ = L (U R⁻¹)),
+    // and so is B = Pᵀ L L₁⁻¹: the selection of maxvol on Q without computing Q.
+    let norms = column_norms(phi)?;
+    let scaled = Dense::from_mat(Mat::from_fn(n, m, |i, c| phi[(i, c)] / norms[c]).as_ref());
+    let (dense, square) = match lu_start(&scaled) {
+        Some((start, mut b)) => {
+            let first = set_unit_rows(&mut b, &start);
+            let square = square_swaps(&scaled, start, b, first, opts)?;
+            (scaled, square)
+        }
+        None => {
+            // (Nearly) rank deficient by the LU test: the QR names the column at fault, or
+            // finds the rank full after all and runs maxvol on Q.
+            drop(scaled);
+            let q = orthonormal_basis(phi, &norms)?;
+            let start = lu_pivot_rows(q.as_ref(), "select_handles")?;
+            let dense = Dense::from_mat(q.as_ref());
+            drop(q);
+            let square = square_core(&dense, start, opts)?;
+            (dense, square)
+        }
+    };
     if k == m {
         Ok(square)
     } else {
@@ -803,4 +885,93 @@ pub fn volume_log(a: MatRef<f64>, rows: &[usize]) -> f64 {
     let qr = sub.qr();
     let rf = qr.thin_R();
     (0..r).map(|j| rf[(j, j)].abs().ln()).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// maxvol on the orthonormal basis Q, formed: what `select_handles` computed before it took
+    /// the pivots and B from Φ's own LU.
+    fn on_q(phi: MatRef<f64>, k: Option<usize>, opts: &MaxvolOptions) -> Selection {
+        let q = orthonormal_basis(phi, &column_norms(phi).unwrap()).unwrap();
+        let start = lu_pivot_rows(q.as_ref(), "test").unwrap();
+        let dense = Dense::from_mat(q.as_ref());
+        let square = square_core(&dense, start, opts).unwrap();
+        match k {
+            Some(k) if k > phi.ncols() => rect_core(&dense, square, k, opts).unwrap(),
+            _ => square,
+        }
+    }
+
+    fn assert_same(phi: MatRef<f64>, k: Option<usize>, what: &str) {
+        let opts = MaxvolOptions::default();
+        let (a, b) = (select_handles(phi, k, &opts).unwrap(), on_q(phi, k, &opts));
+        assert_eq!(a.rows, b.rows, "{what}: rows differ");
+        assert_eq!(a.iterations, b.iterations, "{what}");
+        let d = (a.max_coefficient - b.max_coefficient).abs();
+        assert!(
+            d < 1e-9,
+            "{what}: max coefficient {} vs {}",
+            a.max_coefficient,
+            b.max_coefficient
+        );
+    }
+
+    #[test]
+    fn the_lu_start_selects_what_maxvol_on_the_orthonormal_basis_selects() {
+        // Φ-like rows (inverse-distance weights, rows summing to 1) around random cage points,
+        // two of them 1e-3 apart so that Φ is ill-conditioned.
+        // A linear congruential generator (Knuth's MMIX constants), top 53 bits.
+        let mut s: u64 = 1;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (n, m) in [(400, 20), (3000, 80)] {
+            let pts: Vec<[f64; 3]> = (0..n).map(|_| [next(), next(), next()]).collect();
+            let mut cage: Vec<[f64; 3]> = (0..m)
+                .map(|_| [1.6 * next() - 0.3, 1.6 * next() - 0.3, 1.6 * next() - 0.3])
+                .collect();
+            cage[m - 1] = [cage[0][0] + 1e-3, cage[0][1], cage[0][2]];
+            let phi = Mat::from_fn(n, m, |i, j| {
+                let d2: f64 = (0..3).map(|t| (pts[i][t] - cage[j][t]).powi(2)).sum();
+                let w = |c: &[f64; 3]| {
+                    let e: f64 = (0..3).map(|t| (pts[i][t] - c[t]).powi(2)).sum();
+                    1.0 / (e + 1e-2).powi(2)
+                };
+                let total: f64 = cage.iter().map(w).sum();
+                1.0 / (d2 + 1e-2).powi(2) / total
+            });
+            assert_same(phi.as_ref(), None, &format!("{n} × {m}"));
+            assert_same(phi.as_ref(), Some(2 * m), &format!("{n} × {m}, rect"));
+        }
+    }
+
+    #[test]
+    fn the_lu_start_selects_the_same_handles_on_the_shared_captures() {
+        let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data");
+        if !data.join("cages").exists() {
+            eprintln!("skipping: {} not found", data.display());
+            return;
+        }
+        for (seq, cage) in [
+            ("crane", "crane_f0_nestedcage_500"),
+            ("crane", "crane_f0_loose_98"),
+            ("samba", "samba_f0_nestedcage_1000"),
+        ] {
+            let mesh =
+                crate::io::read_mesh(&data.join(format!("sequences/{seq}/mesh_0000.obj.gz")))
+                    .unwrap();
+            let path = data.join(format!("cages/{cage}.obj"));
+            let (c, _) =
+                crate::cage::prepare_cage(crate::io::read_mesh(&path).unwrap(), cage).unwrap();
+            let phi = crate::coords::mean_value_coordinates(&c.vertices, &c.faces, &mesh.vertices)
+                .unwrap();
+            assert_same(phi.as_ref(), None, cage);
+            assert_same(phi.as_ref(), Some(c.vertices.len() + 50), cage);
+        }
+    }
 }

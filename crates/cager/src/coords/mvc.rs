@@ -21,11 +21,14 @@
 //! * the f64 formula has two unstable regimes, both handled by recomputing the faces concerned
 //!   in double-double arithmetic from exact differences (`dd.rs`): a face that x sees nearly
 //!   edge-on (|det| < 1e-4 |a_s| |N_f|; its weights are a cancellation of O(1) terms down to
-//!   O(distance²)), and faces seen under a small angle θ (error ~ε/θ²) where it matters, i.e.
-//!   where an a-posteriori bound on the rounding exceeds 1e-13 |Σ w| (typically outside the
-//!   cage, where Σ w cancels between front and back faces). Beyond 4 cage diagonals every face
-//!   and the sums are done in double-double. On crane frame 0 against a 500-face cage this is
-//!   about 800 of the 5·10⁶ point-face pairs.
+//!   O(distance²)), and faces seen under a small angle θ (error ~ε/θ²) where it matters: each
+//!   f64 face weight carries an a-posteriori bound on its rounding, summed per cage vertex, and
+//!   while some Φ_j = w_j / Σ w could be off by more than 1e-13 (|ΔΦ_j| ≤ (|Δw_j| + |Φ_j| |ΔΣ w|)
+//!   / |Σ w|), the faces with the largest bounds are redone in double-double. That is where
+//!   the error lands on one coordinate: near a face, or outside the cage where Σ w cancels
+//!   between front and back faces; a bound on the sum over all coordinates would grow with the
+//!   number of faces and send most points of a 2000-face cage down the slow path for nothing.
+//!   Beyond 4 cage diagonals every face and the sums are done in double-double.
 //!
 //! Limit cases are exact: a point within `16 ε S` (S the cage's size and coordinate magnitude)
 //! of a cage vertex gets the unit vector, of an edge the linear interpolation of its two vertices,
@@ -56,10 +59,10 @@ const FAR: f64 = 4.0;
 
 /// A-posteriori error control: each f64 face weight has absolute error below about
 /// ε (θ_0 + θ_1 + θ_2) max_e |c_e| / |det| (the rounding of the mean vector, m, seen through
-/// c · m / det; it grows as ε/θ² for faces seen under a small angle θ). When the sum of these
-/// bounds exceeds REFINE |Σ_j w_j| (outside points, where Σ w cancels between front and back
-/// faces, or faces much smaller than their distance), the faces with the largest bounds are
-/// recomputed in double-double until the remaining bound is below REFINE |Σ w|.
+/// c · m / det; it grows as ε/θ² for faces seen under a small angle θ). These bounds are summed
+/// per cage vertex (err_j ≥ |Δw_j|) and over faces (3 Σ ≥ |Δ Σ w|); while some coordinate's
+/// bound (err_j + |Φ_j| |Δ Σ w|) / |Σ w| exceeds REFINE, the faces with the largest bounds (within
+/// 4x of the largest left) are recomputed in double-double.
 const REFINE: f64 = 1e-13;
 
 /// Prefix of this module's error messages.
@@ -172,6 +175,10 @@ struct Workspace {
     g: Vec<[f64; 4]>,
     /// Double-double accumulators of the far-field path.
     acc: Vec<Dd>,
+    /// Per face: the error bound of its f64 weights (units of ε; 0 where not taken in f64).
+    fb: Vec<f64>,
+    /// Per cage vertex: the sum of the bounds of the f64 face weights added into it.
+    err: Vec<f64>,
 }
 
 impl Workspace {
@@ -183,6 +190,8 @@ impl Workspace {
             c: vec![[0.0; 4]; ne],
             g: vec![[0.0; 4]; ne],
             acc: vec![Dd::ZERO; m],
+            fb: vec![0.0; cage.faces.len()],
+            err: vec![0.0; m],
         }
     }
 }
@@ -369,19 +378,25 @@ impl MeanValueCage {
 
         // 3. Per face: mean vector from the three shared edge terms, weights by duality.
         row.fill(0.0);
+        ws.err.fill(0.0);
         let mut bound = 0.0;
-        for f in &self.faces {
+        for (f, fb) in self.faces.iter().zip(ws.fb.iter_mut()) {
+            *fb = 0.0;
             if f.nn == 0.0 {
                 continue;
             }
-            let geo = face_geometry(f, ws);
+            let geo = face_geometry(f, &ws.a, &ws.d2, &ws.g);
             let det = geo.det;
             if det * det > THIN * THIN * geo.dsel * f.nn {
-                let (w, b) = face_weights_f64(f, ws, &geo);
+                let (w, b) = face_weights_f64(f, &ws.c, &ws.g, &geo);
                 let [i, j, k] = f.v;
                 row[i] += w[0];
                 row[j] += w[1];
                 row[k] += w[2];
+                ws.err[i] += b;
+                ws.err[j] += b;
+                ws.err[k] += b;
+                *fb = b;
                 bound += b;
                 continue;
             }
@@ -412,28 +427,31 @@ impl MeanValueCage {
             }
         }
 
-        // 3b. Error control: replace the faces with the largest error bounds by double-double.
-        let total: f64 = row.iter().sum();
-        if f64::EPSILON * bound > REFINE * total.abs() && total.is_finite() {
-            let thresh = REFINE * total.abs() / (f64::EPSILON * self.faces.len() as f64);
-            for f in &self.faces {
-                if f.nn == 0.0 {
+        // 3b. Error control: while some Φ_j may be off by more than REFINE, replace the f64 faces
+        //     with the largest error bounds (within 4x of the largest left) by double-double.
+        let mut total: f64 = row.iter().sum();
+        while total.is_finite() && !within_bound(row, &ws.err, 3.0 * bound, total) {
+            let top = ws.fb.iter().fold(0.0f64, |a, &b| a.max(b));
+            if top <= 0.0 {
+                break;
+            }
+            for (fi, f) in self.faces.iter().enumerate() {
+                let b = ws.fb[fi];
+                if b < 0.25 * top {
                     continue;
                 }
                 // The same f64 weights as above (same code, same inputs), taken out again.
-                let geo = face_geometry(f, ws);
-                if geo.det * geo.det <= THIN * THIN * geo.dsel * f.nn {
-                    continue; // already exact (limit case) or double-double
-                }
-                let (w, b) = face_weights_f64(f, ws, &geo);
-                if b <= thresh {
-                    continue;
-                }
+                let geo = face_geometry(f, &ws.a, &ws.d2, &ws.g);
+                let (w, _) = face_weights_f64(f, &ws.c, &ws.g, &geo);
                 let wd = self.face_weights_dd(f, x).unwrap_or([Dd::ZERO; 3]);
                 for (l, &v) in f.v.iter().enumerate() {
                     row[v] = (row[v] - w[l]) + wd[l].to_f64();
+                    ws.err[v] -= b;
                 }
+                ws.fb[fi] = 0.0;
+                bound -= b;
             }
+            total = row.iter().sum();
         }
 
         // 4. Normalise.
@@ -520,6 +538,19 @@ impl MeanValueCage {
     }
 }
 
+/// Whether every Φ_j = w_j / W is within REFINE of its exact value, given the error bounds (units
+/// of ε) `err[j]` of w_j and `errw` of W = Σ w = `total`: |ΔΦ_j| ≤ (|Δw_j| + |Φ_j| |ΔW|) / |W|.
+#[inline]
+fn within_bound(row: &[f64], err: &[f64], errw: f64, total: f64) -> bool {
+    let scale = total.abs();
+    if scale == 0.0 {
+        return false;
+    }
+    let bar = REFINE * scale / f64::EPSILON;
+    let s = errw.max(0.0) / scale;
+    row.iter().zip(err).all(|(r, e)| e + r.abs() * s <= bar)
+}
+
 /// The f64 quantities of one face: mean vector, det(a_i, a_j, a_k) = a_s · N (s the nearest
 /// vertex), |a_s|².
 struct FaceGeometry {
@@ -529,21 +560,21 @@ struct FaceGeometry {
 }
 
 #[inline(always)]
-fn face_geometry(f: &FaceData, ws: &Workspace) -> FaceGeometry {
+fn face_geometry(f: &FaceData, a: &[Point], d2: &[f64], g: &[[f64; 4]]) -> FaceGeometry {
     let [i, j, k] = f.v;
     let [e0, e1, e2] = f.edge;
     let [s0, s1, s2] = f.sign;
-    let (g0, g1, g2) = (&ws.g[e0], &ws.g[e1], &ws.g[e2]);
+    let (g0, g1, g2) = (&g[e0], &g[e1], &g[e2]);
     let mv = [
         s0 * g0[0] + s1 * g1[0] + s2 * g2[0],
         s0 * g0[1] + s1 * g1[1] + s2 * g2[1],
         s0 * g0[2] + s1 * g1[2] + s2 * g2[2],
     ];
-    let (di, dj, dk) = (ws.d2[i], ws.d2[j], ws.d2[k]);
+    let (di, dj, dk) = (d2[i], d2[j], d2[k]);
     let jk = dj <= dk;
-    let (ajk, djk) = (select(jk, ws.a[j], ws.a[k]), dj.min(dk));
+    let (ajk, djk) = (select(jk, a[j], a[k]), dj.min(dk));
     let ii = di <= djk;
-    let (asel, dsel) = (select(ii, ws.a[i], ajk), di.min(djk));
+    let (asel, dsel) = (select(ii, a[i], ajk), di.min(djk));
     FaceGeometry {
         mv,
         det: dot(asel, f.n),
@@ -554,10 +585,15 @@ fn face_geometry(f: &FaceData, ws: &Workspace) -> FaceGeometry {
 /// The face's f64 weights (for its vertices i, j, k) and their error bound
 /// (θ_0 + θ_1 + θ_2) max |c_e| / |det|, in units of ε.
 #[inline(always)]
-fn face_weights_f64(f: &FaceData, ws: &Workspace, geo: &FaceGeometry) -> ([f64; 3], f64) {
+fn face_weights_f64(
+    f: &FaceData,
+    c: &[[f64; 4]],
+    g: &[[f64; 4]],
+    geo: &FaceGeometry,
+) -> ([f64; 3], f64) {
     let [e0, e1, e2] = f.edge;
     let [s0, s1, s2] = f.sign;
-    let (c0, c1, c2) = (&ws.c[e0], &ws.c[e1], &ws.c[e2]);
+    let (c0, c1, c2) = (&c[e0], &c[e1], &c[e2]);
     let inv = 1.0 / geo.det;
     // c_jk = s1 c1 is opposite i, c_ki = s2 c2 opposite j, c_ij = s0 c0 opposite k.
     let w = [
@@ -565,7 +601,7 @@ fn face_weights_f64(f: &FaceData, ws: &Workspace, geo: &FaceGeometry) -> ([f64; 
         s2 * dot3f(c2, geo.mv) * inv,
         s0 * dot3f(c0, geo.mv) * inv,
     ];
-    let th = ws.g[e0][3] + ws.g[e1][3] + ws.g[e2][3];
+    let th = g[e0][3] + g[e1][3] + g[e2][3];
     let cmax = c0[3].max(c1[3]).max(c2[3]);
     (w, th * cmax * inv.abs())
 }
@@ -634,15 +670,19 @@ fn atan2_upper(y: f64, x: f64) -> f64 {
 mod tests {
     use super::*;
 
-    #[test]
-    fn atan2_upper_is_within_two_ulps_of_libm() {
-        let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = || {
+    /// Uniform numbers in [0, 1) from a xorshift generator (deterministic).
+    fn uniform(mut s: u64) -> impl FnMut() -> f64 {
+        move || {
             s ^= s << 13;
             s ^= s >> 7;
             s ^= s << 17;
             (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        }
+    }
+
+    #[test]
+    fn atan2_upper_is_within_two_ulps_of_libm() {
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15);
         let mut worst = 0.0f64;
         for _ in 0..200_000 {
             let y = next() * 10f64.powf(next() * 8.0 - 4.0);
@@ -680,11 +720,138 @@ mod tests {
         cage.kernel(x, &mut row, &mut ws).unwrap();
         // Recompute face 3's f64 weights and compare with its dd weights.
         let fd = cage.faces[3];
-        let (w64, _) = face_weights_f64(&fd, &ws, &face_geometry(&fd, &ws));
+        let geo = face_geometry(&fd, &ws.a, &ws.d2, &ws.g);
+        let (w64, _) = face_weights_f64(&fd, &ws.c, &ws.g, &geo);
         let wdd = cage.face_weights_dd(&fd, x).unwrap();
         for l in 0..3 {
             assert!((w64[l] - wdd[l].to_f64()).abs() < 1e-14 * w64[l].abs().max(1.0));
         }
+    }
+
+    /// An icosphere subdivided `level` times with its radius modulated by bumps (star-shaped, so
+    /// a valid closed cage, with concavities where MVC weights go negative).
+    fn bumpy_sphere(level: usize) -> (Vec<Point>, Vec<[usize; 3]>) {
+        let t = (1.0 + 5f64.sqrt()) / 2.0;
+        let mut v: Vec<Point> = vec![
+            [-1.0, t, 0.0],
+            [1.0, t, 0.0],
+            [-1.0, -t, 0.0],
+            [1.0, -t, 0.0],
+            [0.0, -1.0, t],
+            [0.0, 1.0, t],
+            [0.0, -1.0, -t],
+            [0.0, 1.0, -t],
+            [t, 0.0, -1.0],
+            [t, 0.0, 1.0],
+            [-t, 0.0, -1.0],
+            [-t, 0.0, 1.0],
+        ];
+        let mut f: Vec<[usize; 3]> = vec![
+            [0, 11, 5],
+            [0, 5, 1],
+            [0, 1, 7],
+            [0, 7, 10],
+            [0, 10, 11],
+            [1, 5, 9],
+            [5, 11, 4],
+            [11, 10, 2],
+            [10, 7, 6],
+            [7, 1, 8],
+            [3, 9, 4],
+            [3, 4, 2],
+            [3, 2, 6],
+            [3, 6, 8],
+            [3, 8, 9],
+            [4, 9, 5],
+            [2, 4, 11],
+            [6, 2, 10],
+            [8, 6, 7],
+            [9, 8, 1],
+        ];
+        for _ in 0..level {
+            let mut mid = std::collections::HashMap::new();
+            let mut split = |a: usize, b: usize, v: &mut Vec<Point>| {
+                *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                    v.push(std::array::from_fn(|k| 0.5 * (v[a][k] + v[b][k])));
+                    v.len() - 1
+                })
+            };
+            let mut next = Vec::with_capacity(4 * f.len());
+            for &[a, b, c] in &f {
+                let (ab, bc, ca) = (
+                    split(a, b, &mut v),
+                    split(b, c, &mut v),
+                    split(c, a, &mut v),
+                );
+                next.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
+            }
+            f = next;
+        }
+        for p in &mut v {
+            let r = dot(*p, *p).sqrt();
+            let u = p.map(|c| c / r);
+            let bump = 1.0 + 0.3 * (3.0 * u[0]).sin() * (2.0 * u[1]).cos() * (4.0 * u[2]).sin();
+            *p = u.map(|c| c * bump);
+        }
+        (v, f)
+    }
+
+    #[test]
+    fn large_cage_matches_the_double_double_reference_to_the_refinement_bar() {
+        // 2562 cage vertices, 5120 faces: the sizes where the error control has most faces
+        // to choose from. Reference: every face and the sums in double-double.
+        let (v, f) = bumpy_sphere(4);
+        assert!(v.len() > 2000);
+        let cage = MeanValueCage::new(&v, &f).unwrap();
+        let mut ws = Workspace::new(&cage);
+        let m = v.len();
+        let (mut row, mut reference) = (vec![0.0; m], vec![0.0; m]);
+        let mut next = uniform(0x2545_f491_4f6c_dd1d);
+        let mut worst = 0.0f64;
+        for l in 0..240 {
+            // Directions at random; radii from deep inside to 3x outside, and 1e-7 .. 1e-3 of
+            // the cage surface on both sides (a cage vertex's radius along a random direction
+            // approximates the surface there).
+            // Directions at random, radii from deep inside to 3x outside; and points of random
+            // faces moved off them along the normal by 1e-7 .. 1e-3, to either side.
+            let d = [next() - 0.5, next() - 0.5, next() - 0.5];
+            let u = d.map(|c| c / dot(d, d).sqrt());
+            let x = match l % 3 {
+                0 => u.map(|c| c * (0.1 + 0.5 * next())),
+                1 => u.map(|c| c * (1.5 + 1.5 * next())),
+                _ => {
+                    let t = f[(next() * f.len() as f64) as usize % f.len()];
+                    let (b0, b1) = (next(), next());
+                    let (b0, b1) = if b0 + b1 > 1.0 {
+                        (1.0 - b0, 1.0 - b1)
+                    } else {
+                        (b0, b1)
+                    };
+                    let n = cross(sub(v[t[1]], v[t[0]]), sub(v[t[2]], v[t[0]]));
+                    let n = n.map(|c| c / dot(n, n).sqrt());
+                    let off = 10f64.powf(-7.0 + 4.0 * next()) * if l % 2 == 0 { 1.0 } else { -1.0 };
+                    std::array::from_fn(|k| {
+                        (1.0 - b0 - b1) * v[t[0]][k]
+                            + b0 * v[t[1]][k]
+                            + b1 * v[t[2]][k]
+                            + off * n[k]
+                    })
+                }
+            };
+            cage.kernel(x, &mut row, &mut ws).unwrap();
+            cage.far_field(x, &mut reference, &mut ws).unwrap();
+            let diff = row
+                .iter()
+                .zip(&reference)
+                .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()));
+            worst = worst.max(diff);
+            let sum: f64 = row.iter().sum();
+            assert!((sum - 1.0).abs() < 1e-12, "point {l}: Σ Φ = {sum}");
+        }
+        assert!(
+            worst <= 1e-13,
+            "max |ΔΦ| against double-double: {worst:.2e}"
+        );
     }
 
     #[test]
