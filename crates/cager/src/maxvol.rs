@@ -15,8 +15,9 @@
 //! partial pivoting of Φ has the same pivot rows and the same L as that of Q, and the starting
 //! B = Pᵀ L L₁⁻¹ comes from L alone (L is bounded by 1 and L₁ is the well-conditioned block that
 //! partial pivoting chose, so B is accurate however ill-conditioned Φ is). The rank-1 updates of
-//! B are recomputed from scratch every [`MaxvolOptions::recompute_every`] steps and once more
-//! before declaring convergence, so the reported coefficient is not drift.
+//! B are recomputed from scratch every [`MaxvolOptions::recompute_every`] steps; before declaring
+//! convergence, the rows of B within 10⁻⁸ of its maximum are recomputed from scratch (all of B
+//! when they show drift), so the reported coefficient is not drift.
 //!
 //! Determinism: repeated runs give identical results. This module's own reductions run in a fixed
 //! order (per-column or per-row results reduced sequentially), independent of the thread count;
@@ -53,8 +54,8 @@ pub struct MaxvolOptions {
     /// Most swaps of the square phase; 0 means 100 · r. Default 0 (automatic).
     pub max_iters: usize,
     /// Recompute B (square) or the row norms (rectangular) from scratch every this many rank-1
-    /// updates, so round-off does not drift; 0 means never (B is still recomputed before
-    /// convergence is declared). Default 50.
+    /// updates, so round-off does not drift; 0 means never (the rows of B that could hold its
+    /// maximum are still recomputed before convergence is declared). Default 50.
     pub recompute_every: usize,
 }
 
@@ -77,7 +78,8 @@ pub struct Selection {
     pub rows: Vec<usize>,
     /// Swaps of the square phase, plus (rectangular) the number of added rows.
     pub iterations: usize,
-    /// Square: max |B_ij| of B = A A\[I\]⁻¹, freshly computed. Rectangular: the largest row
+    /// Square: max |B_ij| of B = A A\[I\]⁻¹, freshly computed (the rows that hold it).
+    /// Rectangular: the largest row
     /// 2-norm of B = A A\[I\]⁺ (n × k), freshly computed; ≤ 1 for the selected rows.
     pub max_coefficient: f64,
     /// Whether the square phase reached max |B| ≤ 1 + delta within max_iters swaps.
@@ -256,6 +258,20 @@ fn locate_max(b: &Dense, col_max: &[f64]) -> (usize, usize, f64) {
 /// B = A A\[rows\]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
 /// Returns the location and value of max |B| (see [`locate_max`]).
 fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, f64)> {
+    let inv = inverse_on_rows(a, rows)?;
+    faer::linalg::matmul::matmul(
+        b.as_mut(),
+        Accum::Replace,
+        a.as_ref(),
+        inv.as_ref(),
+        1.0,
+        par(),
+    );
+    Ok(set_unit_rows(b, rows))
+}
+
+/// A\[rows\]⁻¹ (r × r), or an error when A\[rows\] is (numerically) singular.
+fn inverse_on_rows(a: &Dense, rows: &[usize]) -> Result<Mat<f64>> {
     let r = a.r;
     let sub = a.gather(rows);
     let lu = sub.partial_piv_lu();
@@ -276,15 +292,57 @@ fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, 
             "maxvol: the {r} × {r} submatrix on the selected rows has no finite inverse"
         )));
     }
-    faer::linalg::matmul::matmul(
-        b.as_mut(),
-        Accum::Replace,
-        a.as_ref(),
-        inv.as_ref(),
-        1.0,
-        par(),
-    );
-    Ok(set_unit_rows(b, rows))
+    Ok(inv)
+}
+
+/// Relative margin of [`confirm_max`]: rows of the updated B more than this (times max |B|)
+/// below the largest cannot hold the fresh maximum unless B drifted by as much, which the
+/// recomputed rows rule out.
+const CONFIRM_MARGIN: f64 = 1e-8;
+
+/// max |B| of a fresh B = A A\[rows\]⁻¹ without recomputing all of B: `val` is max |B| of the
+/// updated B; only its rows within CONFIRM_MARGIN val of it are recomputed (one r × r inverse and
+/// r² per row instead of 2 n r²). `None` when a recomputed row differs from the updated one by
+/// more than a quarter of the margin (drift larger than assumed: recompute B in full). The drift
+/// of the rows not recomputed is taken to be of the same order as that of the recomputed ones
+/// (the rank-1 updates treat every row alike).
+fn confirm_max(a: &Dense, rows: &[usize], b: &Dense, val: f64) -> Result<Option<f64>> {
+    let (n, r) = (b.n, b.r);
+    let mut row_max = vec![0.0f64; n];
+    for c in 0..r {
+        for (m, x) in row_max.iter_mut().zip(&b.data[c * n..(c + 1) * n]) {
+            let v = x.abs();
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    let mut selected = vec![false; n];
+    for &i in rows {
+        selected[i] = true;
+    }
+    // The rows within the margin of the largest, and always the largest unselected row (so
+    // that the drift is measured at least once). Selected rows are exact unit vectors in both.
+    let cut = val * (1.0 - CONFIRM_MARGIN);
+    let mut top: Option<usize> = None;
+    for i in (0..n).filter(|&i| !selected[i]) {
+        if top.is_none_or(|t| row_max[i] > row_max[t]) {
+            top = Some(i);
+        }
+    }
+    let candidates: Vec<usize> = (0..n)
+        .filter(|&i| !selected[i] && (row_max[i] >= cut || Some(i) == top))
+        .collect();
+    let mut fresh_max = if rows.is_empty() { 0.0 } else { 1.0f64 };
+    let inv = inverse_on_rows(a, rows)?;
+    for &i in &candidates {
+        for c in 0..r {
+            let x: f64 = (0..r).map(|k| a.at(i, k) * inv[(k, c)]).sum();
+            if (x - b.at(i, c)).abs() > 0.25 * CONFIRM_MARGIN * val {
+                return Ok(None);
+            }
+            fresh_max = fresh_max.max(x.abs());
+        }
+    }
+    Ok(Some(fresh_max))
 }
 
 /// Sets the selected rows of B to their exact unit vectors; returns the location and value of
@@ -461,7 +519,14 @@ fn square_swaps(
             if since == 0 {
                 break true;
             }
-            // Confirm on a fresh B: the updated one may carry drift.
+            // Confirm on fresh rows of B (the updated one may carry drift): the rows that could
+            // hold the maximum, or all of B when they show drift or exceed the limit.
+            if let Some(v) = confirm_max(a, &rows, &b, val)? {
+                if v <= limit {
+                    val = v;
+                    break true;
+                }
+            }
             (i, j, val) = compute_b(a, &rows, &mut b)?;
             since = 0;
             continue;
@@ -891,13 +956,18 @@ pub fn volume_log(a: MatRef<f64>, rows: &[usize]) -> f64 {
 mod tests {
     use super::*;
 
-    /// maxvol on the orthonormal basis Q, formed: what `select_handles` computed before it took
-    /// the pivots and B from Φ's own LU.
+    /// maxvol on the orthonormal basis Q, formed, with B recomputed from scratch after every
+    /// swap: what `select_handles` computed before it took the pivots and B from Φ's own LU, and
+    /// without relying on the rank-1 updates or the partial confirmation.
     fn on_q(phi: MatRef<f64>, k: Option<usize>, opts: &MaxvolOptions) -> Selection {
         let q = orthonormal_basis(phi, &column_norms(phi).unwrap()).unwrap();
         let start = lu_pivot_rows(q.as_ref(), "test").unwrap();
         let dense = Dense::from_mat(q.as_ref());
-        let square = square_core(&dense, start, opts).unwrap();
+        let fresh = MaxvolOptions {
+            recompute_every: 1,
+            ..opts.clone()
+        };
+        let square = square_core(&dense, start, &fresh).unwrap();
         match k {
             Some(k) if k > phi.ncols() => rect_core(&dense, square, k, opts).unwrap(),
             _ => square,
