@@ -213,21 +213,30 @@ fn main() {
             generated_cage(&crane, "crane", 2000),
         ),
     ];
+    // CAGER_BENCH_ONLY=mvc or =maxvol runs one of the two tables.
+    let only = std::env::var("CAGER_BENCH_ONLY").unwrap_or_default();
     let n = crane.vertices.len();
     println!("### MVC per (point, face), one thread, crane frame 0 ({n} points)\n");
     println!("| cage | #CV | #CF | cager ns | plain Ju 2005 loop ns | cager / plain | max \\|Φ_cager − Φ_plain\\| |");
     println!("|---|---|---|---|---|---|---|");
     let mut phi_500 = None;
-    for (label, cage) in &cages {
+    for (label, cage) in cages.iter().filter(|_| only != "maxvol") {
         let pf = (n * cage.faces.len()) as f64;
-        let (t_ours, phi) = best_of(2, || {
-            one.install(|| {
-                mean_value_coordinates(&cage.vertices, &cage.faces, &crane.vertices).unwrap()
-            })
-        });
-        let (t_plain, plain) = best_of(2, || {
-            plain_mvc(&cage.vertices, &cage.faces, &crane.vertices)
-        });
+        // Interleaved, best of three each: on a shared machine the load changes from run to run.
+        let (mut t_ours, mut t_plain) = (f64::INFINITY, f64::INFINITY);
+        let (mut phi, mut plain) = (Mat::zeros(0, 0), Vec::new());
+        for _ in 0..3 {
+            let (t, p) = best_of(1, || {
+                one.install(|| {
+                    mean_value_coordinates(&cage.vertices, &cage.faces, &crane.vertices).unwrap()
+                })
+            });
+            (t_ours, phi) = (t_ours.min(t), p);
+            let (t, p) = best_of(1, || {
+                plain_mvc(&cage.vertices, &cage.faces, &crane.vertices)
+            });
+            (t_plain, plain) = (t_plain.min(t), p);
+        }
         let m = cage.vertices.len();
         let mut diff = 0.0f64;
         for i in 0..n {
@@ -247,6 +256,13 @@ fn main() {
         }
     }
 
+    if only == "mvc" {
+        return;
+    }
+    let phi_500 = phi_500.unwrap_or_else(|| {
+        let cage = &cages[1].1;
+        mean_value_coordinates(&cage.vertices, &cage.faces, &crane.vertices).unwrap()
+    });
     // The elephant (2775 vertices) subdivided twice: 44k points on the same surface.
     let elephant = read_mesh(&data.join("meshes/elephant.off")).unwrap();
     let ecage = generated_cage(&elephant, "elephant", 1000);
@@ -258,10 +274,7 @@ fn main() {
     println!("| Φ | cager select_handles | swaps | bound | maxvolpy maxvol | bound | same handles, cager / maxvolpy |");
     println!("|---|---|---|---|---|---|---|");
     let opts = MaxvolOptions::default();
-    for (label, phi) in [
-        ("crane", phi_500.expect("a 500-vertex cage")),
-        ("elephant subdivided twice", phi_e),
-    ] {
+    for (label, phi) in [("crane", phi_500), ("elephant subdivided twice", phi_e)] {
         // One run of each at the large size (minutes for maxvolpy), the best of three below.
         let runs = if phi.nrows() * phi.ncols() > 20_000_000 {
             1

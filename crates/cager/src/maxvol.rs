@@ -380,9 +380,14 @@ fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
         }
     }
     let l = lu.L();
-    // Xᵀ with X L₁ = L₂ (the rows below the top block): L₁ᵀ Xᵀ = L₂ᵀ, unit upper triangular.
-    let mut xt = Mat::from_fn(r, n - r, |c, p| l[(r + p, c)]);
-    solve_unit_upper_triangular_in_place(l.get(..r, ..r).transpose(), xt.as_mut(), par());
+    // X with X L₁ = L₂ (the rows below the top block), solved as L₁ᵀ Xᵀ = L₂ᵀ (unit upper
+    // triangular) on the transposed view of X.
+    let mut x = l.get(r.., ..).to_owned();
+    solve_unit_upper_triangular_in_place(
+        l.get(..r, ..r).transpose(),
+        x.as_mut().transpose_mut(),
+        par(),
+    );
     let (fwd, _) = lu.P().arrays();
     let mut b = Dense::zeros(n, r);
     let cpt = b.cols_per_task();
@@ -391,8 +396,8 @@ fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
         .with_min_len(cpt)
         .enumerate()
         .for_each(|(c, col)| {
-            for (p, &i) in fwd[r..].iter().enumerate() {
-                col[i] = xt[(c, p)];
+            for (&i, &v) in fwd[r..].iter().zip(x.col(c).iter()) {
+                col[i] = v;
             }
         });
     Some((fwd[..r].to_vec(), b))
@@ -899,7 +904,11 @@ pub fn select_handles(
     // (right multiplication by an upper triangular matrix keeps P and L: P Φ R⁻¹ = L (U R⁻¹)),
     // and so is B = Pᵀ L L₁⁻¹: the selection of maxvol on Q without computing Q.
     let norms = column_norms(phi)?;
-    let scaled = Dense::from_mat(Mat::from_fn(n, m, |i, c| phi[(i, c)] / norms[c]).as_ref());
+    let mut data = Vec::with_capacity(n * m);
+    for (c, &nc) in norms.iter().enumerate() {
+        data.extend(phi.col(c).iter().map(|x| x / nc));
+    }
+    let scaled = Dense { n, r: m, data };
     let (dense, square) = match lu_start(&scaled) {
         Some((start, mut b)) => {
             let first = set_unit_rows(&mut b, &start);
