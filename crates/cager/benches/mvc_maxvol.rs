@@ -213,7 +213,8 @@ fn main() {
             generated_cage(&crane, "crane", 2000),
         ),
     ];
-    // CAGER_BENCH_ONLY=mvc or =maxvol runs one of the two tables.
+    // CAGER_BENCH_ONLY=mvc or =maxvol runs one of the two tables; =small leaves out the
+    // elephant (about 15 minutes with maxvolpy).
     let only = std::env::var("CAGER_BENCH_ONLY").unwrap_or_default();
     let n = crane.vertices.len();
     println!("### MVC per (point, face), one thread, crane frame 0 ({n} points)\n");
@@ -264,17 +265,25 @@ fn main() {
         mean_value_coordinates(&cage.vertices, &cage.faces, &crane.vertices).unwrap()
     });
     // The elephant (2775 vertices) subdivided twice: 44k points on the same surface.
-    let elephant = read_mesh(&data.join("meshes/elephant.off")).unwrap();
-    let ecage = generated_cage(&elephant, "elephant", 1000);
-    let dense = subdivide(&subdivide(&elephant));
-    let phi_e = mean_value_coordinates(&ecage.vertices, &ecage.faces, &dense.vertices).unwrap();
+    let phi_e = if only == "small" {
+        Mat::zeros(0, 0)
+    } else {
+        let elephant = read_mesh(&data.join("meshes/elephant.off")).unwrap();
+        let ecage = generated_cage(&elephant, "elephant", 1000);
+        let dense = subdivide(&subdivide(&elephant));
+        mean_value_coordinates(&ecage.vertices, &ecage.faces, &dense.vertices).unwrap()
+    };
     let py = std::env::var_os("CAGER_BENCH_MAXVOLPY").map(PathBuf::from);
     let threads = rayon::current_num_threads();
     println!("\n### Square maxvol, δ = 0.01 (maxvolpy: tol = 1.01), {threads} threads\n");
     println!("| Φ | cager select_handles | swaps | bound | maxvolpy maxvol | bound | same handles, cager / maxvolpy |");
     println!("|---|---|---|---|---|---|---|");
     let opts = MaxvolOptions::default();
-    for (label, phi) in [("crane", phi_500), ("elephant subdivided twice", phi_e)] {
+    let mut cases = vec![("crane", phi_500)];
+    if only != "small" {
+        cases.push(("elephant subdivided twice", phi_e));
+    }
+    for (label, phi) in cases {
         // One run of each at the large size (minutes for maxvolpy), the best of three below.
         let runs = if phi.nrows() * phi.ncols() > 20_000_000 {
             1
