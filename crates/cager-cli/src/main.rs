@@ -5,6 +5,7 @@
 #[macro_use]
 mod stdout;
 mod commands;
+mod device;
 mod progress;
 mod summary;
 

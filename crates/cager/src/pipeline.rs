@@ -3,7 +3,7 @@
 
 use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
 use crate::container::{CagerFile, CagerHeader, CagerWriter};
-use crate::coords::{CageCoordinates, Coordinates};
+use crate::coords::Coordinates;
 use crate::fit::{condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
 pub use crate::linalg::reconstruct_block;
@@ -39,6 +39,9 @@ pub struct SequenceOptions {
     /// `params`, so it is skipped here.
     #[serde(skip)]
     pub coords: Coordinates,
+    /// Where mean value Φ is computed: `None` here (f64), or another engine such as a GPU.
+    #[serde(skip)]
+    pub mvc_engine: Option<std::sync::Arc<dyn crate::coords::MeanValueEngine>>,
 }
 
 impl Default for SequenceOptions {
@@ -50,6 +53,7 @@ impl Default for SequenceOptions {
             block: 16,
             allow_outside: false,
             coords: Coordinates::MeanValue,
+            mvc_engine: None,
         }
     }
 }
@@ -212,7 +216,12 @@ pub fn prepare(
     let t1 = Instant::now();
     let phi = options
         .coords
-        .compute(&cage.vertices, &cage.faces, &rest_mesh.vertices)
+        .compute_with(
+            options.mvc_engine.as_deref(),
+            &cage.vertices,
+            &cage.faces,
+            &rest_mesh.vertices,
+        )
         .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
     stage(Stage::Precompute);
     let t2 = Instant::now();

@@ -201,7 +201,7 @@ fn load(a: &CompressArgs) -> Result<Loaded> {
         &source,
         cage_mesh,
         cage,
-        &a.solver.sequence_options(),
+        &a.solver.sequence_options()?,
         &|done, _| bar.set_position(done as u64),
         &mut |_, c| {
             cages.push(c.to_vec());

@@ -2,7 +2,6 @@
 
 use anyhow::Result;
 use cager::cage::prepare_cage;
-use cager::coords::CageCoordinates;
 use cager::io::{read_mesh, write_npy};
 use clap::Args;
 use std::path::PathBuf;
@@ -20,6 +19,8 @@ pub struct CoordsArgs {
     pub output: PathBuf,
     #[command(flatten)]
     pub coords: super::CoordinatesArgs,
+    #[command(flatten)]
+    pub device: super::DeviceArgs,
 }
 
 pub fn run(a: CoordsArgs) -> Result<()> {
@@ -36,10 +37,11 @@ pub fn run(a: CoordsArgs) -> Result<()> {
         );
     }
     let points = read_mesh(&a.points)?.vertices;
+    let engine = a.device.engine(&a.coords)?;
     let phi = a
         .coords
         .coordinates()
-        .compute(&cage.vertices, &cage.faces, &points)
+        .compute_with(engine.as_deref(), &cage.vertices, &cage.faces, &points)
         .map_err(|e| {
             e.context(format!(
                 "points {} in the cage {}",

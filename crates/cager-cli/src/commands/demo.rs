@@ -46,7 +46,7 @@ pub fn run(a: DemoArgs) -> Result<()> {
     };
     let (cage, _) = generate_cage(&rest, &options)?;
     let source = FrameSource::from_md2(md2, "faerie");
-    let options = a.solver.sequence_options();
+    let options = a.solver.sequence_options()?;
     let report = match &a.output {
         Some(path) => {
             fit_to_file(

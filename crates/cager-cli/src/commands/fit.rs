@@ -120,7 +120,7 @@ pub fn run(a: FitArgs) -> Result<()> {
         }
         None => (read_mesh(&a.cage)?, a.cage.display().to_string()),
     };
-    let options = a.solver.sequence_options();
+    let options = a.solver.sequence_options()?;
     let progress = |done, total| stages.steps(done, total);
     let stage = |s: cager::pipeline::Stage| stages.stage(&s.to_string());
     let run = FitRun {

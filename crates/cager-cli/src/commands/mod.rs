@@ -83,6 +83,8 @@ pub struct SolverArgs {
     pub allow_outside: bool,
     #[command(flatten)]
     pub coords: CoordinatesArgs,
+    #[command(flatten)]
+    pub device: DeviceArgs,
 }
 
 /// The cage coordinates of Φ, taken by every command that computes Φ from a cage.
@@ -102,6 +104,15 @@ pub struct CoordinatesArgs {
         default_value_t = cager::coords::DEFAULT_RESOLUTION as u64,
     )]
     pub resolution: u64,
+}
+
+/// Where Φ is computed, taken by the commands that compute mean value coordinates of a mesh.
+#[derive(Args, Clone, Debug, Default)]
+pub struct DeviceArgs {
+    /// Where mean value coordinates are computed: cpu (f64, the reference), gpu (f32; needs a
+    /// binary built with the gpu feature and a GPU) or auto (a hardware GPU when there is one).
+    #[arg(long, value_enum, default_value_t = crate::device::Device::Cpu)]
+    pub device: crate::device::Device,
 }
 
 impl CoordinatesArgs {
@@ -134,9 +145,27 @@ impl CoordinatesArgs {
     }
 }
 
+impl DeviceArgs {
+    /// Where mean value Φ is computed for `coords`: `None` for the CPU. `--device gpu` with
+    /// harmonic coordinates is refused (they are solved on the CPU).
+    pub fn engine(
+        &self,
+        coords: &CoordinatesArgs,
+    ) -> Result<Option<std::sync::Arc<dyn cager::coords::MeanValueEngine>>> {
+        match coords.coordinates() {
+            Coordinates::MeanValue => self.device.mvc_engine(),
+            _ if self.device == crate::device::Device::Gpu => {
+                anyhow::bail!("--device gpu computes mean value coordinates only (--coords mvc)")
+            }
+            _ => Ok(None),
+        }
+    }
+}
+
 impl SolverArgs {
-    pub fn sequence_options(&self) -> SequenceOptions {
-        SequenceOptions {
+    /// The fit's options; opens the GPU when `--device` asks for it.
+    pub fn sequence_options(&self) -> Result<SequenceOptions> {
+        Ok(SequenceOptions {
             fit: FitOptions {
                 tau: self.tau,
                 laplacian: self.laplacian,
@@ -153,8 +182,9 @@ impl SolverArgs {
             strict: self.strict,
             allow_outside: self.allow_outside,
             coords: self.coords.coordinates(),
+            mvc_engine: self.device.engine(&self.coords)?,
             ..SequenceOptions::default()
-        }
+        })
     }
 }
 

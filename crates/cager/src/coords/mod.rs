@@ -39,6 +39,24 @@ pub trait CageCoordinates: Sync {
     ) -> Result<faer::Mat<f64>>;
 }
 
+/// Mean value coordinates computed by another engine (a GPU, through the optional `cager-gpu`
+/// crate), for the commands that choose where Φ is computed; [`MeanValue`] is the reference.
+pub trait MeanValueEngine: Send + Sync + std::fmt::Debug {
+    /// The engine, for messages (e.g. the GPU adapter's name).
+    fn name(&self) -> String;
+
+    /// Φ as [`mean_value_coordinates`] defines it, to the engine's accuracy.
+    ///
+    /// Inputs: `cage_vertices` #CV by 3, `cage_faces` #CF by 3, `points` #P by 3.
+    /// Output: Φ, #P by #CV.
+    fn mean_value_coordinates(
+        &self,
+        cage_vertices: &[Point],
+        cage_faces: &[[usize; 3]],
+        points: &[Point],
+    ) -> Result<faer::Mat<f64>>;
+}
+
 /// Which cage coordinates define Φ, with their parameters: what `--coords` selects and what
 /// `.cager` and `.cgz` files store (name and parameters), so that every reader rebuilds the
 /// same Φ.
@@ -127,6 +145,25 @@ impl Coordinates {
             }
         }
         Ok(c)
+    }
+}
+
+impl Coordinates {
+    /// Φ as [`CageCoordinates::compute`], with mean value coordinates on `engine` when one is
+    /// given (harmonic coordinates are always computed here).
+    pub fn compute_with(
+        &self,
+        engine: Option<&dyn MeanValueEngine>,
+        cage_vertices: &[Point],
+        cage_faces: &[[usize; 3]],
+        points: &[Point],
+    ) -> Result<faer::Mat<f64>> {
+        match (self, engine) {
+            (Coordinates::MeanValue, Some(e)) => {
+                e.mean_value_coordinates(cage_vertices, cage_faces, points)
+            }
+            _ => self.compute(cage_vertices, cage_faces, points),
+        }
     }
 }
 
