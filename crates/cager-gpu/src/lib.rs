@@ -3,9 +3,10 @@
 //! reconstruct or decode frames ([`GpuMatrix::times`]) and maxvol's swap loop
 //! ([`Gpu::square_maxvol_from`]).
 //!
-//! Everything on the GPU is f32 (WGSL has no f64): Φ agrees with cager's f64 MVC to about 1e-6
-//! absolute for points inside the cage (the crane against its 500-face cage: see
-//! `tests/kernels.rs`), products to f32 rounding of the sums. Work is split into tiles of rows
+//! Everything on the GPU is f32 (WGSL has no f64): on the crane against its 500-face cage, Φ
+//! agrees with cager's f64 MVC within 1e-5 on 99.6 % of the rows and 2.6e-4 at worst (points
+//! near the tight cage; `tests/kernels.rs`, docs/coordinates.md), products to f32 rounding of
+//! their sums. Work is split into tiles of rows
 //! so that every buffer fits the device's `max_storage_buffer_binding_size` and
 //! `max_buffer_size`. The CPU code in `cager` stays the reference and the fallback.
 
