@@ -1,6 +1,7 @@
 """The Python package against the CLI (bit for bit) and against the properties of its results."""
 
 import _thread
+import signal
 import threading
 import time
 
@@ -208,14 +209,20 @@ def test_progress_callback_and_its_exception(crane_files, crane_cage):
 def test_ctrl_c_interrupts_a_long_call(py_fit):
     # Φ of 200k points takes seconds; Ctrl-C (SIGINT's handler, as interrupt_main runs it) stops
     # the wait at once.
+    # A process started in the background by a shell inherits SIGINT ignored, and then Python
+    # installs no handler for interrupt_main to run: the test puts Python's own handler in place.
     pts = np.repeat(py_fit.rest_vertices, 20, axis=0)
-    timer = threading.Timer(0.2, _thread.interrupt_main)
-    t0 = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        cager.mean_value_coordinates(py_fit.cage_vertices, py_fit.cage_faces, pts)
-    waited = time.perf_counter() - t0
-    timer.join()
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.2, _thread.interrupt_main)
+        t0 = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            cager.mean_value_coordinates(py_fit.cage_vertices, py_fit.cage_faces, pts)
+        waited = time.perf_counter() - t0
+        timer.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert waited < 2.0
 
 
