@@ -76,7 +76,7 @@ impl Gpu {
     /// Inputs:
     ///   a      n by r matrix, n >= r, finite
     ///   start  r distinct row indices in 0..n with A\[start\] nonsingular
-    ///   opts   options (delta, max_iters, recompute_every as on the CPU)
+    ///   opts   options (delta and max_iters as on the CPU; recompute_every: see below)
     /// Output: Selection (rows\[j\] the row in position j; max_coefficient = max |A A\[rows\]⁻¹|
     /// from a B recomputed from scratch, in f32).
     ///

@@ -14,10 +14,17 @@
 //! of Φ's column space without forming Q: with R⁻¹ upper triangular, the LU factorisation with
 //! partial pivoting of Φ has the same pivot rows and the same L as that of Q, and the starting
 //! B = Pᵀ L L₁⁻¹ comes from L alone (L is bounded by 1 and L₁ is the well-conditioned block that
-//! partial pivoting chose, so B is accurate however ill-conditioned Φ is). The rank-1 updates of
-//! B are recomputed from scratch every [`MaxvolOptions::recompute_every`] steps; before declaring
-//! convergence, the rows of B within 10⁻⁸ of its maximum are recomputed from scratch (all of B
-//! when they show drift), so the reported coefficient is not drift.
+//! partial pivoting chose, so B is accurate however ill-conditioned Φ is).
+//!
+//! Swaps: the rank-1 updates of B are held back and applied up to [`BLOCK`] at a time, in one
+//! pass over B (the pass, not the flops, is what a swap costs on a large B). Between passes the
+//! next swap is still the exact argmax: per tile of [`TILE`] rows and column, the largest |B| of
+//! the last pass plus the held-back updates' largest contributions bounds every entry, and only
+//! the tiles whose bound reaches the best value found are evaluated. So the swaps are those of
+//! the textbook loop. Every [`MaxvolOptions::recompute_every`] swaps a sample of B's rows is
+//! recomputed from scratch, and B with them when they drifted by more than [`DRIFT_TOL`]; before
+//! declaring convergence, the rows of B within 10⁻⁸ of its maximum are recomputed from scratch
+//! (all of B when they show drift), so the reported coefficient is not drift.
 //!
 //! Determinism: repeated runs give identical results. This module's own reductions run in a fixed
 //! order (per-column or per-row results reduced sequentially), independent of the thread count;
@@ -26,11 +33,14 @@
 //! lowest row index (square), or by the lowest row index (rectangular).
 
 use crate::{Error, Result};
-use faer::linalg::solvers::DenseSolveCore;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::factor::{lu_in_place, lu_in_place_scratch};
+use faer::linalg::solvers::{DenseSolveCore, Solve};
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_unit_upper_triangular_in_place,
     solve_upper_triangular_in_place,
 };
+use faer::reborrow::Reborrow;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rayon::prelude::*;
 
@@ -45,6 +55,23 @@ pub const RANK_TOL: f64 = 1e-12;
 /// Minimum number of matrix entries per parallel task (smaller jobs run on one thread).
 const PAR_GRAIN: usize = 1 << 15;
 
+/// Rows per tile of the tile maxima (max |B| over `TILE` rows of one column), which bound B's
+/// entries while rank-1 updates are held back.
+pub const TILE: usize = 128;
+
+/// Most swaps whose rank-1 updates are held back before B is updated in one pass (a rank-BLOCK
+/// update: one read and write of B for BLOCK swaps). Measured in BENCHMARKS.md ("Square maxvol").
+pub const BLOCK: usize = 16;
+
+/// Largest drift of B's recomputed sample rows from their updated values that is left alone;
+/// above it B is recomputed from scratch (the drift seen after 50 swaps is about 1e-15).
+pub const DRIFT_TOL: f64 = 1e-12;
+
+/// Columns per task, and rows per product, of the pass that applies the held-back updates (a
+/// block of B stays in cache from its product to its tile maxima).
+const FLUSH_COLS: usize = 16;
+const FLUSH_ROWS: usize = 32 * TILE;
+
 /// Options of the maxvol iterations.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MaxvolOptions {
@@ -53,8 +80,9 @@ pub struct MaxvolOptions {
     pub delta: f64,
     /// Most swaps of the square phase; 0 means 100 · r. Default 0 (automatic).
     pub max_iters: usize,
-    /// Recompute B (square) or the row norms (rectangular) from scratch every this many rank-1
-    /// updates, so round-off does not drift; 0 means never (the rows of B that could hold its
+    /// Square: every this many swaps, recompute a sample of B's rows from scratch and all of B
+    /// when they drifted by more than [`DRIFT_TOL`]. Rectangular: recompute the row norms from
+    /// scratch every this many added rows. 0 means never (the rows of B that could hold its
     /// maximum are still recomputed before convergence is declared). Default 50.
     pub recompute_every: usize,
 }
@@ -118,10 +146,6 @@ impl Dense {
     #[inline]
     fn at(&self, i: usize, c: usize) -> f64 {
         self.data[c * self.n + i]
-    }
-    /// Row i as a vector of length r.
-    fn row(&self, i: usize) -> Vec<f64> {
-        (0..self.r).map(|c| self.at(i, c)).collect()
     }
     /// Rows `rows` as a |rows| × r matrix.
     fn gather(&self, rows: &[usize]) -> Mat<f64> {
@@ -200,27 +224,6 @@ fn abs_max(x: &[f64]) -> f64 {
     best
 }
 
-/// y ← y − f x, returning max |y_i| of the result (one pass over y).
-#[inline]
-fn axpy_abs_max(y: &mut [f64], f: f64, x: &[f64]) -> f64 {
-    let mut m = [0.0f64; 8];
-    let mut yc = y.chunks_exact_mut(8);
-    let mut xc = x.chunks_exact(8);
-    for (ys, xs) in (&mut yc).zip(&mut xc) {
-        for t in 0..8 {
-            ys[t] -= f * xs[t];
-            let v = ys[t].abs();
-            m[t] = if v > m[t] { v } else { m[t] };
-        }
-    }
-    let mut best = m.iter().fold(0.0f64, |a, &b| if b > a { b } else { a });
-    for (yv, xv) in yc.into_remainder().iter_mut().zip(xc.remainder()) {
-        *yv -= f * xv;
-        best = if yv.abs() > best { yv.abs() } else { best };
-    }
-    best
-}
-
 /// x · y with a fixed-order chunked sum (vectorisable, deterministic).
 #[inline]
 fn dot(x: &[f64], y: &[f64]) -> f64 {
@@ -239,12 +242,14 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
     s
 }
 
-/// (row, column, |value|) of the largest |B_ij| given the per-column maxima: the lowest column
-/// on ties, then the lowest row in that column.
-fn locate_max(b: &Dense, col_max: &[f64]) -> (usize, usize, f64) {
+/// (row, column, |value|) of the largest |B_ij| given B's tile maxima: the lowest column on
+/// ties, then the lowest row in that column.
+fn locate_max(b: &Dense, tm: &[f64]) -> (usize, usize, f64) {
+    let nt = b.n.div_ceil(TILE);
     let mut c_best = 0;
     let mut v = -1.0;
-    for (c, &m) in col_max.iter().enumerate() {
+    for (c, col) in tm.chunks(nt.max(1)).enumerate() {
+        let m = col.iter().fold(0.0f64, |a, &x| if x > a { x } else { a });
         if m > v {
             v = m;
             c_best = c;
@@ -256,8 +261,8 @@ fn locate_max(b: &Dense, col_max: &[f64]) -> (usize, usize, f64) {
 }
 
 /// B = A A\[rows\]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
-/// Returns the location and value of max |B| (see [`locate_max`]).
-fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<(usize, usize, f64)> {
+/// Returns B's tile maxima and the location and value of max |B| (see [`locate_max`]).
+fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<Scan> {
     let inv = inverse_on_rows(a, rows)?;
     faer::linalg::matmul::matmul(
         b.as_mut(),
@@ -345,61 +350,308 @@ fn confirm_max(a: &Dense, rows: &[usize], b: &Dense, val: f64) -> Result<Option<
     Ok(Some(fresh_max))
 }
 
-/// Sets the selected rows of B to their exact unit vectors; returns the location and value of
-/// max |B| (see [`locate_max`]).
-fn set_unit_rows(b: &mut Dense, rows: &[usize]) -> (usize, usize, f64) {
+/// B's tile maxima, tm\[c ⌈n / TILE⌉ + T\] = max |B\[T TILE.., c\]| over the tile's rows, and the
+/// location and value of max |B|.
+struct Scan {
+    tm: Vec<f64>,
+    at: (usize, usize, f64),
+}
+
+/// Sets the selected rows of B to their exact unit vectors; returns its tile maxima and the
+/// location and value of max |B| (see [`locate_max`]).
+fn set_unit_rows(b: &mut Dense, rows: &[usize]) -> Scan {
     let n = b.n;
+    let nt = n.div_ceil(TILE);
     let cpt = b.cols_per_task();
-    let col_max: Vec<f64> = b
-        .data
+    let mut tm = vec![0.0; nt * b.r];
+    b.data
         .par_chunks_mut(n)
+        .zip(tm.par_chunks_mut(nt.max(1)))
         .with_min_len(cpt)
         .enumerate()
-        .map(|(c, col)| {
+        .for_each(|(c, (col, t))| {
             for (p, &i) in rows.iter().enumerate() {
                 col[i] = if p == c { 1.0 } else { 0.0 };
             }
-            abs_max(col)
-        })
-        .collect();
-    locate_max(b, &col_max)
+            for (x, tile) in t.iter_mut().zip(col.chunks(TILE)) {
+                *x = abs_max(tile);
+            }
+        });
+    let at = locate_max(b, &tm);
+    Scan { tm, at }
+}
+
+/// Rank-1 updates of B held back: B_t = B − Σ_{s<t} u_s w_sᵀ, with u_s = B_{s−1}\[:, j_s\] (the
+/// selected rows exact) and w_s = (B_{s−1}\[i_s, :\] − e_{j_s}ᵀ) / B_{s−1}\[i_s, j_s\], and per tile
+/// and column a bound on |B_t|: the tile maximum of B plus Σ_s max_tile |u_s| |w_s\[c\]|.
+struct Delayed {
+    t: usize,
+    /// n × BLOCK, u_s at s n.
+    u: Vec<f64>,
+    /// r × BLOCK, w_s\[c\] at c BLOCK + s.
+    w: Vec<f64>,
+    /// As the tile maxima.
+    bound: Vec<f64>,
+    /// Index of the largest bound (the first on ties).
+    top: usize,
+}
+
+impl Delayed {
+    fn new(n: usize, r: usize) -> Self {
+        Delayed {
+            t: 0,
+            u: vec![0.0; n * BLOCK],
+            w: vec![0.0; r * BLOCK],
+            bound: Vec::new(),
+            top: 0,
+        }
+    }
+
+    /// Starts a block on B with tile maxima `tm`.
+    fn reset(&mut self, tm: Vec<f64>) {
+        self.t = 0;
+        self.bound = tm;
+        self.top = first_max(&self.bound);
+    }
+
+    /// Σ_{s<t} u_s\[i\] w_s\[c\] for the rows i0..i0 + acc.len() of column c, into `acc` (the
+    /// same sums, in the same order, as [`Delayed::value`]; B after the pass that applies them
+    /// agrees to rounding).
+    #[inline]
+    fn sums(&self, n: usize, c: usize, i0: usize, acc: &mut [f64]) {
+        acc.fill(0.0);
+        for s in 0..self.t {
+            let ws = self.w[c * BLOCK + s];
+            let us = &self.u[s * n + i0..s * n + i0 + acc.len()];
+            for (a, u) in acc.iter_mut().zip(us) {
+                *a += ws * u;
+            }
+        }
+    }
+
+    /// B_t\[i, c\].
+    #[inline]
+    fn value(&self, b: &Dense, i: usize, c: usize) -> f64 {
+        let mut acc = 0.0;
+        for s in 0..self.t {
+            acc += self.w[c * BLOCK + s] * self.u[s * b.n + i];
+        }
+        b.at(i, c) - acc
+    }
+
+    /// Holds back the swap of row i into position j (`rows` before the swap): appends u_t and
+    /// w_t and raises the bounds by their contributions.
+    fn push(&mut self, b: &Dense, rows: &[usize], i: usize, j: usize) {
+        let (n, r, t) = (b.n, b.r, self.t);
+        let mut wt: Vec<f64> = (0..r).map(|c| self.value(b, i, c)).collect();
+        let bij = wt[j];
+        wt[j] -= 1.0;
+        let mut ut = vec![0.0; n];
+        for (tile, x) in ut.chunks_mut(TILE).enumerate() {
+            let i0 = tile * TILE;
+            self.sums(n, j, i0, x);
+            for (v, bq) in x.iter_mut().zip(&b.data[j * n + i0..]) {
+                *v = bq - *v;
+            }
+        }
+        for (p, &q) in rows.iter().enumerate() {
+            ut[q] = if p == j { 1.0 } else { 0.0 };
+        }
+        self.u[t * n..(t + 1) * n].copy_from_slice(&ut);
+        for (c, x) in wt.iter().enumerate() {
+            self.w[c * BLOCK + t] = x / bij;
+        }
+        let nt = n.div_ceil(TILE);
+        let umax: Vec<f64> = ut.chunks(TILE).map(abs_max).collect();
+        for c in 0..r {
+            let wc = self.w[c * BLOCK + t].abs();
+            for (x, um) in self.bound[c * nt..(c + 1) * nt].iter_mut().zip(&umax) {
+                *x += um * wc;
+            }
+        }
+        self.top = first_max(&self.bound);
+        self.t += 1;
+    }
+
+    /// The exact argmax of |B_t| over the unselected rows, evaluating only the tiles whose bound
+    /// reaches the best value found; returns (row, column, max |B_t|) with the selected rows'
+    /// unit entries counted (the tie rules of [`locate_max`]), and the number of tiles evaluated.
+    fn argmax(&self, b: &Dense, selected: &[bool]) -> ((usize, usize, f64), usize) {
+        let n = b.n;
+        let nt = n.div_ceil(TILE);
+        let mut best = (-1.0f64, usize::MAX, usize::MAX);
+        let mut acc = [0.0f64; TILE];
+        let mut eval = |p: usize, best: &mut (f64, usize, usize)| {
+            let (c, tile) = (p / nt, p % nt);
+            let i0 = tile * TILE;
+            let len = TILE.min(n - i0);
+            self.sums(n, c, i0, &mut acc[..len]);
+            let col = &b.data[c * n + i0..c * n + i0 + len];
+            for (k, (x, a)) in col.iter().zip(&acc[..len]).enumerate() {
+                let v = (x - a).abs();
+                let i = i0 + k;
+                if !selected[i] && (v > best.0 || (v == best.0 && (c, i) < (best.1, best.2))) {
+                    *best = (v, c, i);
+                }
+            }
+        };
+        // The tile with the largest bound first, for a good threshold.
+        let first = self.top;
+        eval(first, &mut best);
+        let mut evaluated = 1;
+        for (p, &x) in self.bound.iter().enumerate() {
+            // The bound and the values round differently; the margin covers it.
+            if p != first && x * (1.0 + 1e-12) >= best.0 {
+                eval(p, &mut best);
+                evaluated += 1;
+            }
+        }
+        let at = if best.0 > 1.0 {
+            (best.2, best.1, best.0)
+        } else {
+            // A selected row's unit entry is the maximum: max |B| = 1, converged for any δ.
+            (0, 0, 1.0)
+        };
+        (at, evaluated)
+    }
+
+    /// Applies the held-back updates to B in one pass (B ← B − U Wᵀ, a rank-t product per block
+    /// of rows and columns), sets the selected rows (`rows`, after the swaps) to their exact unit
+    /// vectors, and returns B's tile maxima and max |B|.
+    fn flush(&mut self, b: &mut Dense, rows: &[usize]) -> Scan {
+        let (n, r, t) = (b.n, b.r, self.t);
+        let nt = n.div_ceil(TILE);
+        let mut in_tile: Vec<Vec<(usize, usize)>> = vec![Vec::new(); nt];
+        for (p, &q) in rows.iter().enumerate() {
+            in_tile[q / TILE].push((q, p));
+        }
+        let u = MatRef::from_column_major_slice(&self.u, n, BLOCK).get(.., ..t);
+        let w = MatRef::from_row_major_slice(&self.w, r, BLOCK).get(.., ..t);
+        let mut tm = vec![0.0; nt * r];
+        b.data
+            .par_chunks_mut(n * FLUSH_COLS)
+            .zip(tm.par_chunks_mut(nt * FLUSH_COLS))
+            .enumerate()
+            .for_each(|(k, (cols, tms))| {
+                let c0 = k * FLUSH_COLS;
+                let kc = cols.len() / n;
+                let wk = w.get(c0..c0 + kc, ..);
+                for i0 in (0..n).step_by(FLUSH_ROWS) {
+                    let len = FLUSH_ROWS.min(n - i0);
+                    let blk = MatMut::from_column_major_slice_mut(cols, n, kc);
+                    faer::linalg::matmul::matmul(
+                        blk.get_mut(i0..i0 + len, ..),
+                        Accum::Add,
+                        u.get(i0..i0 + len, ..),
+                        wk.transpose(),
+                        -1.0,
+                        Par::Seq,
+                    );
+                    for (dc, col) in cols.chunks_mut(n).enumerate() {
+                        let c = c0 + dc;
+                        for tile in i0 / TILE..(i0 + len).div_ceil(TILE) {
+                            let y = &mut col[tile * TILE..((tile + 1) * TILE).min(n)];
+                            for &(q, p) in &in_tile[tile] {
+                                y[q - tile * TILE] = if p == c { 1.0 } else { 0.0 };
+                            }
+                            tms[dc * nt + tile] = abs_max(y);
+                        }
+                    }
+                }
+            });
+        self.reset(tm.clone());
+        let at = locate_max(b, &tm);
+        Scan { tm, at }
+    }
+}
+
+/// Rows `sample` of a fresh B = A A\[rows\]⁻¹, as the columns of an r × |sample| matrix: one
+/// LU of A\[rows\]ᵀ and a solve (about r³ / 1.5 flops, a third of forming the inverse).
+fn fresh_rows(a: &Dense, rows: &[usize], sample: &[usize]) -> Result<Mat<f64>> {
+    let r = a.r;
+    let sub_t = a.gather(rows).transpose().to_owned();
+    let rhs = Mat::from_fn(r, sample.len(), |k, q| a.at(sample[q], k));
+    let x = sub_t.partial_piv_lu().solve(&rhs);
+    if x.col_iter().any(|c| c.iter().any(|v| !v.is_finite())) {
+        return Err(Error::Numerical(format!(
+            "maxvol: the {r} × {r} submatrix on the selected rows has no finite inverse"
+        )));
+    }
+    Ok(x)
+}
+
+/// Index of the largest entry (the first on ties; 0 when empty or all NaN).
+fn first_max(x: &[f64]) -> usize {
+    let mut best = 0;
+    for (p, &v) in x.iter().enumerate() {
+        if v > x[best] {
+            best = p;
+        }
+    }
+    best
+}
+
+/// max |fresh B − B| over the rows `sample` of B.
+fn sample_drift(a: &Dense, rows: &[usize], b: &Dense, sample: &[usize]) -> Result<f64> {
+    let x = fresh_rows(a, rows, sample)?;
+    let mut drift = 0.0f64;
+    for (q, &i) in sample.iter().enumerate() {
+        for c in 0..a.r {
+            drift = drift.max((x[(c, q)] - b.at(i, c)).abs());
+        }
+    }
+    Ok(drift)
 }
 
 /// The starting rows and B = A A\[rows\]⁻¹ of square maxvol from one LU factorisation of A with
 /// partial pivoting, P A = L U: the rows are the first r pivot rows, and B = Pᵀ L L₁⁻¹ (L₁ the
 /// top r × r block of L), one triangular solve (n r² flops) instead of a second factorisation
-/// and a product. `None` when a pivot fails the rank test of [`lu_pivot_rows`].
+/// and a product. All in B's own buffer: LU in place, the solve on L's lower rows, then the rows
+/// put back in A's order. `None` when a pivot fails the rank test of [`lu_pivot_rows`].
 fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
     let (n, r) = (a.n, a.r);
-    let ar = a.as_ref();
-    let lu = ar.partial_piv_lu();
-    let u = lu.U();
+    let mut b = Dense {
+        n,
+        r,
+        data: a.data.clone(),
+    };
+    let mut fwd = vec![0usize; n];
+    let mut bwd = vec![0usize; n];
+    let mut mem = MemBuffer::new(lu_in_place_scratch::<usize, f64>(
+        n,
+        r,
+        par(),
+        Default::default(),
+    ));
+    lu_in_place(
+        b.as_mut(),
+        &mut fwd,
+        &mut bwd,
+        par(),
+        MemStack::new(&mut mem),
+        Default::default(),
+    );
+    drop(bwd);
     for j in 0..r {
-        if !above(u[(j, j)].abs(), RANK_TOL * col_norm(ar, j)) {
+        if !above(b.at(j, j).abs(), RANK_TOL * col_norm(a.as_ref(), j)) {
             return None;
         }
     }
-    let l = lu.L();
     // X with X L₁ = L₂ (the rows below the top block), solved as L₁ᵀ Xᵀ = L₂ᵀ (unit upper
-    // triangular) on the transposed view of X.
-    let mut x = l.get(r.., ..).to_owned();
-    solve_unit_upper_triangular_in_place(
-        l.get(..r, ..r).transpose(),
-        x.as_mut().transpose_mut(),
-        par(),
-    );
-    let (fwd, _) = lu.P().arrays();
-    let mut b = Dense::zeros(n, r);
+    // triangular: only L₁'s strict lower part is read) on the transposed view of L₂, in place.
+    {
+        let (top, bottom) = b.as_mut().split_at_row_mut(r);
+        solve_unit_upper_triangular_in_place(top.rb().transpose(), bottom.transpose_mut(), par());
+    }
+    // Row p of P A is row fwd[p] of A: B's pivot rows are unit vectors (set by the caller), and
+    // row fwd[p] of B is row p of Pᵀ L L₁⁻¹.
     let cpt = b.cols_per_task();
-    b.data
-        .par_chunks_mut(n)
-        .with_min_len(cpt)
-        .enumerate()
-        .for_each(|(c, col)| {
-            for (&i, &v) in fwd[r..].iter().zip(x.col(c).iter()) {
-                col[i] = v;
-            }
-        });
+    b.data.par_chunks_mut(n).with_min_len(cpt).for_each(|col| {
+        let lower = col.to_vec();
+        for (&i, &v) in fwd[r..].iter().zip(&lower[r..]) {
+            col[i] = v;
+        }
+    });
     Some((fwd[..r].to_vec(), b))
 }
 
@@ -499,29 +751,53 @@ fn square_core(a: &Dense, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Sele
     square_swaps(a, rows, b, start, opts)
 }
 
-/// The swap loop of square maxvol from `rows` and its B = A A\[rows\]⁻¹, with `start` the
-/// location and value of max |B|.
+/// The swap loop of square maxvol from `rows` and its B = A A\[rows\]⁻¹, with `start` its tile
+/// maxima and max |B|.
+///
+/// ```text
+/// (i, j, v) = argmax |B|
+/// while v > 1 + δ:
+///     hold back the swap of row i into position j        (u_t, w_t; bounds raised)
+///     if BLOCK swaps are held back, or finding the argmax among them cost a pass over B:
+///         apply them to B in one pass                    (new tile maxima, exact argmax)
+///         every recompute_every swaps: recompute sample rows, and B if they drifted
+///     else:
+///         (i, j, v) = argmax |B_t| over the tiles whose bound reaches the best found
+/// confirm v on fresh rows of B (or recompute B and go on)
+/// ```
 fn square_swaps(
     a: &Dense,
     mut rows: Vec<usize>,
     mut b: Dense,
-    start: (usize, usize, f64),
+    start: Scan,
     opts: &MaxvolOptions,
 ) -> Result<Selection> {
     let (n, r) = (a.n, a.r);
+    let nt = n.div_ceil(TILE);
     let max_iters = if opts.max_iters == 0 {
         100 * r
     } else {
         opts.max_iters
     };
     let limit = 1.0 + opts.delta;
-    let (mut i, mut j, mut val) = start;
+    let mut selected = vec![false; n];
+    for &q in &rows {
+        selected[q] = true;
+    }
+    let mut held = Delayed::new(n, r);
+    held.reset(start.tm);
+    let (mut i, mut j, mut val) = start.at;
     let mut iterations = 0;
-    let mut since = 0; // swaps since B was last computed from scratch
-    let cpt = b.cols_per_task();
+    let mut fresh = true; // B computed from scratch, no update since
+    let mut since_check = 0; // swaps since the last drift check or recomputation
+    let mut costly = false; // the last lazy argmax evaluated as much as a pass over B
     let converged = loop {
         if val <= limit {
-            if since == 0 {
+            if held.t > 0 {
+                (i, j, val) = held.flush(&mut b, &rows).at;
+                continue;
+            }
+            if fresh {
                 break true;
             }
             // Confirm on fresh rows of B (the updated one may carry drift): the rows that could
@@ -532,50 +808,51 @@ fn square_swaps(
                     break true;
                 }
             }
-            (i, j, val) = compute_b(a, &rows, &mut b)?;
-            since = 0;
+            let scan = compute_b(a, &rows, &mut b)?;
+            held.reset(scan.tm);
+            (i, j, val) = scan.at;
+            fresh = true;
+            since_check = 0;
             continue;
         }
         if iterations >= max_iters {
             break false;
         }
         // Swap row i into position j.
-        let bij = b.at(i, j);
-        let mut v = b.row(i);
-        v[j] -= 1.0;
-        let colj = b.data[j * n..(j + 1) * n].to_vec();
+        held.push(&b, &rows, i, j);
+        selected[rows[j]] = false;
+        selected[i] = true;
         rows[j] = i;
-        let col_max: Vec<f64> = b
-            .data
-            .par_chunks_mut(n)
-            .with_min_len(cpt)
-            .enumerate()
-            .map(|(c, col)| {
-                // Selected rows stay unit vectors exactly: the new row i is e_j (set here, not
-                // updated), the others are untouched since their entry in column j is 0.
-                let f = v[c] / bij;
-                let (lo, rest) = col.split_at_mut(i);
-                let (mid, hi) = rest.split_at_mut(1);
-                mid[0] = if c == j { 1.0 } else { 0.0 };
-                let m = if f != 0.0 {
-                    axpy_abs_max(lo, f, &colj[..i]).max(axpy_abs_max(hi, f, &colj[i + 1..]))
-                } else {
-                    abs_max(lo).max(abs_max(hi))
-                };
-                m.max(mid[0])
-            })
-            .collect();
-        (i, j, val) = locate_max(&b, &col_max);
         iterations += 1;
-        since += 1;
-        if opts.recompute_every > 0 && since >= opts.recompute_every {
-            (i, j, val) = compute_b(a, &rows, &mut b)?;
-            since = 0;
+        since_check += 1;
+        fresh = false;
+        if held.t == BLOCK || costly {
+            (i, j, val) = held.flush(&mut b, &rows).at;
+            costly = false;
+            if opts.recompute_every > 0 && since_check >= opts.recompute_every {
+                // The current argmax row and rows at a fixed stride.
+                let sample: Vec<usize> = std::iter::once(i)
+                    .chain((0..8).map(|k| k * n / 8))
+                    .filter(|&q| !selected[q])
+                    .collect();
+                if sample_drift(a, &rows, &b, &sample)? > DRIFT_TOL {
+                    let scan = compute_b(a, &rows, &mut b)?;
+                    held.reset(scan.tm);
+                    (i, j, val) = scan.at;
+                    fresh = true;
+                }
+                since_check = 0;
+            }
+        } else {
+            let (at, evaluated) = held.argmax(&b, &selected);
+            (i, j, val) = at;
+            // An eighth of B's tiles evaluated: the next swap flushes instead.
+            costly = 8 * evaluated >= nt * r;
         }
     };
-    if since > 0 {
-        // Stopped by max_iters: report the fresh coefficient.
-        val = compute_b(a, &rows, &mut b)?.2;
+    if !converged && !fresh {
+        // Stopped by max_iters: report the fresh coefficient (a converged one is confirmed).
+        val = compute_b(a, &rows, &mut b)?.at.2;
     }
     Ok(Selection {
         rows,
@@ -965,42 +1242,63 @@ pub fn volume_log(a: MatRef<f64>, rows: &[usize]) -> f64 {
 mod tests {
     use super::*;
 
-    /// maxvol on the orthonormal basis Q, formed, with B recomputed from scratch after every
-    /// swap: what `select_handles` computed before it took the pivots and B from Φ's own LU, and
-    /// without relying on the rank-1 updates or the partial confirmation.
+    /// The textbook swap loop: B = A A\[rows\]⁻¹ recomputed from scratch before every swap,
+    /// no held-back updates, no bounds, no partial confirmation.
+    fn plain_square(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Selection {
+        let mut b = Dense::zeros(a.n, a.r);
+        let mut iterations = 0;
+        loop {
+            let (i, j, val) = compute_b(a, &rows, &mut b).unwrap().at;
+            if val <= 1.0 + opts.delta {
+                return Selection {
+                    rows,
+                    iterations,
+                    max_coefficient: val,
+                    converged: true,
+                };
+            }
+            rows[j] = i;
+            iterations += 1;
+        }
+    }
+
+    /// maxvol on the orthonormal basis Q, formed, by the textbook loop: what `select_handles`
+    /// computed before it took the pivots and B from Φ's own LU, and without relying on the
+    /// rank-1 updates, their bounds or the partial confirmation.
     fn on_q(phi: MatRef<f64>, k: Option<usize>, opts: &MaxvolOptions) -> Selection {
         let q = orthonormal_basis(phi, &column_norms(phi).unwrap()).unwrap();
         let start = lu_pivot_rows(q.as_ref(), "test").unwrap();
         let dense = Dense::from_mat(q.as_ref());
-        let fresh = MaxvolOptions {
-            recompute_every: 1,
-            ..opts.clone()
-        };
-        let square = square_core(&dense, start, &fresh).unwrap();
+        let square = plain_square(&dense, start, opts);
         match k {
             Some(k) if k > phi.ncols() => rect_core(&dense, square, k, opts).unwrap(),
             _ => square,
         }
     }
 
-    fn assert_same(phi: MatRef<f64>, k: Option<usize>, what: &str) {
-        let opts = MaxvolOptions::default();
-        let (a, b) = (select_handles(phi, k, &opts).unwrap(), on_q(phi, k, &opts));
+    /// Same rows, swap count and convergence, and coefficients within `tol`.
+    fn assert_equal(a: &Selection, b: &Selection, tol: f64, what: &str) {
         assert_eq!(a.rows, b.rows, "{what}: rows differ");
         assert_eq!(a.iterations, b.iterations, "{what}");
+        assert_eq!(a.converged, b.converged, "{what}");
         let d = (a.max_coefficient - b.max_coefficient).abs();
         assert!(
-            d < 1e-9,
+            d < tol,
             "{what}: max coefficient {} vs {}",
             a.max_coefficient,
             b.max_coefficient
         );
     }
 
-    #[test]
-    fn the_lu_start_selects_what_maxvol_on_the_orthonormal_basis_selects() {
-        // Φ-like rows (inverse-distance weights, rows summing to 1) around random cage points,
-        // two of them 1e-3 apart so that Φ is ill-conditioned.
+    fn assert_same(phi: MatRef<f64>, k: Option<usize>, what: &str) {
+        let opts = MaxvolOptions::default();
+        let (a, b) = (select_handles(phi, k, &opts).unwrap(), on_q(phi, k, &opts));
+        assert_equal(&a, &b, 1e-9, what);
+    }
+
+    /// Φ-like rows (inverse-distance weights, rows summing to 1) of n random points around m
+    /// random cage points, two of them 1e-3 apart so that Φ is ill-conditioned.
+    fn phi_like(n: usize, m: usize) -> Mat<f64> {
         // A linear congruential generator (Knuth's MMIX constants), top 53 bits.
         let mut s: u64 = 1;
         let mut next = || {
@@ -1009,21 +1307,53 @@ mod tests {
                 .wrapping_add(1_442_695_040_888_963_407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
-        for (n, m) in [(400, 20), (3000, 80)] {
-            let pts: Vec<[f64; 3]> = (0..n).map(|_| [next(), next(), next()]).collect();
-            let mut cage: Vec<[f64; 3]> = (0..m)
-                .map(|_| [1.6 * next() - 0.3, 1.6 * next() - 0.3, 1.6 * next() - 0.3])
-                .collect();
-            cage[m - 1] = [cage[0][0] + 1e-3, cage[0][1], cage[0][2]];
-            let phi = Mat::from_fn(n, m, |i, j| {
-                let d2: f64 = (0..3).map(|t| (pts[i][t] - cage[j][t]).powi(2)).sum();
-                let w = |c: &[f64; 3]| {
-                    let e: f64 = (0..3).map(|t| (pts[i][t] - c[t]).powi(2)).sum();
-                    1.0 / (e + 1e-2).powi(2)
+        let pts: Vec<[f64; 3]> = (0..n).map(|_| [next(), next(), next()]).collect();
+        let mut cage: Vec<[f64; 3]> = (0..m)
+            .map(|_| [1.6 * next() - 0.3, 1.6 * next() - 0.3, 1.6 * next() - 0.3])
+            .collect();
+        cage[m - 1] = [cage[0][0] + 1e-3, cage[0][1], cage[0][2]];
+        Mat::from_fn(n, m, |i, j| {
+            let d2: f64 = (0..3).map(|t| (pts[i][t] - cage[j][t]).powi(2)).sum();
+            let w = |c: &[f64; 3]| {
+                let e: f64 = (0..3).map(|t| (pts[i][t] - c[t]).powi(2)).sum();
+                1.0 / (e + 1e-2).powi(2)
+            };
+            let total: f64 = cage.iter().map(w).sum();
+            1.0 / (d2 + 1e-2).powi(2) / total
+        })
+    }
+
+    #[test]
+    fn held_back_updates_make_the_swaps_of_the_textbook_loop() {
+        // From a poor start (evenly spaced rows), so that the swaps run over many blocks and drift
+        // checks; the rows, the swap count and the coefficient must be the textbook loop's.
+        for (n, m, delta) in [(3000, 80, 0.01), (3000, 80, 0.0), (5000, 150, 0.05)] {
+            let phi = phi_like(n, m);
+            let dense = Dense::from_mat(phi.as_ref());
+            let start: Vec<usize> = (0..m).map(|p| p * (n / m)).collect();
+            for every in [0, 1, 50] {
+                let opts = MaxvolOptions {
+                    delta,
+                    recompute_every: every,
+                    ..MaxvolOptions::default()
                 };
-                let total: f64 = cage.iter().map(w).sum();
-                1.0 / (d2 + 1e-2).powi(2) / total
-            });
+                let want = plain_square(&dense, start.clone(), &opts);
+                assert!(
+                    want.iterations > 3 * BLOCK,
+                    "{n} × {m}: {}",
+                    want.iterations
+                );
+                let got = square_maxvol_from(phi.as_ref(), &start, &opts).unwrap();
+                let what = format!("{n} × {m}, δ = {delta}, recompute_every {every}");
+                assert_equal(&got, &want, 1e-12, &what);
+            }
+        }
+    }
+
+    #[test]
+    fn the_lu_start_selects_what_maxvol_on_the_orthonormal_basis_selects() {
+        for (n, m) in [(400, 20), (3000, 80)] {
+            let phi = phi_like(n, m);
             assert_same(phi.as_ref(), None, &format!("{n} × {m}"));
             assert_same(phi.as_ref(), Some(2 * m), &format!("{n} × {m}, rect"));
         }
