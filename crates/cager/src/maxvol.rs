@@ -122,23 +122,12 @@ struct Dense {
 }
 
 impl Dense {
-    fn from_mat(a: MatRef<f64>) -> Self {
-        let (n, r) = a.shape();
-        let mut data = Vec::with_capacity(n * r);
-        for c in 0..r {
-            data.extend(a.col(c).iter().copied());
-        }
-        Dense { n, r, data }
-    }
     fn zeros(n: usize, r: usize) -> Self {
         Dense {
             n,
             r,
             data: vec![0.0; n * r],
         }
-    }
-    fn as_ref(&self) -> MatRef<'_, f64> {
-        MatRef::from_column_major_slice(&self.data, self.n, self.r)
     }
     fn as_mut(&mut self) -> MatMut<'_, f64> {
         MatMut::from_column_major_slice_mut(&mut self.data, self.n, self.r)
@@ -147,13 +136,58 @@ impl Dense {
     fn at(&self, i: usize, c: usize) -> f64 {
         self.data[c * self.n + i]
     }
+    /// Columns per parallel task, so that a task holds about PAR_GRAIN entries.
+    fn cols_per_task(&self) -> usize {
+        (PAR_GRAIN / self.n.max(1)).max(1)
+    }
+}
+
+/// The matrix maxvol runs on, A = Φ D⁻¹ (D: Φ's column norms, or none), read in place: no n × r
+/// copy besides B.
+#[derive(Clone, Copy)]
+struct Source<'a> {
+    n: usize,
+    r: usize,
+    phi: MatRef<'a, f64>,
+    norms: Option<&'a [f64]>,
+}
+
+impl<'a> Source<'a> {
+    fn new(phi: MatRef<'a, f64>, norms: Option<&'a [f64]>) -> Self {
+        let (n, r) = phi.shape();
+        Source { n, r, phi, norms }
+    }
+    #[inline]
+    fn at(&self, i: usize, c: usize) -> f64 {
+        match self.norms {
+            Some(d) => self.phi[(i, c)] / d[c],
+            None => self.phi[(i, c)],
+        }
+    }
     /// Rows `rows` as a |rows| × r matrix.
     fn gather(&self, rows: &[usize]) -> Mat<f64> {
         Mat::from_fn(rows.len(), self.r, |p, c| self.at(rows[p], c))
     }
-    /// Columns per parallel task, so that a task holds about PAR_GRAIN entries.
-    fn cols_per_task(&self) -> usize {
-        (PAR_GRAIN / self.n.max(1)).max(1)
+    /// A as a column-major copy.
+    fn to_dense(self) -> Dense {
+        let mut data = Vec::with_capacity(self.n * self.r);
+        for c in 0..self.r {
+            match self.norms {
+                Some(d) => data.extend(self.phi.col(c).iter().map(|x| x / d[c])),
+                None => data.extend(self.phi.col(c).iter().copied()),
+            }
+        }
+        Dense {
+            n: self.n,
+            r: self.r,
+            data,
+        }
+    }
+    fn col_norm(&self, c: usize) -> f64 {
+        (0..self.n)
+            .map(|i| self.at(i, c).powi(2))
+            .sum::<f64>()
+            .sqrt()
     }
 }
 
@@ -262,21 +296,22 @@ fn locate_max(b: &Dense, tm: &[f64]) -> (usize, usize, f64) {
 
 /// B = A A\[rows\]⁻¹ (n × r) into `b`, with the selected rows set exactly to unit vectors.
 /// Returns B's tile maxima and the location and value of max |B| (see [`locate_max`]).
-fn compute_b(a: &Dense, rows: &[usize], b: &mut Dense) -> Result<Scan> {
-    let inv = inverse_on_rows(a, rows)?;
-    faer::linalg::matmul::matmul(
-        b.as_mut(),
-        Accum::Replace,
-        a.as_ref(),
-        inv.as_ref(),
-        1.0,
-        par(),
-    );
+fn compute_b(a: &Source, rows: &[usize], b: &mut Dense) -> Result<Scan> {
+    let mut inv = inverse_on_rows(a, rows)?;
+    // A A[rows]⁻¹ = Φ (D⁻¹ A[rows]⁻¹).
+    if let Some(d) = a.norms {
+        for c in 0..a.r {
+            for (k, x) in inv.col_mut(c).iter_mut().enumerate() {
+                *x /= d[k];
+            }
+        }
+    }
+    faer::linalg::matmul::matmul(b.as_mut(), Accum::Replace, a.phi, inv.as_ref(), 1.0, par());
     Ok(set_unit_rows(b, rows))
 }
 
 /// A\[rows\]⁻¹ (r × r), or an error when A\[rows\] is (numerically) singular.
-fn inverse_on_rows(a: &Dense, rows: &[usize]) -> Result<Mat<f64>> {
+fn inverse_on_rows(a: &Source, rows: &[usize]) -> Result<Mat<f64>> {
     let r = a.r;
     let sub = a.gather(rows);
     let lu = sub.partial_piv_lu();
@@ -311,7 +346,7 @@ const CONFIRM_MARGIN: f64 = 1e-8;
 /// more than a quarter of the margin (drift larger than assumed: recompute B in full). The drift
 /// of the rows not recomputed is taken to be of the same order as that of the recomputed ones
 /// (the rank-1 updates treat every row alike).
-fn confirm_max(a: &Dense, rows: &[usize], b: &Dense, val: f64) -> Result<Option<f64>> {
+fn confirm_max(a: &Source, rows: &[usize], b: &Dense, val: f64) -> Result<Option<f64>> {
     let (n, r) = (b.n, b.r);
     let mut row_max = vec![0.0f64; n];
     for c in 0..r {
@@ -567,7 +602,7 @@ impl Delayed {
 
 /// Rows `sample` of a fresh B = A A\[rows\]⁻¹, as the columns of an r × |sample| matrix: one
 /// LU of A\[rows\]ᵀ and a solve (about r³ / 1.5 flops, a third of forming the inverse).
-fn fresh_rows(a: &Dense, rows: &[usize], sample: &[usize]) -> Result<Mat<f64>> {
+fn fresh_rows(a: &Source, rows: &[usize], sample: &[usize]) -> Result<Mat<f64>> {
     let r = a.r;
     let sub_t = a.gather(rows).transpose().to_owned();
     let rhs = Mat::from_fn(r, sample.len(), |k, q| a.at(sample[q], k));
@@ -592,7 +627,7 @@ fn first_max(x: &[f64]) -> usize {
 }
 
 /// max |fresh B − B| over the rows `sample` of B.
-fn sample_drift(a: &Dense, rows: &[usize], b: &Dense, sample: &[usize]) -> Result<f64> {
+fn sample_drift(a: &Source, rows: &[usize], b: &Dense, sample: &[usize]) -> Result<f64> {
     let x = fresh_rows(a, rows, sample)?;
     let mut drift = 0.0f64;
     for (q, &i) in sample.iter().enumerate() {
@@ -608,13 +643,9 @@ fn sample_drift(a: &Dense, rows: &[usize], b: &Dense, sample: &[usize]) -> Resul
 /// top r × r block of L), one triangular solve (n r² flops) instead of a second factorisation
 /// and a product. All in B's own buffer: LU in place, the solve on L's lower rows, then the rows
 /// put back in A's order. `None` when a pivot fails the rank test of [`lu_pivot_rows`].
-fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
+fn lu_start(a: &Source) -> Option<(Vec<usize>, Dense)> {
     let (n, r) = (a.n, a.r);
-    let mut b = Dense {
-        n,
-        r,
-        data: a.data.clone(),
-    };
+    let mut b = a.to_dense();
     let mut fwd = vec![0usize; n];
     let mut bwd = vec![0usize; n];
     let mut mem = MemBuffer::new(lu_in_place_scratch::<usize, f64>(
@@ -633,7 +664,7 @@ fn lu_start(a: &Dense) -> Option<(Vec<usize>, Dense)> {
     );
     drop(bwd);
     for j in 0..r {
-        if !above(b.at(j, j).abs(), RANK_TOL * col_norm(a.as_ref(), j)) {
+        if !above(b.at(j, j).abs(), RANK_TOL * a.col_norm(j)) {
             return None;
         }
     }
@@ -702,7 +733,7 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
     let start = lu_pivot_rows(a, "square_maxvol")?;
-    square_core(&Dense::from_mat(a), start, opts)
+    square_core(&Source::new(a, None), start, opts)
 }
 
 /// Square maxvol from given starting rows (a warm start, or a start chosen for a test).
@@ -742,10 +773,10 @@ pub fn square_maxvol_from(
             )));
         }
     }
-    square_core(&Dense::from_mat(a), start.to_vec(), opts)
+    square_core(&Source::new(a, None), start.to_vec(), opts)
 }
 
-fn square_core(a: &Dense, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
+fn square_core(a: &Source, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
     let mut b = Dense::zeros(a.n, a.r);
     let start = compute_b(a, &rows, &mut b)?;
     square_swaps(a, rows, b, start, opts)
@@ -766,7 +797,7 @@ fn square_core(a: &Dense, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Sele
 /// confirm v on fresh rows of B (or recompute B and go on)
 /// ```
 fn square_swaps(
-    a: &Dense,
+    a: &Source,
     mut rows: Vec<usize>,
     mut b: Dense,
     start: Scan,
@@ -893,9 +924,9 @@ pub fn rect_maxvol(a: MatRef<f64>, k: usize, opts: &MaxvolOptions) -> Result<Sel
     }
     check_finite(a, "rect_maxvol")?;
     let start = lu_pivot_rows(a, "rect_maxvol")?;
-    let dense = Dense::from_mat(a);
-    let square = square_core(&dense, start, opts)?;
-    rect_core(&dense, square, k, opts)
+    let source = Source::new(a, None);
+    let square = square_core(&source, start, opts)?;
+    rect_core(&source, square, k, opts)
 }
 
 /// Row-major dense n × r matrix (row i contiguous), for the row-wise updates of rect_maxvol.
@@ -906,12 +937,12 @@ struct RowMajor {
 }
 
 impl RowMajor {
-    fn from_dense(a: &Dense) -> Self {
+    fn from_source(a: &Source) -> Self {
         let (n, r) = (a.n, a.r);
         let mut data = vec![0.0; n * r];
-        for c in 0..r {
-            for (i, &x) in a.data[c * n..(c + 1) * n].iter().enumerate() {
-                data[i * r + c] = x;
+        for (i, row) in data.chunks_exact_mut(r.max(1)).enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                *x = a.at(i, c);
             }
         }
         RowMajor { n, r, data }
@@ -957,9 +988,9 @@ fn compute_rect(a: &RowMajor, rows: &[usize], z: &mut RowMajor, l: &mut [f64]) -
     Ok(())
 }
 
-fn rect_core(a: &Dense, square: Selection, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
+fn rect_core(a: &Source, square: Selection, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
     let (n, r) = (a.n, a.r);
-    let a = RowMajor::from_dense(a);
+    let a = RowMajor::from_source(a);
     let mut rows = square.rows;
     let mut selected = vec![false; n];
     for &i in &rows {
@@ -1181,33 +1212,26 @@ pub fn select_handles(
     // (right multiplication by an upper triangular matrix keeps P and L: P Φ R⁻¹ = L (U R⁻¹)),
     // and so is B = Pᵀ L L₁⁻¹: the selection of maxvol on Q without computing Q.
     let norms = column_norms(phi)?;
-    let mut data = Vec::with_capacity(n * m);
-    for (c, &nc) in norms.iter().enumerate() {
-        data.extend(phi.col(c).iter().map(|x| x / nc));
-    }
-    let scaled = Dense { n, r: m, data };
-    let (dense, square) = match lu_start(&scaled) {
+    let scaled = Source::new(phi, Some(&norms));
+    let q;
+    let (source, square) = match lu_start(&scaled) {
         Some((start, mut b)) => {
             let first = set_unit_rows(&mut b, &start);
-            let square = square_swaps(&scaled, start, b, first, opts)?;
-            (scaled, square)
+            (scaled, square_swaps(&scaled, start, b, first, opts)?)
         }
         None => {
             // (Nearly) rank deficient by the LU test: the QR names the column at fault, or
             // finds the rank full after all and runs maxvol on Q.
-            drop(scaled);
-            let q = orthonormal_basis(phi, &norms)?;
+            q = orthonormal_basis(phi, &norms)?;
             let start = lu_pivot_rows(q.as_ref(), "select_handles")?;
-            let dense = Dense::from_mat(q.as_ref());
-            drop(q);
-            let square = square_core(&dense, start, opts)?;
-            (dense, square)
+            let source = Source::new(q.as_ref(), None);
+            (source, square_core(&source, start, opts)?)
         }
     };
     if k == m {
         Ok(square)
     } else {
-        rect_core(&dense, square, k, opts)
+        rect_core(&source, square, k, opts)
     }
 }
 
@@ -1244,7 +1268,7 @@ mod tests {
 
     /// The textbook swap loop: B = A A\[rows\]⁻¹ recomputed from scratch before every swap,
     /// no held-back updates, no bounds, no partial confirmation.
-    fn plain_square(a: &Dense, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Selection {
+    fn plain_square(a: &Source, mut rows: Vec<usize>, opts: &MaxvolOptions) -> Selection {
         let mut b = Dense::zeros(a.n, a.r);
         let mut iterations = 0;
         loop {
@@ -1268,7 +1292,7 @@ mod tests {
     fn on_q(phi: MatRef<f64>, k: Option<usize>, opts: &MaxvolOptions) -> Selection {
         let q = orthonormal_basis(phi, &column_norms(phi).unwrap()).unwrap();
         let start = lu_pivot_rows(q.as_ref(), "test").unwrap();
-        let dense = Dense::from_mat(q.as_ref());
+        let dense = Source::new(q.as_ref(), None);
         let square = plain_square(&dense, start, opts);
         match k {
             Some(k) if k > phi.ncols() => rect_core(&dense, square, k, opts).unwrap(),
@@ -1329,7 +1353,7 @@ mod tests {
         // checks; the rows, the swap count and the coefficient must be the textbook loop's.
         for (n, m, delta) in [(3000, 80, 0.01), (3000, 80, 0.0), (5000, 150, 0.05)] {
             let phi = phi_like(n, m);
-            let dense = Dense::from_mat(phi.as_ref());
+            let dense = Source::new(phi.as_ref(), None);
             let start: Vec<usize> = (0..m).map(|p| p * (n / m)).collect();
             for every in [0, 1, 50] {
                 let opts = MaxvolOptions {
@@ -1348,6 +1372,32 @@ mod tests {
                 assert_equal(&got, &want, 1e-12, &what);
             }
         }
+    }
+
+    #[test]
+    fn a_stopped_selection_reports_the_coefficient_of_unscaled_phi() {
+        // Columns of very different sizes: B is computed from Φ itself and the column norms,
+        // which must give max |Φ Φ[rows]⁻¹| of Φ as it is.
+        let phi = phi_like(3000, 80);
+        let phi = Mat::from_fn(3000, 80, |i, c| phi[(i, c)] * 10f64.powi(c as i32 % 7 - 3));
+        let opts = MaxvolOptions {
+            max_iters: 1,
+            delta: 0.0,
+            ..MaxvolOptions::default()
+        };
+        let s = select_handles(phi.as_ref(), None, &opts).unwrap();
+        assert!(!s.converged && s.iterations == 1, "{s:?}");
+        let sub = Mat::from_fn(80, 80, |p, c| phi[(s.rows[p], c)]);
+        let b = &phi * sub.partial_piv_lu().inverse();
+        let want = b
+            .col_iter()
+            .flat_map(|c| c.iter().map(|x| x.abs()).collect::<Vec<_>>())
+            .fold(0.0f64, f64::max);
+        assert!(
+            (s.max_coefficient - want).abs() < 1e-9 * want,
+            "{} vs {want}",
+            s.max_coefficient
+        );
     }
 
     #[test]
