@@ -1,5 +1,6 @@
 //! Where the fit's precompute goes at one size, dense factor against compact, in one run: Φ,
-//! one thin SVD of Φ, square maxvol on its U, the whole dense precompute, the whole compact
+//! one thin SVD of Φ, square maxvol on Φ (the fit's handles) and, for comparison, on the SVD's
+//! U (a start of hundreds of swaps), the whole dense precompute, the whole compact
 //! precompute, and the cages both give on a few frames (RMS and max difference, % of the rest
 //! cage's diagonal). Peak memory: run under `/usr/bin/time -v` with one factor only.
 //!

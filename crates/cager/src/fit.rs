@@ -680,9 +680,10 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
     let mut secs = 0.0;
     let (rows, handles, basis) = match options.rows {
         FitRows::AllVertices => {
-            // Φ's own SVD gives an orthonormal basis of its columns: maxvol on U picks the
-            // same rows as on Φ and saves select_handles its QR. A (nearly) rank-deficient Φ
-            // goes through select_handles, whose error names the cage vertex at fault.
+            // Maxvol's B = Φ Φ[I]⁻¹ does not depend on the basis of Φ's columns, so it runs on
+            // Φ itself: Φ's LU pivots start it a few swaps from the end (15 at 10k × 1000),
+            // where those of the SVD's U take hundreds (300). A (nearly) rank-deficient Φ goes
+            // through select_handles, whose error names the cage vertex at fault.
             let small = n.saturating_mul(m) < COMPACT_MIN_ENTRIES;
             let compact = if options.factor == FitFactor::Dense
                 || (options.factor == FitFactor::Auto && small)
@@ -692,31 +693,17 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
                 let (sigma, v) = tall_right_svd(phi, "the fitted rows")?;
                 compact_fits(&sigma, n, options)?.then_some(Basis::Right { sigma, v })
             };
-            let handles = match &compact {
-                // Maxvol's B = Φ Φ[I]⁻¹ does not depend on the basis of Φ's columns: on Φ
-                // itself it needs no U (its start, Φ's LU pivots, may differ from U's).
-                Some(Basis::Right { sigma, .. }) if sigma[m - 1] > 1e-10 * sigma[0] => {
-                    timed(&mut secs, || square_maxvol(phi, &mv))?.rows
-                }
-                Some(_) => timed(&mut secs, || select_handles(phi, None, &mv))?.rows,
-                None => Vec::new(),
+            let basis = match compact {
+                Some(basis) => basis,
+                None => Basis::Full(thin_svd(phi, "the fitted rows")?),
             };
-            if let Some(basis) = compact {
-                return Ok(Selected {
-                    rows: (0..n).collect(),
-                    handles,
-                    basis,
-                    handle_seconds: secs,
-                });
-            }
-            let svd = thin_svd(phi, "the fitted rows")?;
-            let (s1, sm) = (svd.S()[0], svd.S()[m - 1]);
-            let handles = if sm > 1e-10 * s1 {
-                timed(&mut secs, || square_maxvol(svd.U(), &mv))?.rows
+            let sigma = basis.sigma();
+            let handles = if sigma[m - 1] > 1e-10 * sigma[0] {
+                timed(&mut secs, || square_maxvol(phi, &mv))?.rows
             } else {
                 timed(&mut secs, || select_handles(phi, None, &mv))?.rows
             };
-            ((0..n).collect(), handles, Basis::Full(svd))
+            ((0..n).collect(), handles, basis)
         }
         FitRows::Handles => {
             let handles = timed(&mut secs, || select_handles(phi, None, &mv))?.rows;

@@ -714,9 +714,9 @@ fn lu_pivot_rows(a: MatRef<f64>, what: &str) -> Result<Vec<usize>> {
 /// Square maxvol: r rows of A whose r × r submatrix is dominant (quasi-maximal volume).
 ///
 /// Starts from the pivot rows of A's LU factorisation with partial pivoting (already a good
-/// submatrix), then swaps greedily: (i, j) = argmax |B_ij| of B = A A\[I\]⁻¹; while |B_ij| > 1 + δ,
-/// row i replaces position j (multiplying |det A\[I\]| by |B_ij|) and B gets the rank-1 update
-/// B ← B − B\[:,j\] (B\[i,:\] − e_jᵀ) / B_ij, O(n r) per swap.
+/// submatrix; B = A A\[I\]⁻¹ comes from the same LU), then swaps greedily: (i, j) = argmax |B_ij|;
+/// while |B_ij| > 1 + δ, row i replaces position j (multiplying |det A\[I\]| by |B_ij|) and B
+/// gets the rank-1 update B ← B − B\[:,j\] (B\[i,:\] − e_jᵀ) / B_ij, O(n r) per swap.
 ///
 /// Inputs:
 ///   a     n by r matrix, n >= r, finite, of full column rank
@@ -732,8 +732,18 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
     check_options(opts)?;
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
-    let start = lu_pivot_rows(a, "square_maxvol")?;
-    square_core(&Source::new(a, None), start, opts)
+    let source = Source::new(a, None);
+    match lu_start(&source) {
+        Some((start, mut b)) => {
+            let first = set_unit_rows(&mut b, &start);
+            square_swaps(&source, start, b, first, opts)
+        }
+        None => {
+            // The LU's rank test failed: its message names the column.
+            let start = lu_pivot_rows(a, "square_maxvol")?;
+            square_core(&source, start, opts)
+        }
+    }
 }
 
 /// Square maxvol from given starting rows (a warm start, or a start chosen for a test).

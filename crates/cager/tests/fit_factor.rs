@@ -40,6 +40,8 @@ fn factor_gap(cage: &TriMesh, phi: &Mat<f64>, frames: &[Vec<Point>], opts: &FitO
     let (dense, compact) = (fit(FitFactor::Dense), fit(FitFactor::Compact));
     assert!(!dense.is_compact() && compact.is_compact());
     assert_eq!(dense.regularised(), compact.regularised());
+    // Both paths pick the handles by square maxvol on Φ itself.
+    assert_eq!(dense.handles(), compact.handles());
     let refs: Vec<&[Point]> = frames.iter().map(Vec::as_slice).collect();
     let (a, b) = (
         dense.solve_block(&refs, None),
