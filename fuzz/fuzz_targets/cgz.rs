@@ -18,7 +18,8 @@ fn check(data: &[u8]) {
     let n = dec.vertex_count();
     cager_fuzz::check_mesh(dec.rest_mesh());
     cager_fuzz::check_mesh(dec.rest_cage());
-    for (_, frame) in dec.frames() {
+    for f in dec.frames() {
+        let (_, frame) = f.expect("a decoder that opened decodes every frame on the CPU");
         assert_eq!(frame.len(), n);
         cager_fuzz::check_points(&frame);
     }

@@ -717,7 +717,7 @@ fn decoded<'py>(py: Python<'py>, dec: Decoder) -> PyResult<Bound<'py, PyTuple>> 
             if cancel.load(Ordering::Relaxed) {
                 return Err(cancelled());
             }
-            out.extend(dec.decode_block(b));
+            out.extend(dec.decode_block(b)?);
         }
         Ok(out)
     })?;

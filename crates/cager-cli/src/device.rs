@@ -1,10 +1,14 @@
-//! `--device cpu|gpu|auto`: where the commands that compute Φ compute mean value coordinates.
+//! `--device cpu|gpu|auto`: where the commands that compute Φ compute mean value coordinates,
+//! and where `reconstruct` and `decompress` compute their meshes Φ C.
 //!
 //! The GPU engine (the `cager-gpu` crate: wgpu compute, f32) exists only in a binary built with
 //! the `gpu` feature; `cpu` (cager's f64 MVC) always works.
 
 use anyhow::Result;
 use cager::coords::MeanValueEngine;
+use cager::pipeline::CageProduct;
+use cager::{Point, TriMesh};
+use faer::MatRef;
 use std::sync::Arc;
 
 /// Where mean value coordinates are computed.
@@ -37,6 +41,47 @@ impl Device {
     }
 }
 
+/// What the GPU's Φ for [`Device::cage_product`] is made from.
+// Read by the GPU engine only: a build without the feature refuses before looking.
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+#[derive(Clone, Copy)]
+pub enum PhiFrom<'a> {
+    /// The mean value coordinates of these points in this cage, computed on the GPU (so the
+    /// host never holds Φ).
+    MeanValue(&'a TriMesh, &'a [Point]),
+    /// Φ computed on the host, uploaded.
+    Host(MatRef<'a, f64>),
+}
+
+impl Device {
+    /// Where `reconstruct` and `decompress` compute Φ C_k: `None` for the CPU's f64 Φ. Says on
+    /// stderr which GPU computes.
+    pub fn cage_product(self, phi: PhiFrom<'_>) -> Result<Option<Box<dyn CageProduct>>> {
+        let product = match self {
+            Device::Cpu => return Ok(None),
+            Device::Gpu => gpu::product(false, phi)?,
+            Device::Auto => match gpu::product(true, phi) {
+                Ok(p) => p,
+                Err(e) => {
+                    if !gpu::is_no_gpu(&e) {
+                        eprintln!("note: the GPU cannot compute the meshes ({e:#}): on the CPU");
+                    }
+                    return Ok(None);
+                }
+            },
+        };
+        eprintln!(
+            "meshes Φ · C on the GPU (f32): {}{}",
+            product.name(),
+            match phi {
+                PhiFrom::MeanValue(..) => ", mean value Φ computed there",
+                PhiFrom::Host(_) => "",
+            }
+        );
+        Ok(Some(product))
+    }
+}
+
 #[cfg(feature = "gpu")]
 mod gpu {
     use anyhow::Result;
@@ -65,11 +110,46 @@ mod gpu {
 
     /// Opens the GPU; with `hardware_only` a software adapter counts as none.
     pub fn open(hardware_only: bool) -> Result<Arc<dyn MeanValueEngine>> {
-        let gpu = cager_gpu::Gpu::new()?;
+        Ok(Arc::new(Engine(device(hardware_only)?)))
+    }
+
+    /// The GPU, or [`NoGpu`] when there is none (or only a software one and `hardware_only`).
+    fn device(hardware_only: bool) -> Result<cager_gpu::Gpu> {
+        let gpu = cager_gpu::Gpu::new().map_err(|e| anyhow::Error::new(NoGpu(e.to_string())))?;
         if hardware_only && gpu.is_software() {
-            anyhow::bail!("only a software GPU adapter: {}", gpu.name());
+            return Err(NoGpu(format!("only a software GPU adapter: {}", gpu.name())).into());
         }
-        Ok(Arc::new(Engine(gpu)))
+        Ok(gpu)
+    }
+
+    /// No (suitable) GPU: `--device auto` then takes the CPU.
+    #[derive(Debug)]
+    struct NoGpu(String);
+
+    impl std::fmt::Display for NoGpu {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str(&self.0)
+        }
+    }
+
+    impl std::error::Error for NoGpu {}
+
+    pub fn is_no_gpu(e: &anyhow::Error) -> bool {
+        e.is::<NoGpu>()
+    }
+
+    /// Φ on the GPU (see [`super::Device::cage_product`]).
+    pub fn product(
+        hardware_only: bool,
+        phi: super::PhiFrom<'_>,
+    ) -> Result<Box<dyn cager::pipeline::CageProduct>> {
+        let gpu = device(hardware_only)?;
+        Ok(Box::new(match phi {
+            super::PhiFrom::MeanValue(cage, points) => {
+                cager_gpu::GpuProduct::mean_value(gpu, &cage.vertices, &cage.faces, points)?
+            }
+            super::PhiFrom::Host(phi) => cager_gpu::GpuProduct::new(gpu, phi)?,
+        }))
     }
 }
 
@@ -79,10 +159,33 @@ mod gpu {
     use cager::coords::MeanValueEngine;
     use std::sync::Arc;
 
+    /// No GPU in this build: `--device auto` then takes the CPU.
+    #[derive(Debug)]
+    struct NoGpu;
+
+    impl std::fmt::Display for NoGpu {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str(
+                "--device gpu: this cager was built without the gpu feature (cargo build -p \
+                 cager-cli --features gpu); use --device cpu",
+            )
+        }
+    }
+
+    impl std::error::Error for NoGpu {}
+
     pub fn open(_hardware_only: bool) -> Result<Arc<dyn MeanValueEngine>> {
-        anyhow::bail!(
-            "--device gpu: this cager was built without the gpu feature (cargo build -p \
-             cager-cli --features gpu); use --device cpu"
-        )
+        Err(NoGpu.into())
+    }
+
+    pub fn is_no_gpu(e: &anyhow::Error) -> bool {
+        e.is::<NoGpu>()
+    }
+
+    pub fn product(
+        _hardware_only: bool,
+        _phi: super::PhiFrom<'_>,
+    ) -> Result<Box<dyn cager::pipeline::CageProduct>> {
+        Err(NoGpu.into())
     }
 }

@@ -14,7 +14,7 @@ mod matmul;
 mod maxvol;
 mod mvc;
 
-pub use matmul::GpuMatrix;
+pub use matmul::{GpuMatrix, GpuProduct};
 pub use mvc::MvcCage;
 
 use cager::{Error, Result};

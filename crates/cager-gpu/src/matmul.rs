@@ -161,3 +161,62 @@ impl Gpu {
         Ok(frames)
     }
 }
+
+/// Φ held on the GPU for [`cager::pipeline::CageProduct`]: `reconstruct` and `decompress`
+/// compute their meshes Φ C_k there (f32, widened to f64).
+#[derive(Debug)]
+pub struct GpuProduct {
+    gpu: Gpu,
+    phi: GpuMatrix,
+}
+
+impl GpuProduct {
+    /// Uploads Φ (n by m, computed elsewhere) as f32.
+    pub fn new(gpu: Gpu, phi: MatRef<f64>) -> Result<Self> {
+        let phi = gpu.upload(phi)?;
+        Ok(GpuProduct { gpu, phi })
+    }
+
+    /// Mean value coordinates of `points` (n by 3) in the cage (`cage_vertices` m by 3,
+    /// `cage_faces` by 3), computed on the GPU and kept there: Φ never visits the host.
+    pub fn mean_value(
+        gpu: Gpu,
+        cage_vertices: &[Point],
+        cage_faces: &[[usize; 3]],
+        points: &[Point],
+    ) -> Result<Self> {
+        let cage = gpu.mvc_cage(cage_vertices, cage_faces)?;
+        let phi = gpu.mvc_matrix(&cage, points)?;
+        Ok(GpuProduct { gpu, phi })
+    }
+
+    /// The GPU that holds Φ.
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+}
+
+impl cager::pipeline::CageProduct for GpuProduct {
+    fn name(&self) -> String {
+        self.gpu.name()
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.phi.nrows()
+    }
+
+    /// Errors also when a mesh vertex comes out non-finite (a Φ row the GPU could not compute:
+    /// a degenerate cage, or a point far outside it), naming the vertex.
+    fn reconstruct(&self, cages: &[Vec<Point>]) -> Result<Vec<Vec<Point>>> {
+        let meshes = self.gpu.reconstruct(&self.phi, cages)?;
+        for (k, x) in meshes.iter().enumerate() {
+            if let Some(i) = x.iter().position(|p| p.iter().any(|c| !c.is_finite())) {
+                return Err(Error::Numerical(format!(
+                    "GPU reconstruction: mesh vertex {i} of cage {k} is not finite (its \
+                     coordinates are not: a degenerate cage, or a point far outside it)"
+                )));
+            }
+        }
+        Ok(meshes)
+    }
+}

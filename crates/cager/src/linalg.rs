@@ -158,6 +158,45 @@ pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>
         .collect()
 }
 
+/// A held Φ (n by m) that turns cages into meshes, Φ C_k: the CPU's f64 product
+/// ([`reconstruct_block`] on a `Mat<f64>`), or a backend's own copy (e.g. f32 on a GPU).
+pub trait CageProduct: Send + Sync {
+    /// Where the products run, for messages (e.g. the GPU adapter's name).
+    fn name(&self) -> String;
+
+    /// Number of mesh vertices n (Φ's rows).
+    fn vertex_count(&self) -> usize;
+
+    /// Meshes Φ C_k of several cages.
+    ///
+    /// * `cages`  B cages, m by 3 each
+    ///
+    /// Returns B meshes, n by 3 each; errors when a cage has other than m vertices or the
+    /// backend fails.
+    fn reconstruct(&self, cages: &[Vec<Point>]) -> Result<Vec<Vec<Point>>>;
+}
+
+impl CageProduct for Mat<f64> {
+    fn name(&self) -> String {
+        "CPU".into()
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.nrows()
+    }
+
+    fn reconstruct(&self, cages: &[Vec<Point>]) -> Result<Vec<Vec<Point>>> {
+        let m = self.ncols();
+        if let Some((k, c)) = cages.iter().enumerate().find(|(_, c)| c.len() != m) {
+            return Err(Error::Invalid(format!(
+                "cage {k} has {} vertices, Φ has {m} columns",
+                c.len()
+            )));
+        }
+        Ok(reconstruct_block(self, cages))
+    }
+}
+
 /// Sparse Cholesky factor of the symmetric positive definite `a` (its lower triangle is read);
 /// `what` names the matrix in the error.
 pub(crate) fn sparse_cholesky(

@@ -6,7 +6,7 @@ use crate::container::{CagerFile, CagerHeader, CagerWriter};
 use crate::coords::Coordinates;
 use crate::fit::{condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
-pub use crate::linalg::reconstruct_block;
+pub use crate::linalg::{reconstruct_block, CageProduct};
 use crate::mesh::bounding_box_diagonal;
 use crate::metrics::{
     compression, jitter_ratio, Compression, ErrorAccumulator, FrameError, MotionAccumulator,

@@ -153,7 +153,10 @@ fn decoded_errors(
     let dec = Decoder::from_bytes(bytes, Path::new("test.cgz")).unwrap();
     assert_eq!(dec.frame_count(), reference.len());
     dec.frames()
-        .map(|(k, x)| frame_error(&reference[k], &x, diag))
+        .map(|f| {
+            let (k, x) = f.unwrap();
+            frame_error(&reference[k], &x, diag)
+        })
         .collect()
 }
 
@@ -668,7 +671,8 @@ fn rate_distortion() {
         let open = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
         let mut sink = 0.0f64;
-        for (_, x) in dec.frames() {
+        for f in dec.frames() {
+            let (_, x) = f.unwrap();
             sink += x[0][0];
         }
         let mem = t1.elapsed().as_secs_f64();
@@ -677,7 +681,8 @@ fn rate_distortion() {
         let (b02, _) = compress(&input, &bounded(0.1, ErrorKind::Rms), &no_progress).unwrap();
         let dec_r = Decoder::from_bytes(&b02, Path::new("bench.cgz")).unwrap();
         let t2 = Instant::now();
-        for (_, x) in dec_r.frames() {
+        for f in dec_r.frames() {
+            let (_, x) = f.unwrap();
             sink += x[0][0];
         }
         let mem_r = t2.elapsed().as_secs_f64();

@@ -1,6 +1,7 @@
 //! `cager compress` and `cager decompress`: .cager (or frames + cage) → .cgz → frames.
 
 use super::{open_frames_with, print_json, FrameInputArgs, SolverArgs};
+use crate::device::PhiFrom;
 use crate::progress;
 use anyhow::{bail, Context, Result};
 use cager::codec::{
@@ -82,6 +83,8 @@ pub struct DecompressArgs {
     /// Print the summary as JSON (no progress bar).
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub device: super::ProductDeviceArgs,
 }
 
 /// Rest mesh, rest cage, cages, reference frames, names, the coordinates of Φ.
@@ -341,7 +344,10 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     };
     super::check_output(&a.output, kind, std::slice::from_ref(&a.input))?;
     let t0 = Instant::now();
-    let dec = Decoder::open(&a.input)?;
+    let mut dec = Decoder::open(&a.input)?;
+    if let Some(p) = a.device.device.cage_product(PhiFrom::Host(dec.phi()))? {
+        dec.set_product(p)?;
+    }
     let open_seconds = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let bar = progress::bar(dec.frame_count(), "decoding", a.json);

@@ -120,6 +120,16 @@ pub struct DeviceArgs {
     pub device: crate::device::Device,
 }
 
+/// Where `reconstruct` and `decompress` compute their meshes Φ C.
+#[derive(Args, Clone, Debug, Default)]
+pub struct ProductDeviceArgs {
+    /// Where the meshes Φ C are computed: cpu (f64, the reference), gpu (f32, within about
+    /// 1e-5 of the cage's diagonal; mean value Φ is computed there too; needs a binary built
+    /// with the gpu feature and a GPU) or auto (a hardware GPU when there is one).
+    #[arg(long, value_enum, default_value_t = crate::device::Device::Cpu)]
+    pub device: crate::device::Device,
+}
+
 impl CoordinatesArgs {
     /// The coordinates the options name (MVC when `--coords` is not given).
     pub fn coordinates(&self) -> Coordinates {

@@ -2,15 +2,19 @@
 //! (PC2 / MDD point cache with its rest mesh beside it, or GLB).
 
 use super::{cager_inputs, check_frames_output, write_folder};
+use crate::device::PhiFrom;
 use crate::progress;
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
-use cager::fit::apply_cage;
+use cager::coords::Coordinates;
 use cager::io::{is_animation_file, output_times, write_animation, write_mesh};
+use cager::pipeline::CageProduct;
 use cager::Point;
 use cager::TriMesh;
 use clap::Args;
+use std::collections::hash_map::{Entry, HashMap};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 #[derive(Args, Debug)]
 pub struct ReconstructArgs {
@@ -28,6 +32,8 @@ pub struct ReconstructArgs {
     /// one sample per frame). Default: the input's own frame times when the file stores them, else 30.
     #[arg(long)]
     pub fps: Option<f64>,
+    #[command(flatten)]
+    pub device: super::ProductDeviceArgs,
 }
 
 #[derive(Args, Debug)]
@@ -124,21 +130,90 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let f = CagerFile::read(&a.file)?;
     check_frames_output(&a.output, &cager_inputs(&a.file, &f))?;
     let h = &f.header;
-    let phi = h.rest_coordinates()?;
+    let device = a.device.device;
+    // Mean value Φ can be computed on the GPU itself; other coordinates are uploaded. The CPU
+    // multiplies one frame at a time (its bytes), the GPU a block of frames per call.
+    let (product, per_call): (Box<dyn CageProduct>, usize) =
+        if h.coords()? == Coordinates::MeanValue {
+            let on_gpu = PhiFrom::MeanValue(&h.rest_cage, &h.rest_mesh.vertices);
+            match device.cage_product(on_gpu)? {
+                Some(p) => (p, GPU_FRAMES_PER_CALL),
+                None => (Box::new(h.rest_coordinates()?), 1),
+            }
+        } else {
+            let phi = h.rest_coordinates()?;
+            match device.cage_product(PhiFrom::Host(phi.as_ref()))? {
+                Some(p) => (p, GPU_FRAMES_PER_CALL),
+                None => (Box::new(phi), 1),
+            }
+        };
+    let blocks = Blocks {
+        product: product.as_ref(),
+        file: &f,
+        per_call,
+        kept: Mutex::new(HashMap::new()),
+    };
+    let mesh = |k: usize| -> cager::Result<Vec<Point>> {
+        blocks
+            .frame(k)
+            .map_err(|e| cager::Error::file(&a.file, format!("frame {k}: {e}")))
+    };
     let names = &h.frame_names;
     if is_animation_file(&a.output) {
         let times = times_of(&f, a.fps)?;
-        return write_animation_file(names, &times, &a.output, &h.rest_mesh, "mesh", &|k| {
-            Ok(apply_cage(phi.as_ref(), &f.cage_f64(k)))
-        });
+        return write_animation_file(names, &times, &a.output, &h.rest_mesh, "mesh", &mesh);
     }
     let ext = check_format(&a.format)?;
     write_frames(names, &a.output, ext, "mesh", &|k| {
-        Ok(TriMesh::new(
-            apply_cage(phi.as_ref(), &f.cage_f64(k)),
-            h.rest_mesh.faces.clone(),
-        ))
+        Ok(TriMesh::new(mesh(k)?, h.rest_mesh.faces.clone()))
     })
+}
+
+/// Frames a GPU computes per call of [`CageProduct::reconstruct`]: a call costs a submit and a
+/// read-back whatever its size, and the product's 64-column blocks fill with 16 frames' xyz.
+const GPU_FRAMES_PER_CALL: usize = 16;
+
+/// The meshes of a `.cager` file's frames, computed `per_call` frames at a time and handed out
+/// one by one, in any order (the writers ask for several frames in parallel): a block is kept
+/// until each of its frames was handed out once.
+struct Blocks<'a> {
+    product: &'a dyn CageProduct,
+    file: &'a CagerFile,
+    per_call: usize,
+    /// Block index → its meshes.
+    kept: Mutex<HashMap<usize, Kept>>,
+}
+
+/// A computed block: its meshes and how many of them were handed out.
+struct Kept {
+    meshes: Vec<Vec<Point>>,
+    handed: usize,
+}
+
+impl Blocks<'_> {
+    fn frame(&self, k: usize) -> cager::Result<Vec<Point>> {
+        let b = k / self.per_call;
+        let mut kept = self.kept.lock().unwrap_or_else(|e| e.into_inner());
+        let block = match kept.entry(b) {
+            Entry::Occupied(e) => e.into_mut(),
+            Entry::Vacant(e) => {
+                let end = ((b + 1) * self.per_call).min(self.file.cages.len());
+                let cages: Vec<Vec<Point>> = (b * self.per_call..end)
+                    .map(|j| self.file.cage_f64(j))
+                    .collect();
+                e.insert(Kept {
+                    meshes: self.product.reconstruct(&cages)?,
+                    handed: 0,
+                })
+            }
+        };
+        let x = block.meshes[k - b * self.per_call].clone();
+        block.handed += 1;
+        if block.handed == block.meshes.len() {
+            kept.remove(&b);
+        }
+        Ok(x)
+    }
 }
 
 pub fn export_cages(a: ExportCagesArgs) -> Result<()> {

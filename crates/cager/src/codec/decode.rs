@@ -7,7 +7,7 @@ use super::format::{
 use super::payload::{decode_cage, decode_mesh, decode_resi, decode_traj, Residual};
 use super::{local, CgzMeta, CodecError, ResidualFrame};
 use crate::coords::CageCoordinates;
-use crate::pipeline::reconstruct_block;
+use crate::pipeline::CageProduct;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
 use rayon::prelude::*;
@@ -35,6 +35,8 @@ pub struct Decoder {
     parsed: Parsed,
     phi: Mat<f64>,
     neighbours: Vec<u32>,
+    /// Where the base meshes Φ C_k are computed when not from `phi` (e.g. a GPU's copy).
+    product: Option<Box<dyn CageProduct>>,
 }
 
 impl std::fmt::Debug for Decoder {
@@ -159,7 +161,30 @@ impl Decoder {
             parsed,
             phi,
             neighbours,
+            product: None,
         }
+    }
+
+    /// Computes the base meshes Φ C_k with `product` (which must hold this file's Φ, e.g. a
+    /// GPU's f32 copy of [`Decoder::phi`]) instead of the CPU's f64 Φ; the residual layer is
+    /// still added on the CPU. Errors when its vertex count is not the mesh's.
+    pub fn set_product(&mut self, product: Box<dyn CageProduct>) -> Result<()> {
+        if product.vertex_count() != self.vertex_count() {
+            return Err(Error::Invalid(format!(
+                "{}: the product ({}) holds Φ for {} vertices, the mesh has {}",
+                self.name.display(),
+                product.name(),
+                product.vertex_count(),
+                self.vertex_count()
+            )));
+        }
+        self.product = Some(product);
+        Ok(())
+    }
+
+    /// Φ, n × m: the coordinates of the rest mesh in the rest cage.
+    pub fn phi(&self) -> faer::MatRef<'_, f64> {
+        self.phi.as_ref()
     }
 
     /// Gives Φ back (the encoder reuses it across verification rounds).
@@ -212,8 +237,9 @@ impl Decoder {
         self.frame_count().div_ceil(BLOCK)
     }
 
-    /// Frames `BLOCK·b ..` (at most [`BLOCK`] of them), n × 3 each. Panics if `b >= block_count()`.
-    pub fn decode_block(&self, b: usize) -> Vec<Vec<Point>> {
+    /// Frames `BLOCK·b ..` (at most [`BLOCK`] of them), n × 3 each. Panics if `b >= block_count()`;
+    /// errors only when a product set with [`Decoder::set_product`] fails.
+    pub fn decode_block(&self, b: usize) -> Result<Vec<Vec<Point>>> {
         let start = b * BLOCK;
         let end = (start + BLOCK).min(self.frame_count());
         assert!(
@@ -221,11 +247,17 @@ impl Decoder {
             "block {b} is beyond the {} frames",
             self.frame_count()
         );
-        let mut meshes = reconstruct_block(&self.phi, &self.parsed.cages[start..end]);
+        let cages = &self.parsed.cages[start..end];
+        let mut meshes = match &self.product {
+            Some(p) => p
+                .reconstruct(cages)
+                .map_err(|e| Error::file(&self.name, format!("cannot decode block {b}: {e}")))?,
+            None => crate::pipeline::reconstruct_block(&self.phi, cages),
+        };
         let res = &self.parsed.residual;
         let r = res.rank();
         if r == 0 {
-            return meshes;
+            return Ok(meshes);
         }
         let coefs = Mat::<f64>::from_fn(r, end - start, |j, i| res.coefs[(start + i, j)]);
         let d = &res.basis * &coefs;
@@ -254,7 +286,7 @@ impl Decoder {
                 }
             }
         });
-        meshes
+        Ok(meshes)
     }
 
     /// Frame `k` alone (decodes its block). Errors if `k >= frame_count()`.
@@ -266,16 +298,22 @@ impl Decoder {
                 self.frame_count()
             )));
         }
-        Ok(self.decode_block(k / BLOCK).swap_remove(k % BLOCK))
+        Ok(self.decode_block(k / BLOCK)?.swap_remove(k % BLOCK))
     }
 
-    /// Every frame in order, decoded a block at a time: (frame index, n × 3 positions).
-    pub fn frames(&self) -> impl Iterator<Item = (usize, Vec<Point>)> + '_ {
+    /// Every frame in order, decoded a block at a time: (frame index, n × 3 positions), or the
+    /// error of a failing product (see [`Decoder::decode_block`]).
+    pub fn frames(&self) -> impl Iterator<Item = Result<(usize, Vec<Point>)>> + '_ {
         (0..self.block_count()).flat_map(move |b| {
-            self.decode_block(b)
-                .into_iter()
-                .enumerate()
-                .map(move |(i, x)| (b * BLOCK + i, x))
+            let block: Vec<Result<(usize, Vec<Point>)>> = match self.decode_block(b) {
+                Ok(meshes) => meshes
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, x)| Ok((b * BLOCK + i, x)))
+                    .collect(),
+                Err(e) => vec![Err(e)],
+            };
+            block
         })
     }
 }

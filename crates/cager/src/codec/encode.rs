@@ -409,7 +409,7 @@ pub fn compress(
         let decoder = Decoder::with_phi(parsed, phi, Path::new("<encoder output>"));
         let mut acc = ErrorAccumulator::new(diag);
         for b in 0..decoder.block_count() {
-            for (i, x) in decoder.decode_block(b).iter().enumerate() {
+            for (i, x) in decoder.decode_block(b)?.iter().enumerate() {
                 acc.push(&input.frames[b * BLOCK + i], x);
             }
             progress("verify", ((b + 1) * BLOCK).min(frames), frames);

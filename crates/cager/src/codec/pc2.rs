@@ -30,7 +30,7 @@ pub fn write_obj_frames(
         .build()
         .map_err(|e| Error::Invalid(format!("cannot start the OBJ writer threads: {e}")))?;
     for b in 0..decoder.block_count() {
-        let block = decoder.decode_block(b);
+        let block = decoder.decode_block(b)?;
         writers.install(|| {
             crate::par_map_in_order(0..block.len(), |i| {
                 let k = b * super::BLOCK + i;
@@ -58,7 +58,7 @@ pub fn write_pc2(
         &crate::io::uniform_times(frames, 30.0),
     )?;
     for b in 0..decoder.block_count() {
-        let block = decoder.decode_block(b);
+        let block = decoder.decode_block(b)?;
         for x in &block {
             w.push_frame(x)?;
         }
