@@ -11,10 +11,10 @@ use cager::{Point, TriMesh};
 use faer::MatRef;
 use std::sync::Arc;
 
-/// Where mean value coordinates are computed.
+/// Where mean value coordinates, or the meshes Φ C, are computed.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Device {
-    /// cager's f64 MVC on the CPU (the reference).
+    /// The CPU, in f64 (the reference).
     #[default]
     Cpu,
     /// The GPU (f32, wgpu: Vulkan, Metal or DX12); an error when none exists or the binary was

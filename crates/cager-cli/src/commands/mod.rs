@@ -124,7 +124,7 @@ pub struct DeviceArgs {
 #[derive(Args, Clone, Debug, Default)]
 pub struct ProductDeviceArgs {
     /// Where the meshes Φ C are computed: cpu (f64, the reference), gpu (f32, within about
-    /// 1e-5 of the cage's diagonal; mean value Φ is computed there too; needs a binary built
+    /// 1e-5 of the mesh's diagonal; mean value Φ is computed there too; needs a binary built
     /// with the gpu feature and a GPU) or auto (a hardware GPU when there is one).
     #[arg(long, value_enum, default_value_t = crate::device::Device::Cpu)]
     pub device: crate::device::Device,
