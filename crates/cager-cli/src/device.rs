@@ -41,6 +41,18 @@ impl Device {
     }
 }
 
+/// No (suitable) GPU, or none in this build: `--device auto` then takes the CPU.
+#[derive(Debug)]
+struct NoGpu(String);
+
+impl std::fmt::Display for NoGpu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for NoGpu {}
+
 /// What the GPU's Φ for [`Device::cage_product`] is made from.
 // Read by the GPU engine only: a build without the feature refuses before looking.
 #[cfg_attr(not(feature = "gpu"), allow(dead_code))]
@@ -63,7 +75,7 @@ impl Device {
             Device::Auto => match gpu::product(true, phi) {
                 Ok(p) => p,
                 Err(e) => {
-                    if !gpu::is_no_gpu(&e) {
+                    if !e.is::<NoGpu>() {
                         eprintln!("note: the GPU cannot compute the meshes ({e:#}): on the CPU");
                     }
                     return Ok(None);
@@ -84,6 +96,7 @@ impl Device {
 
 #[cfg(feature = "gpu")]
 mod gpu {
+    use super::NoGpu;
     use anyhow::Result;
     use cager::coords::MeanValueEngine;
     use cager::Point;
@@ -122,22 +135,6 @@ mod gpu {
         Ok(gpu)
     }
 
-    /// No (suitable) GPU: `--device auto` then takes the CPU.
-    #[derive(Debug)]
-    struct NoGpu(String);
-
-    impl std::fmt::Display for NoGpu {
-        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-            f.write_str(&self.0)
-        }
-    }
-
-    impl std::error::Error for NoGpu {}
-
-    pub fn is_no_gpu(e: &anyhow::Error) -> bool {
-        e.is::<NoGpu>()
-    }
-
     /// Φ on the GPU (see [`super::Device::cage_product`]).
     pub fn product(
         hardware_only: bool,
@@ -155,37 +152,28 @@ mod gpu {
 
 #[cfg(not(feature = "gpu"))]
 mod gpu {
+    use super::NoGpu;
     use anyhow::Result;
     use cager::coords::MeanValueEngine;
     use std::sync::Arc;
 
-    /// No GPU in this build: `--device auto` then takes the CPU.
-    #[derive(Debug)]
-    struct NoGpu;
-
-    impl std::fmt::Display for NoGpu {
-        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-            f.write_str(
-                "--device gpu: this cager was built without the gpu feature (cargo build -p \
-                 cager-cli --features gpu); use --device cpu",
-            )
-        }
+    fn no_gpu() -> anyhow::Error {
+        NoGpu(
+            "--device gpu: this cager was built without the gpu feature (cargo build -p \
+             cager-cli --features gpu); use --device cpu"
+                .into(),
+        )
+        .into()
     }
-
-    impl std::error::Error for NoGpu {}
 
     pub fn open(_hardware_only: bool) -> Result<Arc<dyn MeanValueEngine>> {
-        Err(NoGpu.into())
-    }
-
-    pub fn is_no_gpu(e: &anyhow::Error) -> bool {
-        e.is::<NoGpu>()
+        Err(no_gpu())
     }
 
     pub fn product(
         _hardware_only: bool,
         _phi: super::PhiFrom<'_>,
     ) -> Result<Box<dyn cager::pipeline::CageProduct>> {
-        Err(NoGpu.into())
+        Err(no_gpu())
     }
 }

@@ -189,11 +189,6 @@ impl GpuProduct {
         let phi = gpu.mvc_matrix(&cage, points)?;
         Ok(GpuProduct { gpu, phi })
     }
-
-    /// The GPU that holds Φ.
-    pub fn gpu(&self) -> &Gpu {
-        &self.gpu
-    }
 }
 
 impl cager::pipeline::CageProduct for GpuProduct {

@@ -733,17 +733,19 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
     let source = Source::new(a, None);
-    match lu_start(&source) {
-        Some((start, mut b)) => {
-            let first = set_unit_rows(&mut b, &start);
-            square_swaps(&source, start, b, first, opts)
-        }
-        None => {
-            // The LU's rank test failed: its message names the column.
-            let start = lu_pivot_rows(a, "square_maxvol")?;
-            square_core(&source, start, opts)
-        }
-    }
+    square_from_lu(&source, opts).unwrap_or_else(|| {
+        // The LU's rank test failed: its message names the column.
+        let start = lu_pivot_rows(a, "square_maxvol")?;
+        square_core(&source, start, opts)
+    })
+}
+
+/// Square maxvol from the pivot rows of `a`'s LU with B from the same LU (in B's buffer), or
+/// `None` when the LU finds `a` (nearly) rank deficient.
+fn square_from_lu(a: &Source, opts: &MaxvolOptions) -> Option<Result<Selection>> {
+    let (start, mut b) = lu_start(a)?;
+    let first = set_unit_rows(&mut b, &start);
+    Some(square_swaps(a, start, b, first, opts))
 }
 
 /// Square maxvol from given starting rows (a warm start, or a start chosen for a test).
@@ -1224,11 +1226,8 @@ pub fn select_handles(
     let norms = column_norms(phi)?;
     let scaled = Source::new(phi, Some(&norms));
     let q;
-    let (source, square) = match lu_start(&scaled) {
-        Some((start, mut b)) => {
-            let first = set_unit_rows(&mut b, &start);
-            (scaled, square_swaps(&scaled, start, b, first, opts)?)
-        }
+    let (source, square) = match square_from_lu(&scaled, opts) {
+        Some(square) => (scaled, square?),
         None => {
             // (Nearly) rank deficient by the LU test: the QR names the column at fault, or
             // finds the rank full after all and runs maxvol on Q.

@@ -133,20 +133,21 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let device = a.device.device;
     // Mean value Φ can be computed on the GPU itself; other coordinates are uploaded. The CPU
     // multiplies one frame at a time (its bytes), the GPU a block of frames per call.
-    let (product, per_call): (Box<dyn CageProduct>, usize) =
-        if h.coords()? == Coordinates::MeanValue {
-            let on_gpu = PhiFrom::MeanValue(&h.rest_cage, &h.rest_mesh.vertices);
-            match device.cage_product(on_gpu)? {
-                Some(p) => (p, GPU_FRAMES_PER_CALL),
-                None => (Box::new(h.rest_coordinates()?), 1),
-            }
-        } else {
-            let phi = h.rest_coordinates()?;
-            match device.cage_product(PhiFrom::Host(phi.as_ref()))? {
-                Some(p) => (p, GPU_FRAMES_PER_CALL),
-                None => (Box::new(phi), 1),
-            }
-        };
+    let host_phi = match h.coords()? {
+        Coordinates::MeanValue => None,
+        _ => Some(h.rest_coordinates()?),
+    };
+    let from = match &host_phi {
+        Some(phi) => PhiFrom::Host(phi.as_ref()),
+        None => PhiFrom::MeanValue(&h.rest_cage, &h.rest_mesh.vertices),
+    };
+    let (product, per_call): (Box<dyn CageProduct>, usize) = match device.cage_product(from)? {
+        Some(p) => (p, GPU_FRAMES_PER_CALL),
+        None => match host_phi {
+            Some(phi) => (Box::new(phi), 1),
+            None => (Box::new(h.rest_coordinates()?), 1),
+        },
+    };
     let blocks = Blocks {
         product: product.as_ref(),
         file: &f,
@@ -192,6 +193,11 @@ struct Kept {
 
 impl Blocks<'_> {
     fn frame(&self, k: usize) -> cager::Result<Vec<Point>> {
+        if self.per_call == 1 {
+            // Nothing to keep: frames computed in parallel, without the lock.
+            let mut x = self.product.reconstruct(&[self.file.cage_f64(k)])?;
+            return Ok(x.swap_remove(0));
+        }
         let b = k / self.per_call;
         let mut kept = self.kept.lock().unwrap_or_else(|e| e.into_inner());
         let block = match kept.entry(b) {
