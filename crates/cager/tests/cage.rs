@@ -381,12 +381,14 @@ fn winding_number_of_a_real_cage() {
     assert_eq!(w.len(), mesh.vertices.len());
     let worst = w.iter().map(|w| (w - 1.0).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-6, "{worst}");
-    // Serial and parallel agree bit for bit.
-    for i in (0..mesh.vertices.len()).step_by(997) {
-        assert_eq!(
-            w[i],
-            winding_number(&cage.vertices, &cage.faces, mesh.vertices[i])
-        );
+    // The tree (winding_numbers) agrees with the brute-force sum (winding_number) to rounding,
+    // and a point's value does not depend on the other points.
+    let some: Vec<Point> = mesh.vertices.iter().copied().step_by(997).collect();
+    let w_some = winding_numbers(&cage.vertices, &cage.faces, &some);
+    for (k, i) in (0..mesh.vertices.len()).step_by(997).enumerate() {
+        assert_eq!(w[i], w_some[k]);
+        let brute = winding_number(&cage.vertices, &cage.faces, mesh.vertices[i]);
+        assert!((w[i] - brute).abs() < 1e-12, "{} {brute}", w[i]);
     }
     let diag = bounding_box_diagonal(&cage.vertices);
     let outside: Vec<Point> = mesh
@@ -667,4 +669,206 @@ fn voxel_hull_extreme_arguments() {
         vec![[0, 1, 2]],
     );
     check_hull(&tri, 30, 0.05, "triangle");
+}
+
+// ---------------------------------------------------------------- hierarchical winding numbers
+
+/// Query points for a mesh: `random` uniform points in its bounding box scaled 1.5× about the
+/// centre, then its vertices, edge midpoints and face centroids (on the surface), and each
+/// centroid pushed off its face by ±1e-9, ±1e-6, ±1e-3 of the diagonal (near the surface).
+fn probe_points(m: &TriMesh, random: usize, seed: u64) -> Vec<Point> {
+    let (lo, hi) = common::bbox(&m.vertices);
+    let diag = common::diagonal(&m.vertices);
+    let mut rng = common::Rng(seed);
+    let mut pts: Vec<Point> = (0..random)
+        .map(|_| {
+            std::array::from_fn(|k| {
+                let c = 0.5 * (lo[k] + hi[k]);
+                c + 1.5 * (hi[k] - lo[k]) * (rng.next() - 0.5)
+            })
+        })
+        .collect();
+    pts.extend(&m.vertices);
+    for t in &m.faces {
+        let [a, b, c] = t.map(|v| m.vertices[v]);
+        pts.extend([a, b, c].iter().zip([b, c, a]).map(|(p, q)| {
+            let mid: Point = std::array::from_fn(|k| 0.5 * (p[k] + q[k]));
+            mid
+        }));
+        let g: Point = std::array::from_fn(|k| (a[k] + b[k] + c[k]) / 3.0);
+        pts.push(g);
+        let n = common::vcross(common::vsub(b, a), common::vsub(c, a));
+        if common::vnorm(n) > 0.0 {
+            let n = common::unit(n);
+            for s in [1e-9, 1e-6, 1e-3, -1e-9, -1e-6, -1e-3] {
+                pts.push(common::vadd(g, common::vscale(n, s * diag)));
+            }
+        }
+    }
+    pts
+}
+
+/// The tree (`winding_numbers`) against the brute-force sum (`winding_number`) at every point:
+/// returns the largest difference, asserting it is below `tol`.
+fn tree_vs_brute(m: &TriMesh, pts: &[Point], tol: f64, what: &str) -> f64 {
+    let tree = winding_numbers(&m.vertices, &m.faces, pts);
+    assert_eq!(tree.len(), pts.len());
+    let mut worst = 0.0f64;
+    for (p, &w) in pts.iter().zip(&tree) {
+        let brute = winding_number(&m.vertices, &m.faces, *p);
+        let d = (w - brute).abs();
+        assert!(d < tol, "{what}: at {p:?} tree {w} brute {brute}");
+        worst = worst.max(d);
+    }
+    worst
+}
+
+/// `m` with its `k`th face repeated, plus a zero-area face (collinear corners), a face with a
+/// repeated corner, and a face with its reverse (which cancel).
+fn with_bad_faces(m: &TriMesh, k: usize) -> TriMesh {
+    let mut bad = m.clone();
+    let [a, b, c] = m.faces[k];
+    let (pa, pb) = (m.vertices[a], m.vertices[b]);
+    let mid: Point = std::array::from_fn(|d| 0.5 * (pa[d] + pb[d]));
+    bad.vertices.push(mid);
+    let mid = bad.vertices.len() - 1;
+    bad.faces
+        .extend([[a, b, c], [a, mid, b], [a, a, c], [b, c, mid], [b, mid, c]]);
+    bad
+}
+
+#[test]
+fn tree_winding_numbers_of_small_meshes() {
+    let c = cube();
+    let pts = probe_points(&c, 4000, 7);
+    tree_vs_brute(&c, &pts, 1e-12, "cube");
+    let w = winding_numbers(
+        &c.vertices,
+        &c.faces,
+        &[[0.0; 3], [3.0, 0.0, 0.0], [1.0, 0.2, -0.3]],
+    );
+    assert!((w[0] - 1.0).abs() < 1e-12 && w[1].abs() < 1e-12 && (w[2] - 0.5).abs() < 1e-12);
+
+    // Meshes of many nodes: a closed ellipsoid, the same opened (its faces above z = 0.3
+    // removed: fractional values), and both with repeated, degenerate and cancelling faces.
+    let e = ellipsoid(3);
+    let mut open = e.clone();
+    open.faces
+        .retain(|t| t.iter().any(|&v| e.vertices[v][2] < 0.3));
+    assert!(open.faces.len() < e.faces.len());
+    for (m, what) in [
+        (e.clone(), "ellipsoid"),
+        (open.clone(), "open ellipsoid"),
+        (with_bad_faces(&e, 100), "ellipsoid with bad faces"),
+        (with_bad_faces(&open, 7), "open ellipsoid with bad faces"),
+    ] {
+        let pts = probe_points(&m, 4000, 11);
+        tree_vs_brute(&m, &pts, 1e-12, what);
+    }
+    // The open values are really fractional (so a cap of the wrong sign would show), and the
+    // centroids of a closed mesh are on the surface: ½.
+    let w = winding_numbers(&open.vertices, &open.faces, &[[0.0; 3], [0.0, 0.0, 0.9]]);
+    assert!(w[0] > 0.2 && w[0] < 0.9 && w[1].abs() > 0.01, "{w:?}");
+    let g: Vec<Point> = e
+        .faces
+        .iter()
+        .map(|t| std::array::from_fn(|k| t.iter().map(|&v| e.vertices[v][k]).sum::<f64>() / 3.0))
+        .collect();
+    for w in winding_numbers(&e.vertices, &e.faces, &g) {
+        assert!((w - 0.5).abs() < 1e-12, "{w}");
+    }
+
+    // The open cube (one side removed) and a non-manifold pair of cubes sharing an edge.
+    let mut oc = c.clone();
+    oc.faces.drain(2..4);
+    tree_vs_brute(&oc, &probe_points(&oc, 4000, 13), 1e-12, "open cube");
+    let two = merged(&c, &translated(&c, [2.0, 2.0, 0.0]));
+    tree_vs_brute(&two, &probe_points(&two, 4000, 17), 1e-12, "two cubes");
+    let bad = with_bad_faces(&c, 3);
+    tree_vs_brute(
+        &bad,
+        &probe_points(&bad, 4000, 19),
+        1e-12,
+        "cube with bad faces",
+    );
+}
+
+#[test]
+fn tree_winding_numbers_of_degenerate_input() {
+    let c = cube();
+    let pts = [[0.0; 3], [5.0, 0.0, 0.0]];
+    // No faces: 0.
+    assert_eq!(winding_numbers(&c.vertices, &[], &pts), vec![0.0, 0.0]);
+    assert!(winding_numbers(&[], &[], &pts).iter().all(|&w| w == 0.0));
+    assert!(winding_numbers(&c.vertices, &c.faces, &[]).is_empty());
+    // A face index out of range: NaN, not a panic (brute force too).
+    let mut oob = c.faces.clone();
+    oob.push([0, 1, 99]);
+    assert!(winding_numbers(&c.vertices, &oob, &pts)
+        .iter()
+        .all(|w| w.is_nan()));
+    assert!(winding_number(&c.vertices, &oob, pts[0]).is_nan());
+    let report = vertices_outside(&TriMesh::new(c.vertices.clone(), oob), &pts);
+    assert_eq!(report.count, 0);
+    // A NaN vertex or a NaN point gives NaN, as the brute-force sum does.
+    let e = ellipsoid(3);
+    let mut nan = e.clone();
+    nan.vertices[5] = [f64::NAN, 0.0, 0.0];
+    for w in winding_numbers(&nan.vertices, &nan.faces, &pts) {
+        assert!(w.is_nan());
+    }
+    assert!(winding_number(&nan.vertices, &nan.faces, pts[1]).is_nan());
+    assert!(winding_numbers(&e.vertices, &e.faces, &[[f64::NAN, 0.0, 0.0]])[0].is_nan());
+    // Only degenerate faces (all corners at one point, or collinear): 0 everywhere.
+    let flat = TriMesh::new(
+        vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]],
+        [[0, 0, 0], [0, 1, 2], [1, 1, 2]].repeat(5),
+    );
+    for w in winding_numbers(
+        &flat.vertices,
+        &flat.faces,
+        &[[0.5, 1.0, 0.0], [0.5, 0.0, 0.0]],
+    ) {
+        assert!(w.abs() < 1e-15, "{w}");
+    }
+}
+
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
+fn tree_winding_numbers_of_shared_cages() {
+    let Some(dir) = common::data("cages") else {
+        return;
+    };
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "obj"))
+        .collect();
+    paths.sort();
+    assert!(paths.len() >= 10, "{}", paths.len());
+    let mut worst = 0.0f64;
+    for (i, p) in paths.iter().enumerate() {
+        // The faces as the file gives them (no welding or flipping).
+        let m = common::read(p);
+        let pts = probe_points(&m, 3000, 1 + i as u64);
+        worst = worst.max(tree_vs_brute(&m, &pts, 1e-12, &p.display().to_string()));
+        // Face centroids of a closed cage: ½.
+        if prepare_cage(m.clone(), "cage").is_ok_and(|(c, _)| c == m) {
+            let g: Vec<Point> = m
+                .faces
+                .iter()
+                .map(|t| {
+                    std::array::from_fn(|k| t.iter().map(|&v| m.vertices[v][k]).sum::<f64>() / 3.0)
+                })
+                .collect();
+            for w in winding_numbers(&m.vertices, &m.faces, &g) {
+                assert!((w - 0.5).abs() < 1e-9, "{}: {w}", p.display());
+            }
+        }
+    }
+    eprintln!("largest |tree - brute| on the shared cages: {worst:e}");
+    // The crane's rest mesh in its 500-face cage: all inside, as brute force says.
+    let cage = common::mesh("cages/crane_f0_nestedcage_500.obj");
+    let mesh = crane0();
+    tree_vs_brute(&cage, &mesh.vertices, 1e-12, "crane in its cage");
 }

@@ -25,4 +25,5 @@ pub use voxel_hull::voxel_hull;
 pub(crate) use winding::closest_on_triangle;
 pub use winding::{
     point_triangle_distance, vertices_outside, winding_number, winding_numbers, OutsideReport,
+    WindingTree,
 };
