@@ -3,6 +3,8 @@
 //! `OUT_DIR/<name>_s<L>.pc2` (f32 point cache, fast to read) and `<name>_s<L>.rest.obj` (the
 //! rest frame, whose faces the fit uses). LEVELS written `kK` (e.g. `k10`) instead cuts each
 //! edge into K once (`<name>_k<K>.*`, K² faces per face: crane k10 has 1,000,002 vertices).
+//! FRAMES beyond the capture's length play it back and forth (frame k of a 175-frame capture for
+//! k = 175, 176, … is frame 173, 172, …), so a 200-frame test needs no longer capture.
 //! Deterministic: the same input gives the same bytes.
 //!
 //! cargo run --release -p cager --example subdivide -- IN_SEQ OUT_DIR LEVELS|kK [FRAMES]
@@ -42,8 +44,16 @@ fn run() -> cager::Result<()> {
     };
     let source = FrameSource::open(&input)?;
     let frames = match args.get(3) {
-        Some(f) => number(f, "FRAMES")?.min(source.len()),
+        Some(f) => number(f, "FRAMES")?,
         None => source.len(),
+    };
+    // Back and forth: k ↦ k mod 2(F − 1), folded at F − 1.
+    let len = source.len();
+    let period = 2 * len.saturating_sub(1);
+    let frame_of = |k: usize| match period {
+        0 => 0,
+        p if k % p < len => k % p,
+        p => p - k % p,
     };
     let rest = source.read_frame(0)?;
     let name = input
@@ -78,7 +88,7 @@ fn run() -> cager::Result<()> {
         );
         maps.push(map);
     }
-    for k in 0..frames {
+    for k in (0..frames).map(frame_of) {
         let frame = source.read_frame(k)?;
         if frame.vertices.len() != rest.vertices.len() {
             return Err(cager::Error::Invalid(format!(

@@ -12,14 +12,15 @@
 //! here once. When no direction is unstable this is the plain (pseudo-)inverse through Φ_S.
 //!
 //! Fitting every row, K = G Φᵀ exactly for an m × m G (Uᵀ = Σ⁻¹ Vᵀ Φᵀ), so the compact factor
-//! ([`FitFactor`]) keeps G and Φ instead of K, and takes Σ and V from a tiled QR of Φ (no U):
-//! memory m × m instead of several n × m, per frame the same 3nm flops (Φᵀ M, then G).
+//! ([`FitFactor`]) keeps G and Φ instead of K, and takes Σ and V from maxvol's B = Φ Φ\[H\]⁻¹
+//! (ΦᵀΦ = Φ\[H\]ᵀ BᵀB Φ\[H\], no U): memory m × m instead of several n × m, per frame the same
+//! 3nm flops (Φᵀ M, then G).
 
 use crate::geom::{closest_rotation, mat_vec, sub, Mat3};
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 pub use crate::linalg::{apply_cage, gather_rows, singular_values};
-use crate::linalg::{tall_right_svd, thin_svd};
-use crate::maxvol::{select_handles, square_maxvol, MaxvolOptions};
+use crate::linalg::{gram, right_svd_through, tall_right_svd, thin_svd};
+use crate::maxvol::{select_handles, square_maxvol, square_maxvol_with_b, MaxvolOptions};
 use crate::smooth::{FixedLag, SmoothingRule, Strength};
 use crate::{Error, Point, Result, TriMesh};
 use faer::linalg::solvers::Svd;
@@ -66,7 +67,7 @@ impl std::str::FromStr for FitRows {
 }
 
 /// How the all-rows fit keeps its data term: K (m × n) from Φ's thin SVD, or G (m × m) with
-/// K = G Φᵀ from a tiled QR of Φ (see the module docs). Both are exact; they differ by rounding
+/// K = G Φᵀ from maxvol's B (see the module docs). Both are exact; they differ by rounding
 /// (the seen directions' by up to (σ₁ / σ_r)² ε, σ_r the smallest seen singular value).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -626,7 +627,8 @@ struct Selected {
 enum Basis {
     /// U #S by m, Σ m, V m by m (the dense factor).
     Full(Svd<f64>),
-    /// Σ (m, largest first) and V (m by m) from a tiled QR of Φ (the compact factor).
+    /// Σ (m, largest first) and V (m by m) from maxvol's B, or a tiled QR of Φ when maxvol's LU
+    /// start fails (the compact factor).
     Right { sigma: Vec<f64>, v: Mat<f64> },
 }
 
@@ -685,12 +687,30 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
             // where those of the SVD's U take hundreds (300). A (nearly) rank-deficient Φ goes
             // through select_handles, whose error names the cage vertex at fault.
             let small = n.saturating_mul(m) < COMPACT_MIN_ENTRIES;
+            let mut maxvol = None;
             let compact = if options.factor == FitFactor::Dense
                 || (options.factor == FitFactor::Auto && small)
             {
                 None
             } else {
-                let (sigma, v) = tall_right_svd(phi, "the fitted rows")?;
+                // Σ and V from maxvol's own B (Φ = B Φ[H]): one n m² product for BᵀB where a
+                // QR of Φ costs 2.5 n m². A Φ whose LU start fails takes the tiled QR.
+                let t = std::time::Instant::now();
+                let run = square_maxvol_with_b(phi, &mv, |b| {
+                    let t = std::time::Instant::now();
+                    let g = gram(b);
+                    (g, t.elapsed().as_secs_f64())
+                });
+                let (sigma, v) = match run {
+                    Ok((selection, (g, gram_secs))) => {
+                        secs += t.elapsed().as_secs_f64() - gram_secs;
+                        let top = gather_rows(phi, &selection.rows);
+                        let svd = right_svd_through(g.as_ref(), top.as_ref(), "Φ")?;
+                        maxvol = Some(selection.rows);
+                        svd
+                    }
+                    Err(_) => tall_right_svd(phi, "the fitted rows")?,
+                };
                 compact_fits(&sigma, n, options)?.then_some(Basis::Right { sigma, v })
             };
             let basis = match compact {
@@ -698,10 +718,12 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
                 None => Basis::Full(thin_svd(phi, "the fitted rows")?),
             };
             let sigma = basis.sigma();
-            let handles = if sigma[m - 1] > 1e-10 * sigma[0] {
-                timed(&mut secs, || square_maxvol(phi, &mv))?.rows
-            } else {
-                timed(&mut secs, || select_handles(phi, None, &mv))?.rows
+            let handles = match maxvol {
+                Some(rows) if sigma[m - 1] > 1e-10 * sigma[0] => rows,
+                _ if sigma[m - 1] > 1e-10 * sigma[0] => {
+                    timed(&mut secs, || square_maxvol(phi, &mv))?.rows
+                }
+                _ => timed(&mut secs, || select_handles(phi, None, &mv))?.rows,
             };
             ((0..n).collect(), handles, basis)
         }

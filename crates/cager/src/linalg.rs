@@ -98,6 +98,58 @@ pub(crate) fn tall_right_svd(a: MatRef<'_, f64>, what: &str) -> Result<(Vec<f64>
     })
 }
 
+/// BᵀB (#cols by #cols) of a tall `b` (#rows by #cols): one product of the lower triangle
+/// (half the flops of the full one), mirrored.
+pub(crate) fn gram(b: MatRef<'_, f64>) -> Mat<f64> {
+    dense(|| {
+        let r = b.ncols();
+        let mut g = Mat::<f64>::zeros(r, r);
+        faer::linalg::matmul::triangular::matmul(
+            g.as_mut(),
+            faer::linalg::matmul::triangular::BlockStructure::TriangularLower,
+            faer::Accum::Replace,
+            b.transpose(),
+            faer::linalg::matmul::triangular::BlockStructure::Rectangular,
+            b,
+            faer::linalg::matmul::triangular::BlockStructure::Rectangular,
+            1.0,
+            faer::get_global_parallelism(),
+        );
+        for j in 0..r {
+            for i in 0..j {
+                g[(i, j)] = g[(j, i)];
+            }
+        }
+        g
+    })
+}
+
+/// Σ and V of the thin SVD A = U Σ Vᵀ of a tall A = B A_H given only `gram` = BᵀB (m by m)
+/// and `top` = A_H (m by m): with L Lᵀ = BᵀB, AᵀA = RᵀR for the m × m R = Lᵀ A_H, whose SVD
+/// has A's Σ and V. When B is well conditioned (maxvol's B: its rows include the identity and
+/// |B| ≤ 1 + δ) this is as accurate as a QR of A, at the cost of one n m² product for BᵀB.
+///
+/// Returns (σ, m, largest first; V, m by m).
+pub(crate) fn right_svd_through(
+    gram: MatRef<'_, f64>,
+    top: MatRef<'_, f64>,
+    what: &str,
+) -> Result<(Vec<f64>, Mat<f64>)> {
+    dense(|| {
+        let llt = gram.llt(faer::Side::Lower).map_err(|e| {
+            Error::Numerical(format!(
+                "Cholesky factorisation of the Gram matrix of {what} failed: {e:?}"
+            ))
+        })?;
+        let r = llt.L().transpose() * top;
+        let svd = r
+            .thin_svd()
+            .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))?;
+        let sigma = (0..svd.S().dim()).map(|i| svd.S()[i]).collect();
+        Ok((sigma, svd.V().to_owned()))
+    })
+}
+
 /// Singular values of `a`, largest first.
 pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>> {
     dense(|| {

@@ -132,6 +132,9 @@ impl Dense {
     fn as_mut(&mut self) -> MatMut<'_, f64> {
         MatMut::from_column_major_slice_mut(&mut self.data, self.n, self.r)
     }
+    fn as_ref(&self) -> MatRef<'_, f64> {
+        MatRef::from_column_major_slice(&self.data, self.n, self.r)
+    }
     #[inline]
     fn at(&self, i: usize, c: usize) -> f64 {
         self.data[c * self.n + i]
@@ -743,9 +746,68 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
 /// Square maxvol from the pivot rows of `a`'s LU with B from the same LU (in B's buffer), or
 /// `None` when the LU finds `a` (nearly) rank deficient.
 fn square_from_lu(a: &Source, opts: &MaxvolOptions) -> Option<Result<Selection>> {
+    Some(square_from_lu_keep_b(a, opts)?.map(|(selection, _)| selection))
+}
+
+/// [`square_from_lu`], also handing back the final B.
+fn square_from_lu_keep_b(a: &Source, opts: &MaxvolOptions) -> Option<Result<(Selection, Dense)>> {
     let (start, mut b) = lu_start(a)?;
     let first = set_unit_rows(&mut b, &start);
     Some(square_swaps(a, start, b, first, opts))
+}
+
+/// Largest drift of B's sample rows that [`square_maxvol_with_b`] hands on; above it, B is
+/// recomputed from scratch first. B's entries are at most 1 + δ, so this is about 10⁴ ulp.
+pub const FINAL_DRIFT_TOL: f64 = 1e-13;
+
+/// [`square_maxvol`], then `finish` on its final B = A A\[rows\]⁻¹ (n by r, the selected rows
+/// exact unit vectors) before B is dropped: B is the well-conditioned basis of A's columns that
+/// maxvol already paid for (A = B A\[rows\], |B| ≤ 1 + δ), so a caller can take AᵀA =
+/// A\[rows\]ᵀ (BᵀB) A\[rows\] from it without another pass of factorisation over A.
+///
+/// Inputs:
+///   a       n by r matrix, n >= r, finite
+///   opts    options
+///   finish  called once with B (n by r)
+/// Outputs:
+///   the Selection of [`square_maxvol`] (the same rows) and what `finish` returned. B's drift
+///   from the swaps' updates is checked on sample rows and B recomputed when it exceeds
+///   [`FINAL_DRIFT_TOL`].
+pub fn square_maxvol_with_b<T>(
+    a: MatRef<f64>,
+    opts: &MaxvolOptions,
+    finish: impl FnOnce(MatRef<'_, f64>) -> T,
+) -> Result<(Selection, T)> {
+    let _block = crate::linalg::block();
+    check_options(opts)?;
+    check_shape(a, "square_maxvol")?;
+    check_finite(a, "square_maxvol")?;
+    let source = Source::new(a, None);
+    let (selection, mut b) = match square_from_lu_keep_b(&source, opts) {
+        Some(run) => run?,
+        None => {
+            let start = lu_pivot_rows(a, "square_maxvol")?;
+            let mut b = Dense::zeros(source.n, source.r);
+            let first = compute_b(&source, &start, &mut b)?;
+            square_swaps(&source, start, b, first, opts)?
+        }
+    };
+    if selection.iterations > 0 {
+        let n = source.n;
+        let mut selected = vec![false; n];
+        for &q in &selection.rows {
+            selected[q] = true;
+        }
+        let sample: Vec<usize> = (0..16)
+            .map(|k| k * n / 16)
+            .filter(|&q| !selected[q])
+            .collect();
+        if sample_drift(&source, &selection.rows, &b, &sample)? > FINAL_DRIFT_TOL {
+            compute_b(&source, &selection.rows, &mut b)?;
+        }
+    }
+    let out = finish(b.as_ref());
+    Ok((selection, out))
 }
 
 /// Square maxvol from given starting rows (a warm start, or a start chosen for a test).
@@ -791,7 +853,7 @@ pub fn square_maxvol_from(
 fn square_core(a: &Source, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
     let mut b = Dense::zeros(a.n, a.r);
     let start = compute_b(a, &rows, &mut b)?;
-    square_swaps(a, rows, b, start, opts)
+    Ok(square_swaps(a, rows, b, start, opts)?.0)
 }
 
 /// The swap loop of square maxvol from `rows` and its B = A A\[rows\]⁻¹, with `start` its tile
@@ -814,7 +876,7 @@ fn square_swaps(
     mut b: Dense,
     start: Scan,
     opts: &MaxvolOptions,
-) -> Result<Selection> {
+) -> Result<(Selection, Dense)> {
     let (n, r) = (a.n, a.r);
     let nt = n.div_ceil(TILE);
     let max_iters = if opts.max_iters == 0 {
@@ -897,12 +959,15 @@ fn square_swaps(
         // Stopped by max_iters: report the fresh coefficient (a converged one is confirmed).
         val = compute_b(a, &rows, &mut b)?.at.2;
     }
-    Ok(Selection {
-        rows,
-        iterations,
-        max_coefficient: val,
-        converged,
-    })
+    Ok((
+        Selection {
+            rows,
+            iterations,
+            max_coefficient: val,
+            converged,
+        },
+        b,
+    ))
 }
 
 /// Rectangular maxvol: k rows of A (r ≤ k ≤ n) whose k × r submatrix has a large volume

@@ -1,4 +1,4 @@
-//! The compact factor (G m × m with Φ, Σ and V from a tiled QR) against the dense one (K from
+//! The compact factor (G m × m with Φ, Σ and V from maxvol's B) against the dense one (K from
 //! Φ's thin SVD): the same cages to rounding on tight and loose cages, every split; refused
 //! where it would lose accuracy; the default keeps the dense path's bits below its threshold.
 

@@ -3,8 +3,8 @@
 //! reference, determinism, and (printed, not asserted) timings.
 
 use cager::maxvol::{
-    rect_maxvol, select_handles, square_maxvol, square_maxvol_from, volume_log, MaxvolOptions,
-    Selection,
+    rect_maxvol, select_handles, square_maxvol, square_maxvol_from, square_maxvol_with_b,
+    volume_log, MaxvolOptions, Selection,
 };
 use cager::Error;
 use faer::linalg::solvers::{DenseSolveCore, Solve};
@@ -194,6 +194,34 @@ fn square_random_tall_is_dominant() {
                 assert!((m - 1.0).abs() < 1e-12);
             }
         }
+    }
+}
+
+#[test]
+fn square_maxvol_with_b_hands_on_its_b() {
+    let _serial = serial();
+    // The same rows as square_maxvol, and a B with Φ = B Φ[rows] (unit rows at the handles),
+    // on a random matrix and on an ill-conditioned Φ-like one (swaps from the LU start).
+    for (a, what) in [
+        (random_mat(700, 15, 5), "random"),
+        (phi_like(900, 24, 9), "phi-like"),
+    ] {
+        let (n, r) = a.shape();
+        let plain = square_maxvol(a.as_ref(), &opts(0.01)).unwrap();
+        let (s, b) = square_maxvol_with_b(a.as_ref(), &opts(0.01), |b| b.to_owned()).unwrap();
+        assert_eq!(s, plain, "{what}");
+        assert_eq!(b.shape(), (n, r));
+        let top = gather(a.as_ref(), &s.rows);
+        let back = &b * &top;
+        let scale = (0..r).map(|c| a.col(c).norm_max()).fold(0.0f64, f64::max);
+        let err = (&back - &a).norm_max();
+        assert!(err <= 1e-12 * scale, "{what}: |B Φ[H] - Φ| = {err:.3e}");
+        for (j, &i) in s.rows.iter().enumerate() {
+            for c in 0..r {
+                assert_eq!(b[(i, c)], if c == j { 1.0 } else { 0.0 }, "{what}: row {i}");
+            }
+        }
+        assert!(b.norm_max() <= 1.01 + 1e-10, "{what}");
     }
 }
 
