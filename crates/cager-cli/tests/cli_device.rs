@@ -238,9 +238,13 @@ fn gpu_reconstructs_and_decodes_within_f32_accuracy_of_the_cpu() {
             dir.path().join(format!("{cmd}-g.pc2")),
         );
         ok(&meshes(cmd, file, &c, &[]));
-        if !gpu_ran(&meshes(cmd, file, &g, &["--device", "gpu"])) {
+        let run = meshes(cmd, file, &g, &["--device", "gpu"]);
+        if !gpu_ran(&run) {
             return;
         }
+        // Both compute mean value Φ on the GPU: the host never holds it.
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(err.contains("mean value Φ computed there"), "{cmd}: {err}");
         let (c, g) = (pc2_frames(&c), pc2_frames(&g));
         assert_eq!((c.len(), c[0].len()), (g.len(), g[0].len()));
         let (lo, hi) = c[0]

@@ -344,9 +344,31 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     };
     super::check_output(&a.output, kind, std::slice::from_ref(&a.input))?;
     let t0 = Instant::now();
-    let mut dec = Decoder::open(&a.input)?;
-    if let Some(p) = a.device.device.cage_product(PhiFrom::Host(dec.phi()))? {
-        dec.set_product(p)?;
+    // Mean value Φ is computed on the GPU itself (the host never holds it); other coordinates
+    // are computed on the host and uploaded.
+    let device = a.device.device;
+    let (mut asked, mut failure) = (false, None);
+    let opened = Decoder::open_with(&a.input, &mut |coords, cage, mesh| {
+        if coords != Coordinates::MeanValue {
+            return Ok(None);
+        }
+        asked = true;
+        device
+            .cage_product(PhiFrom::MeanValue(cage, mesh))
+            .map_err(|e| {
+                let message = format!("{e:#}");
+                failure = Some(e);
+                cager::Error::Invalid(message)
+            })
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let mut dec = opened?;
+    if let (false, Some(phi)) = (asked, dec.phi()) {
+        if let Some(p) = device.cage_product(PhiFrom::Host(phi))? {
+            dec.set_product(p)?;
+        }
     }
     let open_seconds = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();

@@ -6,7 +6,7 @@ use super::format::{
 };
 use super::payload::{decode_cage, decode_mesh, decode_resi, decode_traj, Residual};
 use super::{local, CgzMeta, CodecError, ResidualFrame};
-use crate::coords::CageCoordinates;
+use crate::coords::{CageCoordinates, Coordinates};
 use crate::pipeline::CageProduct;
 use crate::{Error, Point, Result, TriMesh};
 use faer::Mat;
@@ -26,14 +26,30 @@ pub(crate) struct Parsed {
     pub meta: CgzMeta,
 }
 
+/// What [`Decoder::open_with`] asks for the base meshes Φ C_k: given the file's coordinates, rest
+/// cage and rest-mesh vertices (n by 3), a product that computes Φ itself, or `None` for the
+/// host's f64 Φ.
+pub type ProductMaker<'a> =
+    &'a mut dyn FnMut(Coordinates, &TriMesh, &[Point]) -> Result<Option<Box<dyn CageProduct>>>;
+
+/// [`parse`], its error naming the file.
+fn parse_named(data: &[u8], name: &Path) -> Result<Parsed> {
+    parse(data).map_err(|error| Error::Cgz {
+        path: name.to_path_buf(),
+        error: Box::new(error),
+    })
+}
+
 /// A `.cgz` file ready to decode frames.
 ///
-/// Holds the rest mesh, Φ (n × m), the F decoded cages (m × 3 each) and the residual layer
-/// (3n × r basis, F × r coefficients); frames are produced on demand, [`BLOCK`] at a time.
+/// Holds the rest mesh, Φ (n × m; or a product that holds its own, see [`Decoder::open_with`]),
+/// the F decoded cages (m × 3 each) and the residual layer (3n × r basis, F × r coefficients);
+/// frames are produced on demand, [`BLOCK`] at a time.
 pub struct Decoder {
     name: PathBuf,
     parsed: Parsed,
-    phi: Mat<f64>,
+    /// The host's f64 Φ; `None` when `product` computed its own.
+    phi: Option<Mat<f64>>,
     neighbours: Vec<u32>,
     /// Where the base meshes Φ C_k are computed when not from `phi` (e.g. a GPU's copy).
     product: Option<Box<dyn CageProduct>>,
@@ -120,12 +136,33 @@ impl Decoder {
         Decoder::from_bytes(&data, path)
     }
 
+    /// As [`Decoder::open`], but first offers `product` the file's coordinates, rest cage and
+    /// rest-mesh vertices: a product it returns computes Φ itself (e.g. mean value Φ on a GPU)
+    /// and the host never computes or holds Φ; `None` takes the host's f64 Φ as `open` does.
+    pub fn open_with(path: &Path, product: ProductMaker<'_>) -> Result<Decoder> {
+        let data = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let parsed = parse_named(&data, path)?;
+        let coords = parsed
+            .meta
+            .coords()
+            .map_err(|e| Error::file(path, e.to_string()))?;
+        match product(coords, &parsed.rest_cage, &parsed.rest_mesh.vertices)? {
+            Some(p) => {
+                let mut decoder = Decoder::new(parsed, None, path);
+                decoder.set_product(p)?;
+                Ok(decoder)
+            }
+            None => Decoder::with_host_phi(parsed, path),
+        }
+    }
+
     /// As [`Decoder::open`] on bytes held in memory; `name` only names them in errors.
     pub fn from_bytes(data: &[u8], name: &Path) -> Result<Decoder> {
-        let parsed = parse(data).map_err(|error| Error::Cgz {
-            path: name.to_path_buf(),
-            error: Box::new(error),
-        })?;
+        Decoder::with_host_phi(parse_named(data, name)?, name)
+    }
+
+    /// Computes the host's f64 Φ of `parsed`.
+    fn with_host_phi(parsed: Parsed, name: &Path) -> Result<Decoder> {
         let coords = parsed
             .meta
             .coords()
@@ -153,6 +190,10 @@ impl Decoder {
 
     /// A decoder over parsed content and its (already computed) Φ.
     pub(crate) fn with_phi(parsed: Parsed, phi: Mat<f64>, name: &Path) -> Decoder {
+        Decoder::new(parsed, Some(phi), name)
+    }
+
+    fn new(parsed: Parsed, phi: Option<Mat<f64>>, name: &Path) -> Decoder {
         crate::parallel::fix_linear_algebra_parallelism();
         let neighbours =
             local::tangent_neighbours(parsed.rest_mesh.vertices.len(), &parsed.rest_mesh.faces);
@@ -182,13 +223,14 @@ impl Decoder {
         Ok(())
     }
 
-    /// Φ, n × m: the coordinates of the rest mesh in the rest cage.
-    pub fn phi(&self) -> faer::MatRef<'_, f64> {
-        self.phi.as_ref()
+    /// Φ, n × m: the coordinates of the rest mesh in the rest cage; `None` when a product
+    /// given to [`Decoder::open_with`] holds its own.
+    pub fn phi(&self) -> Option<faer::MatRef<'_, f64>> {
+        self.phi.as_ref().map(Mat::as_ref)
     }
 
     /// Gives Φ back (the encoder reuses it across verification rounds).
-    pub(crate) fn into_phi(self) -> Mat<f64> {
+    pub(crate) fn into_phi(self) -> Option<Mat<f64>> {
         self.phi
     }
 
@@ -252,7 +294,15 @@ impl Decoder {
             Some(p) => p
                 .reconstruct(cages)
                 .map_err(|e| Error::file(&self.name, format!("cannot decode block {b}: {e}")))?,
-            None => crate::pipeline::reconstruct_block(&self.phi, cages),
+            None => match &self.phi {
+                Some(phi) => crate::pipeline::reconstruct_block(phi, cages),
+                None => {
+                    return Err(Error::Invalid(format!(
+                        "{}: no Φ to decode with (its product was removed)",
+                        self.name.display()
+                    )))
+                }
+            },
         };
         let res = &self.parsed.residual;
         let r = res.rank();

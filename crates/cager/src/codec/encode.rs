@@ -416,7 +416,9 @@ pub fn compress(
         }
         let decode_time = t4.elapsed().as_secs_f64();
         verify += decode_time;
-        phi = decoder.into_phi();
+        phi = decoder
+            .into_phi()
+            .ok_or_else(|| Error::Invalid("internal: the encoder's decoder holds no Φ".into()))?;
         let per_frame = acc.frames().to_vec();
         let worst = per_frame
             .iter()
