@@ -695,15 +695,13 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
             } else {
                 // Σ and V from maxvol's own B (Φ = B Φ[H]): one n m² product for BᵀB where a
                 // QR of Φ costs 2.5 n m². A Φ whose LU start fails takes the tiled QR.
-                let t = std::time::Instant::now();
-                let run = square_maxvol_with_b(phi, &mv, |b| {
-                    let t = std::time::Instant::now();
-                    let g = gram(b);
-                    (g, t.elapsed().as_secs_f64())
+                let mut gram_secs = 0.0;
+                let run = timed(&mut secs, || {
+                    square_maxvol_with_b(phi, &mv, |b| timed(&mut gram_secs, || gram(b)))
                 });
+                secs -= gram_secs;
                 let (sigma, v) = match run {
-                    Ok((selection, (g, gram_secs))) => {
-                        secs += t.elapsed().as_secs_f64() - gram_secs;
+                    Ok((selection, g)) => {
                         let top = gather_rows(phi, &selection.rows);
                         let svd = right_svd_through(g.as_ref(), top.as_ref(), "Φ")?;
                         maxvol = Some(selection.rows);
@@ -718,12 +716,12 @@ fn select_rows(phi: MatRef<'_, f64>, options: &FitOptions) -> Result<Selected> {
                 None => Basis::Full(thin_svd(phi, "the fitted rows")?),
             };
             let sigma = basis.sigma();
-            let handles = match maxvol {
-                Some(rows) if sigma[m - 1] > 1e-10 * sigma[0] => rows,
-                _ if sigma[m - 1] > 1e-10 * sigma[0] => {
-                    timed(&mut secs, || square_maxvol(phi, &mv))?.rows
-                }
-                _ => timed(&mut secs, || select_handles(phi, None, &mv))?.rows,
+            let handles = if sigma[m - 1] <= 1e-10 * sigma[0] {
+                timed(&mut secs, || select_handles(phi, None, &mv))?.rows
+            } else if let Some(rows) = maxvol {
+                rows
+            } else {
+                timed(&mut secs, || square_maxvol(phi, &mv))?.rows
             };
             ((0..n).collect(), handles, basis)
         }

@@ -90,12 +90,17 @@ pub(crate) fn tall_right_svd(a: MatRef<'_, f64>, what: &str) -> Result<(Vec<f64>
             r = qr.thin_R().to_owned();
             start = end;
         }
-        let svd = r
-            .thin_svd()
-            .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))?;
-        let sigma = (0..svd.S().dim()).map(|i| svd.S()[i]).collect();
-        Ok((sigma, svd.V().to_owned()))
+        right_svd(r.as_ref(), what)
     })
+}
+
+/// Σ (largest first) and V of the SVD of a square `r`.
+fn right_svd(r: MatRef<'_, f64>, what: &str) -> Result<(Vec<f64>, Mat<f64>)> {
+    let svd = r
+        .thin_svd()
+        .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))?;
+    let sigma = (0..svd.S().dim()).map(|i| svd.S()[i]).collect();
+    Ok((sigma, svd.V().to_owned()))
 }
 
 /// BᵀB (#cols by #cols) of a tall `b` (#rows by #cols): one product of the lower triangle
@@ -142,11 +147,7 @@ pub(crate) fn right_svd_through(
             ))
         })?;
         let r = llt.L().transpose() * top;
-        let svd = r
-            .thin_svd()
-            .map_err(|e| Error::Numerical(format!("SVD of {what} failed: {e:?}")))?;
-        let sigma = (0..svd.S().dim()).map(|i| svd.S()[i]).collect();
-        Ok((sigma, svd.V().to_owned()))
+        right_svd(r.as_ref(), what)
     })
 }
 

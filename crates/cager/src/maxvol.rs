@@ -735,6 +735,11 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
     check_options(opts)?;
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
+    Ok(square_run(a, opts)?.0)
+}
+
+/// Square maxvol on a checked `a` from its LU's pivot rows, and its final B.
+fn square_run(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<(Selection, Dense)> {
     let source = Source::new(a, None);
     square_from_lu(&source, opts).unwrap_or_else(|| {
         // The LU's rank test failed: its message names the column.
@@ -743,17 +748,20 @@ pub fn square_maxvol(a: MatRef<f64>, opts: &MaxvolOptions) -> Result<Selection> 
     })
 }
 
-/// Square maxvol from the pivot rows of `a`'s LU with B from the same LU (in B's buffer), or
-/// `None` when the LU finds `a` (nearly) rank deficient.
-fn square_from_lu(a: &Source, opts: &MaxvolOptions) -> Option<Result<Selection>> {
-    Some(square_from_lu_keep_b(a, opts)?.map(|(selection, _)| selection))
-}
-
-/// [`square_from_lu`], also handing back the final B.
-fn square_from_lu_keep_b(a: &Source, opts: &MaxvolOptions) -> Option<Result<(Selection, Dense)>> {
+/// Square maxvol from the pivot rows of `a`'s LU with B from the same LU (in B's buffer), and
+/// its final B; `None` when the LU finds `a` (nearly) rank deficient.
+fn square_from_lu(a: &Source, opts: &MaxvolOptions) -> Option<Result<(Selection, Dense)>> {
     let (start, mut b) = lu_start(a)?;
     let first = set_unit_rows(&mut b, &start);
     Some(square_swaps(a, start, b, first, opts))
+}
+
+/// `count` rows at a fixed stride through 0..n, leaving out the selected ones: the rows whose
+/// drift from a fresh B is sampled.
+fn stride_sample(n: usize, count: usize, selected: &[bool]) -> impl Iterator<Item = usize> + '_ {
+    (0..count)
+        .map(move |k| k * n / count)
+        .filter(|&q| !selected[q])
 }
 
 /// Largest drift of B's sample rows that [`square_maxvol_with_b`] hands on; above it, B is
@@ -782,26 +790,14 @@ pub fn square_maxvol_with_b<T>(
     check_options(opts)?;
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
-    let source = Source::new(a, None);
-    let (selection, mut b) = match square_from_lu_keep_b(&source, opts) {
-        Some(run) => run?,
-        None => {
-            let start = lu_pivot_rows(a, "square_maxvol")?;
-            let mut b = Dense::zeros(source.n, source.r);
-            let first = compute_b(&source, &start, &mut b)?;
-            square_swaps(&source, start, b, first, opts)?
-        }
-    };
+    let (selection, mut b) = square_run(a, opts)?;
     if selection.iterations > 0 {
-        let n = source.n;
-        let mut selected = vec![false; n];
+        let source = Source::new(a, None);
+        let mut selected = vec![false; source.n];
         for &q in &selection.rows {
             selected[q] = true;
         }
-        let sample: Vec<usize> = (0..16)
-            .map(|k| k * n / 16)
-            .filter(|&q| !selected[q])
-            .collect();
+        let sample: Vec<usize> = stride_sample(source.n, 16, &selected).collect();
         if sample_drift(&source, &selection.rows, &b, &sample)? > FINAL_DRIFT_TOL {
             compute_b(&source, &selection.rows, &mut b)?;
         }
@@ -847,13 +843,13 @@ pub fn square_maxvol_from(
             )));
         }
     }
-    square_core(&Source::new(a, None), start.to_vec(), opts)
+    Ok(square_core(&Source::new(a, None), start.to_vec(), opts)?.0)
 }
 
-fn square_core(a: &Source, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<Selection> {
+fn square_core(a: &Source, rows: Vec<usize>, opts: &MaxvolOptions) -> Result<(Selection, Dense)> {
     let mut b = Dense::zeros(a.n, a.r);
     let start = compute_b(a, &rows, &mut b)?;
-    Ok(square_swaps(a, rows, b, start, opts)?.0)
+    square_swaps(a, rows, b, start, opts)
 }
 
 /// The swap loop of square maxvol from `rows` and its B = A A\[rows\]⁻¹, with `start` its tile
@@ -937,8 +933,8 @@ fn square_swaps(
             if opts.recompute_every > 0 && since_check >= opts.recompute_every {
                 // The current argmax row and rows at a fixed stride.
                 let sample: Vec<usize> = std::iter::once(i)
-                    .chain((0..8).map(|k| k * n / 8))
                     .filter(|&q| !selected[q])
+                    .chain(stride_sample(n, 8, &selected))
                     .collect();
                 if sample_drift(a, &rows, &b, &sample)? > DRIFT_TOL {
                     let scan = compute_b(a, &rows, &mut b)?;
@@ -1002,7 +998,7 @@ pub fn rect_maxvol(a: MatRef<f64>, k: usize, opts: &MaxvolOptions) -> Result<Sel
     check_finite(a, "rect_maxvol")?;
     let start = lu_pivot_rows(a, "rect_maxvol")?;
     let source = Source::new(a, None);
-    let square = square_core(&source, start, opts)?;
+    let square = square_core(&source, start, opts)?.0;
     rect_core(&source, square, k, opts)
 }
 
@@ -1292,14 +1288,14 @@ pub fn select_handles(
     let scaled = Source::new(phi, Some(&norms));
     let q;
     let (source, square) = match square_from_lu(&scaled, opts) {
-        Some(square) => (scaled, square?),
+        Some(square) => (scaled, square?.0),
         None => {
             // (Nearly) rank deficient by the LU test: the QR names the column at fault, or
             // finds the rank full after all and runs maxvol on Q.
             q = orthonormal_basis(phi, &norms)?;
             let start = lu_pivot_rows(q.as_ref(), "select_handles")?;
             let source = Source::new(q.as_ref(), None);
-            (source, square_core(&source, start, opts)?)
+            (source, square_core(&source, start, opts)?.0)
         }
     };
     if k == m {
