@@ -347,26 +347,14 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     // Mean value Φ is computed on the GPU itself (the host never holds it); other coordinates
     // are computed on the host and uploaded.
     let device = a.device.device;
-    let (mut asked, mut failure) = (false, None);
-    let opened = Decoder::open_with(&a.input, &mut |coords, cage, mesh| {
-        if coords != Coordinates::MeanValue {
-            return Ok(None);
-        }
-        asked = true;
-        device
+    let mut dec = Decoder::open_with(&a.input, &mut |coords, cage, mesh| match coords {
+        Coordinates::MeanValue => device
             .cage_product(PhiFrom::MeanValue(cage, mesh))
-            .map_err(|e| {
-                let message = format!("{e:#}");
-                failure = Some(e);
-                cager::Error::Invalid(message)
-            })
-    });
-    if let Some(e) = failure {
-        return Err(e);
-    }
-    let mut dec = opened?;
-    if let (false, Some(phi)) = (asked, dec.phi()) {
-        if let Some(p) = device.cage_product(PhiFrom::Host(phi))? {
+            .map_err(|e| cager::Error::Invalid(format!("{e:#}"))),
+        _ => Ok(None),
+    })?;
+    if dec.meta().coords()? != Coordinates::MeanValue {
+        if let Some(p) = device.cage_product(PhiFrom::Host(dec.phi().context("Φ on the host")?))? {
             dec.set_product(p)?;
         }
     }

@@ -40,6 +40,20 @@ fn parse_named(data: &[u8], name: &Path) -> Result<Parsed> {
     })
 }
 
+/// Errors when `product` holds Φ for another vertex count than the rest mesh of `parsed`.
+fn check_product(product: &dyn CageProduct, parsed: &Parsed, name: &Path) -> Result<()> {
+    let n = parsed.rest_mesh.vertices.len();
+    if product.vertex_count() != n {
+        return Err(Error::Invalid(format!(
+            "{}: the product ({}) holds Φ for {} vertices, the mesh has {n}",
+            name.display(),
+            product.name(),
+            product.vertex_count(),
+        )));
+    }
+    Ok(())
+}
+
 /// A `.cgz` file ready to decode frames.
 ///
 /// Holds the rest mesh, Φ (n × m; or a product that holds its own, see [`Decoder::open_with`]),
@@ -48,11 +62,16 @@ fn parse_named(data: &[u8], name: &Path) -> Result<Parsed> {
 pub struct Decoder {
     name: PathBuf,
     parsed: Parsed,
-    /// The host's f64 Φ; `None` when `product` computed its own.
-    phi: Option<Mat<f64>>,
+    base: Base,
     neighbours: Vec<u32>,
-    /// Where the base meshes Φ C_k are computed when not from `phi` (e.g. a GPU's copy).
-    product: Option<Box<dyn CageProduct>>,
+}
+
+/// Where a [`Decoder`]'s base meshes Φ C_k are computed.
+enum Base {
+    /// From the host's f64 Φ.
+    Host(Mat<f64>),
+    /// By a product holding its own Φ (e.g. a GPU's), with the host's Φ when one was computed.
+    Product(Box<dyn CageProduct>, Option<Mat<f64>>),
 }
 
 impl std::fmt::Debug for Decoder {
@@ -148,9 +167,8 @@ impl Decoder {
             .map_err(|e| Error::file(path, e.to_string()))?;
         match product(coords, &parsed.rest_cage, &parsed.rest_mesh.vertices)? {
             Some(p) => {
-                let mut decoder = Decoder::new(parsed, None, path);
-                decoder.set_product(p)?;
-                Ok(decoder)
+                check_product(p.as_ref(), &parsed, path)?;
+                Ok(Decoder::new(parsed, Base::Product(p, None), path))
             }
             None => Decoder::with_host_phi(parsed, path),
         }
@@ -190,19 +208,18 @@ impl Decoder {
 
     /// A decoder over parsed content and its (already computed) Φ.
     pub(crate) fn with_phi(parsed: Parsed, phi: Mat<f64>, name: &Path) -> Decoder {
-        Decoder::new(parsed, Some(phi), name)
+        Decoder::new(parsed, Base::Host(phi), name)
     }
 
-    fn new(parsed: Parsed, phi: Option<Mat<f64>>, name: &Path) -> Decoder {
+    fn new(parsed: Parsed, base: Base, name: &Path) -> Decoder {
         crate::parallel::fix_linear_algebra_parallelism();
         let neighbours =
             local::tangent_neighbours(parsed.rest_mesh.vertices.len(), &parsed.rest_mesh.faces);
         Decoder {
             name: name.to_path_buf(),
             parsed,
-            phi,
+            base,
             neighbours,
-            product: None,
         }
     }
 
@@ -210,28 +227,32 @@ impl Decoder {
     /// GPU's f32 copy of [`Decoder::phi`]) instead of the CPU's f64 Φ; the residual layer is
     /// still added on the CPU. Errors when its vertex count is not the mesh's.
     pub fn set_product(&mut self, product: Box<dyn CageProduct>) -> Result<()> {
-        if product.vertex_count() != self.vertex_count() {
-            return Err(Error::Invalid(format!(
-                "{}: the product ({}) holds Φ for {} vertices, the mesh has {}",
-                self.name.display(),
-                product.name(),
-                product.vertex_count(),
-                self.vertex_count()
-            )));
+        check_product(product.as_ref(), &self.parsed, &self.name)?;
+        let host = match std::mem::replace(&mut self.base, Base::Product(product, None)) {
+            Base::Host(phi) => Some(phi),
+            Base::Product(_, phi) => phi,
+        };
+        if let Base::Product(_, slot) = &mut self.base {
+            *slot = host;
         }
-        self.product = Some(product);
         Ok(())
     }
 
     /// Φ, n × m: the coordinates of the rest mesh in the rest cage; `None` when a product
     /// given to [`Decoder::open_with`] holds its own.
     pub fn phi(&self) -> Option<faer::MatRef<'_, f64>> {
-        self.phi.as_ref().map(Mat::as_ref)
+        match &self.base {
+            Base::Host(phi) | Base::Product(_, Some(phi)) => Some(phi.as_ref()),
+            Base::Product(_, None) => None,
+        }
     }
 
     /// Gives Φ back (the encoder reuses it across verification rounds).
     pub(crate) fn into_phi(self) -> Option<Mat<f64>> {
-        self.phi
+        match self.base {
+            Base::Host(phi) => Some(phi),
+            Base::Product(_, phi) => phi,
+        }
     }
 
     /// Number of frames F.
@@ -290,19 +311,11 @@ impl Decoder {
             self.frame_count()
         );
         let cages = &self.parsed.cages[start..end];
-        let mut meshes = match &self.product {
-            Some(p) => p
+        let mut meshes = match &self.base {
+            Base::Product(p, _) => p
                 .reconstruct(cages)
                 .map_err(|e| Error::file(&self.name, format!("cannot decode block {b}: {e}")))?,
-            None => match &self.phi {
-                Some(phi) => crate::pipeline::reconstruct_block(phi, cages),
-                None => {
-                    return Err(Error::Invalid(format!(
-                        "{}: no Φ to decode with (its product was removed)",
-                        self.name.display()
-                    )))
-                }
-            },
+            Base::Host(phi) => crate::pipeline::reconstruct_block(phi, cages),
         };
         let res = &self.parsed.residual;
         let r = res.rank();
