@@ -18,7 +18,7 @@ use cager::coords::mean_value_coordinates as mvc;
 use cager::fit::{apply_cage, CageFit as RustCageFit};
 use cager::io::{atomic_write_bytes, read_mesh, BakedAnimation, FrameOptions, FrameSource};
 use cager::maxvol::{select_handles as rust_select_handles, MaxvolOptions};
-use cager::pipeline::{cager_header, fit_sequence, reconstruct_block, Fitted};
+use cager::pipeline::{cager_header, fit_sequence, reconstruct_block, Fitted, HeldPhi};
 use cager::{Point, TriMesh};
 use faer::Mat;
 use numpy::{PyArray1, PyArray2, PyArray3};
@@ -676,9 +676,12 @@ fn fit(
             solver,
             ..
         } = fitted;
-        // The compact solver shares Φ: once it is gone, Φ moves out without a copy.
+        // The compact solver shares Φ: once it is gone, Φ moves out without a copy. A Φ held
+        // factored (a large fit) is recomputed from the header when first asked for.
         drop(solver);
-        let _ = phi.set(Arc::unwrap_or_clone(shared));
+        if let HeldPhi::Dense(shared) = shared {
+            let _ = phi.set(Arc::unwrap_or_clone(shared));
+        }
         Ok(Fit {
             header,
             cages,

@@ -14,13 +14,17 @@
 //! Fitting every row, K = G Φᵀ exactly for an m × m G (Uᵀ = Σ⁻¹ Vᵀ Φᵀ), so the compact factor
 //! ([`FitFactor`]) keeps G and Φ instead of K, and takes Σ and V from maxvol's B = Φ Φ\[H\]⁻¹
 //! (ΦᵀΦ = Φ\[H\]ᵀ BᵀB Φ\[H\], no U): memory m × m instead of several n × m, per frame the same
-//! 3nm flops (Φᵀ M, then G).
+//! 3nm flops (Φᵀ M, then G). [`CageFit::new_in_place`] goes one step further for a Φ too large
+//! to keep twice: Φ becomes B in its own buffer and the fit holds Φ = B Φ\[H\].
 
 use crate::geom::{closest_rotation, mat_vec, sub, Mat3};
 use crate::laplacian::{cage_laplacian, LaplacianKind};
 pub use crate::linalg::{apply_cage, gather_rows, singular_values};
-use crate::linalg::{gram, right_svd_through, tall_right_svd, thin_svd};
-use crate::maxvol::{select_handles, square_maxvol, square_maxvol_with_b, MaxvolOptions};
+use crate::linalg::{gram, right_svd_through, tall_right_svd, thin_svd, ColMajor, HeldPhi};
+use crate::maxvol::{
+    select_handles, square_maxvol, square_maxvol_in_place, square_maxvol_with_b, MaxvolOptions,
+    RowFn,
+};
 use crate::smooth::{FixedLag, SmoothingRule, Strength};
 use crate::{Error, Point, Result, TriMesh};
 use faer::linalg::solvers::Svd;
@@ -176,6 +180,19 @@ fn default_smoothing_lag() -> usize {
     DEFAULT_SMOOTHING_LAG
 }
 
+impl FitOptions {
+    /// Whether an n by m Φ may take the compact factor: every row fitted and the factor compact,
+    /// or automatic at [`COMPACT_MIN_ENTRIES`] entries and more (the spectrum decides the rest).
+    pub fn may_hold_compact(&self, n: usize, m: usize) -> bool {
+        self.rows == FitRows::AllVertices
+            && match self.factor {
+                FitFactor::Dense => false,
+                FitFactor::Compact => true,
+                FitFactor::Auto => n.saturating_mul(m) >= COMPACT_MIN_ENTRIES,
+            }
+    }
+}
+
 impl Default for FitOptions {
     fn default() -> Self {
         // Chosen by measurement on the shared crane and samba cages (BENCHMARKS.md).
@@ -248,8 +265,8 @@ pub struct CageFit {
 enum Factor {
     /// K, m × |S|.
     Dense(Mat<f64>),
-    /// K = G Φᵀ: G m × m and Φ n × m (shared with the caller).
-    Compact { g: Mat<f64>, phi: Arc<Mat<f64>> },
+    /// K = G Φᵀ: G m × m and Φ n × m (shared with the caller, whole or factored).
+    Compact { g: Mat<f64>, phi: HeldPhi },
 }
 
 /// The regularised directions in the eigenbasis of the soft split's normal matrix, where the
@@ -284,13 +301,99 @@ impl CageFit {
         Self::build(phi.as_ref().as_ref(), Some(shared), rest_cage, options)
     }
 
+    /// The compact all-rows fit of a Φ too large to keep twice: Φ (n by m, consumed) becomes
+    /// square maxvol's B in place, and the solver keeps Φ = B Φ\[H\] ([`CageFit::held_phi`]),
+    /// so that the precompute's peak is one n by m buffer instead of two.
+    ///
+    /// * `phi`        n by m cage coordinates of the rest mesh, column-major
+    /// * `row`        row i of the same Φ, recomputed on demand (the handles, maxvol's checks)
+    /// * `rest_cage`  the rest cage (m vertices)
+    /// * `options`    see [`FitOptions`]; rows must be all, the factor compact or auto
+    ///
+    /// `None` when this path does not apply after all and Φ is lost: its LU start fails the rank
+    /// test, Φ is too ill-conditioned for the compact factor, or the automatic choice takes the
+    /// dense one; the caller then recomputes Φ and calls [`CageFit::new_shared`]. Cages agree
+    /// with [`CageFit::new_shared`]'s compact factor to rounding (the same handles, Σ and V).
+    pub fn new_in_place(
+        phi: ColMajor,
+        row: &RowFn<'_>,
+        rest_cage: &TriMesh,
+        options: &FitOptions,
+    ) -> Result<Option<CageFit>> {
+        if options.rows != FitRows::AllVertices || options.factor == FitFactor::Dense {
+            return Err(Error::Invalid(format!(
+                "Φ factored in place needs rows all and the compact factor, not rows {} and \
+                 factor {}",
+                options.rows, options.factor
+            )));
+        }
+        Self::check(phi.nrows(), phi.ncols(), rest_cage, options)?;
+        crate::linalg::dense(|| {
+            let (n, m) = (phi.nrows(), phi.ncols());
+            let mv = MaxvolOptions {
+                delta: options.maxvol_delta,
+                ..MaxvolOptions::default()
+            };
+            let mut secs = 0.0;
+            // 1. Select rows: every vertex; Σ and V through maxvol's B, with Φ = B Φ[H].
+            let Some((selection, b)) = timed(&mut secs, || square_maxvol_in_place(phi, row, &mv))?
+            else {
+                return Ok(None);
+            };
+            let mut top = Mat::<f64>::zeros(m, m);
+            let mut buf = vec![0.0; m];
+            for (p, &i) in selection.rows.iter().enumerate() {
+                row(i, &mut buf)?;
+                for (c, &x) in buf.iter().enumerate() {
+                    top[(p, c)] = x;
+                }
+            }
+            let (sigma, v) = right_svd_through(gram(b.as_ref()).as_ref(), top.as_ref(), "Φ")?;
+            if sigma[m - 1] <= 1e-10 * sigma[0] || !compact_fits(&sigma, n, options)? {
+                return Ok(None);
+            }
+            let sigma_handles = singular_values(top.as_ref())?;
+            let held = HeldPhi::Factored(Arc::new(crate::linalg::FactoredPhi { b, top }));
+            let selected = Selected {
+                rows: (0..n).collect(),
+                handles: selection.rows,
+                basis: Basis::Right { sigma, v },
+                handle_seconds: secs,
+            };
+            Self::assemble(
+                selected,
+                sigma_handles,
+                None,
+                Some(held),
+                n,
+                rest_cage,
+                options,
+            )
+            .map(Some)
+        })
+    }
+
+    /// Φ as the compact factor holds it (whole, or factored by [`CageFit::new_in_place`]);
+    /// `None` with the dense factor, which keeps K instead.
+    pub fn held_phi(&self) -> Option<&HeldPhi> {
+        match &self.factor {
+            Factor::Compact { phi, .. } => Some(phi),
+            Factor::Dense(_) => None,
+        }
+    }
+
     fn build(
         phi: MatRef<'_, f64>,
         shared: Option<Arc<Mat<f64>>>,
         rest_cage: &TriMesh,
         options: &FitOptions,
     ) -> Result<CageFit> {
-        let (n, m) = (phi.nrows(), phi.ncols());
+        Self::check(phi.nrows(), phi.ncols(), rest_cage, options)?;
+        crate::linalg::dense(|| Self::precompute(phi, shared, rest_cage, options))
+    }
+
+    /// The checks of [`CageFit::new`] on Φ's shape (n by m) and the options.
+    fn check(n: usize, m: usize, rest_cage: &TriMesh, options: &FitOptions) -> Result<()> {
         if rest_cage.vertices.len() != m {
             return Err(Error::Invalid(format!(
                 "Φ has {m} columns but the cage has {} vertices",
@@ -327,7 +430,7 @@ impl CageFit {
                 options.rows
             )));
         }
-        crate::linalg::dense(|| Self::precompute(phi, shared, rest_cage, options))
+        Ok(())
     }
 
     /// The precompute of [`CageFit::new`] on checked inputs, in named steps (one block of linear
@@ -338,22 +441,51 @@ impl CageFit {
         rest_cage: &TriMesh,
         options: &FitOptions,
     ) -> Result<CageFit> {
-        let (n, m) = (phi.nrows(), phi.ncols());
+        let n = phi.nrows();
         // 1. Select rows: the handles, the fitted rows S and the SVD Φ_S = U Σ Vᵀ (or Σ, V).
+        let selected = select_rows(phi, options)?;
+        let sigma_handles = if options.rows == FitRows::Handles {
+            selected.basis.sigma()
+        } else {
+            singular_values(gather_rows(phi, &selected.handles).as_ref())?
+        };
+        let gathered = (selected.rows.len() != n).then(|| gather_rows(phi, &selected.rows));
+        let phi_s = gathered.as_ref().map_or(phi, Mat::as_ref);
+        let held = matches!(selected.basis, Basis::Right { .. })
+            .then(|| HeldPhi::Dense(shared.unwrap_or_else(|| Arc::new(phi.to_owned()))));
+        Self::assemble(
+            selected,
+            sigma_handles,
+            Some(phi_s),
+            held,
+            n,
+            rest_cage,
+            options,
+        )
+    }
+
+    /// Steps 2 to 6 of the precompute, after the rows are selected.
+    ///
+    /// * `phi_s`  the fitted rows of Φ (#S by m; read only by the dense factor's hard split)
+    /// * `held`   Φ for the compact factor (`Some` exactly when the basis is Σ and V alone)
+    /// * `n`      the mesh vertices
+    fn assemble(
+        selected: Selected,
+        sigma_handles: Vec<f64>,
+        phi_s: Option<MatRef<'_, f64>>,
+        held: Option<HeldPhi>,
+        n: usize,
+        rest_cage: &TriMesh,
+        options: &FitOptions,
+    ) -> Result<CageFit> {
         let Selected {
             rows,
             handles,
             basis,
             handle_seconds,
-        } = select_rows(phi, options)?;
+        } = selected;
         let sigma = basis.sigma();
-        let sigma_handles = if options.rows == FitRows::Handles {
-            sigma.clone()
-        } else {
-            singular_values(gather_rows(phi, &handles).as_ref())?
-        };
-        let gathered = (rows.len() != n).then(|| gather_rows(phi, &rows));
-        let phi_s = gathered.as_ref().map_or(phi, Mat::as_ref);
+        let m = sigma.len();
         // 2. Split into seen (σ_i >= τ σ₁) and weakly seen directions.
         let stable = split_directions(&sigma, options.tau)?;
         // 3-6. The affine map C = K M_S + D + E C_prev: the pseudo-inverse when every direction is
@@ -372,12 +504,14 @@ impl CageFit {
             let reg = regularise(phi_s, &basis, &sigma, stable, rest_cage, options)?;
             (reg.k, reg.d, reg.e, Some(reg.prior), reg.smooth)
         };
-        let factor = match basis {
-            Basis::Full(_) => Factor::Dense(k),
-            Basis::Right { .. } => Factor::Compact {
-                g: k,
-                phi: shared.unwrap_or_else(|| Arc::new(phi.to_owned())),
-            },
+        let factor = match (basis, held) {
+            (Basis::Full(_), None) => Factor::Dense(k),
+            (Basis::Right { .. }, Some(phi)) => Factor::Compact { g: k, phi },
+            _ => {
+                return Err(Error::Numerical(
+                    "internal: the compact factor needs Φ, the dense one does not".into(),
+                ))
+            }
         };
         Ok(CageFit {
             options: options.clone(),
@@ -821,10 +955,11 @@ struct Split {
 /// Steps 3 to 5 when some direction is weakly seen: the prior, the soft or hard split, the
 /// prior's offset and the temporal term.
 ///
-/// * `phi_s`   #S by m fitted rows of Φ, `basis` their SVD, `sigma` its m singular values
+/// * `phi_s`   #S by m fitted rows of Φ (read by the dense hard split only), `basis` their SVD,
+///   `sigma` its m singular values
 /// * `stable`  r, the number of seen directions (< m)
 fn regularise(
-    phi_s: MatRef<'_, f64>,
+    phi_s: Option<MatRef<'_, f64>>,
     basis: &Basis,
     sigma: &[f64],
     stable: usize,
@@ -867,13 +1002,14 @@ fn regularise(
 
 /// Step 4, hard split: b = argmin prior given a, a = argmin data given b(a).
 ///
-/// * `phi_s`   #S by m fitted rows; `basis` their SVD (V m by m, the first `stable` seen)
+/// * `phi_s`   #S by m fitted rows (needed by the dense factor); `basis` their SVD (V m by m,
+///   the first `stable` seen)
 /// * `q`       m by m prior normal matrix; `lambda` the temporal weight
 ///
 /// With the compact factor, A⁺ = (Aᵀ A)⁻¹ Aᵀ for A = Φ W, where Aᵀ A = Wᵀ V Σ² Vᵀ W is at
 /// least Σ_s² (W's V_s part is the identity): K = W (Aᵀ A)⁻¹ Wᵀ Φᵀ, so G = W (Aᵀ A)⁻¹ Wᵀ.
 fn hard_split(
-    phi_s: MatRef<'_, f64>,
+    phi_s: Option<MatRef<'_, f64>>,
     basis: &Basis,
     sigma: &[f64],
     stable: usize,
@@ -897,6 +1033,9 @@ fn hard_split(
     let vn = vu * &ninv_vut; // m × m
     let (k, h) = match basis {
         Basis::Full(_) => {
+            let phi_s = phi_s.ok_or_else(|| {
+                Error::Numerical("internal: the dense hard split needs the fitted rows".into())
+            })?;
             let a = phi_s * &w; // |S| × r
             let apinv = thin_svd(a.as_ref(), "the stable fit")?.pseudoinverse(); // r × |S|
             let k = &w * &apinv; // m × |S|

@@ -14,6 +14,7 @@ use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::SparseColMatRef;
 use faer::{Mat, MatMut, MatRef, Side};
 use std::cell::Cell;
+use std::sync::Arc;
 
 thread_local! {
     /// How many [`dense`] blocks are open on this thread.
@@ -171,8 +172,9 @@ pub(crate) fn product(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
 
 /// G (Φᵀ M): the compact factor's data term (G m by m, Φ n by m, M n by #c); Φᵀ M first, the
 /// one pass over Φ, so the cost is that of K M with K = G Φᵀ.
-pub(crate) fn gram_apply(g: &Mat<f64>, phi: &Mat<f64>, m: &Mat<f64>) -> Mat<f64> {
-    dense(|| g * (phi.transpose() * m))
+pub(crate) fn gram_apply(g: &Mat<f64>, phi: &HeldPhi, m: &Mat<f64>) -> Mat<f64> {
+    let pm = phi.transpose_times(m);
+    dense(|| g * pm)
 }
 
 /// Cage → mesh: the positions Φ C.
@@ -196,12 +198,17 @@ pub fn apply_cage(phi: MatRef<'_, f64>, cage: &[Point]) -> Vec<Point> {
 ///
 /// Returns B meshes, n by 3 each.
 pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
+    reconstruct_through(phi.as_ref(), cages)
+}
+
+/// [`reconstruct_block`] on a view.
+fn reconstruct_through(phi: MatRef<'_, f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
     if cages.len() == 1 {
-        return vec![apply_cage(phi.as_ref(), &cages[0])];
+        return vec![apply_cage(phi, &cages[0])];
     }
     let m = phi.ncols();
     let c = Mat::<f64>::from_fn(m, 3 * cages.len(), |i, j| cages[j / 3][i][j % 3]);
-    let x = product(phi, &c);
+    let x = dense(|| phi * &c);
     (0..cages.len())
         .map(|f| {
             (0..phi.nrows())
@@ -209,6 +216,123 @@ pub fn reconstruct_block(phi: &Mat<f64>, cages: &[Vec<Point>]) -> Vec<Vec<Point>
                 .collect()
         })
         .collect()
+}
+
+/// An n by m column-major matrix in one plain buffer (column stride n): what square maxvol can
+/// turn into its B in place (a faer `Mat` pads its columns and cannot hand its buffer over).
+pub struct ColMajor {
+    data: Vec<f64>,
+    nrows: usize,
+    ncols: usize,
+}
+
+impl std::fmt::Debug for ColMajor {
+    /// The shape only (the entries can be gigabytes).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ColMajor({} by {})", self.nrows, self.ncols)
+    }
+}
+
+impl ColMajor {
+    /// `data` holds column j at `data[j * nrows..(j + 1) * nrows]`; errors unless its length is
+    /// nrows · ncols.
+    pub fn from_vec(data: Vec<f64>, nrows: usize, ncols: usize) -> Result<Self> {
+        if nrows.checked_mul(ncols) != Some(data.len()) {
+            return Err(Error::Invalid(format!(
+                "a {nrows} by {ncols} matrix needs {} entries, the buffer has {}",
+                nrows.saturating_mul(ncols),
+                data.len()
+            )));
+        }
+        Ok(ColMajor { data, nrows, ncols })
+    }
+
+    pub fn nrows(&self) -> usize {
+        self.nrows
+    }
+
+    pub fn ncols(&self) -> usize {
+        self.ncols
+    }
+
+    pub fn as_ref(&self) -> MatRef<'_, f64> {
+        MatRef::from_column_major_slice(&self.data, self.nrows, self.ncols)
+    }
+
+    pub fn as_mut(&mut self) -> MatMut<'_, f64> {
+        MatMut::from_column_major_slice_mut(&mut self.data, self.nrows, self.ncols)
+    }
+
+    pub(crate) fn into_vec(self) -> Vec<f64> {
+        self.data
+    }
+}
+
+/// Φ (n by m) as a fit holds it: the matrix itself, or factored as Φ = B Φ\[H\] by square maxvol
+/// (B n by m with max |B| ≤ 1 + δ and unit rows at H, Φ\[H\] m by m), which needs no n by m
+/// buffer besides B. Products through the factors agree with Φ's to rounding (B is well
+/// conditioned and Φ\[H\] is the best-conditioned m rows).
+#[derive(Clone)]
+pub enum HeldPhi {
+    Dense(Arc<Mat<f64>>),
+    Factored(Arc<FactoredPhi>),
+}
+
+/// Φ = B Φ\[H\]: see [`HeldPhi::Factored`].
+pub struct FactoredPhi {
+    /// B, n by m.
+    pub b: ColMajor,
+    /// Φ\[H\], m by m: the rows of Φ at maxvol's handles H, in B's column order.
+    pub top: Mat<f64>,
+}
+
+impl HeldPhi {
+    /// n, the mesh vertices.
+    pub fn nrows(&self) -> usize {
+        match self {
+            HeldPhi::Dense(phi) => phi.nrows(),
+            HeldPhi::Factored(f) => f.b.nrows(),
+        }
+    }
+
+    /// m, the cage vertices.
+    pub fn ncols(&self) -> usize {
+        match self {
+            HeldPhi::Dense(phi) => phi.ncols(),
+            HeldPhi::Factored(f) => f.top.ncols(),
+        }
+    }
+
+    /// The matrix itself, when it is held whole.
+    pub fn dense(&self) -> Option<&Mat<f64>> {
+        match self {
+            HeldPhi::Dense(phi) => Some(phi),
+            HeldPhi::Factored(_) => None,
+        }
+    }
+
+    /// Meshes Φ C_k of several cages (B cages, m by 3 each; returns B meshes, n by 3 each):
+    /// [`reconstruct_block`], or B (Φ\[H\] C_k) through the factors.
+    pub fn reconstruct_block(&self, cages: &[Vec<Point>]) -> Vec<Vec<Point>> {
+        match self {
+            HeldPhi::Dense(phi) => reconstruct_block(phi, cages),
+            HeldPhi::Factored(f) => {
+                let moved: Vec<Vec<Point>> = cages
+                    .iter()
+                    .map(|c| apply_cage(f.top.as_ref(), c))
+                    .collect();
+                reconstruct_through(f.b.as_ref(), &moved)
+            }
+        }
+    }
+
+    /// Φᵀ M (m by #c) for M n by #c: one pass over Φ, or Φ\[H\]ᵀ (Bᵀ M).
+    pub(crate) fn transpose_times(&self, m: &Mat<f64>) -> Mat<f64> {
+        dense(|| match self {
+            HeldPhi::Dense(phi) => phi.transpose() * m,
+            HeldPhi::Factored(f) => f.top.transpose() * (f.b.as_ref().transpose() * m),
+        })
+    }
 }
 
 /// A held Φ (n by m) that turns cages into meshes, Φ C_k: the CPU's f64 product

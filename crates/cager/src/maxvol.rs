@@ -32,6 +32,7 @@
 //! could only change a choice at a near-tie. Ties are broken by the lowest column index, then the
 //! lowest row index (square), or by the lowest row index (rectangular).
 
+pub use crate::linalg::ColMajor;
 use crate::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::factor::{lu_in_place, lu_in_place_scratch};
@@ -145,39 +146,87 @@ impl Dense {
     }
 }
 
-/// The matrix maxvol runs on, A = Φ D⁻¹ (D: Φ's column norms, or none), read in place: no n × r
-/// copy besides B.
+/// Computes row i of A (r entries) into the slice: how maxvol reads A once A's own buffer has
+/// become B (see [`square_maxvol_in_place`]). Must give the same values on every call.
+pub type RowFn<'a> = dyn Fn(usize, &mut [f64]) -> Result<()> + Sync + 'a;
+
+/// The matrix maxvol runs on, A = Φ D⁻¹ (D: Φ's column norms, or none), read in place or row by
+/// row from a [`RowFn`]: no n × r copy besides B.
 #[derive(Clone, Copy)]
 struct Source<'a> {
     n: usize,
     r: usize,
-    phi: MatRef<'a, f64>,
+    entries: Entries<'a>,
     norms: Option<&'a [f64]>,
+}
+
+#[derive(Clone, Copy)]
+enum Entries<'a> {
+    Matrix(MatRef<'a, f64>),
+    Rows(&'a RowFn<'a>),
 }
 
 impl<'a> Source<'a> {
     fn new(phi: MatRef<'a, f64>, norms: Option<&'a [f64]>) -> Self {
         let (n, r) = phi.shape();
-        Source { n, r, phi, norms }
-    }
-    #[inline]
-    fn at(&self, i: usize, c: usize) -> f64 {
-        match self.norms {
-            Some(d) => self.phi[(i, c)] / d[c],
-            None => self.phi[(i, c)],
+        Source {
+            n,
+            r,
+            entries: Entries::Matrix(phi),
+            norms,
         }
     }
-    /// Rows `rows` as a |rows| × r matrix.
-    fn gather(&self, rows: &[usize]) -> Mat<f64> {
-        Mat::from_fn(rows.len(), self.r, |p, c| self.at(rows[p], c))
+    fn rows(n: usize, r: usize, row: &'a RowFn<'a>) -> Self {
+        Source {
+            n,
+            r,
+            entries: Entries::Rows(row),
+            norms: None,
+        }
     }
-    /// A as a column-major copy.
-    fn to_dense(self) -> Dense {
+    /// Row i of A into `out` (r entries).
+    fn row(&self, i: usize, out: &mut [f64]) -> Result<()> {
+        match self.entries {
+            Entries::Matrix(phi) => {
+                for (c, x) in out.iter_mut().enumerate() {
+                    *x = phi[(i, c)];
+                }
+            }
+            Entries::Rows(f) => {
+                f(i, out)?;
+                if let Some(c) = out.iter().position(|x| !x.is_finite()) {
+                    return Err(Error::Numerical(format!(
+                        "maxvol: recomputed row {i} has a non-finite entry in column {c}"
+                    )));
+                }
+            }
+        }
+        if let Some(d) = self.norms {
+            for (x, d) in out.iter_mut().zip(d) {
+                *x /= d;
+            }
+        }
+        Ok(())
+    }
+    /// Rows `rows` as a |rows| × r matrix.
+    fn gather(&self, rows: &[usize]) -> Result<Mat<f64>> {
+        let mut out = Mat::<f64>::zeros(rows.len(), self.r);
+        let mut buf = vec![0.0; self.r];
+        for (p, &i) in rows.iter().enumerate() {
+            self.row(i, &mut buf)?;
+            for (c, &x) in buf.iter().enumerate() {
+                out[(p, c)] = x;
+            }
+        }
+        Ok(out)
+    }
+    /// A as a column-major copy (a matrix source only: a row source's buffer is B already).
+    fn to_dense(self, phi: MatRef<'_, f64>) -> Dense {
         let mut data = Vec::with_capacity(self.n * self.r);
         for c in 0..self.r {
             match self.norms {
-                Some(d) => data.extend(self.phi.col(c).iter().map(|x| x / d[c])),
-                None => data.extend(self.phi.col(c).iter().copied()),
+                Some(d) => data.extend(phi.col(c).iter().map(|x| x / d[c])),
+                None => data.extend(phi.col(c).iter().copied()),
             }
         }
         Dense {
@@ -185,12 +234,6 @@ impl<'a> Source<'a> {
             r: self.r,
             data,
         }
-    }
-    fn col_norm(&self, c: usize) -> f64 {
-        (0..self.n)
-            .map(|i| self.at(i, c).powi(2))
-            .sum::<f64>()
-            .sqrt()
     }
 }
 
@@ -309,14 +352,40 @@ fn compute_b(a: &Source, rows: &[usize], b: &mut Dense) -> Result<Scan> {
             }
         }
     }
-    faer::linalg::matmul::matmul(b.as_mut(), Accum::Replace, a.phi, inv.as_ref(), 1.0, par());
+    match a.entries {
+        Entries::Matrix(phi) => {
+            faer::linalg::matmul::matmul(b.as_mut(), Accum::Replace, phi, inv.as_ref(), 1.0, par())
+        }
+        Entries::Rows(_) => {
+            // A's rows again, a tile at a time (in parallel), each tile times the inverse.
+            let unscaled = Source { norms: None, ..*a };
+            let tile = ((1 << 20) / a.r.max(1)).clamp(64, 4096);
+            let mut rows_buf = vec![0.0; tile * a.r];
+            for t0 in (0..a.n).step_by(tile) {
+                let len = tile.min(a.n - t0);
+                rows_buf[..len * a.r]
+                    .par_chunks_mut(a.r)
+                    .enumerate()
+                    .try_for_each(|(p, row)| unscaled.row(t0 + p, row))?;
+                let block = MatRef::from_row_major_slice(&rows_buf[..len * a.r], len, a.r);
+                faer::linalg::matmul::matmul(
+                    b.as_mut().subrows_mut(t0, len),
+                    Accum::Replace,
+                    block,
+                    inv.as_ref(),
+                    1.0,
+                    par(),
+                );
+            }
+        }
+    }
     Ok(set_unit_rows(b, rows))
 }
 
 /// A\[rows\]⁻¹ (r × r), or an error when A\[rows\] is (numerically) singular.
 fn inverse_on_rows(a: &Source, rows: &[usize]) -> Result<Mat<f64>> {
     let r = a.r;
-    let sub = a.gather(rows);
+    let sub = a.gather(rows)?;
     let lu = sub.partial_piv_lu();
     let u = lu.U();
     for j in 0..r {
@@ -376,9 +445,11 @@ fn confirm_max(a: &Source, rows: &[usize], b: &Dense, val: f64) -> Result<Option
         .collect();
     let mut fresh_max = if rows.is_empty() { 0.0 } else { 1.0f64 };
     let inv = inverse_on_rows(a, rows)?;
+    let mut ai = vec![0.0; r];
     for &i in &candidates {
+        a.row(i, &mut ai)?;
         for c in 0..r {
-            let x: f64 = (0..r).map(|k| a.at(i, k) * inv[(k, c)]).sum();
+            let x: f64 = (0..r).map(|k| ai[k] * inv[(k, c)]).sum();
             if (x - b.at(i, c)).abs() > 0.25 * CONFIRM_MARGIN * val {
                 return Ok(None);
             }
@@ -607,8 +678,8 @@ impl Delayed {
 /// LU of A\[rows\]ᵀ and a solve (about r³ / 1.5 flops, a third of forming the inverse).
 fn fresh_rows(a: &Source, rows: &[usize], sample: &[usize]) -> Result<Mat<f64>> {
     let r = a.r;
-    let sub_t = a.gather(rows).transpose().to_owned();
-    let rhs = Mat::from_fn(r, sample.len(), |k, q| a.at(sample[q], k));
+    let sub_t = a.gather(rows)?.transpose().to_owned();
+    let rhs = a.gather(sample)?.transpose().to_owned();
     let x = sub_t.partial_piv_lu().solve(&rhs);
     if x.col_iter().any(|c| c.iter().any(|v| !v.is_finite())) {
         return Err(Error::Numerical(format!(
@@ -647,8 +718,21 @@ fn sample_drift(a: &Source, rows: &[usize], b: &Dense, sample: &[usize]) -> Resu
 /// and a product. All in B's own buffer: LU in place, the solve on L's lower rows, then the rows
 /// put back in A's order. `None` when a pivot fails the rank test of [`lu_pivot_rows`].
 fn lu_start(a: &Source) -> Option<(Vec<usize>, Dense)> {
-    let (n, r) = (a.n, a.r);
-    let mut b = a.to_dense();
+    let Entries::Matrix(phi) = a.entries else {
+        return None;
+    };
+    lu_start_in(a.to_dense(phi))
+}
+
+/// [`lu_start`] on A given as B's buffer (overwritten, also when the rank test fails).
+fn lu_start_in(mut b: Dense) -> Option<(Vec<usize>, Dense)> {
+    let (n, r) = (b.n, b.r);
+    let norms: Vec<f64> = b
+        .data
+        .chunks(n.max(1))
+        .take(r)
+        .map(|col| col.iter().map(|x| x.powi(2)).sum::<f64>().sqrt())
+        .collect();
     let mut fwd = vec![0usize; n];
     let mut bwd = vec![0usize; n];
     let mut mem = MemBuffer::new(lu_in_place_scratch::<usize, f64>(
@@ -666,8 +750,8 @@ fn lu_start(a: &Source) -> Option<(Vec<usize>, Dense)> {
         Default::default(),
     );
     drop(bwd);
-    for j in 0..r {
-        if !above(b.at(j, j).abs(), RANK_TOL * a.col_norm(j)) {
+    for (j, norm) in norms.iter().enumerate() {
+        if !above(b.at(j, j).abs(), RANK_TOL * norm) {
             return None;
         }
     }
@@ -791,19 +875,64 @@ pub fn square_maxvol_with_b<T>(
     check_shape(a, "square_maxvol")?;
     check_finite(a, "square_maxvol")?;
     let (selection, mut b) = square_run(a, opts)?;
-    if selection.iterations > 0 {
-        let source = Source::new(a, None);
-        let mut selected = vec![false; source.n];
-        for &q in &selection.rows {
-            selected[q] = true;
-        }
-        let sample: Vec<usize> = stride_sample(source.n, 16, &selected).collect();
-        if sample_drift(&source, &selection.rows, &b, &sample)? > FINAL_DRIFT_TOL {
-            compute_b(&source, &selection.rows, &mut b)?;
-        }
-    }
+    refresh_drifted(&Source::new(a, None), &selection, &mut b)?;
     let out = finish(b.as_ref());
     Ok((selection, out))
+}
+
+/// Recomputes the final B when its sample rows drifted by more than [`FINAL_DRIFT_TOL`] from a
+/// fresh B (only after swaps: the LU's B is fresh).
+fn refresh_drifted(source: &Source, selection: &Selection, b: &mut Dense) -> Result<()> {
+    if selection.iterations == 0 {
+        return Ok(());
+    }
+    let mut selected = vec![false; source.n];
+    for &q in &selection.rows {
+        selected[q] = true;
+    }
+    let sample: Vec<usize> = stride_sample(source.n, 16, &selected).collect();
+    if sample_drift(source, &selection.rows, b, &sample)? > FINAL_DRIFT_TOL {
+        compute_b(source, &selection.rows, b)?;
+    }
+    Ok(())
+}
+
+/// [`square_maxvol_with_b`] on A handed over whole, for an A too large to keep beside B: A's
+/// buffer becomes B = A A\[rows\]⁻¹ in place (LU in place, the triangular solve, the swaps'
+/// rank-1 updates), and `row` recomputes the rows of A that the swaps' checks read (the
+/// selected rows, a few sample rows; all of them, a tile at a time, only if B drifted).
+///
+/// Inputs:
+///   a     n by r matrix, n >= r, finite (consumed)
+///   row   row i of the same A, on demand, with the same values
+///   opts  options
+/// Outputs:
+///   `Some` of the Selection of [`square_maxvol`] (the same rows) and B (n by r, the selected
+///   rows exact unit vectors); `None` when A's LU start fails its rank test: A is then lost, and
+///   [`square_maxvol`] on a recomputed A names the column at fault.
+pub fn square_maxvol_in_place(
+    a: ColMajor,
+    row: &RowFn<'_>,
+    opts: &MaxvolOptions,
+) -> Result<Option<(Selection, ColMajor)>> {
+    let _block = crate::linalg::block();
+    check_options(opts)?;
+    check_shape(a.as_ref(), "square_maxvol")?;
+    check_finite(a.as_ref(), "square_maxvol")?;
+    let (n, r) = (a.nrows(), a.ncols());
+    let source = Source::rows(n, r, row);
+    let buffer = Dense {
+        n,
+        r,
+        data: a.into_vec(),
+    };
+    let Some((start, mut b)) = lu_start_in(buffer) else {
+        return Ok(None);
+    };
+    let first = set_unit_rows(&mut b, &start);
+    let (selection, mut b) = square_swaps(&source, start, b, first, opts)?;
+    refresh_drifted(&source, &selection, &mut b)?;
+    Ok(Some((selection, ColMajor::from_vec(b.data, n, r)?)))
 }
 
 /// Square maxvol from given starting rows (a warm start, or a start chosen for a test).
@@ -1010,15 +1139,13 @@ struct RowMajor {
 }
 
 impl RowMajor {
-    fn from_source(a: &Source) -> Self {
+    fn from_source(a: &Source) -> Result<Self> {
         let (n, r) = (a.n, a.r);
         let mut data = vec![0.0; n * r];
         for (i, row) in data.chunks_exact_mut(r.max(1)).enumerate() {
-            for (c, x) in row.iter_mut().enumerate() {
-                *x = a.at(i, c);
-            }
+            a.row(i, row)?;
         }
-        RowMajor { n, r, data }
+        Ok(RowMajor { n, r, data })
     }
     fn row(&self, i: usize) -> &[f64] {
         &self.data[i * self.r..(i + 1) * self.r]
@@ -1063,7 +1190,7 @@ fn compute_rect(a: &RowMajor, rows: &[usize], z: &mut RowMajor, l: &mut [f64]) -
 
 fn rect_core(a: &Source, square: Selection, k: usize, opts: &MaxvolOptions) -> Result<Selection> {
     let (n, r) = (a.n, a.r);
-    let a = RowMajor::from_source(a);
+    let a = RowMajor::from_source(a)?;
     let mut rows = square.rows;
     let mut selected = vec![false; n];
     for &i in &rows {

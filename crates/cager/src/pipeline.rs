@@ -3,10 +3,10 @@
 
 use crate::cage::{prepare_cage, vertices_outside, CageReport, OutsideReport};
 use crate::container::{CagerFile, CagerHeader, CagerWriter};
-use crate::coords::Coordinates;
+use crate::coords::{Coordinates, MeanValueCage};
 use crate::fit::{condition_number, singular_values, CageFit, FitOptions};
 use crate::io::FrameSource;
-pub use crate::linalg::{reconstruct_block, CageProduct};
+pub use crate::linalg::{reconstruct_block, CageProduct, ColMajor, FactoredPhi, HeldPhi};
 use crate::mesh::bounding_box_diagonal;
 use crate::metrics::{
     compression, jitter_ratio, Compression, ErrorAccumulator, FrameError, MotionAccumulator,
@@ -153,8 +153,9 @@ pub struct FitReport {
 pub struct Fitted {
     pub rest_mesh: TriMesh,
     pub rest_cage: TriMesh,
-    /// Φ, n by m: the one copy, shared with the solver when its factor is compact.
-    pub phi: Arc<Mat<f64>>,
+    /// Φ, n by m: the one copy, shared with the solver when its factor is compact (and then,
+    /// for a large Φ of mean value coordinates, held as B Φ\[H\]: see [`CageFit::new_in_place`]).
+    pub phi: HeldPhi,
     pub solver: CageFit,
     pub cage_report: CageReport,
     pub outside: OutsideReport,
@@ -225,7 +226,7 @@ pub fn prepare(
     }
     stage(Stage::Coordinates);
     let t1 = Instant::now();
-    let phi = Arc::new(
+    let compute = || {
         options
             .coords
             .compute_with(
@@ -234,16 +235,51 @@ pub fn prepare(
                 &cage.faces,
                 &rest_mesh.vertices,
             )
-            .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?,
-    );
-    stage(Stage::Precompute);
-    let t2 = Instant::now();
-    let solver = CageFit::new_shared(Arc::clone(&phi), &cage, &options.fit)?;
-    // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
-    let cond_phi = if solver.fitted_rows().len() == phi.nrows() {
-        condition_number(&solver.spectrum().sigma_fitted)
+            .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))
+    };
+    let m = cage.vertices.len();
+    // A large Φ of mean value coordinates becomes maxvol's B in place (one n by m buffer, not
+    // two); Φ's rows are recomputed where maxvol's checks read them.
+    let in_place = options.coords == Coordinates::MeanValue
+        && options.mvc_engine.is_none()
+        && options.fit.may_hold_compact(n, m);
+    let (factored, t2) = if in_place {
+        let mvc = MeanValueCage::new(&cage.vertices, &cage.faces)
+            .map_err(|e| e.context(format!("the cage {cage_name}")))?;
+        let points = &rest_mesh.vertices;
+        let phi = mvc
+            .coordinates_col_major(points)
+            .map_err(|e| e.context(format!("rest mesh in the cage {cage_name}")))?;
+        stage(Stage::Precompute);
+        let t2 = Instant::now();
+        let row = |i: usize, out: &mut [f64]| mvc.row(points[i], out);
+        (CageFit::new_in_place(phi, &row, &cage, &options.fit)?, t2)
     } else {
-        condition_number(&singular_values(phi.as_ref().as_ref())?)
+        (None, t1)
+    };
+    let (phi, solver, t2) = match factored {
+        Some(solver) => {
+            let phi = solver
+                .held_phi()
+                .cloned()
+                .ok_or_else(|| Error::Numerical("internal: a compact fit holds Φ".into()))?;
+            (phi, solver, t2)
+        }
+        None => {
+            // (Also when the in-place path declined: Φ is computed again, from here.)
+            let phi = Arc::new(compute()?);
+            stage(Stage::Precompute);
+            let t2 = Instant::now();
+            let solver = CageFit::new_shared(Arc::clone(&phi), &cage, &options.fit)?;
+            (HeldPhi::Dense(phi), solver, t2)
+        }
+    };
+    // Fitting every row already took Φ's singular values; otherwise they cost one more SVD.
+    let cond_phi = match phi.dense() {
+        Some(dense) if solver.fitted_rows().len() != dense.nrows() => {
+            condition_number(&singular_values(dense.as_ref())?)
+        }
+        _ => condition_number(&solver.spectrum().sigma_fitted),
     };
     let t3 = Instant::now();
     let handles = solver.handle_seconds();
@@ -444,6 +480,8 @@ pub fn fit_frames(
     let m = fitted.rest_cage.vertices.len();
     let diag = bounding_box_diagonal(&fitted.rest_mesh.vertices);
     let mut track = Tracker::new(diag, &fitted.solver);
+    let phi = fitted.phi.clone();
+    let recon = move |cages: &[Vec<Point>]| phi.reconstruct_block(cages);
     let block = options.block.max(1);
     let mut start = 0;
     // Frames handed to `sink` so far (the smoother makes them trail the frames solved).
@@ -461,14 +499,14 @@ pub fn fit_frames(
             }
             Ok(mesh.vertices)
         })?;
-        for cage in track.step(&fitted.solver, &fitted.phi, &meshes) {
+        for cage in track.step(&fitted.solver, &recon, &meshes) {
             sink(emitted, &cage)?;
             emitted += 1;
         }
         start = end;
         progress(end, frames);
     }
-    for cage in track.finish(&fitted.solver, &fitted.phi) {
+    for cage in track.finish(&fitted.solver, &recon) {
         sink(emitted, &cage)?;
         emitted += 1;
     }
@@ -529,16 +567,20 @@ pub fn evaluate(
     diag: f64,
 ) -> Evaluation {
     let mut track = Tracker::new(diag, solver);
+    let recon = |cages: &[Vec<Point>]| reconstruct_block(phi, cages);
     for chunk in frames.chunks(SequenceOptions::default().block) {
-        track.step(solver, phi, chunk);
+        track.step(solver, &recon, chunk);
     }
-    track.finish(solver, phi);
+    track.finish(solver, &recon);
     Evaluation {
         error: track.errors.total(),
         jitter_ratio: jitter_ratio(track.cage_motion.jitter(), track.mesh_motion.jitter()),
         extent: track.cage_motion.max_diagonal() / bounding_box_diagonal(rest_cage),
     }
 }
+
+/// Φ C_k of a block of cages: how [`Tracker`] measures, whatever form Φ is held in.
+type Recon<'a> = &'a (dyn Fn(&[Vec<Point>]) -> Vec<Vec<Point>> + Sync);
 
 /// The running state of a sequence fit: the previous cage, the frames the temporal smoother
 /// still holds, and the measures so far.
@@ -570,7 +612,7 @@ impl Tracker {
 
     /// Solves the next consecutive frames in one product; measures and returns the cages that
     /// became final (all of them without smoothing; with it, those `lag` frames behind).
-    fn step(&mut self, solver: &CageFit, phi: &Mat<f64>, meshes: &[Vec<Point>]) -> Vec<Vec<Point>> {
+    fn step(&mut self, solver: &CageFit, phi: Recon<'_>, meshes: &[Vec<Point>]) -> Vec<Vec<Point>> {
         let refs: Vec<&[Point]> = meshes.iter().map(Vec::as_slice).collect();
         let cages = solver.solve_block(&refs, self.prev.as_deref());
         self.prev = cages.last().cloned();
@@ -590,7 +632,7 @@ impl Tracker {
     }
 
     /// Measures and returns the frames the smoother still holds (call once, at the end).
-    fn finish(&mut self, solver: &CageFit, phi: &Mat<f64>) -> Vec<Vec<Point>> {
+    fn finish(&mut self, solver: &CageFit, phi: Recon<'_>) -> Vec<Vec<Point>> {
         let done = self
             .smoother
             .as_mut()
@@ -603,7 +645,7 @@ impl Tracker {
     fn release(
         &mut self,
         solver: &CageFit,
-        phi: &Mat<f64>,
+        phi: Recon<'_>,
         done: Vec<Vec<Point>>,
     ) -> Vec<Vec<Point>> {
         let mut meshes = Vec::with_capacity(done.len());
@@ -621,12 +663,12 @@ impl Tracker {
         cages
     }
 
-    fn measure(&mut self, phi: &Mat<f64>, meshes: &[Vec<Point>], cages: &[Vec<Point>]) {
+    fn measure(&mut self, phi: Recon<'_>, meshes: &[Vec<Point>], cages: &[Vec<Point>]) {
         if cages.is_empty() {
             return;
         }
         let t = Instant::now();
-        let recon = reconstruct_block(phi, cages);
+        let recon = phi(cages);
         for ((mesh, rec), cage) in meshes.iter().zip(&recon).zip(cages) {
             self.errors.push(mesh, rec);
             self.mesh_motion.push(mesh);

@@ -145,3 +145,123 @@ fn auto_keeps_the_dense_bits_below_the_threshold_and_compact_refuses_what_it_can
     let json = serde_json::to_value(with(FitFactor::Compact, 0.1, FitRows::AllVertices)).unwrap();
     assert_eq!(json["factor"], "compact");
 }
+
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
+fn phi_factored_in_place_fits_as_the_shared_compact_factor() {
+    use cager::coords::MeanValueCage;
+    use cager::pipeline::HeldPhi;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    // Φ handed over whole becomes maxvol's B: the same handles and spectrum as the compact
+    // factor on a kept Φ, cages equal to rounding, Φ C through B Φ[H] equal to Φ C, and Φ's rows
+    // recomputed only where maxvol's checks read them (not all n).
+    for (name, tau, prior_weight) in [
+        ("crane_f0_nestedcage_500", 0.1, Some(0.5)),
+        ("crane_f0_loose_98", 0.1, Some(0.5)),
+        ("crane_f0_loose_98", 0.1, None),
+        ("crane_f0_loose_raw_99", 0.1, Some(0.5)),
+    ] {
+        let Some((cage, phi, frames)) = crane(name) else {
+            return;
+        };
+        let Some((mesh, _)) = load(
+            "sequences/crane/mesh_0000.obj.gz",
+            &format!("cages/{name}.obj"),
+        ) else {
+            return;
+        };
+        let opts = FitOptions {
+            tau,
+            prior_weight,
+            factor: FitFactor::Compact,
+            ..FitOptions::default()
+        };
+        let kept = CageFit::new(phi.as_ref(), &cage, &opts).unwrap();
+        let mvc = MeanValueCage::new(&cage.vertices, &cage.faces).unwrap();
+        let whole = mvc.coordinates_col_major(&mesh.vertices).unwrap();
+        assert_eq!(
+            whole.as_ref(),
+            phi.as_ref(),
+            "{name}: the column-major Φ is Φ"
+        );
+        let calls = AtomicUsize::new(0);
+        let row = |i: usize, out: &mut [f64]| {
+            calls.fetch_add(1, Ordering::Relaxed);
+            mvc.row(mesh.vertices[i], out)
+        };
+        let placed = CageFit::new_in_place(whole, &row, &cage, &opts)
+            .unwrap()
+            .expect("the in-place path applies");
+        let (n, m) = phi.shape();
+        let calls = calls.into_inner();
+        eprintln!("{name}: {calls} rows recomputed of {n}");
+        // A few rows where the swaps stay accurate; one full pass more where maxvol's drift
+        // check recomputes B (the raw loose cage, cond(Φ) 1e5, as with Φ kept).
+        let bound = if name.contains("raw") {
+            n + n / 4
+        } else {
+            n / 4
+        };
+        assert!(calls < bound, "{name}: {calls} rows recomputed of {n}");
+        assert_eq!(placed.handles(), kept.handles(), "{name}");
+        assert_eq!(placed.spectrum().sigma_fitted, kept.spectrum().sigma_fitted);
+        assert_eq!(placed.regularised(), kept.regularised());
+        let Some(HeldPhi::Factored(f)) = placed.held_phi() else {
+            panic!("{name}: Φ is held factored");
+        };
+        assert_eq!((f.b.nrows(), f.top.ncols()), (n, m));
+        let refs: Vec<&[Point]> = frames.iter().map(Vec::as_slice).collect();
+        let (a, b) = (
+            kept.solve_block(&refs, None),
+            placed.solve_block(&refs, None),
+        );
+        let diag = bounding_box_diagonal(&cage.vertices);
+        let gap = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| max_dist(x, y) / diag)
+            .fold(0.0, f64::max);
+        eprintln!("{name} τ {tau} prior {prior_weight:?}: in place vs kept {gap:.2e}");
+        assert!(
+            gap < 1e-11,
+            "{name}: cages differ by {gap:e} of the diagonal"
+        );
+        let held = placed.held_phi().unwrap();
+        let through = held.reconstruct_block(&a);
+        let direct = cager::pipeline::reconstruct_block(&phi, &a);
+        let mesh_diag = bounding_box_diagonal(&mesh.vertices);
+        for (x, y) in through.iter().zip(&direct) {
+            let d = max_dist(x, y) / mesh_diag;
+            assert!(d < 1e-12, "{name}: B Φ[H] C differs from Φ C by {d:e}");
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data (see README)")]
+fn the_pipeline_holds_a_compact_mvc_phi_factored() {
+    use cager::pipeline::{prepare, HeldPhi, SequenceOptions};
+    let Some((mesh, cage)) = load(
+        "sequences/crane/mesh_0000.obj.gz",
+        "cages/crane_f0_loose_98.obj",
+    ) else {
+        return;
+    };
+    let held = |factor| {
+        let options = SequenceOptions {
+            fit: FitOptions {
+                factor,
+                ..FitOptions::default()
+            },
+            ..SequenceOptions::default()
+        };
+        let fitted = prepare(mesh.clone(), cage.clone(), "loose_98", &options, &|_| {}).unwrap();
+        assert_eq!(fitted.solver.is_compact(), factor == FitFactor::Compact);
+        assert_eq!(fitted.phi.nrows(), mesh.vertices.len());
+        fitted.phi
+    };
+    // Compact: Φ became maxvol's B; dense, and auto at 10k × 98 (under 2^26 entries): Φ whole.
+    assert!(matches!(held(FitFactor::Compact), HeldPhi::Factored(_)));
+    assert!(matches!(held(FitFactor::Dense), HeldPhi::Dense(_)));
+    assert!(matches!(held(FitFactor::Auto), HeldPhi::Dense(_)));
+}

@@ -467,6 +467,44 @@ fn pool(threads: usize) -> rayon::ThreadPool {
         .unwrap()
 }
 
+/// With the compact factor (Φ turned into maxvol's B in place), the `.cager` bytes do not
+/// depend on the thread count either.
+#[test]
+fn compact_factor_bytes_do_not_depend_on_threads() {
+    let (source, cage) = bending_source();
+    let dir = tempfile::tempdir().unwrap();
+    let options = cager::pipeline::SequenceOptions {
+        fit: cager::fit::FitOptions {
+            factor: cager::fit::FitFactor::Compact,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let bytes: Vec<Vec<u8>> = [1, 3, 2]
+        .into_iter()
+        .enumerate()
+        .map(|(run, threads)| {
+            let path = dir.path().join(format!("compact{run}.cager"));
+            pool(threads)
+                .install(|| {
+                    cager::pipeline::fit_to_file(
+                        &source,
+                        cage.clone(),
+                        "octahedron",
+                        &options,
+                        &path,
+                        &Default::default(),
+                    )
+                })
+                .unwrap();
+            std::fs::read(&path).unwrap()
+        })
+        .collect();
+    assert!(bytes[0] == bytes[1] && bytes[0] == bytes[2]);
+    let file = CagerFile::from_bytes(&bytes[0], Path::new("compact0.cager")).unwrap();
+    assert_eq!(file.header.params["fit"]["factor"], "compact");
+}
+
 /// Identical input gives byte-identical `.cager` and `.cgz` files with 1 and 3 threads (timings
 /// stay in the returned report, out of the file).
 #[test]

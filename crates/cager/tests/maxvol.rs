@@ -650,3 +650,73 @@ fn timing_large() {
     let _serial = serial();
     time_case(100_000, 642, false);
 }
+
+/// Row i of `a` on demand, as square_maxvol_in_place reads it.
+fn rows_of(a: &Mat<f64>) -> impl Fn(usize, &mut [f64]) -> cager::Result<()> + Sync + '_ {
+    move |i, out| {
+        for (c, x) in out.iter_mut().enumerate() {
+            *x = a[(i, c)];
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn square_maxvol_in_place_is_square_maxvol_with_b() {
+    use cager::maxvol::{square_maxvol_in_place, ColMajor};
+    let _serial = serial();
+    let col_major = |a: &Mat<f64>| {
+        let (n, r) = a.shape();
+        let data = (0..r)
+            .flat_map(|c| (0..n).map(move |i| a[(i, c)]))
+            .collect();
+        ColMajor::from_vec(data, n, r).unwrap()
+    };
+    // The same rows and, bit for bit, the same B as square_maxvol_with_b, A's rows read back
+    // from the oracle.
+    for (a, what) in [
+        (random_mat(700, 15, 5), "random"),
+        (phi_like(900, 24, 9), "phi-like"),
+    ] {
+        let (s, b) = square_maxvol_with_b(a.as_ref(), &opts(0.01), |b| b.to_owned()).unwrap();
+        let row = rows_of(&a);
+        let (t, bt) = square_maxvol_in_place(col_major(&a), &row, &opts(0.01))
+            .unwrap()
+            .unwrap();
+        assert_eq!(t, s, "{what}");
+        assert_eq!(bt.as_ref(), b.as_ref(), "{what}");
+    }
+    // An oracle whose rows differ from the buffer's by 1e-9: the swaps' drift checks see it and
+    // B is recomputed from the oracle's rows, a tile at a time (B Φ'[H] = Φ' for its Φ').
+    let a = phi_like(900, 24, 9);
+    let (n, r) = a.shape();
+    let shifted = Mat::from_fn(n, r, |i, c| a[(i, c)] * (1.0 + 1e-9 * ((i + c) % 7) as f64));
+    let row = rows_of(&shifted);
+    let (s, b) = square_maxvol_in_place(col_major(&a), &row, &opts(0.01))
+        .unwrap()
+        .unwrap();
+    assert!(s.iterations > 0, "the start needs swaps");
+    let back = b.as_ref() * gather(shifted.as_ref(), &s.rows);
+    let err = (&back - &shifted).norm_max();
+    assert!(
+        err <= 1e-12 * shifted.norm_max(),
+        "|B Φ'[H] - Φ'| = {err:.3e}"
+    );
+    // Rank deficient: the LU start fails and the buffer is gone (None); a bad oracle row is an
+    // error naming the row.
+    let mut low = random_mat(200, 6, 3);
+    for i in 0..200 {
+        low[(i, 5)] = low[(i, 0)] + low[(i, 1)];
+    }
+    let row = rows_of(&low);
+    assert!(square_maxvol_in_place(col_major(&low), &row, &opts(0.01))
+        .unwrap()
+        .is_none());
+    let a = phi_like(900, 24, 9);
+    let nan = |_: usize, out: &mut [f64]| {
+        out.fill(f64::NAN);
+        Ok(())
+    };
+    let e = square_maxvol_in_place(col_major(&a), &nan, &opts(0.01)).unwrap_err();
+    assert!(e.to_string().contains("non-finite"), "{e}");
+}

@@ -38,9 +38,10 @@
 use super::dd::{cross3, diff3, dot3, Dd, Dd3};
 use super::{check_finite, check_points, CageCoordinates};
 use crate::geom::{cross, dot, sub};
+use crate::linalg::ColMajor;
 use crate::mesh::{bounding_box_diagonal, Point};
 use crate::{Error, Result};
-use faer::Mat;
+use faer::{Mat, MatMut};
 use rayon::prelude::*;
 
 /// A face is "seen edge-on" when |det| < THIN · |a_s| · |N_f| (det / (|a_s| |N_f|) is the sine of
@@ -273,12 +274,34 @@ impl MeanValueCage {
     /// Input: `points`  #P by 3 positions. Output: Φ, #P by #CV.
     /// Bit-for-bit the same result for any number of threads (rows are independent).
     pub fn coordinates(&self, points: &[Point]) -> Result<Mat<f64>> {
+        let mut phi = Mat::<f64>::zeros(points.len(), self.vertices.len());
+        self.coordinates_into(points, phi.as_mut())?;
+        Ok(phi)
+    }
+
+    /// [`MeanValueCage::coordinates`] into one plain column-major buffer (column stride #P), the
+    /// form that [`crate::fit::CageFit::new_in_place`] consumes. Same values, bit for bit.
+    pub fn coordinates_col_major(&self, points: &[Point]) -> Result<ColMajor> {
+        let m = self.vertices.len();
+        let len = points.len().checked_mul(m).ok_or_else(|| {
+            Error::Invalid(format!(
+                "{WHAT}: {} points × {m} cage vertices",
+                points.len()
+            ))
+        })?;
+        let mut phi = ColMajor::from_vec(vec![0.0; len], points.len(), m)?;
+        self.coordinates_into(points, phi.as_mut())?;
+        Ok(phi)
+    }
+
+    /// Φ of `points` into `phi` (#P by #CV).
+    fn coordinates_into(&self, points: &[Point], mut phi: MatMut<'_, f64>) -> Result<()> {
         check_points(WHAT, points)?;
         let m = self.vertices.len();
-        let mut phi = Mat::<f64>::zeros(points.len(), m);
         // Each work item: CHUNK rows into a row-major buffer, then copied column by column into
         // its (column-major) row block of Φ.
-        phi.par_row_chunks_mut(CHUNK)
+        phi.as_mut()
+            .par_row_chunks_mut(CHUNK)
             .enumerate()
             .try_for_each_init(
                 || (Workspace::new(self), vec![0.0; CHUNK * m]),
@@ -298,7 +321,7 @@ impl MeanValueCage {
                 },
             )?;
         check_finite(WHAT, phi.as_ref())?;
-        Ok(phi)
+        Ok(())
     }
 
     /// Mean value coordinates of one point.
