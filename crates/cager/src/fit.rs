@@ -234,6 +234,8 @@ struct Prior {
     delta0: Vec<Point>,
     /// One-ring neighbours of each cage vertex.
     ring: Vec<Vec<usize>>,
+    /// m × m: H Q, the cage's response to the prior's target (D = H Q C₀).
+    hq: Mat<f64>,
 }
 
 /// Precomputed cage solver for one rest mesh and rest cage.
@@ -657,6 +659,12 @@ impl CageFit {
         c
     }
 
+    /// H Q (m by m): how the cage moves when the prior's target moves from the rest cage C₀
+    /// to T (C gains H Q (T − C₀)); `None` when no direction is regularised.
+    pub fn prior_response(&self) -> Option<&Mat<f64>> {
+        self.prior.as_ref().map(|p| &p.hq)
+    }
+
     /// Cages of consecutive frames in one matrix product (faster than [`CageFit::solve`] per
     /// frame for many frames). `prev` is the cage before the first frame (`None`: rest cage).
     ///
@@ -995,6 +1003,7 @@ fn regularise(
                 .map(|i| [delta0m[(i, 0)], delta0m[(i, 1)], delta0m[(i, 2)]])
                 .collect(),
             ring: one_rings(m, &rest_cage.faces),
+            hq: h * &prior.q,
         },
         smooth: split.smooth,
     })
