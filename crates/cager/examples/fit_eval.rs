@@ -334,7 +334,7 @@ fn evaluate_absolute(
 }
 
 /// [`evaluate`] with the prior's target moved to `targets[k]` in frame k (temporal pull 0: the
-/// cages do not depend on each other); with `targets_only`, the targets are the cages.
+/// cages do not depend on each other).
 fn evaluate_toward(
     fit: &CageFit,
     phi: &faer::Mat<f64>,
@@ -342,11 +342,7 @@ fn evaluate_toward(
     cage0: &[Point],
     targets: &[Vec<Point>],
     diag: f64,
-    targets_only: bool,
 ) -> Evaluation {
-    if targets_only {
-        return measure(phi, frames, targets, cage0, diag);
-    }
     let mut cages = Vec::with_capacity(frames.len());
     for (chunk, tchunk) in frames.chunks(16).zip(targets.chunks(16)) {
         let refs: Vec<&[Point]> = chunk.iter().map(Vec::as_slice).collect();
@@ -490,14 +486,12 @@ fn evaluate_cage(
                 o.temporal == 0.0 && o.smoothing == 0.0,
                 "meshK: pull 0, smooth 0"
             );
-            // w 0: the targets themselves are the cages (the fit is not used).
-            let targets_only = o.prior_weight == Some(0.0);
-            let built = FitOptions {
-                prior_weight: Some(0.5),
-                ..o.clone()
-            };
-            let fit = CageFit::new(phi.as_ref(), &cage, if targets_only { &built } else { o })?;
             let targets = rigid_targets(&cage.vertices, frames, k);
+            // w 0: the targets themselves are the cages (no fit).
+            if o.prior_weight == Some(0.0) {
+                return Ok(measure(&phi, frames, &targets, &cage.vertices, diag));
+            }
+            let fit = CageFit::new(phi.as_ref(), &cage, o)?;
             Ok(evaluate_toward(
                 &fit,
                 &phi,
@@ -505,7 +499,6 @@ fn evaluate_cage(
                 &cage.vertices,
                 &targets,
                 diag,
-                targets_only,
             ))
         })
         .collect::<cager::Result<Vec<_>>>()?;
