@@ -332,6 +332,9 @@ struct DecompressSummary {
     /// Decoding and writing every frame.
     write_seconds: f64,
     frames_per_second: f64,
+    /// With `--top-k`: what the sparse Φ costs (absent without it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    top_k: Option<crate::top_k::Report>,
 }
 
 pub fn decompress(a: DecompressArgs) -> Result<()> {
@@ -347,13 +350,23 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     // Mean value Φ is computed on the GPU itself (the host never holds it); other coordinates
     // are computed on the host and uploaded.
     let device = a.device.device;
-    let mut dec = Decoder::open_with(&a.input, &mut |coords, cage, mesh| match coords {
-        Coordinates::MeanValue => device
-            .cage_product(PhiFrom::MeanValue(cage, mesh))
-            .map_err(|e| cager::Error::Invalid(format!("{e:#}"))),
-        _ => Ok(None),
+    let top_k = a.device.checked_top_k()?;
+    let mut top_report = None;
+    let mut dec = Decoder::open_with(&a.input, &mut |coords, cage, mesh, cages| {
+        if let Some(k) = top_k {
+            let (top, report) = crate::top_k::product(coords, cage, mesh, cages, k)
+                .map_err(|e| cager::Error::Invalid(format!("--top-k {k}: {e:#}")))?;
+            top_report = Some(report);
+            return Ok(Some(Box::new(top) as Box<dyn cager::pipeline::CageProduct>));
+        }
+        match coords {
+            Coordinates::MeanValue => device
+                .cage_product(PhiFrom::MeanValue(cage, mesh))
+                .map_err(|e| cager::Error::Invalid(format!("{e:#}"))),
+            _ => Ok(None),
+        }
     })?;
-    if dec.meta().coords()? != Coordinates::MeanValue {
+    if top_k.is_none() && dec.meta().coords()? != Coordinates::MeanValue {
         if let Some(p) = device.cage_product(PhiFrom::Host(dec.phi().context("Φ on the host")?))? {
             dec.set_product(p)?;
         }
@@ -378,9 +391,13 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
         open_seconds,
         write_seconds,
         frames_per_second: dec.frame_count() as f64 / write_seconds.max(1e-9),
+        top_k: top_report,
     };
     if a.json {
         return print_json(&s);
+    }
+    if let Some(r) = &s.top_k {
+        outln!("{r}")?;
     }
     outln!(
         "wrote {} frames ({} vertices, residual rank {}) to {} as {}: open {:.3} s, decode + write {:.3} s ({:.0} fps)",

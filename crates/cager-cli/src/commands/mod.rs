@@ -128,6 +128,21 @@ pub struct ProductDeviceArgs {
     /// with the gpu feature and a GPU) or auto (a hardware GPU when there is one).
     #[arg(long, value_enum, default_value_t = crate::device::Device::Cpu)]
     pub device: crate::device::Device,
+    /// Compute the meshes from Φ kept to its K largest coordinates per vertex, refitted to the
+    /// file's own cages: n·K numbers instead of n·m, for captures whose dense Φ does not fit in
+    /// memory. Says what it costs (the gap measured on sampled vertices, and a bound); CPU only.
+    #[arg(long, value_name = "K")]
+    pub top_k: Option<usize>,
+}
+
+impl ProductDeviceArgs {
+    /// `--top-k` with `--device`: the top-K product runs on the CPU only.
+    pub fn checked_top_k(&self) -> Result<Option<usize>> {
+        if self.top_k.is_some() && self.device != crate::device::Device::Cpu {
+            anyhow::bail!("--top-k runs on the CPU: leave out --device or give --device cpu");
+        }
+        Ok(self.top_k)
+    }
 }
 
 impl CoordinatesArgs {

@@ -131,6 +131,14 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     check_frames_output(&a.output, &cager_inputs(&a.file, &f))?;
     let h = &f.header;
     let device = a.device.device;
+    if let Some(k) = a.device.checked_top_k()? {
+        let cages: Vec<Vec<Point>> = (0..f.cages.len()).map(|k| f.cage_f64(k)).collect();
+        let (top, report) =
+            crate::top_k::product(h.coords()?, &h.rest_cage, &h.rest_mesh.vertices, &cages, k)
+                .with_context(|| format!("{}: --top-k {k}", a.file.display()))?;
+        eprintln!("{report}");
+        return write_reconstruction(&a, &f, Box::new(top), 1);
+    }
     // Mean value Φ can be computed on the GPU itself; other coordinates are uploaded. The CPU
     // multiplies one frame at a time (its bytes), the GPU a block of frames per call.
     let host_phi = match h.coords()? {
@@ -148,9 +156,20 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
             None => (Box::new(h.rest_coordinates()?), 1),
         },
     };
+    write_reconstruction(&a, &f, product, per_call)
+}
+
+/// Writes every frame's mesh of `f`, computed by `product` `per_call` frames at a time.
+fn write_reconstruction(
+    a: &ReconstructArgs,
+    f: &CagerFile,
+    product: Box<dyn CageProduct>,
+    per_call: usize,
+) -> Result<()> {
+    let h = &f.header;
     let blocks = Blocks {
         product: product.as_ref(),
-        file: &f,
+        file: f,
         per_call,
         kept: Mutex::new(HashMap::new()),
     };
@@ -161,7 +180,7 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     };
     let names = &h.frame_names;
     if is_animation_file(&a.output) {
-        let times = times_of(&f, a.fps)?;
+        let times = times_of(f, a.fps)?;
         return write_animation_file(names, &times, &a.output, &h.rest_mesh, "mesh", &mesh);
     }
     let ext = check_format(&a.format)?;

@@ -27,10 +27,14 @@ pub(crate) struct Parsed {
 }
 
 /// What [`Decoder::open_with`] asks for the base meshes Φ C_k: given the file's coordinates, rest
-/// cage and rest-mesh vertices (n by 3), a product that computes Φ itself, or `None` for the
-/// host's f64 Φ.
-pub type ProductMaker<'a> =
-    &'a mut dyn FnMut(Coordinates, &TriMesh, &[Point]) -> Result<Option<Box<dyn CageProduct>>>;
+/// cage, rest-mesh vertices (n by 3) and decoded cages (F, m by 3 each), a product that holds
+/// its own Φ, or `None` for the host's f64 Φ.
+pub type ProductMaker<'a> = &'a mut dyn FnMut(
+    Coordinates,
+    &TriMesh,
+    &[Point],
+    &[Vec<Point>],
+) -> Result<Option<Box<dyn CageProduct>>>;
 
 /// [`parse`], its error naming the file.
 fn parse_named(data: &[u8], name: &Path) -> Result<Parsed> {
@@ -155,9 +159,10 @@ impl Decoder {
         Decoder::from_bytes(&data, path)
     }
 
-    /// As [`Decoder::open`], but first offers `product` the file's coordinates, rest cage and
-    /// rest-mesh vertices: a product it returns computes Φ itself (e.g. mean value Φ on a GPU)
-    /// and the host never computes or holds Φ; `None` takes the host's f64 Φ as `open` does.
+    /// As [`Decoder::open`], but first offers `product` the file's coordinates, rest cage,
+    /// rest-mesh vertices and cages: a product it returns holds its own Φ (e.g. mean value Φ on
+    /// a GPU, or a [`crate::coords::TopK`]) and the host never computes or holds the dense Φ;
+    /// `None` takes the host's f64 Φ as `open` does.
     pub fn open_with(path: &Path, product: ProductMaker<'_>) -> Result<Decoder> {
         let data = std::fs::read(path).map_err(|e| Error::io(path, e))?;
         let parsed = parse_named(&data, path)?;
@@ -165,7 +170,12 @@ impl Decoder {
             .meta
             .coords()
             .map_err(|e| Error::file(path, e.to_string()))?;
-        match product(coords, &parsed.rest_cage, &parsed.rest_mesh.vertices)? {
+        match product(
+            coords,
+            &parsed.rest_cage,
+            &parsed.rest_mesh.vertices,
+            &parsed.cages,
+        )? {
             Some(p) => {
                 check_product(p.as_ref(), &parsed, path)?;
                 Ok(Decoder::new(parsed, Base::Product(p, None), path))

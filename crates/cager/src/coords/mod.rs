@@ -9,11 +9,13 @@
 mod dd;
 mod harmonic;
 mod mvc;
+mod top_k;
 
 pub use harmonic::{
     harmonic_coordinates, Harmonic, DEFAULT_RESOLUTION, MAX_RESOLUTION, MIN_RESOLUTION,
 };
 pub use mvc::{mean_value_coordinates, mean_value_coordinates_row, MeanValue, MeanValueCage};
+pub use top_k::{affine_departure, TopK, Weights};
 
 use crate::{Error, Point, Result};
 

@@ -294,6 +294,49 @@ impl MeanValueCage {
         Ok(phi)
     }
 
+    /// Each point's row of Φ handed to `f` as it is computed, in parallel, without holding Φ:
+    /// what a reduced form of Φ (e.g. [`crate::coords::TopK`]) is built from at any #P.
+    ///
+    /// Inputs: `points` #P by 3; `f(i, row)` with row i's #CV coordinates.
+    /// Output: the #P values of `f`, in order (the same for any number of threads).
+    pub fn map_rows<T, F>(&self, points: &[Point], f: F) -> Result<Vec<T>>
+    where
+        T: Send,
+        F: Fn(usize, &[f64]) -> T + Sync,
+    {
+        use rayon::prelude::*;
+        check_points(WHAT, points)?;
+        let m = self.vertices.len();
+        let chunks: Vec<Result<Vec<T>>> = points
+            .par_chunks(CHUNK)
+            .enumerate()
+            .map_init(
+                || (Workspace::new(self), vec![0.0; m]),
+                |(ws, row), (ci, chunk)| {
+                    let mut out = Vec::with_capacity(chunk.len());
+                    for (r, &x) in chunk.iter().enumerate() {
+                        let i = ci * CHUNK + r;
+                        self.kernel(x, row, ws)
+                            .map_err(|msg| Error::Numerical(format!("point {i}: {msg}")))?;
+                        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
+                            return Err(Error::Numerical(format!(
+                                "{WHAT}: point {i}, cage vertex {j}: non-finite coordinate \
+                                 (a degenerate cage)"
+                            )));
+                        }
+                        out.push(f(i, row));
+                    }
+                    Ok(out)
+                },
+            )
+            .collect();
+        let mut all = Vec::with_capacity(points.len());
+        for c in chunks {
+            all.extend(c?);
+        }
+        Ok(all)
+    }
+
     /// Φ of `points` into `phi` (#P by #CV).
     fn coordinates_into(&self, points: &[Point], mut phi: MatMut<'_, f64>) -> Result<()> {
         check_points(WHAT, points)?;

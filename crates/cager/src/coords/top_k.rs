@@ -1,0 +1,482 @@
+//! Φ kept to its K largest coordinates per row, for decoding and viewing large captures: n·K
+//! numbers instead of n·m, built row by row without ever holding the dense Φ.
+//!
+//! Dropping coordinates alone would break Φ's affine precision (rows summing to 1 and
+//! reproducing their rest point), so a rigid motion of the whole cage would already move the
+//! mesh off. Each kept row is therefore corrected, by the least change in the 2-norm, to carry
+//! the dense row's zeroth and first moments over the rest cage:
+//!
+//! ```text
+//! for each mesh vertex i (rest position p, dense row φ):
+//!     K      ← the K columns of largest |φ_j| (ties: lower j)
+//!     X_j    ← (C⁰_j − p) / s                        s: the rest cage's diagonal
+//!     r₀, r₁ ← Σ_{j∉K} φ_j,  Σ_{j∉K} φ_j X_j          moments the dropped columns carried
+//!     g      ← mean of X_j over K;  Y_j ← X_j − g;  S ← Σ_K Y_j Y_jᵀ
+//!     t      ← r₁ − r₀ g
+//!     w_j    ← φ_j + r₀/K + Y_j · S⁺ t               (j ∈ K; S⁺ drops eigenvalues < CUT·λ_max)
+//!     ℓ_i    ← Σ_{j∉K} |φ_j| + Σ_K |w_j − φ_j|        the row's change, in the 1-norm
+//!     q_i    ← s |t − S S⁺ t|                        first moment left unmatched (0 unless S
+//!                                                    is near singular: K vertices coplanar)
+//! ```
+//!
+//! The sum is then matched exactly and the first moment up to `q_i`, so for any cage C written
+//! as C_j = A C⁰_j + τ + ρ_j (A, τ: the least-squares affine map of the rest cage onto C):
+//!
+//! ```text
+//! |(Φ_K C)_i − (Φ C)_i| ≤ ‖A‖₂ q_i + ℓ_i max_j |ρ_j|
+//! ```
+//!
+//! exact under any affine motion of the cage, and bounded by how far the cage bends.
+//! [`TopK::bound`] evaluates it per cage without the dense Φ.
+
+use super::MeanValueCage;
+use crate::geom::{self, symmetric_eigen3, Mat3};
+use crate::linalg::CageProduct;
+use crate::{Error, Point, Result};
+use faer::MatRef;
+
+/// Eigenvalues of the kept vertices' scatter S below `CUT` × its largest are not inverted: there
+/// the first moment is left unmatched (and counted in `q_i`) rather than matched by large weights.
+const CUT: f64 = 1e-6;
+
+/// Rows per parallel work item of the product.
+const CHUNK: usize = 1024;
+
+/// Φ with K coordinates per row, each row corrected to keep the dense row's moments (module
+/// documentation), with what bounds its error.
+#[derive(Clone, Debug)]
+pub struct TopK {
+    n: usize,
+    m: usize,
+    k: usize,
+    /// n × K column indices, row-major, increasing within a row.
+    cols: Vec<u32>,
+    /// n × K weights, row-major.
+    weights: Vec<f64>,
+    /// Per row, ℓ_i: the 1-norm of the change from the dense row.
+    change: Vec<f64>,
+    /// Per row, q_i: the first moment left unmatched (a length).
+    moment: Vec<f64>,
+    /// The rest cage, m by 3: the bound measures each cage against it.
+    rest_cage: Vec<Point>,
+}
+
+/// How the K kept weights of a row are chosen.
+#[derive(Clone, Copy, Debug)]
+pub enum Weights<'a> {
+    /// The least change that keeps the dense row's sum and first moment (module documentation):
+    /// exact under affine motions of the cage, whatever the cage.
+    Moments,
+    /// Least squares against the dense product over these cages (each m by 3) and the rest
+    /// cage, with the dense row's sum kept: the smallest gap on the cages one decodes.
+    Fitted(&'a [Vec<Point>]),
+}
+
+/// Σ over the fitted cages (and the rest cage) of C̃ C̃ᵀ, C̃ each cage less its centroid: m × m.
+struct Gram {
+    m: usize,
+    g: Vec<f64>,
+}
+
+/// The ridge toward the dense weights in [`Weights::Fitted`], relative to the mean diagonal of
+/// the kept block of the Gram matrix.
+const RIDGE: f64 = 1e-6;
+
+impl Gram {
+    fn of(weights: Weights<'_>, rest_cage: &[Point]) -> Result<Option<Gram>> {
+        let Weights::Fitted(cages) = weights else {
+            return Ok(None);
+        };
+        let m = rest_cage.len();
+        if let Some((k, c)) = cages.iter().enumerate().find(|(_, c)| c.len() != m) {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: fitted cage {k} has {} vertices, the rest cage {m}",
+                c.len()
+            )));
+        }
+        let all: Vec<&[Point]> = std::iter::once(rest_cage)
+            .chain(cages.iter().map(|c| c.as_slice()))
+            .collect();
+        let c = faer::Mat::<f64>::from_fn(m, 3 * all.len(), |j, col| {
+            let cage = all[col / 3];
+            let mean = cage.iter().map(|p| p[col % 3]).sum::<f64>() / m as f64;
+            cage[j][col % 3] - mean
+        });
+        let g = crate::linalg::dense(|| &c * c.transpose());
+        Ok(Some(Gram {
+            m,
+            g: (0..m * m).map(|x| g[(x / m, x % m)]).collect(),
+        }))
+    }
+
+    /// Weights on the kept columns: min Σ_f |w·C̃_f − φ·C̃_f|² + μ|w − φ_K|², Σ w = Σ φ.
+    fn fit(&self, row: &[f64], kept: &[u32]) -> Vec<f64> {
+        use faer::linalg::solvers::Solve;
+        let k = kept.len();
+        let g = |a: u32, b: u32| self.g[a as usize * self.m + b as usize];
+        let trace = kept.iter().map(|&j| g(j, j)).sum::<f64>() / k as f64;
+        let mu = RIDGE * trace.max(f64::MIN_POSITIVE);
+        let h = faer::Mat::<f64>::from_fn(k, k, |a, b| {
+            g(kept[a], kept[b]) + if a == b { mu } else { 0.0 }
+        });
+        let rhs = faer::Mat::<f64>::from_fn(k, 2, |a, col| {
+            if col == 1 {
+                return 1.0;
+            }
+            let ja = kept[a] as usize;
+            let gr = &self.g[ja * self.m..(ja + 1) * self.m];
+            gr.iter().zip(row).map(|(x, y)| x * y).sum::<f64>() + mu * row[ja]
+        });
+        let Ok(llt) = h.llt(faer::Side::Lower) else {
+            return kept.iter().map(|&j| row[j as usize]).collect();
+        };
+        let x = llt.solve(&rhs);
+        let sigma: f64 = row.iter().sum();
+        let (s0, s1) = (0..k).fold((0.0, 0.0), |(a, b), i| (a + x[(i, 0)], b + x[(i, 1)]));
+        (0..k)
+            .map(|i| x[(i, 0)] + x[(i, 1)] * (sigma - s0) / s1)
+            .collect()
+    }
+}
+
+/// One kept row: K columns, their weights, ℓ and q.
+struct KeptRow {
+    cols: Vec<u32>,
+    weights: Vec<f64>,
+    change: f64,
+    moment: f64,
+}
+
+impl TopK {
+    /// Top-K mean value coordinates of `points`, computed row by row (memory n·K, never n·m).
+    ///
+    /// * `cage`       the prepared rest cage (m vertices)
+    /// * `rest_cage`  m by 3, the same cage's vertices
+    /// * `points`     n by 3 rest positions
+    /// * `k`          coordinates kept per row (1..; clamped to m, where the rows are exact)
+    pub fn mean_value(
+        cage: &MeanValueCage,
+        rest_cage: &[Point],
+        points: &[Point],
+        k: usize,
+        weights: Weights<'_>,
+    ) -> Result<TopK> {
+        let m = check_args(rest_cage, cage.num_vertices(), k)?;
+        let s = diagonal(rest_cage);
+        let gram = Gram::of(weights, rest_cage)?;
+        let rows = cage.map_rows(points, |i, row| {
+            keep_row(row, points[i], rest_cage, k.min(m), s, gram.as_ref())
+        })?;
+        Ok(Self::assemble(rows, m, k.min(m), rest_cage))
+    }
+
+    /// Top-K of a dense Φ (any linear coordinates).
+    ///
+    /// * `phi`        n by m coordinates
+    /// * `rest_cage`  m by 3 rest cage vertices
+    /// * `points`     n by 3 rest positions (Φ's rows)
+    /// * `k`          coordinates kept per row (1..; clamped to m)
+    pub fn from_dense(
+        phi: MatRef<'_, f64>,
+        rest_cage: &[Point],
+        points: &[Point],
+        k: usize,
+        weights: Weights<'_>,
+    ) -> Result<TopK> {
+        let m = check_args(rest_cage, phi.ncols(), k)?;
+        if points.len() != phi.nrows() {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: {} points for {} rows of Φ",
+                points.len(),
+                phi.nrows()
+            )));
+        }
+        let s = diagonal(rest_cage);
+        let gram = Gram::of(weights, rest_cage)?;
+        let rows = crate::par_map_in_order(0..points.len(), |i| {
+            let row: Vec<f64> = (0..m).map(|j| phi[(i, j)]).collect();
+            Ok::<_, Error>(keep_row(
+                &row,
+                points[i],
+                rest_cage,
+                k.min(m),
+                s,
+                gram.as_ref(),
+            ))
+        })?;
+        Ok(Self::assemble(rows, m, k.min(m), rest_cage))
+    }
+
+    fn assemble(rows: Vec<KeptRow>, m: usize, k: usize, rest_cage: &[Point]) -> TopK {
+        let n = rows.len();
+        let mut t = TopK {
+            n,
+            m,
+            k,
+            cols: Vec::with_capacity(n * k),
+            weights: Vec::with_capacity(n * k),
+            change: Vec::with_capacity(n),
+            moment: Vec::with_capacity(n),
+            rest_cage: rest_cage.to_vec(),
+        };
+        for r in rows {
+            t.cols.extend(r.cols);
+            t.weights.extend(r.weights);
+            t.change.push(r.change);
+            t.moment.push(r.moment);
+        }
+        t
+    }
+
+    /// Number of rows n.
+    pub fn nrows(&self) -> usize {
+        self.n
+    }
+
+    /// Number of cage vertices m.
+    pub fn ncols(&self) -> usize {
+        self.m
+    }
+
+    /// Coordinates kept per row K.
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Row i's K column indices (increasing) and weights.
+    pub fn row(&self, i: usize) -> (&[u32], &[f64]) {
+        let r = i * self.k..(i + 1) * self.k;
+        (&self.cols[r.clone()], &self.weights[r])
+    }
+
+    /// Per row, ℓ_i = ‖sparse row − dense row‖₁ (n values).
+    pub fn change(&self) -> &[f64] {
+        &self.change
+    }
+
+    /// Per row, q_i: the rest-cage first moment the sparse row leaves unmatched (n lengths).
+    pub fn moment(&self) -> &[f64] {
+        &self.moment
+    }
+
+    /// Mesh Φ_K C of one cage (m by 3) → n by 3; errors when the cage has other than m vertices.
+    pub fn apply(&self, cage: &[Point]) -> Result<Vec<Point>> {
+        use rayon::prelude::*;
+        self.check_cage(cage)?;
+        let mut out = vec![[0.0; 3]; self.n];
+        out.par_chunks_mut(CHUNK)
+            .enumerate()
+            .for_each(|(ci, chunk)| {
+                for (r, x) in chunk.iter_mut().enumerate() {
+                    let (cols, w) = self.row(ci * CHUNK + r);
+                    let mut acc = [0.0; 3];
+                    for (&j, &wj) in cols.iter().zip(w) {
+                        let c = cage[j as usize];
+                        acc[0] += wj * c[0];
+                        acc[1] += wj * c[1];
+                        acc[2] += wj * c[2];
+                    }
+                    *x = acc;
+                }
+            });
+        Ok(out)
+    }
+
+    /// Bound on max_i |(Φ_K C)_i − (Φ C)_i| for the cage C (m by 3), in C's units: ‖A‖₂ q_i +
+    /// ℓ_i max_j |ρ_j| at its largest (module documentation). 0 for an affine image of the rest
+    /// cage up to rounding.
+    pub fn bound(&self, cage: &[Point]) -> Result<f64> {
+        self.check_cage(cage)?;
+        let (a_norm, bend) = affine_departure(&self.rest_cage, cage);
+        Ok(self
+            .change
+            .iter()
+            .zip(&self.moment)
+            .map(|(&l, &q)| a_norm * q + l * bend)
+            .fold(0.0, f64::max))
+    }
+
+    /// Bytes held by the indices and weights (the per-row bound terms and the rest cage aside).
+    pub fn bytes(&self) -> usize {
+        self.cols.len() * 4 + self.weights.len() * 8
+    }
+
+    fn check_cage(&self, cage: &[Point]) -> Result<()> {
+        if cage.len() != self.m {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: cage has {} vertices, Φ has {} columns",
+                cage.len(),
+                self.m
+            )));
+        }
+        Ok(())
+    }
+}
+
+impl CageProduct for TopK {
+    fn name(&self) -> String {
+        format!("CPU, top-{} Φ", self.k)
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.n
+    }
+
+    fn reconstruct(&self, cages: &[Vec<Point>]) -> Result<Vec<Vec<Point>>> {
+        cages.iter().map(|c| self.apply(c)).collect()
+    }
+}
+
+fn check_args(rest_cage: &[Point], m: usize, k: usize) -> Result<usize> {
+    if rest_cage.len() != m {
+        return Err(Error::Invalid(format!(
+            "top-K Φ: the rest cage has {} vertices, Φ has {m} columns",
+            rest_cage.len()
+        )));
+    }
+    if k == 0 || m == 0 {
+        return Err(Error::Invalid(format!(
+            "top-K Φ: K = {k} with {m} cage vertices: K must be at least 1"
+        )));
+    }
+    Ok(m)
+}
+
+fn diagonal(points: &[Point]) -> f64 {
+    geom::Aabb::of(points.iter().copied())
+        .map(|b| b.diagonal())
+        .filter(|d| *d > 0.0)
+        .unwrap_or(1.0)
+}
+
+/// One row kept to K columns and corrected (the module's pseudocode).
+fn keep_row(
+    row: &[f64],
+    p: Point,
+    rest_cage: &[Point],
+    k: usize,
+    s: f64,
+    gram: Option<&Gram>,
+) -> KeptRow {
+    let m = row.len();
+    let mut order: Vec<u32> = (0..m as u32).collect();
+    let by_size = |a: &u32, b: &u32| {
+        row[*b as usize]
+            .abs()
+            .total_cmp(&row[*a as usize].abs())
+            .then(a.cmp(b))
+    };
+    if k < m {
+        order.select_nth_unstable_by(k - 1, by_size);
+    }
+    let (kept, dropped) = order.split_at_mut(k);
+    kept.sort_unstable();
+    let x = |j: u32| geom::scale(geom::sub(rest_cage[j as usize], p), 1.0 / s);
+    if let Some(gram) = gram {
+        let weights = gram.fit(row, kept);
+        // The gap's moments: δ = w − φ on K, −φ off K.
+        let (mut change, mut first) = (0.0, [0.0; 3]);
+        for &j in dropped.iter() {
+            let f = row[j as usize];
+            change += f.abs();
+            first = geom::sub(first, geom::scale(x(j), f));
+        }
+        for (&j, &w) in kept.iter().zip(&weights) {
+            let d = w - row[j as usize];
+            change += d.abs();
+            first = geom::add(first, geom::scale(x(j), d));
+        }
+        return KeptRow {
+            cols: kept.to_vec(),
+            weights,
+            change,
+            moment: s * geom::norm(first),
+        };
+    }
+    // Moments the dropped columns carried.
+    let (mut r0, mut r1, mut change) = (0.0, [0.0; 3], 0.0);
+    for &j in dropped.iter() {
+        let f = row[j as usize];
+        r0 += f;
+        r1 = geom::add(r1, geom::scale(x(j), f));
+        change += f.abs();
+    }
+    // Centred kept positions, their scatter, and the first moment still to be carried.
+    let kf = k as f64;
+    let g = kept.iter().fold([0.0; 3], |acc, &j| {
+        geom::add(acc, geom::scale(x(j), 1.0 / kf))
+    });
+    let y: Vec<Point> = kept.iter().map(|&j| geom::sub(x(j), g)).collect();
+    let mut scatter: Mat3 = [[0.0; 3]; 3];
+    for v in &y {
+        for a in 0..3 {
+            for b in 0..3 {
+                scatter[a][b] += v[a] * v[b];
+            }
+        }
+    }
+    let t = geom::sub(r1, geom::scale(g, r0));
+    let (lam, vecs) = symmetric_eigen3(scatter);
+    let (mut z, mut left) = ([0.0; 3], [0.0; 3]);
+    for l in 0..3 {
+        let v = [vecs[0][l], vecs[1][l], vecs[2][l]];
+        let c = geom::dot(v, t);
+        if lam[l] > CUT * lam[0] && lam[l] > 0.0 {
+            z = geom::add(z, geom::scale(v, c / lam[l]));
+        } else {
+            left = geom::add(left, geom::scale(v, c));
+        }
+    }
+    let mut weights = Vec::with_capacity(k);
+    for (&j, yj) in kept.iter().zip(&y) {
+        let d = r0 / kf + geom::dot(*yj, z);
+        change += d.abs();
+        weights.push(row[j as usize] + d);
+    }
+    KeptRow {
+        cols: kept.to_vec(),
+        weights,
+        change,
+        moment: s * geom::norm(left),
+    }
+}
+
+/// How far `cage` is from an affine image of `rest` (both m by 3): (‖A‖₂, max_j |ρ_j|) for the
+/// least-squares affine map C_j ≈ A C⁰_j + τ, ρ_j its residuals.
+pub fn affine_departure(rest: &[Point], cage: &[Point]) -> (f64, f64) {
+    let m = rest.len().min(cage.len());
+    if m == 0 {
+        return (0.0, 0.0);
+    }
+    let mean = |ps: &[Point]| {
+        ps.iter().fold([0.0; 3], |a, &p| {
+            geom::add(a, geom::scale(p, 1.0 / m as f64))
+        })
+    };
+    let (c0, c1) = (mean(rest), mean(cage));
+    let (mut g, mut h): (Mat3, Mat3) = ([[0.0; 3]; 3], [[0.0; 3]; 3]);
+    for (p0, p1) in rest.iter().zip(cage) {
+        let (u, v) = (geom::sub(*p0, c0), geom::sub(*p1, c1));
+        for a in 0..3 {
+            for b in 0..3 {
+                g[a][b] += u[a] * u[b];
+                h[a][b] += v[a] * u[b];
+            }
+        }
+    }
+    // A = H G⁻¹; a flat or degenerate rest cage (G singular) falls back to the translation alone.
+    let a = geom::inverse(&g)
+        .map(|gi| geom::mat_mul(&h, &gi))
+        .unwrap_or([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let ata = geom::mat_mul(&geom::transpose(&a), &a);
+    let a_norm = symmetric_eigen3(ata).0[0].max(0.0).sqrt();
+    let bend = rest
+        .iter()
+        .zip(cage)
+        .map(|(p0, p1)| {
+            let img = geom::add(geom::mat_vec(&a, geom::sub(*p0, c0)), c1);
+            geom::norm(geom::sub(*p1, img))
+        })
+        .fold(0.0, f64::max);
+    (a_norm, bend)
+}
