@@ -2,11 +2,13 @@
 
 /**
  * Φ·C: the mesh a cage gives.
- *   phi   Float32Array n*m, row-major (row i: the coordinates of vertex i)
+ *   phi   Float32Array n*m, row-major (row i: the coordinates of vertex i), or a top-K Φ
+ *         {k, cols: Uint32Array n*k, w: Float32Array n*k} (row i's k columns and weights)
  *   cage  Float32Array m*3 (x y z per cage vertex)
  *   out   Float32Array n*3, overwritten
  */
 export function applyCage(phi, n, m, cage, out) {
+  if (phi.k) return applySparse(phi, n, cage, out);
   for (let i = 0; i < n; i++) {
     const row = i * m;
     let x = 0, y = 0, z = 0;
@@ -33,6 +35,7 @@ export function applyCage(phi, n, m, cage, out) {
  *   out    Float32Array n*3, overwritten (may not alias base)
  */
 export function applyCageDelta(phi, n, m, base, cols, delta, out) {
+  if (phi.k) return applySparseDelta(phi, n, m, base, cols, delta, out);
   for (let i = 0; i < n; i++) {
     const row = i * m;
     let x = base[3 * i], y = base[3 * i + 1], z = base[3 * i + 2];
@@ -41,6 +44,45 @@ export function applyCageDelta(phi, n, m, base, cols, delta, out) {
       x += w * delta[3 * c];
       y += w * delta[3 * c + 1];
       z += w * delta[3 * c + 2];
+    }
+    out[3 * i] = x;
+    out[3 * i + 1] = y;
+    out[3 * i + 2] = z;
+  }
+  return out;
+}
+
+/** {@link applyCage} for a top-K Φ: n × k multiply-adds. */
+function applySparse(phi, n, cage, out) {
+  const { k, cols, w } = phi;
+  for (let i = 0; i < n; i++) {
+    let x = 0, y = 0, z = 0;
+    for (let q = i * k; q < (i + 1) * k; q++) {
+      const c = 3 * cols[q], wq = w[q];
+      x += wq * cage[c];
+      y += wq * cage[c + 1];
+      z += wq * cage[c + 2];
+    }
+    out[3 * i] = x;
+    out[3 * i + 1] = y;
+    out[3 * i + 2] = z;
+  }
+  return out;
+}
+
+/** {@link applyCageDelta} for a top-K Φ: each row's k entries looked up among the moved columns. */
+function applySparseDelta(phi, n, m, base, cols, delta, out) {
+  const { k, cols: at, w } = phi;
+  const slot = new Int32Array(m).fill(-1);
+  cols.forEach((j, c) => { slot[j] = c; });
+  for (let i = 0; i < n; i++) {
+    let x = base[3 * i], y = base[3 * i + 1], z = base[3 * i + 2];
+    for (let q = i * k; q < (i + 1) * k; q++) {
+      const c = slot[at[q]];
+      if (c < 0) continue;
+      x += w[q] * delta[3 * c];
+      y += w[q] * delta[3 * c + 1];
+      z += w[q] * delta[3 * c + 2];
     }
     out[3 * i] = x;
     out[3 * i + 1] = y;

@@ -1,5 +1,5 @@
-// Φ·C in the vertex shader: Φ (n × m) lives in a float texture, the cage (m × 3) in another, and
-// each vertex sums its row of Φ times the cage, so a frame or a drag uploads m texels, not n
+// Φ·C in the vertex shader: Φ (n × m, or its top-K column/weight pairs) lives in a float
+// texture, the cage (m × 3) in another, and each vertex sums its row of Φ times the cage, so a frame or a drag uploads m texels, not n
 // positions, and the page does no n × m work.
 import * as THREE from 'three';
 
@@ -9,6 +9,7 @@ import * as THREE from 'three';
  *   phi  Float32Array n*m, row-major
  */
 export function phiTexture(phi, n, m, maxSize) {
+  if (phi.k) return sparseTexture(phi, n, m, maxSize);
   const m4 = Math.ceil(m / 4), texels = n * m4;
   const width = Math.max(1, Math.min(maxSize, texels)), height = Math.ceil(texels / width);
   if (height > maxSize || 4 * m4 > maxSize) return null;
@@ -17,7 +18,29 @@ export function phiTexture(phi, n, m, maxSize) {
   else for (let i = 0; i < n; i++) data.set(phi.subarray(i * m, (i + 1) * m), 4 * m4 * i);
   const texture = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
   texture.needsUpdate = true;
-  return { texture, width, m4 };
+  return { texture, width, m4, pairs: 0 };
+}
+
+/**
+ * A top-K Φ ({k, cols, w}) as an RGBA float texture: texel t = i·⌈k/2⌉ + q holds (column,
+ * weight, column, weight) of row i's entries 2q and 2q+1 (weight 0 past k). Null when it does
+ * not fit in maxSize × maxSize.
+ */
+function sparseTexture(phi, n, m, maxSize) {
+  const pairs = Math.ceil(phi.k / 2), texels = n * pairs, m4 = Math.ceil(m / 4);
+  const width = Math.max(1, Math.min(maxSize, texels)), height = Math.ceil(texels / width);
+  if (height > maxSize || 4 * m4 > maxSize) return null;
+  const data = new Float32Array(width * height * 4);
+  for (let i = 0; i < n; i++) {
+    for (let e = 0; e < phi.k; e++) {
+      const at = 4 * i * pairs + 2 * e;
+      data[at] = phi.cols[i * phi.k + e];
+      data[at + 1] = phi.w[i * phi.k + e];
+    }
+  }
+  const texture = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
+  texture.needsUpdate = true;
+  return { texture, width, m4, pairs };
 }
 
 /** The uniforms the shaders share: Φ, the cage (m texels, padded to 4·⌈m/4⌉) and the error display. */
@@ -29,6 +52,7 @@ export function deformUniforms(phiTex) {
     cagerCage: { value: cage },
     cagerPhiWidth: { value: phiTex.width },
     cagerM4: { value: phiTex.m4 },
+    cagerPairs: { value: phiTex.pairs },
     cagerError: { value: false },
     cagerErrorScale: { value: 1 },
     cagerPlain: { value: new THREE.Color() },
@@ -49,8 +73,18 @@ uniform highp sampler2D cagerPhi;
 uniform highp sampler2D cagerCage;
 uniform int cagerPhiWidth;
 uniform int cagerM4;
+uniform int cagerPairs;
 vec3 cagerPosition() {
   vec3 p = vec3(0.0);
+  if (cagerPairs > 0) {
+    int s = gl_VertexID * cagerPairs;
+    for (int q = 0; q < cagerPairs; q++) {
+      vec4 e = texelFetch(cagerPhi, ivec2((s + q) % cagerPhiWidth, (s + q) / cagerPhiWidth), 0);
+      p += e.y * texelFetch(cagerCage, ivec2(int(e.x), 0), 0).xyz;
+      p += e.w * texelFetch(cagerCage, ivec2(int(e.z), 0), 0).xyz;
+    }
+    return p;
+  }
   int t = gl_VertexID * cagerM4;
   for (int q = 0; q < cagerM4; q++) {
     vec4 w = texelFetch(cagerPhi, ivec2((t + q) % cagerPhiWidth, (t + q) / cagerPhiWidth), 0);

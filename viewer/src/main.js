@@ -82,11 +82,17 @@ function meshGeometry(n, faces) {
 async function main() {
   const status = (msg, cls = '') => { const s = $('status'); s.textContent = msg; s.className = cls; };
   status('loading…');
-  const [meta, rest, phi, cagesOrig] = await Promise.all([
-    getJson('/api/meta'), getJson('/api/rest'), getF32('/api/phi'), getF32('/api/cages'),
+  const [meta, rest, phiBytes, cagesOrig] = await Promise.all([
+    getJson('/api/meta'), getJson('/api/rest'), fetchOk('/api/phi').then((r) => r.arrayBuffer()), getF32('/api/cages'),
   ]);
   const n = meta.mesh_vertices, m = meta.cage_vertices, F = meta.frames;
-  if (phi.length !== n * m || cagesOrig.length !== F * m * 3) throw new Error('server sent arrays of the wrong size');
+  // Dense Φ (n × m f32), or top-K: n × k u32 columns then n × k f32 weights.
+  const topK = meta.phi_top_k?.k ?? 0;
+  const phi = topK
+    ? { k: topK, cols: new Uint32Array(phiBytes, 0, n * topK), w: new Float32Array(phiBytes, 4 * n * topK, n * topK) }
+    : new Float32Array(phiBytes);
+  if (phiBytes.byteLength !== 4 * n * (topK ? 2 * topK : m) || cagesOrig.length !== F * m * 3) throw new Error('server sent arrays of the wrong size');
+  if (topK && phi.cols.some((j) => j >= m)) throw new Error('server sent a top-K Φ with a column past the cage');
   const cages = cagesOrig.slice();
   $('file').textContent = meta.file.split(/[\\/]/).pop();
   $('sizes').textContent = `${n} vertices · cage ${m} · ${F} frames`;
@@ -169,15 +175,17 @@ async function main() {
     // Characters stand: the taller of y and z is up (MD2 files are z-up, most captures y-up).
     up: size.z > size.y ? 'z' : 'y',
     errorScaleChosen: false,
-    gpu: Boolean(gpu) && phiMode !== 'cpu' && (phiMode === 'gpu' || (n * m >= GPU_MIN && !softwareGl)),
+    gpu: Boolean(gpu) && phiMode !== 'cpu' && (phiMode === 'gpu' || (n * (topK || m) >= GPU_MIN && !softwareGl)),
   };
   function setGpu(on) {
     state.gpu = Boolean(gpu) && on;
     reconMesh.material = state.gpu ? gpu.material : cpu.material;
     // The shader moves the vertices: the CPU's bounding sphere would cull wrongly.
     reconMesh.frustumCulled = !state.gpu;
-    $('phi-mode').textContent = state.gpu ? 'Φ·C on the GPU' : 'Φ·C in JavaScript';
-    $('phi-mode').title = `WebGL: ${glRenderer}${softwareGl ? ' (software: Φ·C in JavaScript is faster here)' : ''}; ?phi=gpu or ?phi=cpu in the URL to choose`;
+    const sparse = topK ? `, top-${topK} Φ` : '';
+    $('phi-mode').textContent = `${state.gpu ? 'Φ·C on the GPU' : 'Φ·C in JavaScript'}${sparse}`;
+    const gap = topK ? `; top-${topK} Φ: ${meta.phi_top_k.gap_max_percent.toFixed(3)} % of the diagonal at most from the dense Φ·C on the file's cages (more where an edit leaves their motion)` : '';
+    $('phi-mode').title = `WebGL: ${glRenderer}${softwareGl ? ' (software: Φ·C in JavaScript is faster here)' : ''}; ?phi=gpu or ?phi=cpu in the URL to choose${gap}`;
   }
   // The blend shown instead of the frame's cage (null: none), and its request's state.
   const blend = { on: false, cage: null, keys: [], sliders: [], inflight: false, again: false, drawn: null, last: null };

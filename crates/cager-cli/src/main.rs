@@ -8,7 +8,6 @@ mod commands;
 mod device;
 mod progress;
 mod summary;
-mod top_k;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -116,7 +116,7 @@ fn top_k_meshes_stay_within_the_reported_gap_and_more_coordinates_close_it() {
             "--top-k",
             "0",
         ]),
-        &["--top-k 0", "at least 1"],
+        &["--top-k 0", "K = 0", "at least 1"],
     );
     fails_with(
         &cager(&[

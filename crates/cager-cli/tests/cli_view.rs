@@ -65,6 +65,37 @@ fn demo_fit(dir: &Path) -> PathBuf {
     out
 }
 
+/// Where the browser tests keep their screenshots: `CAGER_TEST_ARTIFACTS`, else the target's
+/// tmp folder.
+fn artifacts() -> PathBuf {
+    std::env::var_os("CAGER_TEST_ARTIFACTS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"))
+}
+
+/// Runs `node viewer/test/SCRIPT URL ARTIFACTS [extra]` with `browser`, asserts it succeeded and
+/// returns the JSON of its last line of stdout (null when it printed none).
+fn browser_script(script: &str, browser: &Path, url: &str, extra: &[&str]) -> serde_json::Value {
+    let artifacts = artifacts();
+    let run = Command::new("node")
+        .arg(format!("test/{script}"))
+        .args([url, s(&artifacts)])
+        .args(extra)
+        .env("CHROMIUM", browser)
+        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer"))
+        .output()
+        .expect("run node (the browser test needs Node.js)");
+    let out = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{script} failed:\n{out}\n{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    out.lines().last().map_or(serde_json::Value::Null, |l| {
+        serde_json::from_str(l).unwrap()
+    })
+}
+
 /// Kills the server if the test ends early.
 struct Server(Child);
 impl Drop for Server {
@@ -107,23 +138,7 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
         "{url}"
     );
 
-    let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
-    let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer");
-    let e2e = Command::new("node")
-        .args(["test/e2e.mjs", &url, s(&artifacts)])
-        .env("CHROMIUM", &browser)
-        .current_dir(&viewer)
-        .output()
-        .expect("run node (the browser test needs Node.js)");
-    let out = String::from_utf8_lossy(&e2e.stdout);
-    assert!(
-        e2e.status.success(),
-        "e2e failed:\n{out}\n{}",
-        String::from_utf8_lossy(&e2e.stderr)
-    );
-    let report: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let report = browser_script("e2e.mjs", &browser, &url, &[]);
     eprintln!("e2e: {report}");
 
     // The server ends by itself after the save.
@@ -140,7 +155,7 @@ fn browser_drags_a_cage_vertex_and_the_saved_file_differs_exactly_there() {
     };
     assert!(status.success());
 
-    let screenshot = artifacts.join("viewer.png");
+    let screenshot = artifacts().join("viewer.png");
     let png = std::fs::read(&screenshot).unwrap();
     assert!(
         png.starts_with(b"\x89PNG") && png.len() > 20_000,
@@ -328,21 +343,7 @@ fn without_frames_the_stored_ones_are_used_or_the_page_says_why() {
             continue;
         }
         let Some(browser) = chromium() else { continue };
-        let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
-        let e2e = Command::new("node")
-            .args(["test/e2e.mjs", &url, s(&artifacts), "--no-frames"])
-            .env("CHROMIUM", &browser)
-            .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer"))
-            .output()
-            .expect("run node (the browser test needs Node.js)");
-        assert!(
-            e2e.status.success(),
-            "e2e --no-frames failed:\n{}\n{}",
-            String::from_utf8_lossy(&e2e.stdout),
-            String::from_utf8_lossy(&e2e.stderr)
-        );
+        browser_script("e2e.mjs", &browser, &url, &["--no-frames"]);
     }
 }
 
@@ -361,22 +362,7 @@ fn browser_blends_key_frames_and_the_pose_is_the_library_pose() {
     let dir = tempfile::tempdir().unwrap();
     let input = demo_fit(dir.path());
     let (mut server, url) = spawn_view(&[s(&input), "--exit-after-save"], Stdio::null());
-    let artifacts = std::env::var_os("CAGER_TEST_ARTIFACTS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-artifacts"));
-    let run = Command::new("node")
-        .args(["test/blend.mjs", &url, s(&artifacts)])
-        .env("CHROMIUM", &browser)
-        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../viewer"))
-        .output()
-        .expect("run node (the browser test needs Node.js)");
-    let out = String::from_utf8_lossy(&run.stdout);
-    assert!(
-        run.status.success(),
-        "blend.mjs failed:\n{out}\n{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let report: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let report = browser_script("blend.mjs", &browser, &url, &[]);
     eprintln!("blend: {}", report["timings"]);
     let t0 = Instant::now();
     while server.0.try_wait().unwrap().is_none() {
@@ -471,4 +457,84 @@ fn browser_blends_key_frames_and_the_pose_is_the_library_pose() {
             assert_eq!(*p, want, "frame {t}, cage vertex {i}");
         }
     }
+}
+
+#[test]
+fn browser_draws_the_top_k_mesh_the_library_computes_in_both_modes() {
+    let Some(browser) = chromium() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let input = demo_fit(dir.path());
+    let (mut server, url) = spawn_view(
+        &[s(&input), "--frames", FAERIE, "--top-k", "12"],
+        Stdio::null(),
+    );
+    let m = meta(&url);
+    let report = &m["phi_top_k"];
+    assert_eq!(report["k"], 12, "{m}");
+    let page = browser_script("top_k.mjs", &browser, &url, &[]);
+    let _ = server.0.kill();
+    assert!(
+        page["label"].as_str().unwrap().contains("top-12 Φ"),
+        "{}",
+        page["label"]
+    );
+
+    // The page's frame 0 is the library's top-K product (f32 weights), not the dense one.
+    let file = CagerFile::read(&input).unwrap();
+    let h = &file.header;
+    let cages: Vec<Vec<[f64; 3]>> = (0..file.frame_count()).map(|k| file.cage_f64(k)).collect();
+    let (top, _) = cager::coords::TopK::for_cages(
+        h.coords().unwrap(),
+        &h.rest_cage,
+        &h.rest_mesh.vertices,
+        &cages,
+        12,
+    )
+    .unwrap();
+    let want = top.apply(&cages[0]).unwrap();
+    let dense = h.rest_coordinates().unwrap();
+    let full = {
+        use cager::pipeline::CageProduct;
+        dense.reconstruct(&cages[..1]).unwrap().remove(0)
+    };
+    let d = cager::mesh::bounding_box_diagonal(&h.rest_mesh.vertices);
+    let recon: Vec<f64> = page["recon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(recon.len(), 3 * want.len());
+    let (mut to_top, mut to_dense) = (0.0f64, 0.0f64);
+    for (i, (w, f)) in want.iter().zip(&full).enumerate() {
+        for c in 0..3 {
+            to_top = to_top.max((recon[3 * i + c] - w[c]).abs());
+            to_dense = to_dense.max((recon[3 * i + c] - f[c]).abs());
+        }
+    }
+    assert!(
+        to_top < 1e-5 * d,
+        "page against the library's top-K: {to_top}"
+    );
+    assert!(
+        to_dense > 10.0 * to_top,
+        "the page drew the dense Φ·C ({to_dense})"
+    );
+    assert!(
+        report["gap_max_percent"].as_f64().unwrap() > 0.0,
+        "{report}"
+    );
+    assert!(
+        page["incremental_vs_full_rel"].as_f64().unwrap() < 1e-5,
+        "{page}"
+    );
+    let modes = &page["modes"];
+    assert_eq!(
+        page["gpu_available"], true,
+        "the top-K Φ texture was not made"
+    );
+    assert!(
+        modes["cpuPixels"].as_f64().unwrap() > 2000.0 && modes["p99"].as_f64().unwrap() < 1e-4,
+        "the shader's top-K Φ·C differs from JavaScript's: {modes}"
+    );
 }

@@ -26,11 +26,12 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use cager::container::CagerFile;
+use cager::coords::{TopK, TopKReport};
 use cager::interp::{Blender, InterpMethod};
 use cager::io::{FrameSource, OutputKind};
 use cager::mesh::bounding_box_diagonal;
 use cager::metrics::{frame_error, FrameError};
-use cager::pipeline::reconstruct_block;
+use cager::pipeline::CageProduct;
 use cager::{Error, Result};
 
 /// Where the page carries the per-run token (replaced in [`Viewer::new`]).
@@ -58,6 +59,9 @@ pub struct ViewOptions {
     pub exit_after_save: bool,
     /// Why there are no input frames (shown in the page), when `frames` is `None`.
     pub frames_note: Option<String>,
+    /// Serve Φ kept to K coordinates per vertex ([`cager::coords::TopK`], refitted to the
+    /// file's cages) instead of the dense Φ: n·K instead of n·m numbers for the page.
+    pub top_k: Option<usize>,
 }
 
 /// One HTTP answer: status, content type and body (borrowed for the large constant payloads).
@@ -119,8 +123,11 @@ pub struct Viewer {
     meta: Vec<u8>,
     /// `/api/rest` JSON.
     rest: Vec<u8>,
-    /// Φ, n × m row-major f32 little-endian.
+    /// Φ, n × m row-major f32 little-endian; with top-K, n × K u32 column indices then n × K
+    /// f32 weights, row-major, little-endian.
     phi: Vec<u8>,
+    /// What the top-K Φ costs, when it is served.
+    top_k: Option<TopKReport>,
     /// The file's cages, F × m × 3 f32 little-endian.
     cages: Vec<u8>,
     /// The per-run random token every write must carry (see [`TOKEN_HEADER`]).
@@ -194,12 +201,42 @@ impl Viewer {
                 ),
             ));
         }
-        let phi = h.rest_coordinates()?;
+        let (product, phi, top_k): (Box<dyn CageProduct>, Vec<u8>, Option<TopKReport>) =
+            match options.top_k {
+                Some(k) => {
+                    let cages: Vec<Vec<cager::Point>> = (0..f).map(|k| file.cage_f64(k)).collect();
+                    let (top, report) = TopK::for_cages(
+                        h.coords()?,
+                        &h.rest_cage,
+                        &h.rest_mesh.vertices,
+                        &cages,
+                        k,
+                    )?;
+                    let kk = top.k();
+                    let mut bytes = Vec::with_capacity(8 * n * kk);
+                    for i in 0..n {
+                        bytes.extend(top.row(i).0.iter().flat_map(|j| j.to_le_bytes()));
+                    }
+                    for i in 0..n {
+                        bytes.extend(top.row(i).1.iter().flat_map(|w| (*w as f32).to_le_bytes()));
+                    }
+                    (Box::new(top), bytes, Some(report))
+                }
+                None => {
+                    let phi = h.rest_coordinates()?;
+                    let bytes = encode_f32(
+                        (0..n)
+                            .flat_map(|i| (0..m).map(move |j| (i, j)))
+                            .map(|(i, j)| phi[(i, j)] as f32),
+                    );
+                    (Box::new(phi), bytes, None)
+                }
+            };
         let diag = bounding_box_diagonal(&h.rest_mesh.vertices);
         // A frame that cannot be measured costs the strip, not the viewer (that frame's own
         // request answers with the reason).
         let (frame_errors, frame_errors_note) = match &frames {
-            Some(src) => match frame_errors(src, &phi, &file, diag) {
+            Some(src) => match frame_errors(src, product.as_ref(), &file, diag) {
                 Ok(e) => (Some(e), None),
                 Err(e) => (
                     None,
@@ -208,11 +245,6 @@ impl Viewer {
             },
             None => (None, None),
         };
-        let phi = encode_f32(
-            (0..n)
-                .flat_map(|i| (0..m).map(move |j| (i, j)))
-                .map(|(i, j)| phi[(i, j)] as f32),
-        );
         let cages = encode_f32(file.cages.iter().flatten().flatten().copied());
         let meta = serde_json::json!({
             "file": options.input.display().to_string(),
@@ -236,6 +268,8 @@ impl Viewer {
             // The fit's RMS error (% of the diagonal) when the summary has it: the page's
             // default error-colour scale.
             "fit_rms": file.summary.pointer("/error/rms").and_then(|v| v.as_f64()),
+            // With top-K: K and what it costs (`/api/phi` then holds indices and weights).
+            "phi_top_k": top_k,
         });
         let rest = serde_json::json!({
             "mesh_vertices": h.rest_mesh.vertices,
@@ -251,6 +285,7 @@ impl Viewer {
             meta: meta.to_string().into_bytes(),
             rest: rest.to_string().into_bytes(),
             phi,
+            top_k,
             cages,
             file,
             frames,
@@ -263,6 +298,11 @@ impl Viewer {
     /// The per-run token the served page holds and every write must send in [`TOKEN_HEADER`].
     pub fn token(&self) -> &str {
         &self.token
+    }
+
+    /// What the top-K Φ costs, when [`ViewOptions::top_k`] asked for it.
+    pub fn top_k_report(&self) -> Option<&TopKReport> {
+        self.top_k.as_ref()
     }
 
     /// Where Save writes.
@@ -501,16 +541,16 @@ fn status_of(e: &Error) -> u16 {
 /// Error of every frame's reconstruction Φ·C_k against input frame k, reading frames in parallel
 /// blocks (memory bounded by the block).
 ///
-/// * `phi`   n by m coordinates
+/// * `phi`   the product Φ C (n rows)
 /// * `diag`  the rest mesh's bounding-box diagonal (the unit of the errors)
 fn frame_errors(
     src: &FrameSource,
-    phi: &faer::Mat<f64>,
+    phi: &dyn CageProduct,
     file: &CagerFile,
     diag: f64,
 ) -> Result<Vec<FrameError>> {
     const BLOCK: usize = 16;
-    let n = phi.nrows();
+    let n = phi.vertex_count();
     let f = file.frame_count();
     let mut out = Vec::with_capacity(f);
     for start in (0..f).step_by(BLOCK) {
@@ -527,7 +567,7 @@ fn frame_errors(
             }
             Ok(mesh.vertices)
         })?;
-        let recon = reconstruct_block(phi, &cages);
+        let recon = phi.reconstruct(&cages)?;
         out.extend(
             meshes
                 .iter()
@@ -634,6 +674,7 @@ pub(crate) mod tests {
             port: 0,
             exit_after_save: false,
             frames_note: None,
+            top_k: None,
         };
         Viewer::new(file, None, &options).unwrap()
     }
@@ -783,6 +824,7 @@ pub(crate) mod tests {
             port: 0,
             exit_after_save: false,
             frames_note: None,
+            top_k: None,
         };
         let err = Viewer::new(fixture(), None, &options)
             .err()
@@ -808,6 +850,7 @@ pub(crate) mod tests {
             port: 0,
             exit_after_save: false,
             frames_note: None,
+            top_k: None,
         };
         let frames = FrameSource::from_files(files.clone()).unwrap();
         let err = Viewer::new(f.clone(), Some(frames), &options)

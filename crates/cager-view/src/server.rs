@@ -486,6 +486,7 @@ mod tests {
             port: 0,
             exit_after_save,
             frames_note: None,
+            top_k: None,
         };
         let viewer = Viewer::new(fixture(), None, &options).unwrap();
         let token = viewer.token().to_string();

@@ -334,7 +334,7 @@ struct DecompressSummary {
     frames_per_second: f64,
     /// With `--top-k`: what the sparse Φ costs (absent without it).
     #[serde(skip_serializing_if = "Option::is_none")]
-    top_k: Option<crate::top_k::Report>,
+    top_k: Option<cager::coords::TopKReport>,
 }
 
 pub fn decompress(a: DecompressArgs) -> Result<()> {
@@ -354,8 +354,7 @@ pub fn decompress(a: DecompressArgs) -> Result<()> {
     let mut top_report = None;
     let mut dec = Decoder::open_with(&a.input, &mut |coords, cage, mesh, cages| {
         if let Some(k) = top_k {
-            let (top, report) = crate::top_k::product(coords, cage, mesh, cages, k)
-                .map_err(|e| cager::Error::Invalid(format!("--top-k {k}: {e:#}")))?;
+            let (top, report) = cager::coords::TopK::for_cages(coords, cage, mesh, cages, k)?;
             top_report = Some(report);
             return Ok(Some(Box::new(top) as Box<dyn cager::pipeline::CageProduct>));
         }

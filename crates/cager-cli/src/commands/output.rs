@@ -133,9 +133,14 @@ pub fn reconstruct(a: ReconstructArgs) -> Result<()> {
     let device = a.device.device;
     if let Some(k) = a.device.checked_top_k()? {
         let cages: Vec<Vec<Point>> = (0..f.cages.len()).map(|k| f.cage_f64(k)).collect();
-        let (top, report) =
-            crate::top_k::product(h.coords()?, &h.rest_cage, &h.rest_mesh.vertices, &cages, k)
-                .with_context(|| format!("{}: --top-k {k}", a.file.display()))?;
+        let (top, report) = cager::coords::TopK::for_cages(
+            h.coords()?,
+            &h.rest_cage,
+            &h.rest_mesh.vertices,
+            &cages,
+            k,
+        )
+        .with_context(|| format!("{}: --top-k {k}", a.file.display()))?;
         eprintln!("{report}");
         return write_reconstruction(&a, &f, Box::new(top), 1);
     }

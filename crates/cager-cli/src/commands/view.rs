@@ -4,7 +4,7 @@ use super::{open_frames_with, FrameInputArgs};
 use anyhow::{Context, Result};
 use cager::container::CagerFile;
 use cager::io::FrameSource;
-use cager_view::{serve, ViewOptions};
+use cager_view::{ViewOptions, ViewServer, Viewer};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -30,6 +30,11 @@ pub struct ViewArgs {
     /// Stop after the first successful save (for scripts and tests).
     #[arg(long)]
     pub exit_after_save: bool,
+    /// Send the page Φ kept to its K largest coordinates per vertex, refitted to the file's
+    /// cages (n·K numbers instead of n·m: for meshes whose dense Φ is too large for the page).
+    /// Says the gap it costs; edits away from the fitted motion see a larger one.
+    #[arg(long, value_name = "K")]
+    pub top_k: Option<usize>,
 }
 
 pub fn run(a: ViewArgs) -> Result<()> {
@@ -55,6 +60,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
         port: a.port,
         exit_after_save: a.exit_after_save,
         frames_note,
+        top_k: a.top_k,
     };
     eprintln!(
         "cager view: computing the cage coordinates of {} vertices{}…",
@@ -65,17 +71,21 @@ pub fn run(a: ViewArgs) -> Result<()> {
             String::new()
         }
     );
-    let no_open = a.no_open;
-    let saved = serve(file, frames, &options, |url| {
-        // The URL is the first line of stdout, flushed: scripts wait for it. Without a
-        // reader (a closed stdout) the page still serves.
-        let _ = outln!("cager view: {url}").and_then(|()| crate::stdout::flush());
-        eprintln!("serving until Ctrl-C");
-        if !no_open {
-            open_browser(url);
-        }
-    })
-    .with_context(|| format!("cannot serve {}", a.file.display()))?;
+    let cannot = || format!("cannot serve {}", a.file.display());
+    let viewer = Viewer::new(file, frames, &options).with_context(cannot)?;
+    if let Some(r) = viewer.top_k_report() {
+        eprintln!("cager view: {r}");
+    }
+    let server = ViewServer::bind(viewer, &options).with_context(cannot)?;
+    let url = server.url();
+    // The URL is the first line of stdout, flushed: scripts wait for it. Without a reader (a
+    // closed stdout) the page still serves.
+    let _ = outln!("cager view: {url}").and_then(|()| crate::stdout::flush());
+    eprintln!("serving until Ctrl-C");
+    if !a.no_open {
+        open_browser(&url);
+    }
+    let saved = server.run().with_context(cannot)?;
     if let Some(p) = saved {
         outln!("cager view: saved {}", p.display())?;
     }

@@ -15,7 +15,7 @@ pub use harmonic::{
     harmonic_coordinates, Harmonic, DEFAULT_RESOLUTION, MAX_RESOLUTION, MIN_RESOLUTION,
 };
 pub use mvc::{mean_value_coordinates, mean_value_coordinates_row, MeanValue, MeanValueCage};
-pub use top_k::{affine_departure, TopK, Weights};
+pub use top_k::{affine_departure, TopK, TopKReport, Weights};
 
 use crate::{Error, Point, Result};
 

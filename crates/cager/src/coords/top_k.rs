@@ -29,7 +29,7 @@
 //! exact under any affine motion of the cage, and bounded by how far the cage bends.
 //! [`TopK::bound`] evaluates it per cage without the dense Φ.
 
-use super::MeanValueCage;
+use super::{CageCoordinates, Coordinates, MeanValueCage};
 use crate::geom::{self, symmetric_eigen3, Mat3};
 use crate::linalg::CageProduct;
 use crate::{Error, Point, Result};
@@ -479,4 +479,109 @@ pub fn affine_departure(rest: &[Point], cage: &[Point]) -> (f64, f64) {
         })
         .fold(0.0, f64::max);
     (a_norm, bend)
+}
+
+/// Mesh vertices whose dense rows [`TopK::for_cages`] measures the gap on (every ⌈n / SAMPLE⌉-th).
+const SAMPLE: usize = 1024;
+
+/// What a [`TopK`] costs on a set of cages; gaps are % of the rest mesh's diagonal, over every
+/// cage.
+#[derive(serde::Serialize, Debug, Clone, PartialEq)]
+pub struct TopKReport {
+    pub k: usize,
+    /// Bytes of the kept indices and weights, and of the dense f64 Φ they stand for.
+    pub bytes: usize,
+    pub dense_bytes: usize,
+    /// Vertices whose dense rows were computed to measure the gap.
+    pub sampled_vertices: usize,
+    pub gap_max_percent: f64,
+    pub gap_rms_percent: f64,
+    /// The a-priori bound ([`TopK::bound`]) over every vertex and cage.
+    pub bound_percent: f64,
+}
+
+impl std::fmt::Display for TopKReport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "top-{} Φ ({:.1} MB instead of {:.1} MB): gap to the dense Φ·C on {} sampled vertices \
+             max {:.3} %, RMS {:.4} % of the diagonal; bound on every vertex {:.2} %",
+            self.k,
+            self.bytes as f64 / 1e6,
+            self.dense_bytes as f64 / 1e6,
+            self.sampled_vertices,
+            self.gap_max_percent,
+            self.gap_rms_percent,
+            self.bound_percent
+        )
+    }
+}
+
+impl TopK {
+    /// Top-K Φ of `points` (n by 3) in `rest_cage` under `coords`, its weights refitted to
+    /// `cages` (F, m by 3 each; [`Weights::Fitted`]), and what it costs on them: the gap
+    /// measured on the dense rows of about [`SAMPLE`] evenly spaced vertices, and the bound.
+    /// Mean value rows are computed one at a time (memory n·K); other coordinates densely once.
+    pub fn for_cages(
+        coords: Coordinates,
+        rest_cage: &crate::TriMesh,
+        points: &[Point],
+        cages: &[Vec<Point>],
+        k: usize,
+    ) -> Result<(TopK, TopKReport)> {
+        if k == 0 {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: K = {k}: keep at least 1 coordinate per vertex"
+            )));
+        }
+        let (cv, cf) = (&rest_cage.vertices, &rest_cage.faces);
+        let n = points.len();
+        let sample: Vec<usize> = (0..n).step_by(n.div_ceil(SAMPLE).max(1)).collect();
+        let (top, rows) = match coords {
+            Coordinates::MeanValue => {
+                let mvc = MeanValueCage::new(cv, cf)?;
+                let top = TopK::mean_value(&mvc, cv, points, k, Weights::Fitted(cages))?;
+                let at: Vec<Point> = sample.iter().map(|&i| points[i]).collect();
+                (top, mvc.map_rows(&at, |_, row| row.to_vec())?)
+            }
+            other => {
+                let phi = other.compute(cv, cf, points)?;
+                let top = TopK::from_dense(phi.as_ref(), cv, points, k, Weights::Fitted(cages))?;
+                let rows = sample
+                    .iter()
+                    .map(|&i| (0..phi.ncols()).map(|j| phi[(i, j)]).collect())
+                    .collect();
+                (top, rows)
+            }
+        };
+        let (mut max, mut sq, mut bound) = (0.0f64, 0.0, 0.0f64);
+        for c in cages {
+            bound = bound.max(top.bound(c)?);
+            for (&i, row) in sample.iter().zip(&rows) {
+                let (cols, w) = top.row(i);
+                let mut d = [0.0; 3];
+                for (phi, cj) in row.iter().zip(c) {
+                    d = geom::sub(d, geom::scale(*cj, *phi));
+                }
+                for (&j, &wj) in cols.iter().zip(w) {
+                    d = geom::add(d, geom::scale(c[j as usize], wj));
+                }
+                let d2 = geom::dot(d, d);
+                max = max.max(d2.sqrt());
+                sq += d2;
+            }
+        }
+        let pct = 100.0 / crate::mesh::bounding_box_diagonal(points);
+        let count = (sample.len() * cages.len()).max(1) as f64;
+        let report = TopKReport {
+            k: top.k(),
+            bytes: top.bytes(),
+            dense_bytes: n * cv.len() * 8,
+            sampled_vertices: sample.len(),
+            gap_max_percent: max * pct,
+            gap_rms_percent: (sq / count).sqrt() * pct,
+            bound_percent: bound * pct,
+        };
+        Ok((top, report))
+    }
 }
