@@ -94,6 +94,9 @@ class Fit:
         """#V by 3 float64: phi @ cages[k]."""
     def deform(self, cage: ArrayLike) -> F64:
         """#V by 3 float64: phi @ cage, for any cage #CV by 3."""
+    def top_k(self, k: int) -> Tuple[I64, F64, Dict[str, Any]]:
+        """Φ kept to k coordinates per vertex, refitted to the cages: (cols #V by k, weights
+        #V by k, report: bytes, measured gap and bound, % of the diagonal)."""
     def with_cages(self, cages: ArrayLike) -> "Fit":
         """A copy with other cages (F by #CV by 3)."""
     def save(self, path: PathLike) -> None:

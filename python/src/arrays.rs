@@ -194,6 +194,16 @@ pub fn to_array2<'py>(py: Python<'py>, a: &Mat<f64>) -> PyResult<Bound<'py, PyAr
     PyArray1::from_vec(py, data).reshape([n, m])
 }
 
+/// n rows of k values (row-major `data`) as an (n, k) array.
+pub fn rows_to_array<'py, T: numpy::Element>(
+    py: Python<'py>,
+    data: Vec<T>,
+    n: usize,
+    k: usize,
+) -> PyResult<Bound<'py, PyArray2<T>>> {
+    PyArray1::from_vec(py, data).reshape([n, k])
+}
+
 /// n points as an (n, 3) float64 array.
 pub fn points_to_array<'py>(py: Python<'py>, p: &[Point]) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let flat: &[f64] = bytemuck::cast_slice(p);

@@ -465,6 +465,29 @@ impl Fit {
         arrays::points_to_array(py, &mesh)
     }
 
+    /// Φ kept to its k largest coordinates per vertex, refitted to this fit's cages (as
+    /// `cager reconstruct --top-k`): (cols #V by k int64, weights #V by k float64, report dict:
+    /// bytes, the gap to Φ · C measured on sampled vertices and the bound, % of the diagonal).
+    /// The mesh of a cage C is `(weights[..., None] * C[cols]).sum(1)`.
+    fn top_k<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyTuple>> {
+        let (h, cages) = (self.header.clone(), self.cages.clone());
+        let (top, report) = interruptible(py, move |_| {
+            let coords = h.coords()?;
+            cager::coords::TopK::for_cages(coords, &h.rest_cage, &h.rest_mesh.vertices, &cages, k)
+        })?;
+        let (n, kk) = (top.nrows(), top.k());
+        let (mut cols, mut weights) = (Vec::with_capacity(n * kk), Vec::with_capacity(n * kk));
+        for i in 0..n {
+            let (c, w) = top.row(i);
+            cols.extend(c.iter().map(|&j| j as i64));
+            weights.extend_from_slice(w);
+        }
+        let cols = arrays::rows_to_array(py, cols, n, kk)?;
+        let weights = arrays::rows_to_array(py, weights, n, kk)?;
+        let report = to_py_json(py, &to_json(&report)?)?;
+        PyTuple::new(py, [cols.into_any(), weights.into_any(), report])
+    }
+
     /// A copy of this fit with other cages (F by #CV by 3 float64, any F >= 1): the frame names
     /// are kept where there are enough and numbered otherwise; the summary notes the edit.
     fn with_cages(&self, cages: &Bound<'_, PyAny>) -> PyResult<Fit> {

@@ -258,3 +258,28 @@ def test_generate_cage_matches_cli(cager_bin, tmp_path):
     # The cage is usable: Φ of the mesh in it is a partition of unity.
     phi = cager.mean_value_coordinates(cv, cf, frames[0])
     assert np.allclose(phi.sum(axis=1), 1.0, atol=1e-12)
+
+
+def test_top_k_is_a_sparse_phi_near_the_dense_product(py_fit):
+    cols, weights, report = py_fit.top_k(16)
+    n, m = py_fit.phi.shape
+    assert cols.shape == weights.shape == (n, min(16, m))
+    assert cols.min() >= 0 and cols.max() < m
+    assert np.allclose(weights.sum(1), 1, rtol=0, atol=1e-9)
+    diag = np.linalg.norm(py_fit.rest_vertices.max(0) - py_fit.rest_vertices.min(0))
+
+    def gap_of(cols, weights):
+        """Largest |sparse - dense| over every frame, % of the diagonal."""
+        return max(
+            np.linalg.norm((weights[..., None] * c[cols]).sum(1) - py_fit.reconstruct(k), axis=1).max()
+            for k, c in enumerate(py_fit.cages)
+        ) / diag * 100
+
+    gap = gap_of(cols, weights)
+    # The reported gap is measured on sampled vertices, the bound holds on all of them.
+    assert 0 < report["gap_max_percent"] <= gap * 1.0001 <= report["bound_percent"] * 1.0001
+    assert report["bytes"] == n * min(16, m) * 12
+    # More coordinates close the gap.
+    assert gap_of(*py_fit.top_k(32)[:2]) < gap
+    with pytest.raises(cager.CagerError, match="at least 1"):
+        py_fit.top_k(0)

@@ -109,8 +109,9 @@ impl Gram {
         }))
     }
 
-    /// Weights on the kept columns: min Σ_f |w·C̃_f − φ·C̃_f|² + μ|w − φ_K|², Σ w = Σ φ.
-    fn fit(&self, row: &[f64], kept: &[u32]) -> Vec<f64> {
+    /// Weights on the kept columns: min Σ_f |w·C̃_f − φ·C̃_f|² + μ|w − φ_K|², Σ w = Σ φ;
+    /// `None` when the system cannot be solved (non-finite cages).
+    fn fit(&self, row: &[f64], kept: &[u32]) -> Option<Vec<f64>> {
         use faer::linalg::solvers::Solve;
         let k = kept.len();
         let g = |a: u32, b: u32| self.g[a as usize * self.m + b as usize];
@@ -127,15 +128,14 @@ impl Gram {
             let gr = &self.g[ja * self.m..(ja + 1) * self.m];
             gr.iter().zip(row).map(|(x, y)| x * y).sum::<f64>() + mu * row[ja]
         });
-        let Ok(llt) = h.llt(faer::Side::Lower) else {
-            return kept.iter().map(|&j| row[j as usize]).collect();
-        };
+        let llt = h.llt(faer::Side::Lower).ok()?;
         let x = llt.solve(&rhs);
         let sigma: f64 = row.iter().sum();
         let (s0, s1) = (0..k).fold((0.0, 0.0), |(a, b), i| (a + x[(i, 0)], b + x[(i, 1)]));
-        (0..k)
+        let w: Vec<f64> = (0..k)
             .map(|i| x[(i, 0)] + x[(i, 1)] * (sigma - s0) / s1)
-            .collect()
+            .collect();
+        w.iter().all(|v| v.is_finite()).then_some(w)
     }
 }
 
@@ -372,8 +372,8 @@ fn keep_row(
     let (kept, dropped) = order.split_at_mut(k);
     kept.sort_unstable();
     let x = |j: u32| geom::scale(geom::sub(rest_cage[j as usize], p), 1.0 / s);
-    if let Some(gram) = gram {
-        let weights = gram.fit(row, kept);
+    // Refitted weights; where they cannot be solved, the moment-keeping ones below.
+    if let Some(weights) = gram.and_then(|g| g.fit(row, kept)) {
         // The gap's moments: δ = w − φ on K, −φ off K.
         let (mut change, mut first) = (0.0, [0.0; 3]);
         for &j in dropped.iter() {
