@@ -44,6 +44,33 @@ const VIEWER_JS: &str = include_str!("../assets/viewer.js");
 /// Prepared blends kept (method and key cages each): a page going back and forth between a few
 /// key sets pays each setup once; the oldest is dropped first.
 pub const BLEND_CACHE: usize = 4;
+/// The most bytes of Φ the page is sent (1 GiB): a browser holds it in one array buffer and a
+/// float texture; past it the viewer asks for `--top-k`.
+pub const MAX_PAGE_PHI_BYTES: usize = 1 << 30;
+
+/// Bytes of `/api/phi` for n mesh vertices and m cage vertices: n·m f32, or n·K (u32 + f32)
+/// with `top_k` K. Errors past [`MAX_PAGE_PHI_BYTES`], saying which K would fit.
+pub fn page_phi_bytes(n: usize, m: usize, top_k: Option<usize>) -> Result<usize> {
+    let per_vertex = match top_k {
+        Some(k) => 8 * k.min(m),
+        None => 4 * m,
+    };
+    let bytes = n.saturating_mul(per_vertex);
+    if bytes <= MAX_PAGE_PHI_BYTES {
+        return Ok(bytes);
+    }
+    let fits = MAX_PAGE_PHI_BYTES / n.max(1) / 8;
+    let what = match top_k {
+        Some(k) => format!("the top-{k} Φ ({n} × {k} columns and weights)"),
+        None => format!("Φ ({n} × {m} f32)"),
+    };
+    Err(Error::Invalid(format!(
+        "{what} would be {:.1} GB for the page, past its {:.1} GB: start with --top-k K, K at \
+         most {fits} (16 to 32 keep the gap to the dense Φ·C small; it is printed)",
+        bytes as f64 / 1e9,
+        MAX_PAGE_PHI_BYTES as f64 / 1e9
+    )))
+}
 
 /// What [`Viewer::new`] and [`serve`] need besides the data.
 #[derive(Clone, Debug)]
@@ -201,6 +228,7 @@ impl Viewer {
                 ),
             ));
         }
+        page_phi_bytes(n, m, options.top_k)?;
         let (product, phi, top_k): (Box<dyn CageProduct>, Vec<u8>, Option<TopKReport>) =
             match options.top_k {
                 Some(k) => {
@@ -1045,6 +1073,27 @@ pub(crate) mod tests {
             v.blends.lock().unwrap().len() == 1,
             "only the good blend was prepared"
         );
+    }
+
+    #[test]
+    fn a_phi_too_large_for_the_page_is_refused_naming_top_k() {
+        assert_eq!(page_phi_bytes(10_002, 252, None).unwrap(), 10_002 * 252 * 4);
+        assert_eq!(
+            page_phi_bytes(10_002, 252, Some(16)).unwrap(),
+            10_002 * 16 * 8
+        );
+        assert_eq!(page_phi_bytes(100, 8, Some(16)).unwrap(), 100 * 8 * 8);
+        let dense = page_phi_bytes(640_002, 2000, None).unwrap_err().to_string();
+        assert!(
+            dense.contains("5.1 GB") && dense.contains("--top-k"),
+            "{dense}"
+        );
+        assert!(dense.contains("at most 209"), "{dense}");
+        assert!(page_phi_bytes(640_002, 2000, Some(16)).is_ok());
+        let big_k = page_phi_bytes(640_002, 2000, Some(500))
+            .unwrap_err()
+            .to_string();
+        assert!(big_k.contains("top-500"), "{big_k}");
     }
 
     #[test]
