@@ -172,3 +172,34 @@ fn k_of_m_is_the_dense_product_and_mvc_rows_match_dense_rows() {
     let err = all.apply(&cv[1..]).unwrap_err();
     assert!(err.to_string().contains("17 vertices"), "{err}");
 }
+
+#[test]
+fn refitted_rows_do_not_depend_on_the_thread_count() {
+    let (cv, cf, pts) = sphere_and_points();
+    let mvc = MeanValueCage::new(&cv, &cf).unwrap();
+    let cages: Vec<Vec<Point>> = (0..5)
+        .map(|f| {
+            cv.iter()
+                .map(|p| {
+                    [
+                        p[0] * (1.0 + 0.05 * f as f64),
+                        p[1] + 0.1 * p[2] * f as f64,
+                        p[2],
+                    ]
+                })
+                .collect()
+        })
+        .collect();
+    let build = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| TopK::mean_value(&mvc, &cv, &pts, 6, Weights::Fitted(&cages)).unwrap())
+    };
+    let (one, three) = (build(1), build(3));
+    for i in 0..pts.len() {
+        assert_eq!(one.row(i), three.row(i), "row {i}");
+    }
+    assert_eq!(one.change(), three.change());
+}

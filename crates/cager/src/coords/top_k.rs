@@ -28,6 +28,10 @@
 //!
 //! exact under any affine motion of the cage, and bounded by how far the cage bends.
 //! [`TopK::bound`] evaluates it per cage without the dense Φ.
+//!
+//! [`Weights::Fitted`] instead refits the kept weights by least squares to a set of cages (the
+//! decoded file's own), keeping the row's sum: 3-8x smaller gaps on those cages (BENCHMARKS.md
+//! "Top-K and f32 Φ"), and the same bound, its `q_i` then measured rather than zero.
 
 use super::{CageCoordinates, Coordinates, MeanValueCage};
 use crate::geom::{self, symmetric_eigen3, Mat3};
@@ -42,8 +46,8 @@ const CUT: f64 = 1e-6;
 /// Rows per parallel work item of the product.
 const CHUNK: usize = 1024;
 
-/// Φ with K coordinates per row, each row corrected to keep the dense row's moments (module
-/// documentation), with what bounds its error.
+/// Φ with K coordinates per row, the kept weights chosen by [`Weights`] (keeping the dense row's
+/// moments, or refitted to a set of cages), with what bounds its error.
 #[derive(Clone, Debug)]
 pub struct TopK {
     n: usize,
@@ -97,10 +101,16 @@ impl Gram {
         let all: Vec<&[Point]> = std::iter::once(rest_cage)
             .chain(cages.iter().map(|c| c.as_slice()))
             .collect();
+        let means: Vec<Point> = all
+            .iter()
+            .map(|c| {
+                c.iter().fold([0.0; 3], |a, &p| {
+                    geom::add(a, geom::scale(p, 1.0 / m as f64))
+                })
+            })
+            .collect();
         let c = faer::Mat::<f64>::from_fn(m, 3 * all.len(), |j, col| {
-            let cage = all[col / 3];
-            let mean = cage.iter().map(|p| p[col % 3]).sum::<f64>() / m as f64;
-            cage[j][col % 3] - mean
+            all[col / 3][j][col % 3] - means[col / 3][col % 3]
         });
         let g = crate::linalg::dense(|| &c * c.transpose());
         Ok(Some(Gram {
@@ -161,6 +171,7 @@ impl TopK {
         k: usize,
         weights: Weights<'_>,
     ) -> Result<TopK> {
+        crate::parallel::fix_linear_algebra_parallelism();
         let m = check_args(rest_cage, cage.num_vertices(), k)?;
         let s = diagonal(rest_cage);
         let gram = Gram::of(weights, rest_cage)?;
@@ -183,6 +194,7 @@ impl TopK {
         k: usize,
         weights: Weights<'_>,
     ) -> Result<TopK> {
+        crate::parallel::fix_linear_algebra_parallelism();
         let m = check_args(rest_cage, phi.ncols(), k)?;
         if points.len() != phi.nrows() {
             return Err(Error::Invalid(format!(
