@@ -318,11 +318,12 @@ impl MeanValueCage {
                         let i = ci * CHUNK + r;
                         self.kernel(x, row, ws)
                             .map_err(|msg| Error::Numerical(format!("point {i}: {msg}")))?;
-                        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
-                            return Err(Error::Numerical(format!(
-                                "{WHAT}: point {i}, cage vertex {j}: non-finite coordinate \
-                                 (a degenerate cage)"
-                            )));
+                        // The error `coordinates` gives (through `check_finite`).
+                        if row.iter().any(|v| !v.is_finite()) {
+                            return Err(Error::DegenerateCage {
+                                what: WHAT.to_string(),
+                                vertex: i,
+                            });
                         }
                         out.push(f(i, row));
                     }

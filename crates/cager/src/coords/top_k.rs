@@ -30,7 +30,7 @@
 //! [`TopK::bound`] evaluates it per cage without the dense Φ.
 //!
 //! [`Weights::Fitted`] instead refits the kept weights by least squares to a set of cages (the
-//! decoded file's own), keeping the row's sum: 3-8x smaller gaps on those cages (BENCHMARKS.md
+//! decoded file's own), keeping the row's sum: 3-9x smaller RMS gaps on those cages (BENCHMARKS.md
 //! "Top-K and f32 Φ"), and the same bound, its `q_i` then measured rather than zero.
 
 use super::{CageCoordinates, Coordinates, MeanValueCage};
@@ -101,14 +101,7 @@ impl Gram {
         let all: Vec<&[Point]> = std::iter::once(rest_cage)
             .chain(cages.iter().map(|c| c.as_slice()))
             .collect();
-        let means: Vec<Point> = all
-            .iter()
-            .map(|c| {
-                c.iter().fold([0.0; 3], |a, &p| {
-                    geom::add(a, geom::scale(p, 1.0 / m as f64))
-                })
-            })
-            .collect();
+        let means: Vec<Point> = all.iter().map(|c| centroid(c)).collect();
         let c = faer::Mat::<f64>::from_fn(m, 3 * all.len(), |j, col| {
             all[col / 3][j][col % 3] - means[col / 3][col % 3]
         });
@@ -171,14 +164,9 @@ impl TopK {
         k: usize,
         weights: Weights<'_>,
     ) -> Result<TopK> {
-        crate::parallel::fix_linear_algebra_parallelism();
-        let m = check_args(rest_cage, cage.num_vertices(), k)?;
-        let s = diagonal(rest_cage);
-        let gram = Gram::of(weights, rest_cage)?;
-        let rows = cage.map_rows(points, |i, row| {
-            keep_row(row, points[i], rest_cage, k.min(m), s, gram.as_ref())
-        })?;
-        Ok(Self::assemble(rows, m, k.min(m), rest_cage))
+        let keeper = Keeper::new(rest_cage, cage.num_vertices(), k, weights)?;
+        let rows = cage.map_rows(points, |i, row| keeper.keep(row, points[i]))?;
+        Ok(keeper.assemble(rows))
     }
 
     /// Top-K of a dense Φ (any linear coordinates).
@@ -194,8 +182,6 @@ impl TopK {
         k: usize,
         weights: Weights<'_>,
     ) -> Result<TopK> {
-        crate::parallel::fix_linear_algebra_parallelism();
-        let m = check_args(rest_cage, phi.ncols(), k)?;
         if points.len() != phi.nrows() {
             return Err(Error::Invalid(format!(
                 "top-K Φ: {} points for {} rows of Φ",
@@ -203,41 +189,12 @@ impl TopK {
                 phi.nrows()
             )));
         }
-        let s = diagonal(rest_cage);
-        let gram = Gram::of(weights, rest_cage)?;
+        let keeper = Keeper::new(rest_cage, phi.ncols(), k, weights)?;
         let rows = crate::par_map_in_order(0..points.len(), |i| {
-            let row: Vec<f64> = (0..m).map(|j| phi[(i, j)]).collect();
-            Ok::<_, Error>(keep_row(
-                &row,
-                points[i],
-                rest_cage,
-                k.min(m),
-                s,
-                gram.as_ref(),
-            ))
+            let row: Vec<f64> = phi.row(i).iter().copied().collect();
+            Ok::<_, Error>(keeper.keep(&row, points[i]))
         })?;
-        Ok(Self::assemble(rows, m, k.min(m), rest_cage))
-    }
-
-    fn assemble(rows: Vec<KeptRow>, m: usize, k: usize, rest_cage: &[Point]) -> TopK {
-        let n = rows.len();
-        let mut t = TopK {
-            n,
-            m,
-            k,
-            cols: Vec::with_capacity(n * k),
-            weights: Vec::with_capacity(n * k),
-            change: Vec::with_capacity(n),
-            moment: Vec::with_capacity(n),
-            rest_cage: rest_cage.to_vec(),
-        };
-        for r in rows {
-            t.cols.extend(r.cols);
-            t.weights.extend(r.weights);
-            t.change.push(r.change);
-            t.moment.push(r.moment);
-        }
-        t
+        Ok(keeper.assemble(rows))
     }
 
     /// Number of rows n.
@@ -339,54 +296,65 @@ impl CageProduct for TopK {
     }
 }
 
-fn check_args(rest_cage: &[Point], m: usize, k: usize) -> Result<usize> {
-    if rest_cage.len() != m {
-        return Err(Error::Invalid(format!(
-            "top-K Φ: the rest cage has {} vertices, Φ has {m} columns",
-            rest_cage.len()
-        )));
-    }
-    if k == 0 || m == 0 {
-        return Err(Error::Invalid(format!(
-            "top-K Φ: K = {k} with {m} cage vertices: K must be at least 1"
-        )));
-    }
-    Ok(m)
-}
-
-fn diagonal(points: &[Point]) -> f64 {
-    geom::Aabb::of(points.iter().copied())
-        .map(|b| b.diagonal())
-        .filter(|d| *d > 0.0)
-        .unwrap_or(1.0)
-}
-
-/// One row kept to K columns and corrected (the module's pseudocode).
-fn keep_row(
-    row: &[f64],
-    p: Point,
-    rest_cage: &[Point],
+/// What every row of one [`TopK`] is kept with: the rest cage and its diagonal s, m, K and the
+/// refit's Gram matrix.
+struct Keeper<'a> {
+    rest_cage: &'a [Point],
+    m: usize,
     k: usize,
     s: f64,
-    gram: Option<&Gram>,
-) -> KeptRow {
-    let m = row.len();
-    let mut order: Vec<u32> = (0..m as u32).collect();
-    let by_size = |a: &u32, b: &u32| {
-        row[*b as usize]
-            .abs()
-            .total_cmp(&row[*a as usize].abs())
-            .then(a.cmp(b))
-    };
-    if k < m {
-        order.select_nth_unstable_by(k - 1, by_size);
+    gram: Option<Gram>,
+}
+
+impl<'a> Keeper<'a> {
+    /// Checks the arguments (m columns of Φ, K ≥ 1, clamped to m) and prepares the refit.
+    fn new(rest_cage: &'a [Point], m: usize, k: usize, weights: Weights<'_>) -> Result<Self> {
+        crate::parallel::fix_linear_algebra_parallelism();
+        if rest_cage.len() != m {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: the rest cage has {} vertices, Φ has {m} columns",
+                rest_cage.len()
+            )));
+        }
+        if k == 0 || m == 0 {
+            return Err(Error::Invalid(format!(
+                "top-K Φ: K = {k} with {m} cage vertices: K must be at least 1"
+            )));
+        }
+        let s = crate::mesh::bounding_box_diagonal(rest_cage);
+        Ok(Keeper {
+            rest_cage,
+            m,
+            k: k.min(m),
+            s: if s > 0.0 { s } else { 1.0 },
+            gram: Gram::of(weights, rest_cage)?,
+        })
     }
-    let (kept, dropped) = order.split_at_mut(k);
-    kept.sort_unstable();
-    let x = |j: u32| geom::scale(geom::sub(rest_cage[j as usize], p), 1.0 / s);
-    // Refitted weights; where they cannot be solved, the moment-keeping ones below.
-    if let Some(weights) = gram.and_then(|g| g.fit(row, kept)) {
-        // The gap's moments: δ = w − φ on K, −φ off K.
+
+    /// One row (dense φ, rest position p) kept to K columns (the module's pseudocode), with its
+    /// ℓ and q measured from the weights, whichever rule chose them.
+    fn keep(&self, row: &[f64], p: Point) -> KeptRow {
+        let (m, k, s) = (self.m, self.k, self.s);
+        let mut order: Vec<u32> = (0..m as u32).collect();
+        let by_size = |a: &u32, b: &u32| {
+            row[*b as usize]
+                .abs()
+                .total_cmp(&row[*a as usize].abs())
+                .then(a.cmp(b))
+        };
+        if k < m {
+            order.select_nth_unstable_by(k - 1, by_size);
+        }
+        let (kept, dropped) = order.split_at_mut(k);
+        kept.sort_unstable();
+        let x = |j: u32| geom::scale(geom::sub(self.rest_cage[j as usize], p), 1.0 / s);
+        // Refitted weights; where they cannot be solved, the moment-keeping ones.
+        let weights = self
+            .gram
+            .as_ref()
+            .and_then(|g| g.fit(row, kept))
+            .unwrap_or_else(|| moment_weights(row, kept, dropped, &x));
+        // The change δ = w − φ on K, −φ off K: its 1-norm and its first moment.
         let (mut change, mut first) = (0.0, [0.0; 3]);
         for &j in dropped.iter() {
             let f = row[j as usize];
@@ -398,23 +366,53 @@ fn keep_row(
             change += d.abs();
             first = geom::add(first, geom::scale(x(j), d));
         }
-        return KeptRow {
+        KeptRow {
             cols: kept.to_vec(),
             weights,
             change,
             moment: s * geom::norm(first),
-        };
+        }
     }
+
+    fn assemble(self, rows: Vec<KeptRow>) -> TopK {
+        let (n, k) = (rows.len(), self.k);
+        let mut t = TopK {
+            n,
+            m: self.m,
+            k,
+            cols: Vec::with_capacity(n * k),
+            weights: Vec::with_capacity(n * k),
+            change: Vec::with_capacity(n),
+            moment: Vec::with_capacity(n),
+            rest_cage: self.rest_cage.to_vec(),
+        };
+        for r in rows {
+            t.cols.extend(r.cols);
+            t.weights.extend(r.weights);
+            t.change.push(r.change);
+            t.moment.push(r.moment);
+        }
+        t
+    }
+}
+
+/// The kept weights that keep the dense row's sum and first moment by the least change (the
+/// module's pseudocode); `x(j)` is cage vertex j's scaled offset X_j.
+fn moment_weights(
+    row: &[f64],
+    kept: &[u32],
+    dropped: &[u32],
+    x: &impl Fn(u32) -> Point,
+) -> Vec<f64> {
     // Moments the dropped columns carried.
-    let (mut r0, mut r1, mut change) = (0.0, [0.0; 3], 0.0);
-    for &j in dropped.iter() {
+    let (mut r0, mut r1) = (0.0, [0.0; 3]);
+    for &j in dropped {
         let f = row[j as usize];
         r0 += f;
         r1 = geom::add(r1, geom::scale(x(j), f));
-        change += f.abs();
     }
     // Centred kept positions, their scatter, and the first moment still to be carried.
-    let kf = k as f64;
+    let kf = kept.len() as f64;
     let g = kept.iter().fold([0.0; 3], |acc, &j| {
         geom::add(acc, geom::scale(x(j), 1.0 / kf))
     });
@@ -429,28 +427,25 @@ fn keep_row(
     }
     let t = geom::sub(r1, geom::scale(g, r0));
     let (lam, vecs) = symmetric_eigen3(scatter);
-    let (mut z, mut left) = ([0.0; 3], [0.0; 3]);
+    let mut z = [0.0; 3];
     for l in 0..3 {
-        let v = [vecs[0][l], vecs[1][l], vecs[2][l]];
-        let c = geom::dot(v, t);
         if lam[l] > CUT * lam[0] && lam[l] > 0.0 {
-            z = geom::add(z, geom::scale(v, c / lam[l]));
-        } else {
-            left = geom::add(left, geom::scale(v, c));
+            let v = [vecs[0][l], vecs[1][l], vecs[2][l]];
+            z = geom::add(z, geom::scale(v, geom::dot(v, t) / lam[l]));
         }
     }
-    let mut weights = Vec::with_capacity(k);
-    for (&j, yj) in kept.iter().zip(&y) {
-        let d = r0 / kf + geom::dot(*yj, z);
-        change += d.abs();
-        weights.push(row[j as usize] + d);
-    }
-    KeptRow {
-        cols: kept.to_vec(),
-        weights,
-        change,
-        moment: s * geom::norm(left),
-    }
+    kept.iter()
+        .zip(&y)
+        .map(|(&j, yj)| row[j as usize] + r0 / kf + geom::dot(*yj, z))
+        .collect()
+}
+
+/// The mean of `points` (#P ≥ 1 by 3).
+fn centroid(points: &[Point]) -> Point {
+    let w = 1.0 / points.len() as f64;
+    points
+        .iter()
+        .fold([0.0; 3], |a, &p| geom::add(a, geom::scale(p, w)))
 }
 
 /// How far `cage` is from an affine image of `rest` (both m by 3): (‖A‖₂, max_j |ρ_j|) for the
@@ -460,12 +455,7 @@ pub fn affine_departure(rest: &[Point], cage: &[Point]) -> (f64, f64) {
     if m == 0 {
         return (0.0, 0.0);
     }
-    let mean = |ps: &[Point]| {
-        ps.iter().fold([0.0; 3], |a, &p| {
-            geom::add(a, geom::scale(p, 1.0 / m as f64))
-        })
-    };
-    let (c0, c1) = (mean(rest), mean(cage));
+    let (c0, c1) = (centroid(&rest[..m]), centroid(&cage[..m]));
     let (mut g, mut h): (Mat3, Mat3) = ([[0.0; 3]; 3], [[0.0; 3]; 3]);
     for (p0, p1) in rest.iter().zip(cage) {
         let (u, v) = (geom::sub(*p0, c0), geom::sub(*p1, c1));
