@@ -688,6 +688,46 @@ fn harmonic_coordinates_are_chosen_stored_and_reused() {
         "reconstruction differs from Φ_harmonic · cage by {worst:e}"
     );
 
+    // --top-k keeps the largest entries of the file's own (harmonic) rows: its mesh is close to
+    // Φ_harmonic · cage and much farther from the mean value product of the same cage.
+    let top = t.join("top");
+    common::ok(&cager(&[
+        "reconstruct",
+        s(&file),
+        "-o",
+        s(&top),
+        "--top-k",
+        "32",
+    ]));
+    let got = cager::io::read_mesh(&top.join("mesh_0007.obj")).unwrap();
+    use cager::coords::CageCoordinates;
+    let mvc = cager::coords::Coordinates::MeanValue
+        .compute(
+            &f.header.rest_cage.vertices,
+            &f.header.rest_cage.faces,
+            &f.header.rest_mesh.vertices,
+        )
+        .unwrap();
+    let mvc_mesh = cager::pipeline::reconstruct_block(&mvc, &[f.cage_f64(7)]).remove(0);
+    let diag = cager::mesh::bounding_box_diagonal(&f.header.rest_mesh.vertices);
+    let max_gap = |to: &[cager::Point]| {
+        got.vertices
+            .iter()
+            .zip(to)
+            .map(|(a, b)| cager::geom::norm(cager::geom::sub(*a, *b)))
+            .fold(0.0, f64::max)
+            / diag
+    };
+    let (to_harmonic, to_mvc) = (max_gap(&want), max_gap(&mvc_mesh));
+    assert!(
+        to_harmonic > 0.0 && to_harmonic < 0.01,
+        "top-32 harmonic mesh is {to_harmonic} of the diagonal from the dense one"
+    );
+    assert!(
+        to_mvc > 3.0 * to_harmonic,
+        "top-32 harmonic mesh: {to_harmonic} from harmonic, {to_mvc} from mean value"
+    );
+
     // compress keeps the file's coordinates (the decoder rebuilds them) and refuses others.
     let cgz = t.join("h.cgz");
     common::ok(&cager(&["compress", s(&file), "-o", s(&cgz)]));
