@@ -710,22 +710,16 @@ fn harmonic_coordinates_are_chosen_stored_and_reused() {
         .unwrap();
     let mvc_mesh = cager::pipeline::reconstruct_block(&mvc, &[f.cage_f64(7)]).remove(0);
     let diag = cager::mesh::bounding_box_diagonal(&f.header.rest_mesh.vertices);
-    let max_gap = |to: &[cager::Point]| {
-        got.vertices
-            .iter()
-            .zip(to)
-            .map(|(a, b)| cager::geom::norm(cager::geom::sub(*a, *b)))
-            .fold(0.0, f64::max)
-            / diag
-    };
+    // Largest distance of the top-K mesh to `to`, in % of the diagonal.
+    let max_gap = |to: &[cager::Point]| cager::metrics::frame_error(to, &got.vertices, diag).max;
     let (to_harmonic, to_mvc) = (max_gap(&want), max_gap(&mvc_mesh));
     assert!(
-        to_harmonic > 0.0 && to_harmonic < 0.01,
-        "top-32 harmonic mesh is {to_harmonic} of the diagonal from the dense one"
+        to_harmonic > 0.0 && to_harmonic < 1.0,
+        "top-32 harmonic mesh is {to_harmonic} % of the diagonal from the dense one"
     );
     assert!(
         to_mvc > 3.0 * to_harmonic,
-        "top-32 harmonic mesh: {to_harmonic} from harmonic, {to_mvc} from mean value"
+        "top-32 harmonic mesh: {to_harmonic} % from harmonic, {to_mvc} % from mean value"
     );
 
     // compress keeps the file's coordinates (the decoder rebuilds them) and refuses others.
